@@ -1,0 +1,107 @@
+cmake_minimum_required(VERSION 3.20)
+project(glint VERSION 0.1.0 LANGUAGES C CXX)
+
+# glint: a Whitted ray tracer whose every optical effect is checked.
+# Layout and rules: README.md. Sources are listed explicitly in each module's
+# sources.cmake; tests register themselves through glint_add_test().
+
+set(CMAKE_C_STANDARD 11)
+set(CMAKE_C_STANDARD_REQUIRED ON)
+set(CMAKE_C_EXTENSIONS OFF)
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(GLINT_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(GLINT_FUZZ "Build the libFuzzer harnesses (needs clang)" OFF)
+
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(OIIO REQUIRED IMPORTED_TARGET OpenImageIO)
+pkg_check_modules(OCIO REQUIRED IMPORTED_TARGET OpenColorIO)
+pkg_check_modules(CYAML REQUIRED IMPORTED_TARGET libcyaml)
+pkg_check_modules(YAML REQUIRED IMPORTED_TARGET yaml-0.1)
+pkg_check_modules(CMOCKA REQUIRED IMPORTED_TARGET cmocka)
+find_package(OpenMP REQUIRED COMPONENTS C)
+find_library(MPFR_LIBRARY mpfr REQUIRED)
+find_library(GMP_LIBRARY gmp REQUIRED)
+find_library(MATH_LIBRARY m REQUIRED)
+
+# Warnings of DESIGN.md, scoped to our targets.
+set(GLINT_C_WARNINGS -Wall -Wextra -Wshadow -Wconversion -Wdouble-promotion
+    -Wmissing-prototypes -Wno-sign-conversion)
+set(GLINT_CXX_WARNINGS -Wall -Wextra -Wshadow)
+
+function(glint_target_flags target)
+  target_compile_options(${target} PRIVATE
+    $<$<COMPILE_LANGUAGE:C>:${GLINT_C_WARNINGS}>
+    $<$<COMPILE_LANGUAGE:CXX>:${GLINT_CXX_WARNINGS}>
+    # IEEE semantics everywhere: no fast-math, and no silent fma contraction, so
+    # the compensated forms in src/optics/ compute what they say.
+    -fno-fast-math -ffp-contract=off)
+  if(GLINT_SANITIZE)
+    target_compile_options(${target} PRIVATE -fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+    target_link_options(${target} PRIVATE -fsanitize=address,undefined)
+  endif()
+endfunction()
+
+set(GLINT_SOURCE_DIR ${CMAKE_CURRENT_SOURCE_DIR}/src)
+include(src/util/sources.cmake)
+include(src/optics/sources.cmake)
+include(src/geom/sources.cmake)
+include(src/scene/sources.cmake)
+include(src/render/sources.cmake)
+include(src/image/sources.cmake)
+include(src/povray/sources.cmake)
+include(src/report/sources.cmake)
+include(src/cli/sources.cmake)
+
+# libglint: everything but main(). Tests and validation link this, not the exe.
+add_library(glintlib STATIC
+  ${GLINT_UTIL_SOURCES} ${GLINT_OPTICS_SOURCES} ${GLINT_GEOM_SOURCES}
+  ${GLINT_SCENE_SOURCES} ${GLINT_RENDER_SOURCES} ${GLINT_IMAGE_SOURCES}
+  ${GLINT_POVRAY_SOURCES} ${GLINT_REPORT_SOURCES} ${GLINT_CLI_LIB_SOURCES})
+set_target_properties(glintlib PROPERTIES OUTPUT_NAME glint)
+target_include_directories(glintlib PUBLIC ${GLINT_SOURCE_DIR})
+target_link_libraries(glintlib PUBLIC PkgConfig::OIIO PkgConfig::OCIO PkgConfig::CYAML
+  PkgConfig::YAML OpenMP::OpenMP_C ${MATH_LIBRARY})
+target_compile_definitions(glintlib PUBLIC
+  GLINT_SOURCE_ROOT="${CMAKE_CURRENT_SOURCE_DIR}" GLINT_VERSION="${PROJECT_VERSION}")
+glint_target_flags(glintlib)
+
+add_executable(glint ${GLINT_CLI_MAIN_SOURCES})
+target_link_libraries(glint PRIVATE glintlib)
+glint_target_flags(glint)
+
+enable_testing()
+# glint_add_test(NAME name LABELS l1 [l2] SOURCES a.c [b.c] [LIBS ...] [ARGS ...])
+# One ctest entry per test, with labels (libgit2's add_clar_test).
+function(glint_add_test)
+  cmake_parse_arguments(T "" "NAME;TIMEOUT" "LABELS;SOURCES;LIBS;ARGS" ${ARGN})
+  add_executable(${T_NAME} ${T_SOURCES})
+  target_link_libraries(${T_NAME} PRIVATE glintlib PkgConfig::CMOCKA ${T_LIBS})
+  glint_target_flags(${T_NAME})
+  add_test(NAME ${T_NAME} COMMAND ${T_NAME} ${T_ARGS})
+  set_tests_properties(${T_NAME} PROPERTIES LABELS "${T_LABELS}"
+    ENVIRONMENT "GLINT_SOURCE_ROOT=${CMAKE_CURRENT_SOURCE_DIR};GLINT_EXE=$<TARGET_FILE:glint>")
+  if(T_TIMEOUT)
+    set_tests_properties(${T_NAME} PROPERTIES TIMEOUT ${T_TIMEOUT})
+  endif()
+endfunction()
+# glint_add_script_test(NAME name LABELS l SCRIPT path [ARGS ...]): a bash test that
+# drives the glint executable (CLI contract, exit codes, files on disk).
+function(glint_add_script_test)
+  cmake_parse_arguments(T "" "NAME;SCRIPT;TIMEOUT" "LABELS;ARGS" ${ARGN})
+  add_test(NAME ${T_NAME} COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/${T_SCRIPT} ${T_ARGS})
+  set_tests_properties(${T_NAME} PROPERTIES LABELS "${T_LABELS}"
+    ENVIRONMENT "GLINT_SOURCE_ROOT=${CMAKE_CURRENT_SOURCE_DIR};GLINT_EXE=$<TARGET_FILE:glint>;GLINT_BUILD_DIR=${CMAKE_BINARY_DIR}")
+  if(T_TIMEOUT)
+    set_tests_properties(${T_NAME} PROPERTIES TIMEOUT ${T_TIMEOUT})
+  endif()
+endfunction()
+
+include(tests/tests.cmake)
+include(validation/validation.cmake)
+include(bench/bench.cmake)

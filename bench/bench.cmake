@@ -1,0 +1,1 @@
+# benchmarks register here (not part of ctest)

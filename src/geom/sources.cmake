@@ -1,0 +1,4 @@
+set(GLINT_GEOM_SOURCES
+  ${GLINT_SOURCE_DIR}/geom/sphere.c
+  ${GLINT_SOURCE_DIR}/geom/plane.c
+  ${GLINT_SOURCE_DIR}/geom/offset.c)

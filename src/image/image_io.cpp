@@ -1,0 +1,1 @@
+// Placeholder: this bridge is being written.

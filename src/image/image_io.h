@@ -1,0 +1,44 @@
+/* glint image I/O: the C face of the thin C++ bridges to OpenImageIO and
+ * OpenColorIO (image_io.cpp). Callers own every buffer they pass in. */
+#ifndef GLINT_IMAGE_IO_H
+#define GLINT_IMAGE_IO_H
+
+#include "render/render.h"
+#include "util/error.h"
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+/* One string attribute for the output file's metadata ("glint:scene" = "..."). */
+struct glint_image_attr {
+    const char *name;
+    const char *value;
+};
+
+/* Writes img to path; the format follows the extension:
+ *   .exr  scene-linear 32-bit float RGB, with the attributes as metadata;
+ *   .png  display-referred 8-bit sRGB through the OpenColorIO display transform
+ *         (config: $OCIO, else the config shipped in ocio/ of the source tree);
+ *   .png16 is not an extension: use glint_image_write_linear16 for linear PNG.
+ * The file is written to a temporary name and renamed, so a failure leaves any
+ * existing file untouched. Non-finite pixels are refused (GLINT_EINVALID). */
+glint_status glint_image_write(const char *path, const struct glint_image *img,
+                               const struct glint_image_attr *attrs, int attr_count,
+                               struct glint_error *err);
+
+/* Writes a linear 16-bit PNG (code = round(clamp(v) * 65535)), the format of the
+ * POV-Ray references, atomically. */
+glint_status glint_image_write_linear16(const char *path, const struct glint_image *img,
+                                        struct glint_error *err);
+
+/* Reads any image OpenImageIO reads into linear float RGB (no colour conversion:
+ * integer codes are divided by their maximum). Creates img (caller destroys). */
+glint_status glint_image_read(const char *path, struct glint_image *img,
+                              struct glint_error *err);
+
+#ifdef __cplusplus
+}
+#endif
+
+#endif

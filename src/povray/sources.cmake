@@ -1,0 +1,2 @@
+set(GLINT_POVRAY_SOURCES
+  ${GLINT_SOURCE_DIR}/povray/export.c)

@@ -1,0 +1,59 @@
+/* glint renderer: Whitted recursion over a scene into a linear float image.
+ * Owns nothing of the scene; the caller owns the image buffer through
+ * glint_image_create/_destroy. */
+#ifndef GLINT_RENDER_H
+#define GLINT_RENDER_H
+
+#include <stdint.h>
+
+#include "scene/scene.h"
+
+/* Linear scene-referred RGB, 3 floats per pixel, top row first. */
+struct glint_image {
+    int width, height;
+    float *rgb;
+};
+
+/* Allocates a width x height image (zeroed). Refuses (GLINT_EINVALID) sizes whose
+ * buffer would not fit in memory, before allocating. */
+glint_status glint_image_create(struct glint_image *img, int width, int height,
+                                struct glint_error *err);
+void glint_image_destroy(struct glint_image *img);
+
+/* Ray statistics, summed over threads in a fixed order (deterministic). */
+struct glint_stats {
+    uint64_t primary;         /* camera rays */
+    uint64_t shadow;          /* shadow rays */
+    uint64_t reflected;       /* reflected rays (including TIR reflections) */
+    uint64_t refracted;       /* refracted rays */
+    uint64_t tir;             /* total internal reflections */
+    uint64_t saved;           /* branches cut by the adaptive threshold */
+    uint64_t depth_limited;   /* branches cut by the depth limit */
+    uint64_t fresnel_evals;   /* Fresnel factor evaluations */
+    uint64_t beer_evals;      /* Beer attenuation evaluations */
+    uint64_t medium_ops;      /* medium stack updates */
+    uint64_t nonfinite;       /* non-finite values caught (and replaced) */
+    int max_depth_reached;    /* deepest recursion level reached */
+    double seconds;           /* wall time of the trace */
+    unsigned effects;         /* effect mask the tracer was configured with */
+};
+
+struct glint_render_options {
+    struct glint_render_settings settings; /* usually scene->settings + overrides */
+    int threads;          /* 0 = all online CPUs */
+    int force_all_effects;/* trace with every effect enabled (for the equivalence test) */
+    int progress;         /* draw a progress bar on stderr */
+};
+
+/* Fills options from the scene's own settings, threads 0, no forcing. */
+void glint_render_options_init(struct glint_render_options *opt,
+                               const struct glint_scene *scene);
+
+/* Renders the scene into img (created here; the caller destroys it). stats may be
+ * NULL. The image is bit-identical for every thread count. */
+glint_status glint_render(const struct glint_scene *scene,
+                          const struct glint_render_options *opt,
+                          struct glint_image *img, struct glint_stats *stats,
+                          struct glint_error *err);
+
+#endif

@@ -1,0 +1,32 @@
+/* glint effect analysis: which optical effects a scene calls for, so the tracer
+ * is configured once per render to do no work for absent effects. */
+#ifndef GLINT_EFFECTS_H
+#define GLINT_EFFECTS_H
+
+#include "scene/scene.h"
+
+enum glint_effect {
+    GLINT_EFFECT_DIRECT = 1u << 0,       /* local Phong shading */
+    GLINT_EFFECT_SHADOWS = 1u << 1,      /* shadow rays (lights and occluders) */
+    GLINT_EFFECT_REFLECTION = 1u << 2,   /* reflected rays */
+    GLINT_EFFECT_REFRACTION = 1u << 3,   /* refracted rays, medium stack */
+    GLINT_EFFECT_FRESNEL = 1u << 4,      /* per-hit Fresnel factor */
+    GLINT_EFFECT_ABSORPTION = 1u << 5,   /* Beer absorption in media */
+    GLINT_EFFECT_NESTED_MEDIA = 1u << 6, /* media inside media */
+    GLINT_EFFECT_TEXTURE = 1u << 7,      /* checker textures */
+    GLINT_EFFECT_ANTIALIASING = 1u << 8, /* more than one sample per pixel */
+    GLINT_EFFECT_ADAPTIVE_DEPTH = 1u << 9 /* adaptive termination threshold */
+};
+
+#define GLINT_EFFECT_COUNT 10
+#define GLINT_EFFECT_ALL ((1u << GLINT_EFFECT_COUNT) - 1u)
+
+/* The effects this scene calls for with the given settings (which may differ from
+ * scene->settings after command-line overrides). */
+unsigned glint_effects_analyze(const struct glint_scene *scene,
+                               const struct glint_render_settings *settings);
+
+/* Name of one effect bit as printed by `glint effects` ("direct", ...), or NULL. */
+const char *glint_effect_name(unsigned effect_bit);
+
+#endif

@@ -1,0 +1,130 @@
+/* glint scene model: what a scene file describes, after loading and validation.
+ * The loader (scene/load.c) creates a struct glint_scene; glint_scene_destroy
+ * frees it and everything it points to. All other modules only read it. */
+#ifndef GLINT_SCENE_H
+#define GLINT_SCENE_H
+
+#include "util/error.h"
+#include "util/vec3.h"
+
+#define GLINT_NAME_MAX 64
+#define GLINT_PATH_MAX 4096
+
+/* How Fresnel reflectance modulates a refractive material (course notes:
+ * R computed per hit, cR += R cT, cT -= R cT). */
+enum glint_fresnel_mode {
+    GLINT_FRESNEL_NONE = 0, /* constant cR, cT as given */
+    GLINT_FRESNEL_CONSTANT, /* R = R0 of the interface at every angle */
+    GLINT_FRESNEL_SCHLICK,  /* R0 + (1 - R0)(1 - cos_i)^5 */
+    GLINT_FRESNEL_SCHLICK2, /* Schlick with cos_t when n_i > n_t, 1 under TIR */
+    GLINT_FRESNEL_EXACT     /* (Rs + Rp) / 2 */
+};
+
+/* What a shadow ray does at a transparent object. */
+enum glint_shadow_mode {
+    GLINT_SHADOW_FILTERED = 0, /* POV-Ray's rule: straight ray, light *= cT at every
+                                  crossing (entry and exit), Beer inside media */
+    GLINT_SHADOW_OPAQUE        /* every object blocks light fully */
+};
+
+/* How secondary rays leave a surface (self-intersection avoidance). */
+enum glint_offset_mode {
+    GLINT_OFFSET_SCALED = 0, /* offset scales with the hit point's magnitude */
+    GLINT_OFFSET_FIXED       /* the course notes' fixed bias along the normal */
+};
+
+struct glint_checker {
+    glint_vec3 a, b; /* a on the cell containing [0,size)^3, as POV-Ray */
+    double size;     /* cell edge, > 0 */
+};
+
+struct glint_material {
+    char name[GLINT_NAME_MAX];
+    glint_vec3 ka, kd, ks;   /* ambient, diffuse, specular colours */
+    double shininess;        /* Phong exponent h */
+    double reflect;          /* c_reflect in [0,1] */
+    double refract;          /* c_refract in [0,1], reflect + refract <= 1 */
+    double ior;              /* eta of the medium inside the object, > 0 */
+    glint_vec3 absorption;   /* Beer coefficients (c_R, c_G, c_B) per scene unit, >= 0 */
+    enum glint_fresnel_mode fresnel;
+    int has_checker;         /* if set, the checker colour multiplies ka and kd */
+    struct glint_checker checker;
+};
+
+enum glint_shape_kind {
+    GLINT_SHAPE_SPHERE = 0,
+    GLINT_SHAPE_PLANE,
+    GLINT_SHAPE_HOLLOW_SPHERE /* a shell between radius and radius - thickness */
+};
+
+struct glint_object {
+    enum glint_shape_kind kind;
+    glint_vec3 center;   /* sphere, hollow sphere */
+    double radius;       /* sphere; hollow sphere: outer radius */
+    double thickness;    /* hollow sphere: wall thickness, 0 < thickness < radius */
+    glint_vec3 normal;   /* plane: unit normal (normalised by the loader) */
+    double offset;       /* plane: points p with dot(normal, p) == offset; the
+                            inside (the medium) is the side opposite the normal */
+    int material;        /* index into glint_scene.materials */
+    int fill_material;   /* hollow sphere: medium filling the cavity, or -1 for
+                            the medium surrounding the shell (air) */
+    int line, col;       /* position of the object in the scene file (1-based) */
+};
+
+struct glint_light {
+    glint_vec3 position;
+    glint_vec3 color;
+};
+
+struct glint_camera {
+    glint_vec3 position, look_at, up;
+    double fov_deg; /* full HORIZONTAL field of view, as POV-Ray's `angle` */
+};
+
+struct glint_render_settings {
+    int width, height;
+    int max_depth;      /* secondary generations; a ray at max_depth returns
+                           (1 - cR - cT) * local shading only */
+    double threshold;   /* adaptive termination: a branch whose accumulated
+                           weight is below this is not traced; 0 = off */
+    int spp;            /* samples per pixel; 1 = pixel centre */
+    enum glint_shadow_mode shadows;
+    enum glint_offset_mode offset;
+    double offset_eps;  /* fixed bias (GLINT_OFFSET_FIXED) */
+};
+
+struct glint_scene {
+    char path[GLINT_PATH_MAX]; /* file it was loaded from */
+    struct glint_render_settings settings;
+    struct glint_camera camera;
+    glint_vec3 background;
+    double ambient_ior;        /* index of the medium outside every object (1) */
+    struct glint_material *materials;
+    int material_count;
+    struct glint_object *objects;
+    int object_count;
+    struct glint_light *lights;
+    int light_count;
+};
+
+/* Fills the documented defaults (used by the loader before it reads a file, and
+ * by tests that build scenes in code). Does not allocate. */
+void glint_scene_defaults(struct glint_scene *scene);
+void glint_material_defaults(struct glint_material *mat);
+
+/* Loads and validates a YAML scene file. On success *out owns a new scene (free
+ * with glint_scene_destroy). On failure *out is NULL and err holds a message that
+ * starts with "file:line:col: ". Status GLINT_EIO if the file cannot be read,
+ * GLINT_EINVALID for anything wrong inside it. */
+glint_status glint_scene_load(const char *path, struct glint_scene **out,
+                              struct glint_error *err);
+
+/* Same, from a string in memory; name is used in messages in place of a path. */
+glint_status glint_scene_load_string(const char *text, size_t length,
+                                     const char *name, struct glint_scene **out,
+                                     struct glint_error *err);
+
+/* Frees a scene from glint_scene_load*; NULL is allowed. */
+void glint_scene_destroy(struct glint_scene *scene);
+
+#endif

@@ -1,0 +1,4 @@
+set(GLINT_SCENE_SOURCES
+  ${GLINT_SOURCE_DIR}/scene/scene.c
+  ${GLINT_SOURCE_DIR}/scene/load.c
+  ${GLINT_SOURCE_DIR}/scene/effects.c)

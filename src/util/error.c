@@ -1,0 +1,24 @@
+#include "util/error.h"
+
+#include <stdarg.h>
+#include <stdio.h>
+
+void glint_error_clear(struct glint_error *err)
+{
+    if (err == NULL) return;
+    err->status = GLINT_OK;
+    err->message[0] = '\0';
+}
+
+glint_status glint_error_set(struct glint_error *err, glint_status status,
+                             const char *fmt, ...)
+{
+    if (err != NULL) {
+        va_list ap;
+        va_start(ap, fmt);
+        vsnprintf(err->message, sizeof err->message, fmt, ap);
+        va_end(ap);
+        err->status = status;
+    }
+    return status;
+}

@@ -1,0 +1,156 @@
+#define _POSIX_C_SOURCE 200809L
+#include "util/fileio.h"
+
+#include <ctype.h>
+#include <errno.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+/* Directory part of path ("." if none) into dir. */
+static void dir_of(const char *path, char *dir, size_t size)
+{
+    const char *slash = strrchr(path, '/');
+    if (slash == NULL) {
+        snprintf(dir, size, ".");
+    } else if (slash == path) {
+        snprintf(dir, size, "/");
+    } else {
+        size_t n = (size_t)(slash - path);
+        if (n >= size) n = size - 1;
+        memcpy(dir, path, n);
+        dir[n] = '\0';
+    }
+}
+
+glint_status glint_fileio_check_writable(const char *path, struct glint_error *err)
+{
+    struct stat st;
+    char dir[4096];
+    if (path == NULL || path[0] == '\0')
+        return glint_error_set(err, GLINT_EUSAGE, "An output path is empty.");
+    if (stat(path, &st) == 0 && S_ISDIR(st.st_mode))
+        return glint_error_set(err, GLINT_EIO,
+                               "%s: is a directory; give a file name for the output.", path);
+    dir_of(path, dir, sizeof dir);
+    if (stat(dir, &st) != 0 || !S_ISDIR(st.st_mode))
+        return glint_error_set(err, GLINT_EIO,
+                               "%s: the directory '%s' does not exist.", path, dir);
+    if (access(dir, W_OK) != 0)
+        return glint_error_set(err, GLINT_EIO,
+                               "%s: the directory '%s' is not writable.", path, dir);
+    return GLINT_OK;
+}
+
+glint_status glint_fileio_temp_path(const char *path, char *tmp, size_t tmp_size,
+                                    struct glint_error *err)
+{
+    static unsigned counter = 0; /* distinguishes several outputs of one process */
+    char dir[4096];
+    const char *base = strrchr(path, '/');
+    const char *dot;
+    int n;
+    base = base ? base + 1 : path;
+    dot = strrchr(base, '.');
+    dir_of(path, dir, sizeof dir);
+    n = snprintf(tmp, tmp_size, "%s/.%.*s.tmp-%ld-%u%s", dir,
+                 (int)(dot ? (size_t)(dot - base) : strlen(base)), base,
+                 (long)getpid(), counter++, dot ? dot : "");
+    if (n < 0 || (size_t)n >= tmp_size)
+        return glint_error_set(err, GLINT_EIO, "%s: the path is too long.", path);
+    return GLINT_OK;
+}
+
+glint_status glint_fileio_commit(const char *tmp, const char *path,
+                                 struct glint_error *err)
+{
+    if (rename(tmp, path) != 0) {
+        int e = errno;
+        remove(tmp);
+        return glint_error_set(err, GLINT_EIO, "%s: cannot write the file (%s).", path,
+                               strerror(e));
+    }
+    return GLINT_OK;
+}
+
+glint_status glint_fileio_write_atomic(const char *path, const void *data,
+                                       size_t len, struct glint_error *err)
+{
+    char tmp[4200];
+    FILE *f;
+    glint_status st = glint_fileio_check_writable(path, err);
+    if (st != GLINT_OK) return st;
+    st = glint_fileio_temp_path(path, tmp, sizeof tmp, err);
+    if (st != GLINT_OK) return st;
+    f = fopen(tmp, "wb");
+    if (f == NULL)
+        return glint_error_set(err, GLINT_EIO, "%s: cannot create the file (%s).", path,
+                               strerror(errno));
+    if (fwrite(data, 1, len, f) != len || fclose(f) != 0) {
+        remove(tmp);
+        return glint_error_set(err, GLINT_EIO, "%s: writing failed (%s).", path,
+                               strerror(errno));
+    }
+    return glint_fileio_commit(tmp, path, err);
+}
+
+glint_status glint_fileio_read_all(const char *path, char **data, size_t *len,
+                                   struct glint_error *err)
+{
+    FILE *f;
+    char *buf = NULL;
+    size_t cap = 0, n = 0;
+    struct stat st;
+    *data = NULL;
+    if (len) *len = 0;
+    if (stat(path, &st) == 0 && S_ISDIR(st.st_mode))
+        return glint_error_set(err, GLINT_EIO, "%s: is a directory, not a file.", path);
+    f = fopen(path, "rb");
+    if (f == NULL)
+        return glint_error_set(err, GLINT_EIO, "%s: cannot open the file (%s).", path,
+                               strerror(errno));
+    for (;;) {
+        size_t got;
+        if (n + 4096 + 1 > cap) {
+            size_t ncap = cap ? cap * 2 : 65536;
+            char *nbuf = realloc(buf, ncap);
+            if (nbuf == NULL) {
+                free(buf);
+                fclose(f);
+                return glint_error_set(err, GLINT_EIO, "%s: out of memory reading it.", path);
+            }
+            buf = nbuf;
+            cap = ncap;
+        }
+        got = fread(buf + n, 1, cap - n - 1, f);
+        n += got;
+        if (got == 0) break;
+    }
+    if (ferror(f)) {
+        free(buf);
+        fclose(f);
+        return glint_error_set(err, GLINT_EIO, "%s: reading failed.", path);
+    }
+    fclose(f);
+    buf[n] = '\0';
+    *data = buf;
+    if (len) *len = n;
+    return GLINT_OK;
+}
+
+void glint_fileio_extension(const char *path, char *ext, size_t ext_size)
+{
+    const char *base = strrchr(path, '/');
+    const char *dot;
+    size_t i;
+    base = base ? base + 1 : path;
+    dot = strrchr(base, '.');
+    if (ext_size == 0) return;
+    ext[0] = '\0';
+    if (dot == NULL) return;
+    for (i = 0; dot[1 + i] != '\0' && i + 1 < ext_size; i++)
+        ext[i] = (char)tolower((unsigned char)dot[1 + i]);
+    ext[i] = '\0';
+}

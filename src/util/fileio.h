@@ -1,0 +1,37 @@
+/* glint file helpers: outputs are written to a temporary file beside the target
+ * and renamed into place, so a failed run never leaves a truncated file and never
+ * destroys the previous one. */
+#ifndef GLINT_FILEIO_H
+#define GLINT_FILEIO_H
+
+#include <stddef.h>
+
+#include "util/error.h"
+
+/* Checks, before any work is done, that path can become an output file: it is not
+ * a directory and its directory exists and is writable. GLINT_EIO otherwise, with
+ * a message naming the path. */
+glint_status glint_fileio_check_writable(const char *path, struct glint_error *err);
+
+/* Makes a temporary path in the same directory as path (so rename is atomic) and
+ * keeps the extension (libraries choose formats by it): "dir/.name.tmp-PID-N.ext". */
+glint_status glint_fileio_temp_path(const char *path, char *tmp, size_t tmp_size,
+                                    struct glint_error *err);
+
+/* Renames tmp onto path; on failure removes tmp and reports GLINT_EIO. */
+glint_status glint_fileio_commit(const char *tmp, const char *path,
+                                 struct glint_error *err);
+
+/* Writes len bytes to path atomically (temp file + rename). */
+glint_status glint_fileio_write_atomic(const char *path, const void *data,
+                                       size_t len, struct glint_error *err);
+
+/* Reads a whole file into a malloc'd NUL-terminated buffer (caller frees). */
+glint_status glint_fileio_read_all(const char *path, char **data, size_t *len,
+                                   struct glint_error *err);
+
+/* Returns the extension of path in lower case ("exr", "png"), or "" if none.
+ * The result is written into ext (at least 16 bytes). */
+void glint_fileio_extension(const char *path, char *ext, size_t ext_size);
+
+#endif

@@ -1,0 +1,1 @@
+# validation suites register here
