@@ -33,9 +33,21 @@ glint_status glint_image_write_linear16(const char *path, const struct glint_ima
                                         struct glint_error *err);
 
 /* Reads any image OpenImageIO reads into linear float RGB (no colour conversion:
- * integer codes are divided by their maximum). Creates img (caller destroys). */
+ * integer codes are divided by their maximum; grey is expanded to RGB, alpha and
+ * further channels are dropped). Fills img: img->rgb is allocated with malloc
+ * (the caller frees it, with glint_image_destroy or free). GLINT_EIO with the path
+ * if the file is missing or not a readable image. */
 glint_status glint_image_read(const char *path, struct glint_image *img,
                               struct glint_error *err);
+
+/* Applies the OpenColorIO display transform used for .png output in place:
+ * scene-linear (the config's scene_linear role) to the config's default display
+ * and view (sRGB / Standard for the shipped config). rgb holds width*height RGB
+ * triples; values are not clamped. The config is $OCIO if set, else
+ * $GLINT_SOURCE_ROOT/ocio/config.ocio, else the source tree's ocio/config.ocio.
+ * GLINT_EIO if the config cannot be loaded or used. */
+glint_status glint_image_display_transform(float *rgb, int width, int height,
+                                           struct glint_error *err);
 
 #ifdef __cplusplus
 }

@@ -1,0 +1,361 @@
+/* Unit tests of glint's image I/O bridge (src/image/image_io.cpp): EXR round trip
+ * and metadata, the sRGB PNG display transform, the linear 16-bit PNG, atomic
+ * writes and refused inputs. Images are generated here; nothing binary is kept. */
+#define _POSIX_C_SOURCE 200809L
+#include <setjmp.h>
+#include <stdarg.h>
+#include <stddef.h>
+#include <stdint.h>
+#include <cmocka.h>
+
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include "image/image_io.h"
+#include "util/fileio.h"
+
+/* Half a 16-bit code step: the largest error round-to-nearest may make. */
+#define LINEAR16_TOLERANCE (0.5 / 65535.0)
+/* float32 arithmetic in the check below: code/65535 computed in float can differ
+ * from the double quotient by one float ulp of a value <= 1. */
+#define FLOAT_ULP_AT_ONE 1.2e-7
+
+static char g_dir[256];
+
+/* |got - want| <= tol, in double (cmocka's float assertion works in float). */
+#define assert_near(got, want, tol) \
+    assert_true(fabs((double)(got) - (double)(want)) <= (double)(tol))
+
+static int setup_dir(void **state)
+{
+    (void)state;
+    snprintf(g_dir, sizeof g_dir, "/tmp/glint_image_io_XXXXXX");
+    return mkdtemp(g_dir) == NULL ? -1 : 0;
+}
+
+static int teardown_dir(void **state)
+{
+    char cmd[512];
+    (void)state;
+    snprintf(cmd, sizeof cmd, "rm -rf '%s'", g_dir);
+    return system(cmd) == 0 ? 0 : -1;
+}
+
+static void path_in_dir(char *out, size_t size, const char *name)
+{
+    snprintf(out, size, "%s/%s", g_dir, name);
+}
+
+/* A w x h image with values that exercise the float format: fractions that are
+ * not dyadic, values above 1, tiny values and zero. */
+static struct glint_image make_image(int w, int h)
+{
+    struct glint_image img;
+    size_t i, n = (size_t)w * (size_t)h * 3u;
+    img.width = w;
+    img.height = h;
+    img.rgb = malloc(n * sizeof(float));
+    assert_non_null(img.rgb);
+    for (i = 0; i < n; ++i)
+        img.rgb[i] = (float)((double)(i % 97) / 7.0 + 1e-6 * (double)(i % 5));
+    img.rgb[0] = 0.0f;
+    img.rgb[1] = 1e-30f;
+    img.rgb[2] = 12345.678f;
+    return img;
+}
+
+/* FNV-1a of a whole file, or 0 if it cannot be read. */
+static uint64_t file_hash(const char *path)
+{
+    FILE *f = fopen(path, "rb");
+    uint64_t h = 1469598103934665603ull;
+    int c;
+    if (f == NULL) return 0;
+    while ((c = fgetc(f)) != EOF) {
+        h ^= (uint64_t)(unsigned char)c;
+        h *= 1099511628211ull;
+    }
+    fclose(f);
+    return h;
+}
+
+/* Runs a shell command and returns its first output line (for oiiotool/iinfo). */
+static int command_output(const char *cmd, char *out, size_t size)
+{
+    FILE *p = popen(cmd, "r");
+    size_t n;
+    if (p == NULL) return -1;
+    n = fread(out, 1, size - 1, p);
+    out[n] = '\0';
+    return pclose(p);
+}
+
+static void test_exr_round_trip_bit_exact(void **state)
+{
+    struct glint_error err;
+    char path[512];
+    struct glint_image img = make_image(37, 23), back = {0, 0, NULL};
+    (void)state;
+    path_in_dir(path, sizeof path, "round.exr");
+    assert_int_equal(glint_image_write(path, &img, NULL, 0, &err), GLINT_OK);
+    assert_int_equal(glint_image_read(path, &back, &err), GLINT_OK);
+    assert_int_equal(back.width, 37);
+    assert_int_equal(back.height, 23);
+    assert_memory_equal(back.rgb, img.rgb, 37u * 23u * 3u * sizeof(float));
+    free(back.rgb);
+    free(img.rgb);
+}
+
+static void test_exr_attributes(void **state)
+{
+    struct glint_error err;
+    char path[512], cmd[1024], out[8192];
+    struct glint_image img = make_image(8, 4);
+    const struct glint_image_attr attrs[2] = {
+        {"glint:scene", "scenes/four_spheres.yaml"},
+        {"glint:stats", "primary=32 shadow=64"},
+    };
+    (void)state;
+    path_in_dir(path, sizeof path, "attrs.exr");
+    assert_int_equal(glint_image_write(path, &img, attrs, 2, &err), GLINT_OK);
+    /* Read the header back with OpenImageIO's own tool, independently of glint. */
+    snprintf(cmd, sizeof cmd, "oiiotool --info -v '%s' 2>&1", path);
+    assert_int_equal(command_output(cmd, out, sizeof out), 0);
+    assert_non_null(strstr(out, "glint:scene: \"scenes/four_spheres.yaml\""));
+    assert_non_null(strstr(out, "glint:stats: \"primary=32 shadow=64\""));
+    assert_non_null(strstr(out, "compression: \"zip\""));
+    assert_non_null(strstr(out, "float"));
+    free(img.rgb);
+}
+
+static void test_png_srgb_half_is_188(void **state)
+{
+    struct glint_error err;
+    char path[512];
+    struct glint_image img, back = {0, 0, NULL};
+    /* Linear values and their sRGB 8-bit codes from the IEC 61966-2-1 curve:
+     * 0.5 -> 1.055 * 0.5^(1/2.4) - 0.055 = 0.735357 -> 188;
+     * 0.001 -> 12.92 * 0.001 = 0.01292 -> 3; 0 -> 0; 1 -> 255; 2 clamps to 255;
+     * -1 clamps to 0. */
+    const float in[6] = {0.5f, 0.001f, 0.0f, 1.0f, 2.0f, -1.0f};
+    const int code[6] = {188, 3, 0, 255, 255, 0};
+    int i;
+    (void)state;
+    img.width = 2;
+    img.height = 1;
+    img.rgb = malloc(sizeof in);
+    assert_non_null(img.rgb);
+    memcpy(img.rgb, in, sizeof in);
+    path_in_dir(path, sizeof path, "srgb.png");
+    assert_int_equal(glint_image_write(path, &img, NULL, 0, &err), GLINT_OK);
+    assert_int_equal(glint_image_read(path, &back, &err), GLINT_OK);
+    assert_int_equal(back.width, 2);
+    for (i = 0; i < 6; ++i)
+        assert_int_equal((int)lround((double)back.rgb[i] * 255.0), code[i]);
+    free(back.rgb);
+    free(img.rgb);
+}
+
+static void test_linear16_round_trip(void **state)
+{
+    struct glint_error err;
+    char path[512];
+    struct glint_image img, back = {0, 0, NULL};
+    size_t i, n;
+    (void)state;
+    img.width = 64;
+    img.height = 16;
+    n = (size_t)img.width * (size_t)img.height * 3u;
+    img.rgb = malloc(n * sizeof(float));
+    assert_non_null(img.rgb);
+    for (i = 0; i < n; ++i) img.rgb[i] = (float)((double)i / (double)(n - 1));
+    path_in_dir(path, sizeof path, "lin16.png");
+    assert_int_equal(glint_image_write_linear16(path, &img, &err), GLINT_OK);
+    assert_int_equal(glint_image_read(path, &back, &err), GLINT_OK);
+    for (i = 0; i < n; ++i) {
+        double e = fabs((double)back.rgb[i] - (double)img.rgb[i]);
+        assert_true(e <= LINEAR16_TOLERANCE + FLOAT_ULP_AT_ONE);
+    }
+    /* The code of 0.5 is floor(0.5 * 65535 + 0.5) = 32768, POV-Ray's value. */
+    img.rgb[0] = 0.5f;
+    assert_int_equal(glint_image_write_linear16(path, &img, &err), GLINT_OK);
+    free(back.rgb);
+    assert_int_equal(glint_image_read(path, &back, &err), GLINT_OK);
+    assert_int_equal((int)lround((double)back.rgb[0] * 65535.0), 32768);
+    free(back.rgb);
+    free(img.rgb);
+}
+
+static void test_failed_write_keeps_existing_file(void **state)
+{
+    struct glint_error err;
+    char path[512], sub[512], subfile[1024];
+    struct glint_image img = make_image(5, 5), other = make_image(6, 6);
+    uint64_t before;
+    (void)state;
+    path_in_dir(path, sizeof path, "keep.exr");
+    assert_int_equal(glint_image_write(path, &img, NULL, 0, &err), GLINT_OK);
+    before = file_hash(path);
+    assert_true(before != 0);
+
+    /* Non-finite pixel: refused, the existing file is unchanged. */
+    other.rgb[7] = NAN;
+    assert_int_equal(glint_image_write(path, &other, NULL, 0, &err), GLINT_EINVALID);
+    assert_non_null(strstr(err.message, "not finite"));
+    assert_true(file_hash(path) == before);
+    other.rgb[7] = INFINITY;
+    assert_int_equal(glint_image_write(path, &other, NULL, 0, &err), GLINT_EINVALID);
+    assert_true(file_hash(path) == before);
+    other.rgb[7] = 0.25f;
+
+    /* A directory given as the output path is refused and left alone. */
+    path_in_dir(sub, sizeof sub, "adir.exr");
+    assert_int_equal(mkdir(sub, 0755), 0);
+    assert_int_equal(glint_image_write(sub, &other, NULL, 0, &err), GLINT_EIO);
+
+    /* An unwritable directory: the existing file in it stays as it was. Root
+     * ignores permission bits, so as root the directory is made immutable
+     * (chattr +i, which binds root too) instead. */
+    {
+        char cmd[1200];
+        int locked;
+        path_in_dir(sub, sizeof sub, "ro");
+        assert_int_equal(mkdir(sub, 0755), 0);
+        snprintf(subfile, sizeof subfile, "%s/keep.png", sub);
+        assert_int_equal(glint_image_write(subfile, &img, NULL, 0, &err), GLINT_OK);
+        before = file_hash(subfile);
+        if (geteuid() != 0) {
+            locked = chmod(sub, 0555) == 0;
+        } else {
+            snprintf(cmd, sizeof cmd, "chattr +i '%s' 2>/dev/null", sub);
+            locked = system(cmd) == 0;
+        }
+        if (locked) {
+            assert_int_equal(glint_image_write(subfile, &other, NULL, 0, &err), GLINT_EIO);
+            assert_non_null(strstr(err.message, subfile));
+            assert_true(file_hash(subfile) == before);
+            assert_int_equal(glint_image_write_linear16(subfile, &other, &err), GLINT_EIO);
+            assert_true(file_hash(subfile) == before);
+        } else {
+            print_message("the unwritable-directory case was skipped: cannot lock %s\n", sub);
+        }
+        if (geteuid() != 0) {
+            assert_int_equal(chmod(sub, 0755), 0);
+        } else if (locked) {
+            snprintf(cmd, sizeof cmd, "chattr -i '%s'", sub);
+            assert_int_equal(system(cmd), 0);
+        }
+    }
+
+    /* A missing directory. */
+    path_in_dir(sub, sizeof sub, "no/such/dir/x.png");
+    assert_int_equal(glint_image_write(sub, &other, NULL, 0, &err), GLINT_EIO);
+
+    /* A successful write does replace the file. */
+    assert_int_equal(glint_image_write(path, &other, NULL, 0, &err), GLINT_OK);
+    assert_true(file_hash(path) != before);
+    free(img.rgb);
+    free(other.rgb);
+}
+
+static void test_no_temporary_left_behind(void **state)
+{
+    struct glint_error err;
+    char cmd[512], out[4096];
+    struct glint_image img = make_image(3, 3);
+    (void)state;
+    img.rgb[4] = NAN;
+    {
+        char path[512];
+        path_in_dir(path, sizeof path, "nan.png");
+        assert_int_equal(glint_image_write(path, &img, NULL, 0, &err), GLINT_EINVALID);
+    }
+    snprintf(cmd, sizeof cmd, "ls -A '%s' | grep -c '\\.tmp-' || true", g_dir);
+    assert_int_equal(command_output(cmd, out, sizeof out), 0);
+    assert_int_equal(atoi(out), 0);
+    free(img.rgb);
+}
+
+static void test_unknown_extension_and_bad_reads(void **state)
+{
+    struct glint_error err;
+    char path[512];
+    struct glint_image img = make_image(2, 2), back = {0, 0, NULL};
+    FILE *f;
+    (void)state;
+    path_in_dir(path, sizeof path, "x.tiff");
+    assert_int_equal(glint_image_write(path, &img, NULL, 0, &err), GLINT_EUSAGE);
+    assert_non_null(strstr(err.message, ".exr"));
+    assert_non_null(strstr(err.message, ".png"));
+    path_in_dir(path, sizeof path, "noext");
+    assert_int_equal(glint_image_write(path, &img, NULL, 0, &err), GLINT_EUSAGE);
+
+    path_in_dir(path, sizeof path, "missing.exr");
+    assert_int_equal(glint_image_read(path, &back, &err), GLINT_EIO);
+    assert_non_null(strstr(err.message, path));
+    assert_null(back.rgb);
+
+    path_in_dir(path, sizeof path, "garbage.png");
+    f = fopen(path, "wb");
+    assert_non_null(f);
+    fputs("this is not a PNG file\n", f);
+    fclose(f);
+    assert_int_equal(glint_image_read(path, &back, &err), GLINT_EIO);
+    assert_non_null(strstr(err.message, path));
+    assert_int_equal(glint_image_read(g_dir, &back, &err), GLINT_EIO);
+    free(img.rgb);
+}
+
+static void test_read_grey_and_alpha(void **state)
+{
+    struct glint_error err;
+    char path[512], cmd[1024], out[1024];
+    struct glint_image back = {0, 0, NULL};
+    (void)state;
+    /* A grey 8-bit image of code 51 (0.2) and an RGBA 16-bit image made by
+     * OpenImageIO's tool: grey expands to RGB, alpha is dropped. */
+    path_in_dir(path, sizeof path, "grey.png");
+    snprintf(cmd, sizeof cmd,
+             "oiiotool --pattern constant:color=0.2 4x3 1 -d uint8 -o '%s' 2>&1", path);
+    assert_int_equal(command_output(cmd, out, sizeof out), 0);
+    assert_int_equal(glint_image_read(path, &back, &err), GLINT_OK);
+    assert_int_equal(back.width, 4);
+    assert_int_equal(back.height, 3);
+    assert_near(back.rgb[0], 51.0 / 255.0, FLOAT_ULP_AT_ONE);
+    assert_near(back.rgb[1], 51.0 / 255.0, FLOAT_ULP_AT_ONE);
+    assert_near(back.rgb[35], 51.0 / 255.0, FLOAT_ULP_AT_ONE);
+    free(back.rgb);
+
+    path_in_dir(path, sizeof path, "rgba.tif");
+    snprintf(cmd, sizeof cmd,
+             "oiiotool --pattern constant:color=0.25,0.5,0.75,0.125 2x2 4 -d uint16 -o '%s' "
+             "2>&1",
+             path);
+    assert_int_equal(command_output(cmd, out, sizeof out), 0);
+    assert_int_equal(glint_image_read(path, &back, &err), GLINT_OK);
+    /* TIFF keeps the (associated) colour as given; 16-bit codes are
+     * round(v * 65535): 0.25 -> 16384, 0.75 -> 49151. */
+    assert_near(back.rgb[0], 16384.0 / 65535.0, FLOAT_ULP_AT_ONE);
+    assert_near(back.rgb[2], 49151.0 / 65535.0, FLOAT_ULP_AT_ONE);
+    assert_near(back.rgb[3], back.rgb[0], 0.0);
+    free(back.rgb);
+}
+
+int main(void)
+{
+    const struct CMUnitTest tests[] = {
+        cmocka_unit_test(test_exr_round_trip_bit_exact),
+        cmocka_unit_test(test_exr_attributes),
+        cmocka_unit_test(test_png_srgb_half_is_188),
+        cmocka_unit_test(test_linear16_round_trip),
+        cmocka_unit_test(test_failed_write_keeps_existing_file),
+        cmocka_unit_test(test_no_temporary_left_behind),
+        cmocka_unit_test(test_unknown_extension_and_bad_reads),
+        cmocka_unit_test(test_read_grey_and_alpha),
+    };
+    return cmocka_run_group_tests(tests, setup_dir, teardown_dir);
+}
