@@ -1,2 +1,220 @@
-/* Placeholder: this module is being written. */
-typedef int glint_placeholder_render;
+/* glint render: tiles over threads (OpenMP), samples per pixel, statistics.
+ * Every pixel depends only on its coordinates and the scene, and per-thread
+ * statistics are sums, so the image is bit-identical for any thread count. */
+#define _POSIX_C_SOURCE 200809L
+#include "render/render.h"
+
+#include <math.h>
+#include <omp.h>
+#include <stdint.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <time.h>
+#include <unistd.h>
+
+#include "render/tracer.h"
+#include "scene/effects.h"
+
+/* Square tiles like POV-Ray's render blocks: 32 x 32 keeps ~1000 primary rays per
+ * task, enough to amortise scheduling, small enough to balance 2 threads. */
+#define GLINT_TILE_SIZE 32
+
+/* Largest image glint allocates: 2^28 pixels (16384 x 16384) is 3 GiB of float RGB,
+ * within the 24 GiB machines it runs on with room for the PNG/EXR copies. */
+#define GLINT_MAX_PIXELS (1LL << 28)
+
+/* Per-thread stats slots; more threads than this share nothing but are refused. */
+#define GLINT_MAX_THREADS 256
+
+glint_status glint_image_create(struct glint_image *img, int width, int height,
+                                struct glint_error *err)
+{
+    long long pixels = (long long)width * (long long)height;
+    img->width = img->height = 0;
+    img->rgb = NULL;
+    if (width < 1 || height < 1)
+        return glint_error_set(err, GLINT_EINVALID,
+                               "The image size %d x %d is empty; width and height must be >= 1.",
+                               width, height);
+    if (pixels > GLINT_MAX_PIXELS)
+        return glint_error_set(err, GLINT_EINVALID,
+                               "The image size %d x %d (%lld pixels) is larger than glint's "
+                               "limit of %lld pixels.",
+                               width, height, pixels, (long long)GLINT_MAX_PIXELS);
+    img->rgb = calloc((size_t)pixels * 3u, sizeof(float));
+    if (img->rgb == NULL)
+        return glint_error_set(err, GLINT_EINVALID,
+                               "Not enough memory for a %d x %d image.", width, height);
+    img->width = width;
+    img->height = height;
+    return GLINT_OK;
+}
+
+void glint_image_destroy(struct glint_image *img)
+{
+    if (img == NULL) return;
+    free(img->rgb);
+    img->rgb = NULL;
+    img->width = img->height = 0;
+}
+
+void glint_render_options_init(struct glint_render_options *opt,
+                               const struct glint_scene *scene)
+{
+    memset(opt, 0, sizeof *opt);
+    opt->settings = scene->settings;
+}
+
+/* splitmix64: a counter-based generator, so sample k of pixel (i, j) gets the
+ * same jitter whichever thread draws it. */
+static uint64_t splitmix64(uint64_t x)
+{
+    x += 0x9e3779b97f4a7c15ull;
+    x = (x ^ (x >> 30)) * 0xbf58476d1ce4e5b9ull;
+    x = (x ^ (x >> 27)) * 0x94d049bb133111ebull;
+    return x ^ (x >> 31);
+}
+
+static double unit_double(uint64_t bits)
+{
+    return (double)(bits >> 11) * (1.0 / 9007199254740992.0); /* [0, 1) */
+}
+
+/* Colour of pixel (i, j): the centre for spp = 1, else stratified jitter on an
+ * n x n grid when spp = n^2, plain jitter otherwise; fixed seed per pixel. */
+static glint_vec3 render_pixel(const struct glint_tracer *tr, struct glint_trace_ctx *ctx,
+                               int i, int j)
+{
+    int spp = tr->settings.spp;
+    int k, n;
+    glint_vec3 sum = glint_vec3_make(0.0, 0.0, 0.0);
+    if (spp <= 1) return glint_tracer_pixel_sample(tr, ctx, i, j, 0.5, 0.5);
+    n = (int)floor(sqrt((double)spp) + 0.5);
+    if (n * n != spp) n = 0;
+    for (k = 0; k < spp; k++) {
+        uint64_t seed = splitmix64(((uint64_t)(unsigned)j << 40) ^ ((uint64_t)(unsigned)i << 16) ^
+                                   (uint64_t)(unsigned)k);
+        double u = unit_double(seed), v = unit_double(splitmix64(seed));
+        double sx = n ? ((double)(k % n) + u) / (double)n : u;
+        double sy = n ? ((double)(k / n) + v) / (double)n : v;
+        sum = glint_vec3_add(sum, glint_tracer_pixel_sample(tr, ctx, i, j, sx, sy));
+    }
+    return glint_vec3_scale(sum, 1.0 / (double)spp);
+}
+
+static void stats_add(struct glint_stats *a, const struct glint_stats *b)
+{
+    a->primary += b->primary;
+    a->shadow += b->shadow;
+    a->reflected += b->reflected;
+    a->refracted += b->refracted;
+    a->tir += b->tir;
+    a->saved += b->saved;
+    a->depth_limited += b->depth_limited;
+    a->fresnel_evals += b->fresnel_evals;
+    a->beer_evals += b->beer_evals;
+    a->medium_ops += b->medium_ops;
+    a->medium_overflow += b->medium_overflow;
+    a->nonfinite += b->nonfinite;
+    if (b->max_depth_reached > a->max_depth_reached) a->max_depth_reached = b->max_depth_reached;
+}
+
+static double now_seconds(void)
+{
+    struct timespec ts;
+    clock_gettime(CLOCK_MONOTONIC, &ts);
+    return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
+}
+
+static void draw_progress(int done, int total, double elapsed)
+{
+    int width = 40, filled = total > 0 ? (int)((long long)done * width / total) : width;
+    char bar[64];
+    int k;
+    for (k = 0; k < width; k++) bar[k] = k < filled ? '#' : '.';
+    bar[width] = '\0';
+    fprintf(stderr, "\rglint: [%s] %3d%%  %.1f s", bar, total ? done * 100 / total : 100,
+            elapsed);
+    if (done == total) fputc('\n', stderr);
+    fflush(stderr);
+}
+
+glint_status glint_render(const struct glint_scene *scene,
+                          const struct glint_render_options *opt,
+                          struct glint_image *img, struct glint_stats *stats,
+                          struct glint_error *err)
+{
+    struct glint_tracer tr;
+    struct glint_trace_ctx *ctxs;
+    unsigned effects;
+    int tiles_x, tiles_y, tile_count, threads, done = 0, k;
+    double t0;
+    glint_status st;
+    const struct glint_render_settings *s = &opt->settings;
+    int progress = opt->progress && isatty(STDERR_FILENO);
+
+    if (s->max_depth < 0)
+        return glint_error_set(err, GLINT_EINVALID, "The recursion depth must be >= 0, got %d.",
+                               s->max_depth);
+    if (s->spp < 1)
+        return glint_error_set(err, GLINT_EINVALID,
+                               "The number of samples per pixel must be >= 1, got %d.", s->spp);
+    if (!(s->threshold >= 0.0) || !(s->threshold <= 1.0))
+        return glint_error_set(err, GLINT_EINVALID,
+                               "The adaptive threshold must be in [0, 1], got %g.", s->threshold);
+    effects = opt->force_all_effects ? GLINT_EFFECT_ALL : glint_effects_analyze(scene, s);
+    st = glint_tracer_init(&tr, scene, s, effects, err);
+    if (st != GLINT_OK) return st;
+    st = glint_image_create(img, s->width, s->height, err);
+    if (st != GLINT_OK) return st;
+
+    threads = opt->threads > 0 ? opt->threads : omp_get_num_procs();
+    if (threads > GLINT_MAX_THREADS) threads = GLINT_MAX_THREADS;
+    ctxs = calloc((size_t)threads, sizeof *ctxs);
+    if (ctxs == NULL) {
+        glint_image_destroy(img);
+        return glint_error_set(err, GLINT_EINVALID, "Not enough memory for %d threads.", threads);
+    }
+    tiles_x = (s->width + GLINT_TILE_SIZE - 1) / GLINT_TILE_SIZE;
+    tiles_y = (s->height + GLINT_TILE_SIZE - 1) / GLINT_TILE_SIZE;
+    tile_count = tiles_x * tiles_y;
+    t0 = now_seconds();
+
+#pragma omp parallel for num_threads(threads) schedule(dynamic, 1)
+    for (k = 0; k < tile_count; k++) {
+        struct glint_trace_ctx *ctx = &ctxs[omp_get_thread_num()];
+        int x0 = (k % tiles_x) * GLINT_TILE_SIZE, y0 = (k / tiles_x) * GLINT_TILE_SIZE;
+        int x1 = x0 + GLINT_TILE_SIZE < s->width ? x0 + GLINT_TILE_SIZE : s->width;
+        int y1 = y0 + GLINT_TILE_SIZE < s->height ? y0 + GLINT_TILE_SIZE : s->height;
+        int x, y, finished;
+        for (y = y0; y < y1; y++) {
+            for (x = x0; x < x1; x++) {
+                glint_vec3 c = render_pixel(&tr, ctx, x, y);
+                float *px = &img->rgb[((size_t)y * (size_t)s->width + (size_t)x) * 3u];
+                if (!glint_vec3_isfinite(c)) { /* never let NaN/Inf reach a pixel */
+                    ctx->stats.nonfinite++;
+                    c = glint_vec3_make(0.0, 0.0, 0.0);
+                }
+                px[0] = (float)c.x;
+                px[1] = (float)c.y;
+                px[2] = (float)c.z;
+            }
+        }
+        if (progress) {
+#pragma omp atomic capture
+            finished = ++done;
+#pragma omp critical(glint_progress)
+            draw_progress(finished, tile_count, now_seconds() - t0);
+        }
+    }
+
+    if (stats) {
+        memset(stats, 0, sizeof *stats);
+        for (k = 0; k < threads; k++) stats_add(stats, &ctxs[k].stats);
+        stats->seconds = now_seconds() - t0;
+        stats->effects = effects;
+    }
+    free(ctxs);
+    return GLINT_OK;
+}

@@ -32,6 +32,7 @@ struct glint_stats {
     uint64_t fresnel_evals;   /* Fresnel factor evaluations */
     uint64_t beer_evals;      /* Beer attenuation evaluations */
     uint64_t medium_ops;      /* medium stack updates */
+    uint64_t medium_overflow; /* media nested deeper than the stack holds */
     uint64_t nonfinite;       /* non-finite values caught (and replaced) */
     int max_depth_reached;    /* deepest recursion level reached */
     double seconds;           /* wall time of the trace */

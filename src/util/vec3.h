@@ -6,6 +6,9 @@
 
 #include <math.h>
 
+/* pi to double precision (C11 has no M_PI without extensions). */
+#define GLINT_PI 3.14159265358979323846
+
 typedef struct glint_vec3 {
     double x, y, z;
 } glint_vec3;

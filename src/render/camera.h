@@ -1,0 +1,29 @@
+/* glint camera: pinhole, pixel-exact with POV-Ray 3.7's perspective camera so the
+ * two renderers sample the same rays (POVRAY_FACTS section 1). */
+#ifndef GLINT_CAMERA_H
+#define GLINT_CAMERA_H
+
+#include "scene/scene.h"
+#include "util/vec3.h"
+
+struct glint_camera_basis {
+    glint_vec3 origin;
+    glint_vec3 dir;   /* unit view direction D */
+    glint_vec3 right; /* R scaled by s = 2 tan(fov/2): x0 in [-0.5, 0.5] spans the width */
+    glint_vec3 up;    /* U scaled by s * H / W (square pixels) */
+    int width, height;
+};
+
+/* Builds the basis: D = normalize(look_at - position), R = normalize(up x D),
+ * U = D x R (left-handed: +x right, +y up, +z into the screen). GLINT_EINVALID if
+ * position == look_at or up is parallel to the view direction. */
+glint_status glint_camera_setup(const struct glint_camera *cam, int width, int height,
+                                struct glint_camera_basis *basis, struct glint_error *err);
+
+/* Unit direction through image position (i + sx, j + sy), i left to right, j top to
+ * bottom, (sx, sy) in [0,1): x0 = (i + sx)/W - 0.5, y0 = 0.5 - (j + sy)/H,
+ * dir = normalize(D + x0 R + y0 U). */
+glint_vec3 glint_camera_ray(const struct glint_camera_basis *basis, int i, int j, double sx,
+                            double sy);
+
+#endif

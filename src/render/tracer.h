@@ -1,0 +1,95 @@
+/* glint tracer: the Whitted recursion for one ray, configured once per render for
+ * exactly the effects the scene calls for. Used by render.c (every pixel) and
+ * raytree.c (one pixel, recorded). Internal to libglint. */
+#ifndef GLINT_TRACER_H
+#define GLINT_TRACER_H
+
+#include <stdbool.h>
+
+#include "render/camera.h"
+#include "render/render.h"
+#include "scene/scene.h"
+
+/* Deepest nesting of media a ray can be in (e.g. air > water > glass > liquid is 3).
+ * Sixteen covers any scene a course or test builds; deeper nesting is reported by
+ * the stats (medium_overflow) instead of corrupting the stack. */
+#define GLINT_MEDIUM_STACK_MAX 16
+
+struct glint_medium_entry {
+    int object;   /* the object whose region this is */
+    int material; /* the material filling it (ior, absorption) */
+};
+
+struct glint_medium_stack {
+    int count;
+    struct glint_medium_entry e[GLINT_MEDIUM_STACK_MAX];
+};
+
+enum glint_ray_kind {
+    GLINT_RAY_PRIMARY = 0,
+    GLINT_RAY_REFLECTED,
+    GLINT_RAY_REFRACTED,
+    GLINT_RAY_TIR /* the reflected ray of a total internal reflection */
+};
+
+/* One node of a recorded ray tree (a hit, or an escape to the background). */
+struct glint_raytree_node {
+    int id, parent;            /* parent -1 for the primary ray */
+    enum glint_ray_kind kind;  /* the ray that reached this node */
+    int depth;
+    double weight;             /* accumulated contribution to the pixel */
+    int hit;                   /* 0 = escaped to the background */
+    int object;                /* index into scene objects, -1 if none */
+    glint_vec3 origin, dir, point;
+    double t;
+    int entering;              /* the ray crosses into the object's region */
+    double n_i, n_t, cos_theta_i, cos_theta_t; /* at this hit (n_t = n_i if opaque) */
+    int tir;
+    double fresnel_r;          /* Fresnel factor used (0 if none) */
+    double c_reflect, c_refract; /* cR', cT' after Fresnel */
+    int shadow_rays;           /* shadow rays cast from this hit */
+    glint_vec3 light_transmission[8]; /* per light (first 8), what the shadow ray let through */
+    glint_vec3 color;          /* what this node returned */
+};
+
+struct glint_raytree {
+    struct glint_raytree_node *nodes; /* caller-allocated, capacity entries */
+    int capacity, count;
+    int truncated;             /* more nodes than capacity */
+};
+
+/* The tracer configuration: built once per render, read-only while tracing. */
+struct glint_tracer {
+    const struct glint_scene *scene;
+    struct glint_render_settings settings;
+    unsigned effects;          /* effect mask: work for absent effects is skipped */
+    bool do_shadows, do_reflection, do_refraction, do_fresnel, do_absorption, do_texture;
+    struct glint_camera_basis camera;
+    struct glint_medium_stack camera_media; /* media containing the camera */
+};
+
+/* Per-thread mutable state: statistics (and the ray tree when recording). */
+struct glint_trace_ctx {
+    struct glint_stats stats;
+    struct glint_raytree *tree; /* NULL when not recording */
+};
+
+glint_status glint_tracer_init(struct glint_tracer *tr, const struct glint_scene *scene,
+                               const struct glint_render_settings *settings,
+                               unsigned effects, struct glint_error *err);
+
+/* Colour of one camera ray through (i + sx, j + sy). */
+glint_vec3 glint_tracer_pixel_sample(const struct glint_tracer *tr, struct glint_trace_ctx *ctx,
+                                     int i, int j, double sx, double sy);
+
+/* Traces an arbitrary ray (unit direction) from origin with the given media; used
+ * by tests and the stress suite. */
+glint_vec3 glint_tracer_trace_ray(const struct glint_tracer *tr, struct glint_trace_ctx *ctx,
+                                  glint_vec3 origin, glint_vec3 dir,
+                                  const struct glint_medium_stack *media);
+
+/* The media containing point p (planes first, then spheres by decreasing size). */
+void glint_tracer_media_at(const struct glint_scene *scene, glint_vec3 p,
+                           struct glint_medium_stack *media);
+
+#endif
