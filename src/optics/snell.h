@@ -40,4 +40,15 @@ glint_vec3 glint_reflect(glint_vec3 d, glint_vec3 n);
 bool glint_refract(glint_vec3 d, glint_vec3 n, double eta, glint_vec3 *t,
                    double *cos_theta_t);
 
+/* cos(theta_t) from the two indices themselves (no rounded eta): what the Fresnel
+ * functions use. false under total internal reflection (exactly when the exact
+ * k = 1 - (n_i/n_t)^2 (1 - cos_theta_i^2) is negative), leaving *cos_theta_t = 0;
+ * n_i == n_t gives cos_theta_t == cos_theta_i exactly. */
+bool glint_snell_cos_t_n(double n_i, double n_t, double cos_theta_i,
+                         double *cos_theta_t);
+
+/* Cosine of the critical angle, sqrt(n_i^2 - n_t^2) / n_i, without going through
+ * an angle; false when n_i <= n_t (no critical angle). */
+bool glint_critical_cos(double n_i, double n_t, double *cos_theta_c);
+
 #endif

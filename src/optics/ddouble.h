@@ -1,0 +1,177 @@
+/* glint optics: error-free transformations and double-double helpers.
+ * Internal to src/optics (and its tests): the compensated evaluation of
+ * k = cos^2(theta_t) lives here so that snell.c and fresnel.c inline the same
+ * kernel. A double-double value is hi + lo with |lo| <= ulp(hi) / 2.
+ * Requires IEEE double arithmetic without contraction (-ffp-contract=off), which
+ * the build sets for every glint target. */
+#ifndef GLINT_DDOUBLE_H
+#define GLINT_DDOUBLE_H
+
+#include <math.h>
+#include <stdbool.h>
+
+typedef struct glint_dd {
+    double hi, lo;
+} glint_dd;
+
+static inline glint_dd glint_dd_make(double hi, double lo)
+{
+    glint_dd r = {hi, lo};
+    return r;
+}
+
+/* Knuth's TwoSum: s + e == a + b exactly, s = fl(a + b). No ordering needed. */
+static inline glint_dd glint_dd_two_sum(double a, double b)
+{
+    double s = a + b;
+    double bb = s - a;
+    double e = (a - (s - bb)) + (b - bb);
+    return glint_dd_make(s, e);
+}
+
+/* Dekker's FastTwoSum: exact when |a| >= |b| (or a == 0). */
+static inline glint_dd glint_dd_fast_two_sum(double a, double b)
+{
+    double s = a + b;
+    double e = b - (s - a);
+    return glint_dd_make(s, e);
+}
+
+/* TwoProduct with fma: p + e == a * b exactly (barring underflow of e), p = fl(ab).
+ * glibc dispatches fma() to the hardware instruction where the CPU has one. */
+static inline glint_dd glint_dd_two_prod(double a, double b)
+{
+    double p = a * b;
+    double e = fma(a, b, -p);
+    return glint_dd_make(p, e);
+}
+
+/* Sum of an array of doubles, exactly: the terms are accumulated into a
+ * non-overlapping expansion (Shewchuk's Grow-Expansion), whose components are
+ * then added from the smallest up. The result is faithful and, crucially, has the
+ * sign of the exact sum (zero only when the exact sum is zero). n <= 16. */
+double glint_dd_exact_sum(const double *terms, int n);
+
+/* Numerator of k for two indices:
+ *   N = n_t^2 - n_i^2 (1 - c^2) = n_t^2 - n_i^2 + n_i^2 c^2,   k = N / n_t^2.
+ * The three large terms are summed with TwoSum and every product is split by
+ * TwoProduct, so the absolute error is about 2^-104 max(n_i^2, n_t^2). When the
+ * result is smaller than GLINT_DD_EXACT_THRESHOLD times that scale its sign could
+ * still be wrong, so the exact expansion decides (a cold path: only within about
+ * 2^-90 of the critical angle). */
+#define GLINT_DD_EXACT_THRESHOLD 0x1p-90
+
+static inline glint_dd glint_dd_k_numerator(double n_i, double n_t, double c)
+{
+    glint_dd a = glint_dd_two_prod(n_t, n_t);
+    glint_dd b = glint_dd_two_prod(n_i, n_i);
+    glint_dd cc = glint_dd_two_prod(c, c);
+    glint_dd d = glint_dd_two_prod(b.hi, cc.hi);
+    glint_dd s1 = glint_dd_two_sum(a.hi, -b.hi);
+    glint_dd s2 = glint_dd_two_sum(s1.hi, d.hi);
+    double small = s1.lo + s2.lo + a.lo - b.lo + d.lo + b.hi * cc.lo + b.lo * cc.hi +
+                   b.lo * cc.lo;
+    glint_dd n = glint_dd_two_sum(s2.hi, small);
+    double scale = a.hi > b.hi ? a.hi : b.hi;
+    if (fabs(n.hi) < GLINT_DD_EXACT_THRESHOLD * scale) {
+        /* near the critical angle: decide the sign exactly */
+        double t[12];
+        glint_dd p;
+        t[0] = a.hi;
+        t[1] = a.lo;
+        t[2] = -b.hi;
+        t[3] = -b.lo;
+        p = glint_dd_two_prod(b.hi, cc.hi);
+        t[4] = p.hi;
+        t[5] = p.lo;
+        p = glint_dd_two_prod(b.hi, cc.lo);
+        t[6] = p.hi;
+        t[7] = p.lo;
+        p = glint_dd_two_prod(b.lo, cc.hi);
+        t[8] = p.hi;
+        t[9] = p.lo;
+        p = glint_dd_two_prod(b.lo, cc.lo);
+        t[10] = p.hi;
+        t[11] = p.lo;
+        n = glint_dd_make(glint_dd_exact_sum(t, 12), 0.0);
+    }
+    return n;
+}
+
+/* Same numerator from the sine side: N = n_t^2 - n_i^2 s^2 (s = sin theta_i). */
+static inline glint_dd glint_dd_k_numerator_sin(double n_i, double n_t, double s)
+{
+    glint_dd a = glint_dd_two_prod(n_t, n_t);
+    glint_dd b = glint_dd_two_prod(n_i, n_i);
+    glint_dd ss = glint_dd_two_prod(s, s);
+    glint_dd d = glint_dd_two_prod(b.hi, ss.hi);
+    glint_dd s1 = glint_dd_two_sum(a.hi, -d.hi);
+    double small = s1.lo + a.lo - d.lo - b.hi * ss.lo - b.lo * ss.hi - b.lo * ss.lo;
+    glint_dd n = glint_dd_two_sum(s1.hi, small);
+    if (fabs(n.hi) < GLINT_DD_EXACT_THRESHOLD * a.hi) {
+        double t[10];
+        glint_dd p;
+        t[0] = a.hi;
+        t[1] = a.lo;
+        p = glint_dd_two_prod(b.hi, ss.hi);
+        t[2] = -p.hi;
+        t[3] = -p.lo;
+        p = glint_dd_two_prod(b.hi, ss.lo);
+        t[4] = -p.hi;
+        t[5] = -p.lo;
+        p = glint_dd_two_prod(b.lo, ss.hi);
+        t[6] = -p.hi;
+        t[7] = -p.lo;
+        p = glint_dd_two_prod(b.lo, ss.lo);
+        t[8] = -p.hi;
+        t[9] = -p.lo;
+        n = glint_dd_make(glint_dd_exact_sum(t, 10), 0.0);
+    }
+    return n;
+}
+
+/* (x.hi + x.lo) / y for y > 0, one Newton correction: relative error ~2^-104. */
+static inline glint_dd glint_dd_div_d(glint_dd x, double y)
+{
+    double q1 = x.hi / y;
+    double r = fma(-q1, y, x.hi) + x.lo;
+    double q2 = r / y;
+    return glint_dd_fast_two_sum(q1, q2);
+}
+
+/* (x.hi + x.lo) / (y.hi + y.lo) for y > 0. */
+static inline glint_dd glint_dd_div(glint_dd x, glint_dd y)
+{
+    double q1 = x.hi / y.hi;
+    double r = fma(-q1, y.hi, x.hi) + x.lo - q1 * y.lo;
+    double q2 = r / y.hi;
+    return glint_dd_fast_two_sum(q1, q2);
+}
+
+/* sqrt(x.hi + x.lo) for x >= 0, one Newton correction: s + (x - s^2) / (2 s). */
+static inline glint_dd glint_dd_sqrt(glint_dd x)
+{
+    double s, e;
+    if (x.hi <= 0.0) return glint_dd_make(0.0, 0.0);
+    s = sqrt(x.hi);
+    e = (fma(-s, s, x.hi) + x.lo) / (2.0 * s);
+    return glint_dd_fast_two_sum(s, e);
+}
+
+/* cos(theta_t) as a double-double for indices n_i != n_t and c in [0, 1].
+ * false (and *cos_t = 0) under total internal reflection, i.e. exactly when
+ * the exact k is negative; k == 0 gives cos_t = 0 and true (grazing exit). */
+static inline bool glint_dd_cos_t(double n_i, double n_t, double c, glint_dd *cos_t)
+{
+    glint_dd num = glint_dd_k_numerator(n_i, n_t, c);
+    glint_dd k;
+    if (num.hi < 0.0) {
+        *cos_t = glint_dd_make(0.0, 0.0);
+        return false;
+    }
+    k = glint_dd_div(num, glint_dd_two_prod(n_t, n_t));
+    *cos_t = glint_dd_sqrt(k);
+    return true;
+}
+
+#endif

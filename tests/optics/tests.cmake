@@ -1,0 +1,4 @@
+# Optics: unit tests of src/optics, the HARD_CASES rows, property tests, CLI tests.
+set(GLINT_OPTICS_TEST_DIR ${CMAKE_CURRENT_LIST_DIR})
+glint_add_test(NAME optics_hardcases LABELS hardcases
+  SOURCES ${GLINT_OPTICS_TEST_DIR}/test_hardcases.c)
