@@ -1,0 +1,8 @@
+#!/usr/bin/env bash
+# Configures and builds glint with a CMake preset (release, debug or asan).
+# Usage: scripts/build.sh [PRESET]
+set -euo pipefail
+cd "$(dirname "$0")/.."
+preset="${1:-release}"
+cmake --preset "$preset" >/dev/null
+cmake --build --preset "$preset"

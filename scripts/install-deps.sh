@@ -1,0 +1,35 @@
+#!/usr/bin/env bash
+# Installs the Debian packages glint builds, tests and reports with. Idempotent: it
+# asks apt only for what is missing. Needs root (or sudo) on Debian 12.
+set -euo pipefail
+
+packages=(
+  cmake make gcc g++ pkg-config
+  libopenimageio-dev openimageio-tools   # image I/O, compare, heat maps, idiff
+  libopencolorio-dev                     # display transform for PNG output
+  libcyaml-dev libyaml-dev               # scene files
+  libcmocka-dev                          # unit tests
+  libmpfr-dev libgmp-dev                 # high-precision Fresnel references
+  gnuplot-nox                            # plots
+  povray                                 # POV-Ray 3.7 reference renders
+  clang libclang-rt-14-dev               # libFuzzer harnesses
+  chromium                               # headless check of the HTML report
+  fonts-dejavu-core                      # labels in heat-map legends
+  python3                                # small helpers in tests
+)
+
+missing=()
+for p in "${packages[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+done
+if [ ${#missing[@]} -eq 0 ]; then
+  echo "install-deps: all packages present."
+  exit 0
+fi
+SUDO=""
+[ "$(id -u)" -eq 0 ] || SUDO="sudo"
+echo "install-deps: installing ${missing[*]}"
+export DEBIAN_FRONTEND=noninteractive
+$SUDO apt-get update -qq
+$SUDO apt-get install -y -qq --no-install-recommends "${missing[@]}" >/dev/null
+echo "install-deps: done."

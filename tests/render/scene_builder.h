@@ -1,0 +1,69 @@
+/* Test helper: scenes built in code (no YAML), freed with glint_scene_destroy. */
+#ifndef GLINT_TEST_SCENE_BUILDER_H
+#define GLINT_TEST_SCENE_BUILDER_H
+
+#include <stdlib.h>
+#include <string.h>
+
+#include "scene/scene.h"
+
+static inline struct glint_scene *tsb_new(int max_materials, int max_objects, int max_lights)
+{
+    struct glint_scene *s = calloc(1, sizeof *s);
+    glint_scene_defaults(s);
+    s->materials = calloc((size_t)max_materials, sizeof *s->materials);
+    s->objects = calloc((size_t)max_objects, sizeof *s->objects);
+    s->lights = calloc((size_t)(max_lights > 0 ? max_lights : 1), sizeof *s->lights);
+    return s;
+}
+
+static inline int tsb_material(struct glint_scene *s, const char *name)
+{
+    struct glint_material *m = &s->materials[s->material_count];
+    glint_material_defaults(m);
+    snprintf(m->name, sizeof m->name, "%s", name);
+    return s->material_count++;
+}
+
+static inline int tsb_sphere(struct glint_scene *s, glint_vec3 c, double r, int material)
+{
+    struct glint_object *o = &s->objects[s->object_count];
+    memset(o, 0, sizeof *o);
+    o->kind = GLINT_SHAPE_SPHERE;
+    o->center = c;
+    o->radius = r;
+    o->material = material;
+    o->fill_material = -1;
+    return s->object_count++;
+}
+
+static inline int tsb_hollow(struct glint_scene *s, glint_vec3 c, double r, double thickness,
+                             int material, int fill)
+{
+    int k = tsb_sphere(s, c, r, material);
+    s->objects[k].kind = GLINT_SHAPE_HOLLOW_SPHERE;
+    s->objects[k].thickness = thickness;
+    s->objects[k].fill_material = fill;
+    return k;
+}
+
+static inline int tsb_plane(struct glint_scene *s, glint_vec3 n, double offset, int material)
+{
+    struct glint_object *o = &s->objects[s->object_count];
+    memset(o, 0, sizeof *o);
+    o->kind = GLINT_SHAPE_PLANE;
+    o->normal = n;
+    o->offset = offset;
+    o->material = material;
+    o->fill_material = -1;
+    return s->object_count++;
+}
+
+static inline void tsb_light(struct glint_scene *s, glint_vec3 p, glint_vec3 c)
+{
+    s->lights[s->light_count].position = p;
+    s->lights[s->light_count].color = c;
+    s->light_count++;
+}
+
+#endif
