@@ -1,2 +1,737 @@
-/* Placeholder: this module is being written. */
-typedef int glint_placeholder_export;
+/* glint -> POV-Ray 3.7 SDL export. The mapping and every deviation are
+ * explained in docs/povray-mapping.md; the POV-Ray rules quoted in comments are
+ * those of POVRAY_FACTS.md (section numbers in brackets). */
+#define _POSIX_C_SOURCE 200809L
+#include "povray/export.h"
+
+#include <errno.h>
+#include <math.h>
+#include <stdarg.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+/* POV-Ray clamps max_trace_level to 1..256 [8]; glint depth D needs D + 1. */
+#define POV_MAX_TRACE_LEVEL 256
+
+static const double PI = 3.14159265358979323846;
+
+/* POV-Ray treats |eta - 1| < 1e-10 as "no interface" and continues the ray
+ * without using a trace level [5]; we use the same test to predict it. */
+#define POV_IOR_EPSILON 1e-10
+
+/* Two glint numbers that POV-Ray must see as equal (grey colours, cR + cT = 1)
+ * are compared with this tolerance: scene files give them as short decimals, so
+ * anything within a few ulps of each other was meant to be the same value. */
+#define MAP_EQUAL_EPSILON 1e-12
+
+/* POV-Ray forces phong to 0 when phong_size >= 60 and R.L <= 0.0008 [3]. The
+ * highlight it drops is at most 0.0008^60 < 1e-185 of the phong strength. */
+#define POV_PHONG_CUTOFF_SIZE 60.0
+
+/* Liquid-overlapping-the-wall trick for a filled hollow sphere [5]: the fill is
+ * exported as a sphere of radius inner + delta, so POV-Ray's interior list gives
+ * n_glass -> n_fill at that surface and eta = 1 at the glass inner surface.
+ * delta must be well above POV-Ray's minimum hit distance 1e-4 [2] (a ray
+ * starting on one surface must still find the other), and small compared with
+ * the wall and a pixel's footprint, because the refraction happens delta away
+ * from glint's interface: 2e-3 is 20x the minimum distance and a tenth of a
+ * pixel of the course scene (800 px across 9.2 units at distance 8). */
+#define FILL_OVERLAP_DELTA 2e-3
+/* The fill sphere must stay inside the shell: at most this share of the wall. */
+#define FILL_OVERLAP_MAX_SHARE 0.25
+
+void glint_povray_deviations_clear(struct glint_povray_deviations *dev)
+{
+    if (dev == NULL) return;
+    dev->count = 0;
+    dev->dropped = 0;
+}
+
+int glint_povray_deviations_approx_count(const struct glint_povray_deviations *dev)
+{
+    int i, n = 0;
+    if (dev == NULL) return 0;
+    for (i = 0; i < dev->count; i++)
+        if (dev->items[i].severity == GLINT_POVRAY_APPROX) n++;
+    return n;
+}
+
+static void record(struct glint_povray_deviations *dev, const char *id,
+                   enum glint_povray_severity severity, int object, const char *fmt, ...)
+#if defined(__GNUC__)
+    __attribute__((format(printf, 5, 6)))
+#endif
+    ;
+
+static void record(struct glint_povray_deviations *dev, const char *id,
+                   enum glint_povray_severity severity, int object, const char *fmt, ...)
+{
+    struct glint_povray_deviation *d;
+    va_list ap;
+    int i;
+    if (dev == NULL) return;
+    for (i = 0; i < dev->count; i++)
+        if (dev->items[i].object == object && strcmp(dev->items[i].id, id) == 0) return;
+    if (dev->count >= GLINT_POVRAY_DEVIATION_MAX) {
+        dev->dropped++;
+        return;
+    }
+    d = &dev->items[dev->count++];
+    snprintf(d->id, sizeof d->id, "%s", id);
+    d->severity = severity;
+    d->object = object;
+    va_start(ap, fmt);
+    vsnprintf(d->text, sizeof d->text, fmt, ap);
+    va_end(ap);
+}
+
+static int nearly_equal(double a, double b)
+{
+    return fabs(a - b) <= MAP_EQUAL_EPSILON * fmax(1.0, fmax(fabs(a), fabs(b)));
+}
+
+static int is_grey(glint_vec3 c)
+{
+    return nearly_equal(c.x, c.y) && nearly_equal(c.y, c.z);
+}
+
+static double component(glint_vec3 v, int k)
+{
+    return k == 0 ? v.x : (k == 1 ? v.y : v.z);
+}
+
+static void set_component(glint_vec3 *v, int k, double value)
+{
+    if (k == 0) v->x = value;
+    else if (k == 1) v->y = value;
+    else v->z = value;
+}
+
+/* Does glint's combination rule use Fresnel at this material's hits? Only when
+ * it transmits: with cT = 0 the rule cR += R cT changes nothing. */
+static int fresnel_active(const struct glint_material *m)
+{
+    return m->fresnel != GLINT_FRESNEL_NONE && m->refract > 0.0;
+}
+
+void glint_povray_map_material(const struct glint_material *m, double outside_ior,
+                               int object, struct glint_povray_material *pm,
+                               struct glint_povray_deviations *dev)
+{
+    const double c_r = m->reflect, c_t = m->refract;
+    /* glint scales local shading by (1 - cR - cT) */
+    double local = 1.0 - c_r - c_t;
+    double alpha, factor;
+    int k;
+    if (local < 0.0) local = 0.0;
+    memset(pm, 0, sizeof *pm);
+
+    /* reflection and transmission: POV-Ray adds reflec * Lr and
+     * transmit * (1 - reflec if conserve_energy) * T [4, 5]. */
+    if (!fresnel_active(m)) {
+        /* constant: reflec = cR, filCol = cT */
+        pm->reflection_min = pm->reflection_max = c_r;
+        pm->transmit = c_t;
+    } else if (m->fresnel == GLINT_FRESNEL_CONSTANT) {
+        /* glint: cR' = cR + R0 cT, cT' = (1 - R0) cT at every angle, with R0 of
+         * the object/outside interface: both constant, so no Fresnel block. */
+        double n = m->ior, r0 = (n - outside_ior) / (n + outside_ior);
+        r0 *= r0;
+        pm->reflection_min = pm->reflection_max = c_r + r0 * c_t;
+        pm->transmit = (1.0 - r0) * c_t;
+    } else {
+        /* reflec = min + F (max - min) = cR + F cT with min = cR, max = cR + cT;
+         * with conserve_energy filCol = t (1 - reflec). For t = cT / (1 - cR)
+         * this is cT (1 - cR - F cT) / (1 - cR), glint's cT (1 - F) exactly
+         * when cR + cT = 1 (then t = 1). */
+        pm->reflection_min = c_r;
+        pm->reflection_max = c_r + c_t;
+        pm->fresnel = 1;
+        pm->conserve_energy = 1;
+        pm->transmit = c_r < 1.0 ? c_t / (1.0 - c_r) : 0.0;
+        if (pm->transmit > 1.0) pm->transmit = 1.0;
+        if (local > MAP_EQUAL_EPSILON)
+            record(dev, "fresnel_partial", GLINT_POVRAY_APPROX, object,
+                   "Material '%s' uses Fresnel with reflect + refract = %.17g < 1: POV-Ray's "
+                   "conserve_energy gives the refracted ray cT (1 - cR - F cT) / (1 - cR) "
+                   "instead of glint's cT (1 - F), too much by cT F (1 - cR - cT) / (1 - cR).",
+                   m->name, c_r + c_t);
+        if (m->fresnel == GLINT_FRESNEL_SCHLICK)
+            record(dev, "fresnel_schlick", GLINT_POVRAY_APPROX, object,
+                   "Material '%s' uses Schlick's approximation, which POV-Ray does not have: "
+                   "the exported scene uses exact Fresnel (off by about 0.04 entering glass, "
+                   "and by up to 0.96 leaving it near the critical angle).",
+                   m->name);
+        else if (m->fresnel == GLINT_FRESNEL_SCHLICK2)
+            record(dev, "fresnel_schlick2", GLINT_POVRAY_APPROX, object,
+                   "Material '%s' uses Schlick's approximation with cos_t on exit, which "
+                   "POV-Ray does not have: the exported scene uses exact Fresnel (off by "
+                   "up to about 0.04 for glass, 0.074 for diamond).",
+                   m->name);
+    }
+
+    /* local shading: POV-Ray's ambient is alpha * P (x) Ka and its diffuse
+     * kd * alpha * P * N.L [3], glint's (1 - cR - cT) ka C and
+     * (1 - cR - cT) kd C N.L. So P = (1 - cR - cT) / alpha * C, times kd when
+     * kd is a colour (then diffuse 1 and Ka = ka / kd per channel). */
+    alpha = 1.0 - pm->transmit;
+    factor = alpha > 0.0 ? local / alpha : 0.0;
+    if (is_grey(m->kd)) {
+        pm->pigment_scale = glint_vec3_make(factor, factor, factor);
+        pm->diffuse = m->kd.x;
+        pm->ambient = m->ka;
+    } else {
+        pm->pigment_scale = glint_vec3_scale(m->kd, factor);
+        pm->diffuse = 1.0;
+        for (k = 0; k < 3; k++) {
+            double kd = component(m->kd, k), ka = component(m->ka, k);
+            if (kd > 0.0) {
+                set_component(&pm->ambient, k, ka / kd);
+            } else {
+                set_component(&pm->ambient, k, 0.0);
+                if (ka > 0.0 && local > 0.0)
+                    record(dev, "ambient_without_diffuse", GLINT_POVRAY_APPROX, object,
+                           "Material '%s' has a coloured kd with a zero channel where ka is "
+                           "not zero: POV-Ray's ambient multiplies the same pigment as its "
+                           "diffuse, so that channel's ambient term is lost.",
+                           m->name);
+            }
+        }
+    }
+
+    /* highlights: POV-Ray's phong is not scaled by alpha and is white [3];
+     * glint's is (1 - cR - cT) ks (R.L)^h with ks a colour. */
+    if (is_grey(m->ks)) {
+        pm->phong = local * m->ks.x;
+    } else {
+        pm->phong = local * (m->ks.x + m->ks.y + m->ks.z) / 3.0;
+        if (pm->phong > 0.0)
+            record(dev, "ks_colour", GLINT_POVRAY_APPROX, object,
+                   "Material '%s' has a coloured ks: POV-Ray's phong highlight is white, so "
+                   "the exported scene uses the mean of its channels.",
+                   m->name);
+    }
+    pm->phong_size = m->shininess;
+    if (pm->phong > 0.0 && m->shininess >= POV_PHONG_CUTOFF_SIZE)
+        record(dev, "phong_cutoff", GLINT_POVRAY_NOTE, object,
+               "Material '%s' has shininess >= 60: POV-Ray drops highlights with R.L <= "
+               "0.0008, which are below 1e-185 of ks.",
+               m->name);
+    if (pm->phong > 0.0 && m->shininess == 0.0)
+        record(dev, "phong_size_zero", GLINT_POVRAY_APPROX, object,
+               "Material '%s' has shininess 0: glint adds ks on every lit point "
+               "(max(0, R.L)^0 = 1), POV-Ray only where R.L > 0.",
+               m->name);
+}
+
+/* ---- geometry used to predict POV-Ray's interior lists ------------------- */
+
+/* Outer radius of an object's volume (spheres and shells alike). */
+static double outer_radius(const struct glint_object *o)
+{
+    return o->radius;
+}
+
+static int point_inside(const struct glint_object *o, glint_vec3 p)
+{
+    if (o->kind == GLINT_SHAPE_PLANE)
+        return glint_vec3_dot(o->normal, p) - o->offset < 0.0;
+    if (o->kind == GLINT_SHAPE_HOLLOW_SPHERE) {
+        double d = glint_vec3_length(glint_vec3_sub(p, o->center));
+        return d < o->radius && d > o->radius - o->thickness;
+    }
+    return glint_vec3_length2(glint_vec3_sub(p, o->center)) < o->radius * o->radius;
+}
+
+/* Do the volumes of a and b share an open region? (Touching is not sharing: a
+ * ray cannot be inside both.) Shells are treated as their outer ball, which can
+ * only add overlaps, never miss one. */
+static int volumes_overlap(const struct glint_object *a, const struct glint_object *b)
+{
+    if (a->kind == GLINT_SHAPE_PLANE && b->kind == GLINT_SHAPE_PLANE) {
+        double c = glint_vec3_dot(a->normal, b->normal);
+        /* half-spaces n.p < o: disjoint only if anti-parallel and apart */
+        if (c < -1.0 + MAP_EQUAL_EPSILON) return -b->offset < a->offset;
+        return 1;
+    }
+    if (a->kind == GLINT_SHAPE_PLANE || b->kind == GLINT_SHAPE_PLANE) {
+        const struct glint_object *p = a->kind == GLINT_SHAPE_PLANE ? a : b;
+        const struct glint_object *s = p == a ? b : a;
+        double d = glint_vec3_dot(p->normal, s->center) - p->offset;
+        return d < outer_radius(s);
+    }
+    return glint_vec3_length(glint_vec3_sub(a->center, b->center)) <
+           outer_radius(a) + outer_radius(b);
+}
+
+static int absorbs(const struct glint_material *m)
+{
+    return m->absorption.x > 0.0 || m->absorption.y > 0.0 || m->absorption.z > 0.0;
+}
+
+/* Can a ray of either renderer be inside object o? Only if o transmits or the
+ * camera starts inside it. */
+static int enterable(const struct glint_scene *s, int i)
+{
+    const struct glint_object *o = &s->objects[i];
+    return s->materials[o->material].refract > 0.0 || point_inside(o, s->camera.position);
+}
+
+/* ---- SDL output ----------------------------------------------------------- */
+
+struct writer {
+    FILE *out;
+    int failed;
+};
+
+static void put(struct writer *w, const char *fmt, ...)
+#if defined(__GNUC__)
+    __attribute__((format(printf, 2, 3)))
+#endif
+    ;
+
+static void put(struct writer *w, const char *fmt, ...)
+{
+    va_list ap;
+    va_start(ap, fmt);
+    if (vfprintf(w->out, fmt, ap) < 0) w->failed = 1;
+    va_end(ap);
+}
+
+/* The shortest of %.15g/%.16g/%.17g that reads back as the same double, so the
+ * .pov is readable (0.1, not 0.10000000000000001) and still exact. */
+static void put_num(struct writer *w, double v)
+{
+    char buf[64];
+    int prec;
+    if (v == 0.0) v = 0.0; /* no "-0" */
+    for (prec = 15; prec <= 17; prec++) {
+        snprintf(buf, sizeof buf, "%.*g", prec, v);
+        if (strtod(buf, NULL) == v) break;
+    }
+    put(w, "%s", buf);
+}
+
+static void put_vec(struct writer *w, glint_vec3 v)
+{
+    put(w, "<");
+    put_num(w, v.x);
+    put(w, ", ");
+    put_num(w, v.y);
+    put(w, ", ");
+    put_num(w, v.z);
+    put(w, ">");
+}
+
+static void put_rgbt(struct writer *w, glint_vec3 c, double t)
+{
+    put(w, "rgbt <");
+    put_num(w, c.x);
+    put(w, ", ");
+    put_num(w, c.y);
+    put(w, ", ");
+    put_num(w, c.z);
+    put(w, ", ");
+    put_num(w, t);
+    put(w, ">");
+}
+
+static void put_texture(struct writer *w, const struct glint_material *m,
+                        const struct glint_povray_material *pm, const char *indent)
+{
+    put(w, "%stexture {\n%s  pigment { ", indent, indent);
+    if (m->has_checker) {
+        /* POV's checker: parity of floor(p/s + 1e-10) summed over x, y, z, the
+         * first colour on [0,s)^3 [2], the same rule as glint's. */
+        put(w, "checker ");
+        put_rgbt(w, glint_vec3_mul(pm->pigment_scale, m->checker.a), pm->transmit);
+        put(w, ", ");
+        put_rgbt(w, glint_vec3_mul(pm->pigment_scale, m->checker.b), pm->transmit);
+        put(w, " scale ");
+        put_num(w, m->checker.size);
+    } else {
+        put(w, "color ");
+        put_rgbt(w, pm->pigment_scale, pm->transmit);
+    }
+    put(w, " }\n%s  finish {\n%s    ambient rgb ", indent, indent);
+    put_vec(w, pm->ambient);
+    put(w, " emission 0 diffuse ");
+    put_num(w, pm->diffuse);
+    put(w, " brilliance 1\n%s    phong ", indent);
+    put_num(w, pm->phong);
+    put(w, " phong_size ");
+    put_num(w, pm->phong_size);
+    put(w, " specular 0\n%s    reflection { ", indent);
+    put_num(w, pm->reflection_min);
+    if (pm->fresnel) {
+        put(w, ", ");
+        put_num(w, pm->reflection_max);
+        put(w, " fresnel on");
+    }
+    put(w, " }%s\n%s  }\n%s}\n", pm->conserve_energy ? " conserve_energy" : "", indent,
+        indent);
+}
+
+/* interior: ior relative to the ambient medium (POV's atmosphere is always 1,
+ * and only ratios of indices enter Snell and Fresnel), Beer as exponential fade
+ * A = exp(-(1 - fade_color) d / fade_distance) with fade_power >= 1000 [6]. */
+static void put_interior(struct writer *w, const struct glint_material *m,
+                         double ambient_ior, const char *indent)
+{
+    put(w, "%sinterior { ior ", indent);
+    put_num(w, m->ior / ambient_ior);
+    if (absorbs(m)) {
+        put(w, " fade_power 1000 fade_distance 1 fade_color rgb ");
+        put_vec(w, glint_vec3_make(1.0 - m->absorption.x, 1.0 - m->absorption.y,
+                                   1.0 - m->absorption.z));
+    }
+    put(w, " }\n");
+}
+
+/* The fill of a hollow sphere: a pure interface (no local colour, no
+ * reflection, full transmission, shadows pass with factor 1) whose interior is
+ * the fill's medium. glint shades the cavity wall with the shell's material,
+ * which the glass inner surface keeps. */
+static void put_fill(struct writer *w, const struct glint_object *o,
+                     const struct glint_material *fill, double radius, double ambient_ior)
+{
+    put(w, "sphere { ");
+    put_vec(w, o->center);
+    put(w, ", ");
+    put_num(w, radius);
+    put(w, "\n  texture {\n    pigment { color rgbt <0, 0, 0, 1> }\n"
+           "    finish { ambient 0 emission 0 diffuse 0 phong 0 specular 0 "
+           "reflection { 0 } }\n  }\n");
+    put_interior(w, fill, ambient_ior, "  ");
+    put(w, "}\n");
+}
+
+/* ---- deviations that depend on the whole scene ---------------------------- */
+
+static void scene_deviations(const struct glint_scene *s,
+                             const struct glint_render_settings *st,
+                             struct glint_povray_deviations *dev)
+{
+    int i, j, any_secondary = 0, any_transmit = 0;
+    for (i = 0; i < s->object_count; i++) {
+        const struct glint_object *o = &s->objects[i];
+        const struct glint_material *m = &s->materials[o->material];
+        const struct glint_material *fill =
+            o->kind == GLINT_SHAPE_HOLLOW_SPHERE && o->fill_material >= 0
+                ? &s->materials[o->fill_material] : NULL;
+        double n_rel = m->ior / s->ambient_ior;
+        int overlaps_medium = 0, overlaps_any = 0;
+        if (m->reflect > 0.0 || m->refract > 0.0) any_secondary = 1;
+        if (m->refract > 0.0) any_transmit = 1;
+        for (j = 0; j < s->object_count; j++) {
+            if (j == i || !volumes_overlap(o, &s->objects[j])) continue;
+            overlaps_any = 1;
+            if (enterable(s, j)) overlaps_medium = 1;
+        }
+
+        /* POV-Ray's Fresnel uses n_innermost / n_obj when the ray is inside
+         * the object and another one [4] */
+        if (fresnel_active(m) && overlaps_medium && enterable(s, i))
+            record(dev, "fresnel_nested", GLINT_POVRAY_APPROX, i,
+                   "Object %d (line %d) uses Fresnel and shares volume with another "
+                   "object a ray can be inside: POV-Ray computes Fresnel for a ray leaving "
+                   "it there with eta = 1 (no reflection), glint with the real indices.",
+                   i, o->line);
+        if (m->fresnel == GLINT_FRESNEL_CONSTANT && m->refract > 0.0 &&
+            (overlaps_medium || fill != NULL))
+            record(dev, "fresnel_constant_nested", GLINT_POVRAY_APPROX, i,
+                   "Object %d (line %d) uses Fresnel 'constant' next to another medium: "
+                   "POV-Ray has no angle-independent Fresnel, so the exported scene uses "
+                   "R0 of the object/ambient interface at every interface.",
+                   i, o->line);
+
+        /* index-matched interfaces: POV continues the ray without a level [5] */
+        if (m->refract > 0.0) {
+            int matched = fabs(n_rel - 1.0) < POV_IOR_EPSILON;
+            if (fill != NULL && fabs(fill->ior / m->ior - 1.0) < POV_IOR_EPSILON) matched = 1;
+            for (j = 0; j < s->object_count && !matched; j++)
+                if (j != i && enterable(s, j) && volumes_overlap(o, &s->objects[j]) &&
+                    fabs(s->materials[s->objects[j].material].ior / m->ior - 1.0) <
+                        POV_IOR_EPSILON)
+                    matched = 1;
+            if (matched)
+                record(dev, "ior_matched", GLINT_POVRAY_APPROX, i,
+                       "Object %d (line %d) has an interface with equal indices on both "
+                       "sides: POV-Ray continues such rays without using a trace level, "
+                       "glint counts the crossing, so depth-limited branches differ.",
+                       i, o->line);
+            else if (1.0 - m->reflect - m->refract > MAP_EQUAL_EPSILON)
+                record(dev, "tir_weight", GLINT_POVRAY_APPROX, i,
+                       "Object %d (line %d) refracts with reflect + refract < 1: under "
+                       "total internal reflection POV-Ray adds the whole reflected ray, "
+                       "glint (reflect + refract) of it.",
+                       i, o->line);
+        }
+
+        /* Beer: POV fades only the transmitted path, at the medium's own
+         * surfaces, and only between two of them [6] */
+        if (absorbs(m) && enterable(s, i)) {
+            if (m->reflect > 0.0 || fresnel_active(m) ||
+                1.0 - m->reflect - m->refract > MAP_EQUAL_EPSILON)
+                record(dev, "beer_scope", GLINT_POVRAY_APPROX, i,
+                       "Object %d (line %d) absorbs and its surface also reflects or "
+                       "shades: glint attenuates everything arriving along a segment "
+                       "inside it, POV-Ray only the light transmitted out of it.",
+                       i, o->line);
+            if (overlaps_any || fill != NULL)
+                record(dev, "beer_nested", GLINT_POVRAY_APPROX, i,
+                       "Object %d (line %d) absorbs and shares volume with another "
+                       "object: POV-Ray applies its fade only on segments that end on its "
+                       "own surface, glint on every segment inside it.",
+                       i, o->line);
+            if (o->kind == GLINT_SHAPE_PLANE)
+                record(dev, "beer_escape", GLINT_POVRAY_APPROX, i,
+                       "Object %d (line %d) is an absorbing half-space: a ray escaping "
+                       "inside it gets 0 from glint (infinite path) but the background "
+                       "from POV-Ray (no surface, no fade).",
+                       i, o->line);
+        }
+        if (fill != NULL) {
+            record(dev, "fill_overlap", GLINT_POVRAY_APPROX, i,
+                   "Object %d (line %d) is a filled hollow sphere: POV-Ray sees the fill "
+                   "as a sphere overlapping the glass wall by %g, so refraction into the "
+                   "fill happens that far outside glint's interface and rays reflected "
+                   "inside the wall there cross it twice more (two trace levels).",
+                   i, o->line, FILL_OVERLAP_DELTA);
+            if (absorbs(fill) &&
+                (m->reflect > 0.0 || fresnel_active(m) ||
+                 1.0 - m->reflect - m->refract > MAP_EQUAL_EPSILON))
+                record(dev, "beer_scope", GLINT_POVRAY_APPROX, i,
+                       "Object %d (line %d) holds an absorbing fill and its inner surface "
+                       "reflects or shades: glint attenuates everything arriving along a "
+                       "segment inside the fill, POV-Ray only the transmitted light.",
+                       i, o->line);
+        }
+    }
+
+    if (st->shadows == GLINT_SHADOW_OPAQUE && any_transmit)
+        record(dev, "shadows_opaque", GLINT_POVRAY_APPROX, -1,
+               "The scene asks for opaque shadows: POV-Ray always filters shadow rays "
+               "through transparent objects, so the exported scene has filtered shadows.");
+    if (st->spp > 1)
+        record(dev, "antialiasing", GLINT_POVRAY_APPROX, -1,
+               "The scene uses %d samples per pixel: the reference is rendered by POV-Ray "
+               "at the pixel centres (-A), which glint computes only with spp = 1.",
+               st->spp);
+    if (st->max_depth + 1 > POV_MAX_TRACE_LEVEL)
+        record(dev, "depth_range", GLINT_POVRAY_APPROX, -1,
+               "max_depth %d needs max_trace_level %d, above POV-Ray's limit of %d.",
+               st->max_depth, st->max_depth + 1, POV_MAX_TRACE_LEVEL);
+    if (any_secondary)
+        record(dev, "spawn_offset", GLINT_POVRAY_NOTE, -1,
+               "Secondary rays: glint moves their origin off the surface, POV-Ray starts "
+               "them on it and ignores hits closer than 1e-4 (1e-3 for shadows); only "
+               "pixels at grazing geometry can differ.");
+}
+
+/* ---- the whole file --------------------------------------------------------- */
+
+static glint_status check_scene(const struct glint_scene *s,
+                                const struct glint_render_settings *st,
+                                struct glint_error *err)
+{
+    int i;
+    if (st->width <= 0 || st->height <= 0)
+        return glint_error_set(err, GLINT_EINVALID,
+                               "The image size %dx%d is not positive; POV-Ray needs a "
+                               "width and a height of at least 1.",
+                               st->width, st->height);
+    if (!(s->camera.fov_deg > 0.0 && s->camera.fov_deg < 180.0))
+        return glint_error_set(err, GLINT_EINVALID,
+                               "The camera's fov_deg %g is outside (0, 180).",
+                               s->camera.fov_deg);
+    if (!(s->ambient_ior > 0.0))
+        return glint_error_set(err, GLINT_EINVALID, "ambient_ior must be positive.");
+    for (i = 0; i < s->object_count; i++) {
+        const struct glint_object *o = &s->objects[i];
+        if (o->material < 0 || o->material >= s->material_count ||
+            (o->kind == GLINT_SHAPE_HOLLOW_SPHERE &&
+             (o->fill_material < -1 || o->fill_material >= s->material_count)))
+            return glint_error_set(err, GLINT_EINVALID,
+                                   "Object %d refers to a material that does not exist.", i);
+    }
+    return GLINT_OK;
+}
+
+glint_status glint_povray_camera_basis(const struct glint_camera *cam, int width, int height,
+                                       struct glint_povray_camera *out,
+                                       struct glint_error *err)
+{
+    /* POV-Ray [1]: |R| = W/H (right x*W/H), |U| = 1 (up y),
+     * |D| = |R| / (2 tan(angle/2)); D^ = normalize(look_at - location),
+     * R^ = normalize(sky x D^), U^ = D^ x R^; the handedness test
+     * h = (up x direction) . right = (y x z) . x = 1 > 0 keeps R^ as is. */
+    double r_len = (double)width / (double)height;
+    double d_len = r_len / (2.0 * tan(cam->fov_deg * PI / 360.0));
+    glint_vec3 d = glint_vec3_normalize(glint_vec3_sub(cam->look_at, cam->position));
+    glint_vec3 r = glint_vec3_cross(cam->up, d);
+    if (glint_vec3_length(r) == 0.0 || glint_vec3_length(d) == 0.0)
+        return glint_error_set(err, GLINT_EINVALID,
+                               "The camera's up vector is parallel to its viewing direction "
+                               "(or look_at equals position).");
+    r = glint_vec3_normalize(r);
+    out->direction = glint_vec3_scale(d, d_len);
+    out->right = glint_vec3_scale(r, r_len);
+    out->up = glint_vec3_cross(d, r);
+    return GLINT_OK;
+}
+
+glint_status glint_povray_export(const struct glint_scene *s,
+                                 const struct glint_render_settings *st, FILE *out,
+                                 struct glint_povray_deviations *dev,
+                                 struct glint_error *err)
+{
+    struct writer w = {out, 0};
+    struct glint_povray_camera basis;
+    glint_status status;
+    int i, trace_level;
+
+    glint_povray_deviations_clear(dev);
+    if ((status = check_scene(s, st, err)) != GLINT_OK) return status;
+    if ((status = glint_povray_camera_basis(&s->camera, st->width, st->height, &basis, err)) !=
+        GLINT_OK)
+        return status;
+    scene_deviations(s, st, dev);
+
+    /* header and global settings [8, 9]: linear working space, glint depth D is
+     * POV level D + 1 (POV counts the primary ray as level 1 of the limit) */
+    trace_level = st->max_depth + 1;
+    if (trace_level > POV_MAX_TRACE_LEVEL) trace_level = POV_MAX_TRACE_LEVEL;
+    if (trace_level < 1) trace_level = 1;
+    put(&w, "// POV-Ray 3.7 scene exported by glint %s", GLINT_VERSION);
+    if (s->path[0] != '\0') {
+        const char *base = strrchr(s->path, '/');
+        put(&w, " from %s", base ? base + 1 : s->path);
+    }
+    put(&w, ".\n// Render: povray +I<this file> +O<out>.png +W%d +H%d -D -A +FN16 "
+            "File_Gamma=1.0\n",
+        st->width, st->height);
+    if (dev != NULL)
+        for (i = 0; i < dev->count; i++)
+            put(&w, "// %s: %s\n",
+                dev->items[i].severity == GLINT_POVRAY_APPROX ? "deviation" : "note",
+                dev->items[i].id);
+    put(&w, "#version 3.7;\n\nglobal_settings {\n  assumed_gamma 1.0\n"
+            "  max_trace_level %d\n  adc_bailout ",
+        trace_level);
+    put_num(&w, st->threshold);
+    put(&w, "\n  ambient_light rgb <1, 1, 1>\n}\n\n");
+
+    /* camera [1]: sky = up gives glint's R = normalize(up x D), U = D x R */
+    put(&w, "camera {\n  perspective\n  location ");
+    put_vec(&w, s->camera.position);
+    put(&w, "\n  right <");
+    put_num(&w, (double)st->width / (double)st->height);
+    put(&w, ", 0, 0>\n  up <0, 1, 0>\n  direction <0, 0, 1>\n  angle ");
+    put_num(&w, s->camera.fov_deg);
+    put(&w, "\n  sky ");
+    put_vec(&w, s->camera.up);
+    put(&w, "\n  look_at ");
+    put_vec(&w, s->camera.look_at);
+    put(&w, "\n}\n\nbackground { color rgb ");
+    put_vec(&w, s->background);
+    put(&w, " }\n\n");
+
+    /* point lights without falloff [3] */
+    for (i = 0; i < s->light_count; i++) {
+        put(&w, "light_source { ");
+        put_vec(&w, s->lights[i].position);
+        put(&w, " color rgb ");
+        put_vec(&w, s->lights[i].color);
+        put(&w, " }\n");
+    }
+    put(&w, "\n");
+
+    for (i = 0; i < s->object_count; i++) {
+        const struct glint_object *o = &s->objects[i];
+        const struct glint_material *m = &s->materials[o->material];
+        struct glint_povray_material pm;
+        glint_povray_map_material(m, s->ambient_ior, i, &pm, dev);
+        put(&w, "// object %d", i);
+        if (o->line > 0) put(&w, " (line %d)", o->line);
+        put(&w, ": material '%s'\n", m->name);
+        switch (o->kind) {
+        case GLINT_SHAPE_SPHERE:
+            put(&w, "sphere { ");
+            put_vec(&w, o->center);
+            put(&w, ", ");
+            put_num(&w, o->radius);
+            put(&w, "\n");
+            break;
+        case GLINT_SHAPE_PLANE:
+            /* plane { N, d } is N^.p = d with d along the normalised normal [2];
+             * the loader already normalised glint's normal */
+            put(&w, "plane { ");
+            put_vec(&w, glint_vec3_normalize(o->normal));
+            put(&w, ", ");
+            put_num(&w, o->offset);
+            put(&w, "\n");
+            break;
+        case GLINT_SHAPE_HOLLOW_SPHERE:
+            /* one texture and one interior shared by both surfaces [2], so the
+             * inner surface empties the interior list: cavity = outside medium */
+            put(&w, "difference {\n  sphere { ");
+            put_vec(&w, o->center);
+            put(&w, ", ");
+            put_num(&w, o->radius);
+            put(&w, " }\n  sphere { ");
+            put_vec(&w, o->center);
+            put(&w, ", ");
+            put_num(&w, o->radius - o->thickness);
+            put(&w, " }\n");
+            break;
+        }
+        put_texture(&w, m, &pm, "  ");
+        put_interior(&w, m, s->ambient_ior, "  ");
+        put(&w, "}\n");
+        if (o->kind == GLINT_SHAPE_HOLLOW_SPHERE && o->fill_material >= 0) {
+            double delta = FILL_OVERLAP_DELTA;
+            if (delta > FILL_OVERLAP_MAX_SHARE * o->thickness)
+                delta = FILL_OVERLAP_MAX_SHARE * o->thickness;
+            put(&w, "// object %d: fill '%s' (overlaps the wall by ", i,
+                s->materials[o->fill_material].name);
+            put_num(&w, delta);
+            put(&w, ")\n");
+            put_fill(&w, o, &s->materials[o->fill_material],
+                     o->radius - o->thickness + delta, s->ambient_ior);
+        }
+        put(&w, "\n");
+    }
+    if (w.failed || fflush(out) != 0 || ferror(out))
+        return glint_error_set(err, GLINT_EIO, "Writing the POV-Ray scene failed: %s.",
+                               strerror(errno));
+    return GLINT_OK;
+}
+
+glint_status glint_povray_export_string(const struct glint_scene *scene,
+                                        const struct glint_render_settings *settings,
+                                        char **text, size_t *length,
+                                        struct glint_povray_deviations *dev,
+                                        struct glint_error *err)
+{
+    char *buf = NULL;
+    size_t len = 0;
+    glint_status status;
+    FILE *f = open_memstream(&buf, &len);
+    *text = NULL;
+    *length = 0;
+    if (f == NULL)
+        return glint_error_set(err, GLINT_EIO, "Cannot open a memory stream: %s.",
+                               strerror(errno));
+    status = glint_povray_export(scene, settings, f, dev, err);
+    if (fclose(f) != 0 && status == GLINT_OK)
+        status = glint_error_set(err, GLINT_EIO, "Closing a memory stream failed.");
+    if (status != GLINT_OK) {
+        free(buf);
+        return status;
+    }
+    *text = buf;
+    *length = len;
+    return GLINT_OK;
+}

@@ -1,0 +1,264 @@
+/* glint: running POV-Ray 3.7 (see run.h). fork + execvp with an explicit argv:
+ * no shell ever sees a path. */
+#define _POSIX_C_SOURCE 200809L
+#include "povray/run.h"
+
+#include <dirent.h>
+#include <errno.h>
+#include <fcntl.h>
+#include <inttypes.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <sys/stat.h>
+#include <sys/types.h>
+#include <sys/wait.h>
+#include <time.h>
+#include <unistd.h>
+
+/* POV-Ray's banner, option listing and statistics are about 6 kB; keep the
+ * whole stderr up to this size (more is read and dropped). */
+#define STDERR_KEEP_MAX (256 * 1024)
+/* How many bytes of POV-Ray's messages an error report quotes. */
+#define ERROR_TAIL_CHARS 600
+
+void glint_povray_run_options_init(struct glint_povray_run_options *opt, int width, int height)
+{
+    opt->width = width;
+    opt->height = height;
+    opt->threads = 0;
+    opt->executable = NULL;
+}
+
+static void remove_tree(const char *dir)
+{
+    DIR *d = opendir(dir);
+    struct dirent *e;
+    char path[GLINT_PATH_MAX + 260];
+    if (d == NULL) return;
+    while ((e = readdir(d)) != NULL) {
+        if (strcmp(e->d_name, ".") == 0 || strcmp(e->d_name, "..") == 0) continue;
+        snprintf(path, sizeof path, "%s/%s", dir, e->d_name);
+        unlink(path); /* POV-Ray writes only plain files here */
+    }
+    closedir(d);
+    rmdir(dir);
+}
+
+void glint_povray_run_cleanup(struct glint_povray_run *run)
+{
+    if (run == NULL || run->dir[0] == '\0') return;
+    remove_tree(run->dir);
+    run->dir[0] = '\0';
+}
+
+static uint64_t number_after(const char *text, const char *label)
+{
+    const char *p = strstr(text, label);
+    if (p == NULL) return 0;
+    p += strlen(label);
+    return (uint64_t)strtoull(p, NULL, 10);
+}
+
+/* "Trace Time:       0 hours  0 minutes  0 seconds (0.007 seconds)" */
+static double seconds_after(const char *text, const char *label)
+{
+    const char *p = strstr(text, label);
+    if (p == NULL) return -1.0;
+    p = strchr(p, '(');
+    if (p == NULL) return -1.0;
+    return strtod(p + 1, NULL);
+}
+
+void glint_povray_parse_stats(const char *text, struct glint_povray_stats *s, char *version,
+                              size_t version_size)
+{
+    const char *p;
+    double wall = s->wall_seconds;
+    memset(s, 0, sizeof *s);
+    s->wall_seconds = wall;
+    s->pixels = number_after(text, "\nPixels:");
+    s->rays = number_after(text, "\nRays:");
+    s->saved = number_after(text, "Saved:");
+    p = strstr(text, "Max Level:");
+    if (p != NULL && sscanf(p, "Max Level: %d/%d", &s->max_level, &s->max_level_limit) != 2)
+        s->max_level = s->max_level_limit = 0;
+    s->shadow_tests = number_after(text, "Shadow Ray Tests:");
+    p = strstr(text, "Shadow Ray Tests:");
+    if (p != NULL) s->shadow_succeeded = number_after(p, "Succeeded:");
+    s->reflected = number_after(text, "Reflected Rays:");
+    s->refracted = number_after(text, "Refracted Rays:");
+    s->transmitted = number_after(text, "Transmitted Rays:");
+    s->parse_seconds = seconds_after(text, "Parse Time:");
+    s->trace_seconds = seconds_after(text, "Trace Time:");
+    if (version != NULL && version_size > 0) {
+        version[0] = '\0';
+        p = strstr(text, "Ray Tracer Version ");
+        if (p != NULL) {
+            size_t n = 0;
+            p += strlen("Ray Tracer Version ");
+            while (p[n] != '\0' && p[n] != ' ' && p[n] != '\n' && n + 1 < version_size) n++;
+            memcpy(version, p, n);
+            version[n] = '\0';
+        }
+    }
+}
+
+static double now_seconds(void)
+{
+    struct timespec ts;
+    clock_gettime(CLOCK_MONOTONIC, &ts);
+    return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
+}
+
+static glint_status write_file(const char *path, const char *data, size_t len,
+                               struct glint_error *err)
+{
+    FILE *f = fopen(path, "wb");
+    if (f == NULL)
+        return glint_error_set(err, GLINT_EIO, "%s: cannot create the file: %s.", path,
+                               strerror(errno));
+    if (fwrite(data, 1, len, f) != len || fclose(f) != 0) {
+        if (f != NULL) fclose(f);
+        return glint_error_set(err, GLINT_EIO, "%s: writing failed.", path);
+    }
+    return GLINT_OK;
+}
+
+glint_status glint_povray_run_sdl(const char *sdl, size_t length,
+                                  const struct glint_povray_run_options *opt,
+                                  struct glint_povray_run *run, struct glint_error *err)
+{
+    char a_w[32], a_h[32], a_wt[32];
+    char *argv[GLINT_POVRAY_ARG_MAX];
+    const char *exe = opt->executable;
+    const char *tmp = getenv("TMPDIR");
+    char *text = NULL;
+    size_t text_len = 0, text_cap = 0;
+    int pipefd[2], status = 0, argc = 0, i;
+    pid_t pid;
+    double t0;
+    glint_status st;
+
+    memset(run, 0, sizeof *run);
+    if (opt->width <= 0 || opt->height <= 0)
+        return glint_error_set(err, GLINT_EINVALID, "The POV-Ray image size %dx%d is invalid.",
+                               opt->width, opt->height);
+    if (exe == NULL) exe = getenv("GLINT_POVRAY");
+    if (exe == NULL || exe[0] == '\0') exe = "povray";
+
+    /* a fresh working directory: POV-Ray may only write below its cwd */
+    snprintf(run->dir, sizeof run->dir, "%s/glint-povray-XXXXXX",
+             tmp != NULL && tmp[0] != '\0' ? tmp : "/tmp");
+    if (mkdtemp(run->dir) == NULL) {
+        st = glint_error_set(err, GLINT_EIO, "Cannot create a temporary directory '%s': %s.",
+                             run->dir, strerror(errno));
+        run->dir[0] = '\0';
+        return st;
+    }
+    snprintf(run->scene_path, sizeof run->scene_path, "%s/scene.pov", run->dir);
+    snprintf(run->image_path, sizeof run->image_path, "%s/scene.png", run->dir);
+    if ((st = write_file(run->scene_path, sdl, length, err)) != GLINT_OK) {
+        glint_povray_run_cleanup(run);
+        return st;
+    }
+
+    /* the command line of POVRAY_FACTS 9, stats stream left on for parsing */
+    snprintf(a_w, sizeof a_w, "+W%d", opt->width);
+    snprintf(a_h, sizeof a_h, "+H%d", opt->height);
+    argv[argc++] = (char *)exe;
+    argv[argc++] = (char *)"+Iscene.pov";
+    argv[argc++] = (char *)"+Oscene.png";
+    argv[argc++] = a_w;
+    argv[argc++] = a_h;
+    argv[argc++] = (char *)"-D";
+    argv[argc++] = (char *)"-A";
+    argv[argc++] = (char *)"+FN16";
+    argv[argc++] = (char *)"File_Gamma=1.0";
+    if (opt->threads > 0) {
+        snprintf(a_wt, sizeof a_wt, "+WT%d", opt->threads);
+        argv[argc++] = a_wt;
+    }
+    argv[argc] = NULL;
+    run->command[0] = '\0';
+    for (i = 0; i < argc; i++) {
+        size_t used = strlen(run->command);
+        snprintf(run->command + used, sizeof run->command - used, "%s%s", i ? " " : "",
+                 i == 0 ? "povray" : argv[i]);
+    }
+
+    if (pipe(pipefd) != 0) {
+        st = glint_error_set(err, GLINT_EIO, "Cannot create a pipe: %s.", strerror(errno));
+        glint_povray_run_cleanup(run);
+        return st;
+    }
+    t0 = now_seconds();
+    pid = fork();
+    if (pid < 0) {
+        st = glint_error_set(err, GLINT_EIO, "Cannot start POV-Ray: fork failed: %s.",
+                             strerror(errno));
+        close(pipefd[0]);
+        close(pipefd[1]);
+        glint_povray_run_cleanup(run);
+        return st;
+    }
+    if (pid == 0) {
+        /* child: cwd = the work directory, stdout silenced, stderr to the pipe;
+         * only async-signal-safe calls until exec */
+        int devnull = open("/dev/null", O_WRONLY);
+        if (devnull >= 0) dup2(devnull, STDOUT_FILENO);
+        dup2(pipefd[1], STDERR_FILENO);
+        close(pipefd[0]);
+        close(pipefd[1]);
+        if (chdir(run->dir) != 0) _exit(126);
+        execvp(exe, argv);
+        _exit(127);
+    }
+    close(pipefd[1]);
+    for (;;) {
+        char buf[4096];
+        ssize_t n = read(pipefd[0], buf, sizeof buf);
+        if (n < 0 && errno == EINTR) continue;
+        if (n <= 0) break;
+        if (text_len + (size_t)n + 1 > text_cap && text_len + (size_t)n < STDERR_KEEP_MAX) {
+            size_t cap = text_cap ? text_cap * 2 : 8192;
+            char *bigger;
+            while (cap < text_len + (size_t)n + 1) cap *= 2;
+            bigger = realloc(text, cap);
+            if (bigger == NULL) continue;
+            text = bigger;
+            text_cap = cap;
+        }
+        if (text_len + (size_t)n + 1 <= text_cap) {
+            memcpy(text + text_len, buf, (size_t)n);
+            text_len += (size_t)n;
+            text[text_len] = '\0';
+        }
+    }
+    close(pipefd[0]);
+    while (waitpid(pid, &status, 0) < 0 && errno == EINTR) {
+    }
+    run->stats.wall_seconds = now_seconds() - t0;
+
+    if (!WIFEXITED(status) || WEXITSTATUS(status) != 0 || access(run->image_path, R_OK) != 0) {
+        const char *tail = text ? text : "";
+        size_t tl = strlen(tail);
+        if (tl > ERROR_TAIL_CHARS) tail += tl - ERROR_TAIL_CHARS;
+        if (WIFEXITED(status) && WEXITSTATUS(status) == 127)
+            st = glint_error_set(err, GLINT_EIO,
+                                 "Cannot run '%s': is POV-Ray 3.7 installed (or $GLINT_POVRAY "
+                                 "set)?",
+                                 exe);
+        else
+            st = glint_error_set(err, GLINT_EIO,
+                                 "POV-Ray failed on the exported scene (status %d); its last "
+                                 "messages:\n%s",
+                                 WIFEXITED(status) ? WEXITSTATUS(status) : -1, tail);
+        free(text);
+        glint_povray_run_cleanup(run);
+        return st;
+    }
+    glint_povray_parse_stats(text ? text : "", &run->stats, run->version, sizeof run->version);
+    free(text);
+    return GLINT_OK;
+}
