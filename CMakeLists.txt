@@ -16,6 +16,7 @@ if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
 endif()
 
 option(GLINT_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(GLINT_BUILD_TESTS "Build the test and validation suites" ON)
 option(GLINT_FUZZ "Build the libFuzzer harnesses (needs clang)" OFF)
 
 find_package(PkgConfig REQUIRED)
@@ -102,6 +103,8 @@ function(glint_add_script_test)
   endif()
 endfunction()
 
-include(tests/tests.cmake)
-include(validation/validation.cmake)
+if(GLINT_BUILD_TESTS)
+  include(tests/tests.cmake)
+  include(validation/validation.cmake)
+endif()
 include(bench/bench.cmake)
