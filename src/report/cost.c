@@ -1,0 +1,2 @@
+/* Placeholder: this module is being written. */
+typedef int glint_placeholder_cost;
