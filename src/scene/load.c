@@ -635,6 +635,14 @@ static glint_status cyaml_load(struct load_ctx *c, const char *text, size_t len,
 
 /* ---- stage 2: values ----------------------------------------------------- */
 
+/* v / m componentwise: with m = max |v_i| the result lies in [-1, 1]^3, so its
+ * length neither underflows nor overflows. (v * (1 / m) would overflow for a
+ * subnormal m.) */
+static glint_vec3 unit_of(glint_vec3 v, double m)
+{
+    return glint_vec3_normalize(glint_vec3_make(v.x / m, v.y / m, v.z / m));
+}
+
 static glint_status num(struct load_ctx *c, yaml_node_t *base, const char *path,
                         double v, double *out)
 {
@@ -770,11 +778,11 @@ static glint_status camera_from_raw(struct load_ctx *c, yaml_node_t *root,
         return fail_path(c, cn, rc->look_at ? "look_at" : "position",
                          "camera look_at must differ from position (and be a finite "
                          "distance from it).");
-    dir = glint_vec3_normalize(glint_vec3_scale(dir, 1.0 / m));
+    dir = unit_of(dir, m);
     /* up: not parallel to the view direction; scaled first so tiny or huge
      * components neither underflow nor overflow in the length */
     m = glint_vec3_max_abs(cam->up);
-    up = m > 0.0 ? glint_vec3_normalize(glint_vec3_scale(cam->up, 1.0 / m)) : cam->up;
+    up = m > 0.0 ? unit_of(cam->up, m) : cam->up;
     if (!(m > 0.0) || glint_vec3_length(glint_vec3_cross(dir, up)) < CAMERA_UP_SIN_MIN)
         return fail_path(c, cn, rc->up ? "up" : "look_at",
                          "camera up must not be zero or parallel to the view direction "
@@ -1048,7 +1056,7 @@ static glint_status object_from_raw(struct load_ctx *c, yaml_node_t *on, unsigne
         if (!(m > 0.0))
             return fail_path(c, on, "plane.normal", "plane normal must be nonzero.");
         /* scale by the largest component first: |n| neither under- nor overflows */
-        o->normal = glint_vec3_normalize(glint_vec3_scale(nrm, 1.0 / m));
+        o->normal = unit_of(nrm, m);
         o->offset = 0.0;
         if (ro->plane->offset &&
             (st = num(c, on, "plane.offset", *ro->plane->offset, &o->offset)))

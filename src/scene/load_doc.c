@@ -120,8 +120,14 @@ void glint_scene_doc_describe(const yaml_node_t *node, char *buf, size_t size)
                node->data.scalar.style == YAML_PLAIN_SCALAR_STYLE) {
         snprintf(buf, size, "nothing");
     } else {
+        char *end;
         glint_scene_doc_quote(node->data.scalar.value, node->data.scalar.length, q,
                               sizeof q);
-        snprintf(buf, size, "'%s'", q);
+        /* a plain number reads best as written ("got -1"); other text is quoted */
+        if (node->data.scalar.style == YAML_PLAIN_SCALAR_STYLE && q[0] != '\0' &&
+            (strtod(q, &end), *end == '\0'))
+            snprintf(buf, size, "%s", q);
+        else
+            snprintf(buf, size, "'%s'", q);
     }
 }

@@ -1,0 +1,4 @@
+materials:
+  red: {kd: [0.8, 0.1, 0.1]}
+objects:
+  - {sphere: {center: [0, 1, 0], radius: 1}, material: red}

@@ -1,0 +1,10 @@
+camera: {position: [0, 1, -5], look_at: [0, 1, 0]}
+materials:
+  red:
+    kd: [0.8, 0.1, 0.1]
+    checker:
+      a: [1, 1, 1]
+      b: [0, 0, 0]
+      size: -2
+objects:
+  - {sphere: {center: [0, 1, 0], radius: 1}, material: red}

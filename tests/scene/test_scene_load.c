@@ -1,0 +1,346 @@
+/* Unit tests of the scene loader: good files load with the values they say,
+ * defaults fill what they leave out, plane normals are normalised, materials
+ * are resolved by name, and no prefix or one-byte mutation of a good file
+ * crashes the loader or yields an error without file:line:col. */
+#include <setjmp.h>
+#include <stdarg.h>
+#include <stddef.h>
+#include <stdint.h>
+#include <cmocka.h>
+
+#include <float.h>
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "scene/scene.h"
+#include "util/fileio.h"
+
+/* Normalising a vector rounds a division and a square root and a product:
+ * a few ulps of 1 is the most an exact normalisation can be off. */
+#define NORMAL_TOL (4.0 * DBL_EPSILON)
+
+static void good_path(char *buf, size_t size, const char *file)
+{
+    snprintf(buf, size, "%s/tests/scene/good/%s", GLINT_SOURCE_ROOT, file);
+}
+
+static struct glint_scene *load_good(const char *file)
+{
+    char path[4096];
+    struct glint_scene *s = NULL;
+    struct glint_error err;
+    glint_status st;
+    good_path(path, sizeof path, file);
+    st = glint_scene_load(path, &s, &err);
+    if (st != GLINT_OK) fprintf(stderr, "%s\n", err.message);
+    assert_int_equal(st, GLINT_OK);
+    assert_non_null(s);
+    return s;
+}
+
+static int material_named(const struct glint_scene *s, const char *name)
+{
+    int i;
+    for (i = 0; i < s->material_count; i++)
+        if (strcmp(s->materials[i].name, name) == 0) return i;
+    return -1;
+}
+
+static void assert_vec(glint_vec3 v, double x, double y, double z)
+{
+    assert_true(v.x == x);
+    assert_true(v.y == y);
+    assert_true(v.z == z);
+}
+
+static void test_full_file_values(void **state)
+{
+    struct glint_scene *s = load_good("full.yaml");
+    const struct glint_material *glass, *floor_m;
+    (void)state;
+    assert_int_equal(s->settings.width, 800);
+    assert_int_equal(s->settings.height, 600);
+    assert_int_equal(s->settings.max_depth, 7);
+    assert_true(s->settings.threshold == 0.01);
+    assert_int_equal(s->settings.spp, 4);
+    assert_int_equal(s->settings.shadows, GLINT_SHADOW_OPAQUE);
+    assert_int_equal(s->settings.offset, GLINT_OFFSET_FIXED);
+    assert_true(s->settings.offset_eps == 1e-5);
+    assert_vec(s->camera.position, 0, 2, -8);
+    assert_vec(s->camera.look_at, 0, 1, 0);
+    assert_vec(s->camera.up, 0, 1, 0);
+    assert_true(s->camera.fov_deg == 55.0);
+    assert_vec(s->background, 0.2, 0.3, 0.5);
+    assert_true(s->ambient_ior == 1.0003);
+
+    assert_int_equal(s->light_count, 2);
+    assert_vec(s->lights[0].position, -5, 10, -10);
+    assert_vec(s->lights[0].color, 1, 0.9, 0.8);
+    assert_vec(s->lights[1].color, 1, 1, 1); /* documented default */
+
+    assert_int_equal(s->material_count, 4);
+    assert_int_equal(material_named(s, "mirror"), 1);
+    glass = &s->materials[material_named(s, "glass")];
+    assert_true(glass->refract == 0.9);
+    assert_true(glass->reflect == 0.1);
+    assert_true(glass->ior == 1.5);
+    assert_vec(glass->ks, 1, 1, 1);
+    assert_true(glass->shininess == 50.0);
+    assert_int_equal(glass->fresnel, GLINT_FRESNEL_SCHLICK2);
+    assert_vec(glass->absorption, 0.1, 0.2, 0.3);
+    assert_vec(glass->ka, 0.1, 0.1, 0.1); /* not given: default */
+    assert_vec(glass->kd, 0.6, 0.6, 0.6);
+    assert_false(glass->has_checker);
+    floor_m = &s->materials[material_named(s, "floor")];
+    assert_true(floor_m->has_checker);
+    assert_vec(floor_m->checker.a, 0.9, 0.9, 0.9);
+    assert_vec(floor_m->checker.b, 0.1, 0.1, 0.1);
+    assert_true(floor_m->checker.size == 2.0);
+    assert_vec(floor_m->kd, 0.9, 0.9, 0.9);
+
+    assert_int_equal(s->object_count, 3);
+    assert_int_equal(s->objects[0].kind, GLINT_SHAPE_PLANE);
+    assert_vec(s->objects[0].normal, 0, 1, 0); /* [0, 2, 0] normalised */
+    assert_true(s->objects[0].offset == -1.0);
+    assert_int_equal(s->objects[0].material, material_named(s, "floor"));
+    assert_int_equal(s->objects[0].fill_material, -1);
+    assert_int_equal(s->objects[0].line, 23);
+    assert_int_equal(s->objects[0].col, 5);
+    assert_int_equal(s->objects[1].kind, GLINT_SHAPE_SPHERE);
+    assert_vec(s->objects[1].center, -3, 1, 0);
+    assert_true(s->objects[1].radius == 1.0);
+    assert_int_equal(s->objects[1].material, material_named(s, "mirror"));
+    assert_int_equal(s->objects[2].kind, GLINT_SHAPE_HOLLOW_SPHERE);
+    assert_true(s->objects[2].radius == 1.0);
+    assert_true(s->objects[2].thickness == 0.1);
+    assert_int_equal(s->objects[2].material, material_named(s, "glass"));
+    assert_int_equal(s->objects[2].fill_material, material_named(s, "liquid"));
+    assert_int_equal(s->objects[2].line, 25);
+    assert_int_equal(s->objects[2].col, 5);
+    assert_non_null(strstr(s->path, "full.yaml"));
+    glint_scene_destroy(s);
+}
+
+static void test_defaults_applied(void **state)
+{
+    struct glint_scene *s = load_good("minimal.yaml");
+    struct glint_scene d;
+    struct glint_material md;
+    (void)state;
+    glint_scene_defaults(&d);
+    glint_material_defaults(&md);
+    assert_int_equal(s->settings.width, 640);
+    assert_int_equal(s->settings.height, 480);
+    assert_memory_equal(&s->settings, &d.settings, sizeof d.settings);
+    assert_memory_equal(&s->camera, &d.camera, sizeof d.camera);
+    assert_vec(s->camera.look_at, 0, 0, 1);
+    assert_true(s->camera.fov_deg == 60.0);
+    assert_vec(s->background, 0, 0, 0);
+    assert_true(s->ambient_ior == 1.0);
+    assert_int_equal(s->light_count, 0);
+    assert_null(s->lights);
+    assert_int_equal(s->material_count, 1);
+    assert_string_equal(s->materials[0].name, "plain");
+    strcpy(md.name, "plain");
+    assert_memory_equal(&s->materials[0], &md, sizeof md);
+    assert_int_equal(s->object_count, 1);
+    glint_scene_destroy(s);
+}
+
+static void test_documented_defaults(void **state)
+{
+    struct glint_scene d;
+    struct glint_material m;
+    (void)state;
+    glint_scene_defaults(&d);
+    assert_int_equal(d.settings.max_depth, 5);
+    assert_true(d.settings.threshold == 0.0);
+    assert_int_equal(d.settings.spp, 1);
+    assert_int_equal(d.settings.shadows, GLINT_SHADOW_FILTERED);
+    assert_int_equal(d.settings.offset, GLINT_OFFSET_SCALED);
+    assert_true(d.settings.offset_eps == 1e-4);
+    assert_vec(d.camera.position, 0, 0, 0);
+    assert_vec(d.camera.up, 0, 1, 0);
+    assert_null(d.materials);
+    assert_null(d.objects);
+    glint_material_defaults(&m);
+    assert_vec(m.ka, 0.1, 0.1, 0.1);
+    assert_vec(m.kd, 0.6, 0.6, 0.6);
+    assert_vec(m.ks, 0, 0, 0);
+    assert_true(m.shininess == 40.0);
+    assert_true(m.reflect == 0.0 && m.refract == 0.0);
+    assert_true(m.ior == 1.0);
+    assert_vec(m.absorption, 0, 0, 0);
+    assert_int_equal(m.fresnel, GLINT_FRESNEL_NONE);
+    assert_false(m.has_checker);
+}
+
+static void test_block_style_and_late_materials(void **state)
+{
+    struct glint_scene *s = load_good("block_style.yaml");
+    const struct glint_object *pl;
+    int chrome;
+    (void)state;
+    assert_true(s->camera.fov_deg == 45.0);
+    assert_int_equal(s->object_count, 2);
+    pl = &s->objects[0];
+    assert_int_equal(pl->kind, GLINT_SHAPE_PLANE);
+    /* [3, 4, 0] normalised is (0.6, 0.8, 0) */
+    assert_true(fabs(pl->normal.x - 0.6) <= NORMAL_TOL);
+    assert_true(fabs(pl->normal.y - 0.8) <= NORMAL_TOL);
+    assert_true(pl->normal.z == 0.0);
+    assert_true(fabs(glint_vec3_length(pl->normal) - 1.0) <= NORMAL_TOL);
+    assert_true(pl->offset == 0.0); /* default */
+    assert_int_equal(s->objects[0].material, material_named(s, "floor"));
+    chrome = material_named(s, "chrome");
+    assert_true(chrome >= 0);
+    assert_int_equal(s->objects[1].material, chrome);
+    assert_true(s->materials[chrome].reflect == 0.8);
+    assert_int_equal(s->materials[chrome].fresnel, GLINT_FRESNEL_CONSTANT);
+    assert_true(s->materials[material_named(s, "floor")].checker.size == 0.5);
+    assert_int_equal(s->objects[1].line, 14);
+    assert_int_equal(s->objects[1].col, 5);
+    glint_scene_destroy(s);
+}
+
+/* An error message starts with "name:line:col: " with positive numbers. */
+static int has_position(const char *msg, const char *name)
+{
+    size_t n = strlen(name);
+    unsigned long line = 0, col = 0;
+    int used = 0;
+    if (strncmp(msg, name, n) != 0 || msg[n] != ':') return 0;
+    if (sscanf(msg + n, ":%lu:%lu: %n", &line, &col, &used) != 2 || used == 0) return 0;
+    return line >= 1 && col >= 1;
+}
+
+static glint_status load_text(const char *text, struct glint_scene **s,
+                              struct glint_error *err)
+{
+    return glint_scene_load_string(text, strlen(text), "mem.yaml", s, err);
+}
+
+static void test_tiny_and_huge_normals(void **state)
+{
+    /* Scaling by the largest component before normalising keeps subnormal and
+     * huge normals from underflowing to zero or overflowing to infinity. */
+    static const char *const texts[] = {
+        "camera: {}\nmaterials: {m: {}}\n"
+        "objects: [{plane: {normal: [4e-320, 0, 0]}, material: m}]\n",
+        "camera: {}\nmaterials: {m: {}}\n"
+        "objects: [{plane: {normal: [1e308, 0, 1e308]}, material: m}]\n",
+    };
+    struct glint_scene *s;
+    struct glint_error err;
+    (void)state;
+    assert_int_equal(load_text(texts[0], &s, &err), GLINT_OK);
+    assert_vec(s->objects[0].normal, 1, 0, 0);
+    glint_scene_destroy(s);
+    assert_int_equal(load_text(texts[1], &s, &err), GLINT_OK);
+    assert_true(fabs(s->objects[0].normal.x - sqrt(0.5)) <= NORMAL_TOL);
+    assert_true(fabs(s->objects[0].normal.z - sqrt(0.5)) <= NORMAL_TOL);
+    glint_scene_destroy(s);
+}
+
+static void test_string_matches_file(void **state)
+{
+    char path[4096], *text;
+    size_t len;
+    struct glint_scene *a = load_good("full.yaml"), *b = NULL;
+    struct glint_error err;
+    (void)state;
+    good_path(path, sizeof path, "full.yaml");
+    assert_int_equal(glint_fileio_read_all(path, &text, &len, &err), GLINT_OK);
+    assert_int_equal(glint_scene_load_string(text, len, path, &b, &err), GLINT_OK);
+    assert_int_equal(a->object_count, b->object_count);
+    assert_memory_equal(a->objects, b->objects, sizeof *a->objects * (size_t)a->object_count);
+    assert_memory_equal(a->materials, b->materials,
+                        sizeof *a->materials * (size_t)a->material_count);
+    assert_memory_equal(&a->settings, &b->settings, sizeof a->settings);
+    glint_scene_destroy(a);
+    glint_scene_destroy(b);
+    free(text);
+}
+
+static void test_length_bounds_the_text(void **state)
+{
+    /* bytes past length are not part of the scene */
+    static const char text[] =
+        "camera: {}\nmaterials: {m: {}}\n"
+        "objects: [{sphere: {center: [0, 0, 5], radius: 1}, material: m}]\n"
+        "garbage: [[[";
+    struct glint_scene *s = NULL;
+    struct glint_error err;
+    (void)state;
+    assert_int_equal(glint_scene_load_string(text, strlen(text) - strlen("garbage: [[["),
+                                             "mem.yaml", &s, &err),
+                     GLINT_OK);
+    glint_scene_destroy(s);
+    assert_int_equal(glint_scene_load_string(text, strlen(text), "mem.yaml", &s, &err),
+                     GLINT_EINVALID);
+    assert_null(s);
+    assert_true(has_position(err.message, "mem.yaml"));
+    assert_non_null(strstr(err.message, "malformed YAML"));
+    glint_scene_destroy(NULL);
+}
+
+static void try_load(const char *text, size_t len)
+{
+    struct glint_scene *s = NULL;
+    struct glint_error err;
+    glint_status st = glint_scene_load_string(text, len, "m.yaml", &s, &err);
+    if (st == GLINT_OK) {
+        assert_non_null(s);
+        assert_true(s->object_count >= 1);
+        glint_scene_destroy(s);
+    } else {
+        assert_int_equal(st, GLINT_EINVALID);
+        assert_null(s);
+        if (!has_position(err.message, "m.yaml")) fprintf(stderr, "%s\n", err.message);
+        assert_true(has_position(err.message, "m.yaml"));
+    }
+}
+
+static void test_prefixes_and_mutations(void **state)
+{
+    static const char repl[] = {'\0', '[', ']', '{', ':', '-', ' ', 'x', '\n', '&', '*',
+                                '\t', '"', '9', '.', (char)0xff};
+    char path[4096], *text, *copy;
+    size_t len, i, r;
+    struct glint_error err;
+    (void)state;
+    good_path(path, sizeof path, "full.yaml");
+    assert_int_equal(glint_fileio_read_all(path, &text, &len, &err), GLINT_OK);
+    copy = malloc(len + 1);
+    assert_non_null(copy);
+    for (i = 0; i <= len; i++) {
+        memcpy(copy, text, i); /* exactly i bytes: no terminator to lean on */
+        try_load(copy, i);
+    }
+    for (i = 0; i < len; i++) {
+        for (r = 0; r < sizeof repl; r++) {
+            memcpy(copy, text, len);
+            copy[i] = repl[r];
+            try_load(copy, len);
+        }
+    }
+    free(copy);
+    free(text);
+}
+
+int main(void)
+{
+    const struct CMUnitTest tests[] = {
+        cmocka_unit_test(test_full_file_values),
+        cmocka_unit_test(test_defaults_applied),
+        cmocka_unit_test(test_documented_defaults),
+        cmocka_unit_test(test_block_style_and_late_materials),
+        cmocka_unit_test(test_tiny_and_huge_normals),
+        cmocka_unit_test(test_string_matches_file),
+        cmocka_unit_test(test_length_bounds_the_text),
+        cmocka_unit_test(test_prefixes_and_mutations),
+    };
+    return cmocka_run_group_tests(tests, NULL, NULL);
+}
