@@ -29,18 +29,6 @@ static const double PI = 3.14159265358979323846;
  * highlight it drops is at most 0.0008^60 < 1e-185 of the phong strength. */
 #define POV_PHONG_CUTOFF_SIZE 60.0
 
-/* Liquid-overlapping-the-wall trick for a filled hollow sphere [5]: the fill is
- * exported as a sphere of radius inner + delta, so POV-Ray's interior list gives
- * n_glass -> n_fill at that surface and eta = 1 at the glass inner surface.
- * delta must be well above POV-Ray's minimum hit distance 1e-4 [2] (a ray
- * starting on one surface must still find the other), and small compared with
- * the wall and a pixel's footprint, because the refraction happens delta away
- * from glint's interface: 2e-3 is 20x the minimum distance and a tenth of a
- * pixel of the course scene (800 px across 9.2 units at distance 8). */
-#define FILL_OVERLAP_DELTA 2e-3
-/* The fill sphere must stay inside the shell: at most this share of the wall. */
-#define FILL_OVERLAP_MAX_SHARE 0.25
-
 void glint_povray_deviations_clear(struct glint_povray_deviations *dev)
 {
     if (dev == NULL) return;
@@ -389,20 +377,24 @@ static void put_interior(struct writer *w, const struct glint_material *m,
     put(w, " }\n");
 }
 
-/* The fill of a hollow sphere: a pure interface (no local colour, no
- * reflection, full transmission, shadows pass with factor 1) whose interior is
- * the fill's medium. glint shades the cavity wall with the shell's material,
- * which the glass inner surface keeps. */
+/* A filled hollow sphere [5, 6]: a solid sphere of the shell's texture and
+ * interior, holding a sphere of the inner radius with the SAME texture (glint
+ * shades the cavity wall with the shell's material) and the fill's interior.
+ * POV-Ray's interior list then gives n_glass -> n_fill and back at the inner
+ * surface, and its fade applies the fill's absorption on segments that end on
+ * the fill's surface, i.e. across the cavity. (The "liquid overlapping the
+ * wall" variant loses that fade: POV-Ray fades a segment only by the object
+ * whose surface ends it.) */
 static void put_fill(struct writer *w, const struct glint_object *o,
-                     const struct glint_material *fill, double radius, double ambient_ior)
+                     const struct glint_material *m, const struct glint_povray_material *pm,
+                     const struct glint_material *fill, double ambient_ior)
 {
     put(w, "sphere { ");
     put_vec(w, o->center);
     put(w, ", ");
-    put_num(w, radius);
-    put(w, "\n  texture {\n    pigment { color rgbt <0, 0, 0, 1> }\n"
-           "    finish { ambient 0 emission 0 diffuse 0 phong 0 specular 0 "
-           "reflection { 0 } }\n  }\n");
+    put_num(w, o->radius - o->thickness);
+    put(w, "\n");
+    put_texture(w, m, pm, "  ");
     put_interior(w, fill, ambient_ior, "  ");
     put(w, "}\n");
 }
@@ -493,12 +485,12 @@ static void scene_deviations(const struct glint_scene *s,
                        i, o->line);
         }
         if (fill != NULL) {
-            record(dev, "fill_overlap", GLINT_POVRAY_APPROX, i,
-                   "Object %d (line %d) is a filled hollow sphere: POV-Ray sees the fill "
-                   "as a sphere overlapping the glass wall by %g, so refraction into the "
-                   "fill happens that far outside glint's interface and rays reflected "
-                   "inside the wall there cross it twice more (two trace levels).",
-                   i, o->line, FILL_OVERLAP_DELTA);
+            if (fresnel_active(m))
+                record(dev, "fresnel_nested", GLINT_POVRAY_APPROX, i,
+                       "Object %d (line %d) is a filled hollow sphere with Fresnel: POV-Ray "
+                       "computes Fresnel for a ray leaving the fill with eta = 1 (no "
+                       "reflection), glint with n_fill / n_shell.",
+                       i, o->line);
             if (absorbs(fill) &&
                 (m->reflect > 0.0 || fresnel_active(m) ||
                  1.0 - m->reflect - m->refract > MAP_EQUAL_EPSILON))
@@ -674,6 +666,15 @@ glint_status glint_povray_export(const struct glint_scene *s,
             put(&w, "\n");
             break;
         case GLINT_SHAPE_HOLLOW_SPHERE:
+            if (o->fill_material >= 0) {
+                /* filled: a solid sphere holding the fill (put_fill) */
+                put(&w, "sphere { ");
+                put_vec(&w, o->center);
+                put(&w, ", ");
+                put_num(&w, o->radius);
+                put(&w, "\n");
+                break;
+            }
             /* one texture and one interior shared by both surfaces [2], so the
              * inner surface empties the interior list: cavity = outside medium */
             put(&w, "difference {\n  sphere { ");
@@ -691,15 +692,9 @@ glint_status glint_povray_export(const struct glint_scene *s,
         put_interior(&w, m, s->ambient_ior, "  ");
         put(&w, "}\n");
         if (o->kind == GLINT_SHAPE_HOLLOW_SPHERE && o->fill_material >= 0) {
-            double delta = FILL_OVERLAP_DELTA;
-            if (delta > FILL_OVERLAP_MAX_SHARE * o->thickness)
-                delta = FILL_OVERLAP_MAX_SHARE * o->thickness;
-            put(&w, "// object %d: fill '%s' (overlaps the wall by ", i,
+            put(&w, "// object %d: fill '%s' (the cavity)\n", i,
                 s->materials[o->fill_material].name);
-            put_num(&w, delta);
-            put(&w, ")\n");
-            put_fill(&w, o, &s->materials[o->fill_material],
-                     o->radius - o->thickness + delta, s->ambient_ior);
+            put_fill(&w, o, m, &pm, &s->materials[o->fill_material], s->ambient_ior);
         }
         put(&w, "\n");
     }
