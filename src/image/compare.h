@@ -27,7 +27,17 @@ struct glint_compare_result {
 
 void glint_compare_thresholds_default(struct glint_compare_thresholds *t);
 
-/* Compares two images of equal size (GLINT_EINVALID otherwise). */
+/* Compares two images of equal size (GLINT_EINVALID otherwise) with
+ * ImageBufAlgo::compare, as idiff does: per channel d = |a - b|; mean_error and
+ * rms_error over all w*h*3 values; psnr_db = 20 log10(1 / rms) (+inf when equal);
+ * the largest d and where it is (max_c: 0 R, 1 G, 2 B); nwarn/nfail count pixels
+ * with any channel over warnthresh/failthresh. Verdict (idiff's): fail if
+ * nfail > failpercent/100 * w*h or max_error > hardfail (idiff 2.4 ignores a
+ * hardfail below failthresh when no pixel is over failthresh; glint does not);
+ * glint also fails a
+ * non-finite difference (OpenImageIO reports NaN as an infinite max_error but
+ * does not count it). t may be NULL for the defaults. Thresholds must be >= 0 and
+ * failpercent in [0, 100] (GLINT_EINVALID otherwise). */
 glint_status glint_compare_images(const struct glint_image *a, const struct glint_image *b,
                                   const struct glint_compare_thresholds *t,
                                   struct glint_compare_result *res,
@@ -37,6 +47,21 @@ glint_status glint_compare_images(const struct glint_image *a, const struct glin
  * top of the colour map) as an sRGB PNG with a labelled legend. */
 glint_status glint_compare_heatmap(const struct glint_image *a, const struct glint_image *b,
                                    double scale, const char *path, struct glint_error *err);
+
+/* The same heat map with a chosen OpenImageIO colour map: "inferno" (the default
+ * of glint_compare_heatmap) or "heat" (GLINT_EUSAGE otherwise). The PNG is
+ * (max(W, 320)) x (H + 43): the map at the top left, below it a colour bar over
+ * [0, scale] with ticks at 0, 1/4, 1/2, 3/4 and 1 of the scale, labelled when a
+ * font is found. A non-finite difference shows as the top of the map. The path
+ * must end in .png; the file is written atomically. */
+glint_status glint_compare_heatmap_map(const struct glint_image *a,
+                                       const struct glint_image *b, double scale,
+                                       const char *colormap, const char *path,
+                                       struct glint_error *err);
+
+/* 1 if OpenImageIO finds a font for the legend labels (DejaVu Sans and others
+ * under /usr/share/fonts); 0 means heat maps get ticks without text. */
+int glint_compare_heatmap_has_labels(void);
 
 #ifdef __cplusplus
 }
