@@ -33,6 +33,8 @@ static char g_dir[256];
 static int setup_dir(void **state)
 {
     (void)state;
+    /* The sRGB checks are about the shipped config, whatever the caller's $OCIO. */
+    unsetenv("OCIO");
     snprintf(g_dir, sizeof g_dir, "/tmp/glint_image_io_XXXXXX");
     return mkdtemp(g_dir) == NULL ? -1 : 0;
 }
@@ -345,6 +347,56 @@ static void test_read_grey_and_alpha(void **state)
     free(back.rgb);
 }
 
+/* $OCIO replaces the shipped config: a config whose default view is the
+ * identity writes linear 0.5 as code 128 (floor(0.5 * 255 + 0.5)); a missing
+ * config is an error that leaves the existing file alone. */
+static void test_ocio_environment(void **state)
+{
+    struct glint_error err;
+    char path[512], cfg[512];
+    struct glint_image img = make_image(2, 2), back = {0, 0, NULL};
+    uint64_t before;
+    FILE *f;
+    (void)state;
+    img.rgb[0] = 0.5f;
+    path_in_dir(path, sizeof path, "ocio.png");
+    path_in_dir(cfg, sizeof cfg, "identity.ocio");
+    f = fopen(cfg, "w");
+    assert_non_null(f);
+    fputs("ocio_profile_version: 2\n"
+          "roles: {default: lin, scene_linear: lin}\n"
+          "file_rules: [!<Rule> {name: Default, colorspace: default}]\n"
+          "displays: {Identity: [!<View> {name: Raw, colorspace: lin}]}\n"
+          "colorspaces:\n"
+          "  - !<ColorSpace> {name: lin, isdata: false}\n",
+          f);
+    fclose(f);
+    assert_int_equal(setenv("OCIO", cfg, 1), 0);
+    assert_int_equal(glint_image_write(path, &img, NULL, 0, &err), GLINT_OK);
+    assert_int_equal(glint_image_read(path, &back, &err), GLINT_OK);
+    assert_int_equal((int)lround((double)back.rgb[0] * 255.0), 128);
+    free(back.rgb);
+    before = file_hash(path);
+
+    path_in_dir(cfg, sizeof cfg, "missing.ocio");
+    assert_int_equal(setenv("OCIO", cfg, 1), 0);
+    assert_int_equal(glint_image_write(path, &img, NULL, 0, &err), GLINT_EIO);
+    assert_non_null(strstr(err.message, "missing.ocio"));
+    assert_true(file_hash(path) == before);
+    /* EXR output does not use OpenColorIO. */
+    path_in_dir(path, sizeof path, "ocio.exr");
+    assert_int_equal(glint_image_write(path, &img, NULL, 0, &err), GLINT_OK);
+    assert_int_equal(unsetenv("OCIO"), 0);
+
+    /* Back to the shipped config: 188 again. */
+    path_in_dir(path, sizeof path, "ocio.png");
+    assert_int_equal(glint_image_write(path, &img, NULL, 0, &err), GLINT_OK);
+    assert_int_equal(glint_image_read(path, &back, &err), GLINT_OK);
+    assert_int_equal((int)lround((double)back.rgb[0] * 255.0), 188);
+    free(back.rgb);
+    free(img.rgb);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -356,6 +408,7 @@ int main(void)
         cmocka_unit_test(test_no_temporary_left_behind),
         cmocka_unit_test(test_unknown_extension_and_bad_reads),
         cmocka_unit_test(test_read_grey_and_alpha),
+        cmocka_unit_test(test_ocio_environment),
     };
     return cmocka_run_group_tests(tests, setup_dir, teardown_dir);
 }
