@@ -193,6 +193,11 @@ static glint_status prescan(struct load_ctx *c, const char *text, size_t len)
     yaml_event_t ev;
     glint_status st = GLINT_OK;
     int documents = 0, expect_root = 0, done = 0;
+    /* Material values are cut out of the text by byte offset, which needs the
+     * text to be the UTF-8 that libyaml's marks count characters of. */
+    if (len >= 2 && (((unsigned char)text[0] == 0xFF && (unsigned char)text[1] == 0xFE) ||
+                     ((unsigned char)text[0] == 0xFE && (unsigned char)text[1] == 0xFF)))
+        return fail_pos(c, 1, 1, "the scene file is UTF-16; save it as UTF-8.");
     if (!yaml_parser_initialize(&parser))
         return fail_pos(c, 1, 1, "out of memory while parsing the scene file.");
     yaml_parser_set_input_string(&parser, (const unsigned char *)text, len);
@@ -865,6 +870,21 @@ static glint_status material_from_raw(struct load_ctx *c, yaml_node_t *mn,
     return GLINT_OK;
 }
 
+/* Byte offset of a libyaml mark index, which counts characters (after a byte
+ * order mark, which it skips): the text has passed libyaml's reader, so it is
+ * well-formed UTF-8 and every character starts at a non-continuation byte. */
+static size_t byte_offset(const char *text, size_t len, size_t char_index)
+{
+    size_t b = 0, chars = 0;
+    if (len >= 3 && memcmp(text, "\xEF\xBB\xBF", 3) == 0) b = 3;
+    while (b < len && chars < char_index) {
+        b++;
+        while (b < len && ((unsigned char)text[b] & 0xC0) == 0x80) b++;
+        chars++;
+    }
+    return b;
+}
+
 /* The materials section: a mapping from names, which libcyaml cannot describe,
  * so each value is cut out of the text and loaded with the material schema. The
  * cut keeps its column (spaces in front), so block-style values keep their
@@ -914,8 +934,8 @@ static glint_status materials_load(struct load_ctx *c, const char *text, size_t 
         m->name[key->data.scalar.length] = '\0';
         s->material_count++;
 
-        start = val->start_mark.index;
-        end = val->end_mark.index;
+        start = byte_offset(text, len, val->start_mark.index);
+        end = byte_offset(text, len, val->end_mark.index);
         col = val->start_mark.column;
         if (start > len || end > len || end < start)
             return fail_at(c, val, "%s could not be located in the text.", disp);

@@ -27,6 +27,11 @@ static const struct bad_case cases[] = {
     /* YAML itself */
     {"malformed_yaml.yaml", GLINT_EINVALID, 4, 5, "malformed YAML: did not find expected ','"},
     {"tab_indent.yaml", GLINT_EINVALID, 5, 1, "malformed YAML: found character that cannot start"},
+    {"utf16.yaml", GLINT_EINVALID, 1, 1, "the scene file is UTF-16; save it as UTF-8"},
+    {"invalid_utf8.yaml", GLINT_EINVALID, 4, 58, "malformed YAML: invalid leading UTF-8 octet"},
+    /* columns count characters: three 3-byte characters on line 2 and two
+     * 2-byte ones before the value on line 3 */
+    {"utf8_column.yaml", GLINT_EINVALID, 3, 38, "ior must be > 0, got -1."},
     {"empty.yaml", GLINT_EINVALID, 1, 1, "the scene file is empty"},
     {"comments_only.yaml", GLINT_EINVALID, 1, 1, "the scene file is empty"},
     {"top_level_list.yaml", GLINT_EINVALID, 1, 1, "the top level must be a mapping"},

@@ -216,6 +216,23 @@ static int has_position(const char *msg, const char *name)
     return line >= 1 && col >= 1;
 }
 
+static void test_utf8_and_byte_order_mark(void **state)
+{
+    struct glint_scene *s = load_good("utf8.yaml");
+    int ete, rod;
+    (void)state;
+    assert_true(s->camera.fov_deg == 40.0);
+    ete = material_named(s, "\xc3\xa9t\xc3\xa9");
+    rod = material_named(s, "r\xc3\xb6" "d");
+    assert_true(ete >= 0 && rod >= 0);
+    assert_true(s->materials[ete].ior == 1.25);
+    assert_true(s->materials[ete].refract == 1.0);
+    assert_vec(s->materials[rod].kd, 0.5, 0.25, 0.125);
+    assert_int_equal(s->objects[0].material, ete);
+    assert_int_equal(s->objects[1].material, rod);
+    glint_scene_destroy(s);
+}
+
 static glint_status load_text(const char *text, struct glint_scene **s,
                               struct glint_error *err)
 {
@@ -337,6 +354,7 @@ int main(void)
         cmocka_unit_test(test_defaults_applied),
         cmocka_unit_test(test_documented_defaults),
         cmocka_unit_test(test_block_style_and_late_materials),
+        cmocka_unit_test(test_utf8_and_byte_order_mark),
         cmocka_unit_test(test_tiny_and_huge_normals),
         cmocka_unit_test(test_string_matches_file),
         cmocka_unit_test(test_length_bounds_the_text),
