@@ -1,0 +1,94 @@
+// POV-Ray 3.7 scene exported by glint 0.1.0 from depth-0.yaml.
+// Render: povray +I<this file> +O<out>.png +W400 +H300 -D -A +FN16 File_Gamma=1.0
+// note: spawn_offset
+#version 3.7;
+
+global_settings {
+  assumed_gamma 1.0
+  max_trace_level 1
+  adc_bailout 0
+  ambient_light rgb <1, 1, 1>
+}
+
+camera {
+  perspective
+  location <0, 2.2, -7>
+  right <1.3333333333333333, 0, 0>
+  up <0, 1, 0>
+  direction <0, 0, 1>
+  angle 55
+  sky <0, 1, 0>
+  look_at <0, 0.9, 0>
+}
+
+background { color rgb <0.25, 0.35, 0.55> }
+
+light_source { <-6, 10, -9> color rgb <1, 1, 1> }
+
+// object 0 (line 20): material 'floor'
+plane { <0, 1, 0>, 0
+  texture {
+    pigment { checker rgbt <0.9, 0.9, 0.9, 0>, rgbt <0.15, 0.15, 0.15, 0> scale 1 }
+    finish {
+      ambient rgb <0.1, 0.1, 0.1> emission 0 diffuse 0.7 brilliance 1
+      phong 0 phong_size 40 specular 0
+      reflection { 0 }
+    }
+  }
+  interior { ior 1 }
+}
+
+// object 1 (line 21): material 'mirror'
+sphere { <-3.3, 1, 1>, 1
+  texture {
+    pigment { color rgbt <0, 0, 0, 0> }
+    finish {
+      ambient rgb <0.1, 0.1, 0.1> emission 0 diffuse 0.6 brilliance 1
+      phong 0 phong_size 40 specular 0
+      reflection { 1 }
+    }
+  }
+  interior { ior 1 }
+}
+
+// object 2 (line 22): material 'glass'
+sphere { <-1.1, 1, 1>, 1
+  texture {
+    pigment { color rgbt <0, 0, 0, 1> }
+    finish {
+      ambient rgb <0.1, 0.1, 0.1> emission 0 diffuse 0.6 brilliance 1
+      phong 0 phong_size 40 specular 0
+      reflection { 0 }
+    }
+  }
+  interior { ior 1.5 }
+}
+
+// object 3 (line 23): material 'glass'
+difference {
+  sphere { <1.1, 1, 1>, 1 }
+  sphere { <1.1, 1, 1>, 0.9 }
+  texture {
+    pigment { color rgbt <0, 0, 0, 1> }
+    finish {
+      ambient rgb <0.1, 0.1, 0.1> emission 0 diffuse 0.6 brilliance 1
+      phong 0 phong_size 40 specular 0
+      reflection { 0 }
+    }
+  }
+  interior { ior 1.5 }
+}
+
+// object 4 (line 24): material 'half'
+sphere { <3.3, 1, 1>, 1
+  texture {
+    pigment { color rgbt <0, 0, 0, 0.5> }
+    finish {
+      ambient rgb <0.1, 0.1, 0.1> emission 0 diffuse 0.6 brilliance 1
+      phong 0 phong_size 40 specular 0
+      reflection { 0.5 }
+    }
+  }
+  interior { ior 1.5 }
+}
+
