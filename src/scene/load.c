@@ -279,6 +279,12 @@ static int key_ref_cmp(const void *pa, const void *pb)
            : a->start_mark.index > b->start_mark.index ? 1 : 0;
 }
 
+static int key_text_equal(const yaml_node_t *a, const yaml_node_t *b)
+{
+    return a->data.scalar.length == b->data.scalar.length &&
+           memcmp(a->data.scalar.value, b->data.scalar.value, a->data.scalar.length) == 0;
+}
+
 /* Keys are scalars and unique in every mapping; nesting is bounded. Without
  * aliases the document is a tree, so each node is visited once. */
 static glint_status check_tree(struct load_ctx *c, yaml_node_t *node, int depth)
@@ -310,27 +316,25 @@ static glint_status check_tree(struct load_ctx *c, yaml_node_t *node, int depth)
             /* Sorted by text then position: a key equal to its predecessor is a
              * repeat; report the earliest repeat in the file. */
             qsort(keys, n, sizeof *keys, key_ref_cmp);
+            size_t dup_at = 0;
             for (i = 1; i < n; i++) {
                 const yaml_node_t *a = keys[i - 1].key, *b = keys[i].key;
-                if (a->data.scalar.length == b->data.scalar.length &&
-                    memcmp(a->data.scalar.value, b->data.scalar.value,
-                           a->data.scalar.length) == 0 &&
-                    (dup == NULL || b->start_mark.index < dup->start_mark.index))
+                if (key_text_equal(a, b) &&
+                    (dup == NULL || b->start_mark.index < dup->start_mark.index)) {
                     dup = b;
+                    dup_at = i;
+                }
             }
             if (dup != NULL) {
                 char q[64];
-                const yaml_node_t *first = NULL;
-                for (i = 0; i < n; i++)
-                    if (keys[i].key != dup && key_ref_cmp(&keys[i], &(struct key_ref){dup}) < 0 &&
-                        keys[i].key->data.scalar.length == dup->data.scalar.length &&
-                        memcmp(keys[i].key->data.scalar.value, dup->data.scalar.value,
-                               dup->data.scalar.length) == 0)
-                        first = keys[i].key;
+                const yaml_node_t *first;
+                /* the first occurrence starts the run of equal keys */
+                while (dup_at > 0 && key_text_equal(keys[dup_at - 1].key, dup)) dup_at--;
+                first = keys[dup_at].key;
                 glint_scene_doc_quote(dup->data.scalar.value, dup->data.scalar.length, q,
                                       sizeof q);
                 st = fail_at(c, dup, "duplicate key '%s' (first given at line %lu).", q,
-                             first ? (unsigned long)first->start_mark.line + 1 : 0UL);
+                             (unsigned long)first->start_mark.line + 1);
             }
         }
         free(keys);
