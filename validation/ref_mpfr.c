@@ -171,8 +171,20 @@ double glint_ref_ulps(double x, struct glint_ref ref, double abs_floor)
 {
     double scale;
     if (isnan(x)) return INFINITY;
-    if (isinf(x) || isinf(ref.hi)) return (x == ref.hi) ? 0.0 : INFINITY;
+    if (isinf(x) || isinf(ref.hi)) return (x == ref.hi) ? 0.0 : (double)INFINITY;
     scale = fabs(ref.hi);
     if (scale < abs_floor) scale = abs_floor;
     return fabs((x - ref.hi) - ref.lo) / glint_ref_ulp_of(scale);
+}
+
+int glint_ref_k_sign_sin(double n_i, double n_t, double s)
+{
+    init();
+    mpfr_set_d(w[0], n_i, MPFR_RNDN);
+    mpfr_mul_d(w[0], w[0], s, MPFR_RNDN);
+    mpfr_sqr(w[0], w[0], MPFR_RNDN);
+    mpfr_set_d(w[1], n_t, MPFR_RNDN);
+    mpfr_sqr(w[1], w[1], MPFR_RNDN);
+    mpfr_sub(w[0], w[1], w[0], MPFR_RNDN);
+    return mpfr_sgn(w[0]);
 }

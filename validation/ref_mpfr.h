@@ -48,4 +48,8 @@ double glint_ref_ulps(double x, struct glint_ref ref, double abs_floor);
 /* ulp(x) for a double: spacing of doubles at |x| (2^-1074 for subnormals and 0). */
 double glint_ref_ulp_of(double x);
 
+/* Sign of the exact n_t^2 - n_i^2 s^2 for the double s (= sin theta_i as libm
+ * returned it): -1 means total internal reflection for that s. */
+int glint_ref_k_sign_sin(double n_i, double n_t, double s);
+
 #endif
