@@ -8,6 +8,10 @@
 
 #include "scene/scene.h"
 
+#ifdef __cplusplus
+extern "C" {
+#endif
+
 /* Linear scene-referred RGB, 3 floats per pixel, top row first. */
 struct glint_image {
     int width, height;
@@ -56,5 +60,9 @@ glint_status glint_render(const struct glint_scene *scene,
                           const struct glint_render_options *opt,
                           struct glint_image *img, struct glint_stats *stats,
                           struct glint_error *err);
+
+#ifdef __cplusplus
+}
+#endif
 
 #endif

@@ -5,6 +5,10 @@
 
 #include "scene/scene.h"
 
+#ifdef __cplusplus
+extern "C" {
+#endif
+
 enum glint_effect {
     GLINT_EFFECT_DIRECT = 1u << 0,       /* local Phong shading */
     GLINT_EFFECT_SHADOWS = 1u << 1,      /* shadow rays (lights and occluders) */
@@ -26,7 +30,19 @@ enum glint_effect {
 unsigned glint_effects_analyze(const struct glint_scene *scene,
                                const struct glint_render_settings *settings);
 
+/* Refuses media arrangements the tracer's medium stack cannot represent: two
+ * transparent objects (refract > 0) whose surfaces cut each other (partial overlap,
+ * e.g. two glass spheres that intersect, or a glass sphere sticking out of a water
+ * plane) or coincide, and media nested deeper than the stack holds. Opaque objects
+ * are never entered by a ray and may overlap anything. GLINT_EINVALID with a
+ * "file:line:col: " message naming the object, GLINT_OK otherwise. */
+glint_status glint_effects_check_media(const struct glint_scene *scene, struct glint_error *err);
+
 /* Name of one effect bit as printed by `glint effects` ("direct", ...), or NULL. */
 const char *glint_effect_name(unsigned effect_bit);
+
+#ifdef __cplusplus
+}
+#endif
 
 #endif

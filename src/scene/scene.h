@@ -7,6 +7,10 @@
 #include "util/error.h"
 #include "util/vec3.h"
 
+#ifdef __cplusplus
+extern "C" {
+#endif
+
 #define GLINT_NAME_MAX 64
 #define GLINT_PATH_MAX 4096
 
@@ -126,5 +130,9 @@ glint_status glint_scene_load_string(const char *text, size_t length,
 
 /* Frees a scene from glint_scene_load*; NULL is allowed. */
 void glint_scene_destroy(struct glint_scene *scene);
+
+#ifdef __cplusplus
+}
+#endif
 
 #endif

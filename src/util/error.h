@@ -8,6 +8,10 @@
 
 #include <stddef.h>
 
+#ifdef __cplusplus
+extern "C" {
+#endif
+
 typedef enum glint_status {
     GLINT_OK = 0,
     GLINT_ECOMPARE = 1, /* an image comparison failed its thresholds */
@@ -34,5 +38,9 @@ glint_status glint_error_set(struct glint_error *err, glint_status status,
     __attribute__((format(printf, 3, 4)))
 #endif
     ;
+
+#ifdef __cplusplus
+}
+#endif
 
 #endif

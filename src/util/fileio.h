@@ -8,6 +8,10 @@
 
 #include "util/error.h"
 
+#ifdef __cplusplus
+extern "C" {
+#endif
+
 /* Checks, before any work is done, that path can become an output file: it is not
  * a directory and its directory exists and is writable. GLINT_EIO otherwise, with
  * a message naming the path. */
@@ -33,5 +37,9 @@ glint_status glint_fileio_read_all(const char *path, char **data, size_t *len,
 /* Returns the extension of path in lower case ("exr", "png"), or "" if none.
  * The result is written into ext (at least 16 bytes). */
 void glint_fileio_extension(const char *path, char *ext, size_t ext_size);
+
+#ifdef __cplusplus
+}
+#endif
 
 #endif

@@ -6,6 +6,10 @@
 
 #include <math.h>
 
+#ifdef __cplusplus
+extern "C" {
+#endif
+
 /* pi to double precision (C11 has no M_PI without extensions). */
 #define GLINT_PI 3.14159265358979323846
 
@@ -86,5 +90,9 @@ static inline int glint_vec3_isfinite(glint_vec3 a)
 {
     return isfinite(a.x) && isfinite(a.y) && isfinite(a.z);
 }
+
+#ifdef __cplusplus
+}
+#endif
 
 #endif
