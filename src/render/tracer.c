@@ -13,6 +13,7 @@
 #include <math.h>
 #include <string.h>
 
+#include "geom/bvh.h"
 #include "geom/offset.h"
 #include "geom/plane.h"
 #include "geom/sphere.h"
@@ -88,6 +89,26 @@ static bool nearest_hit(const struct glint_scene *scene, glint_vec3 o, glint_vec
         }
     }
     return best->object >= 0;
+}
+
+/* nearest_hit through the tracer's bounding hierarchy when it has one (same hit,
+ * bit for bit: geom/bvh.h), else the loop above. */
+static bool find_hit(const struct glint_tracer *tr, glint_vec3 o, glint_vec3 d, double t_min,
+                     double t_max, struct hit *best)
+{
+    const struct glint_bvh *bvh = glint_bvh_lookup(tr, tr->scene);
+    struct glint_bvh_hit h;
+    if (bvh == NULL) return nearest_hit(tr->scene, o, d, t_min, t_max, best);
+    if (!glint_bvh_nearest(bvh, tr->scene, o, d, t_min, t_max, &h)) {
+        best->t = INFINITY;
+        best->object = -1;
+        best->surface = 0;
+        return false;
+    }
+    best->t = h.t;
+    best->object = h.object;
+    best->surface = h.surface;
+    return true;
 }
 
 /* Hit point (reprojected onto spheres), outward normal of the object's material
@@ -237,7 +258,7 @@ static glint_vec3 shadow_transmission(const struct glint_tracer *tr, struct glin
     if (track) st = *media;
     for (crossings = 0; crossings < GLINT_SHADOW_MAX_CROSSINGS; crossings++) {
         const struct glint_material *m;
-        if (!nearest_hit(scene, o, l, t_prev, dist, &h)) break;
+        if (!find_hit(tr, o, l, t_prev, dist, &h)) break;
         m = &scene->materials[scene->objects[h.object].material];
         if (tr->settings.shadows == GLINT_SHADOW_OPAQUE || m->refract <= 0.0 ||
             !tr->do_refraction)
@@ -401,7 +422,7 @@ static glint_vec3 trace(const struct glint_tracer *tr, struct glint_trace_ctx *c
     if (depth > ctx->stats.max_depth_reached) ctx->stats.max_depth_reached = depth;
 
     /* find the nearest hit; escaping rays see the background */
-    if (!nearest_hit(scene, o, d, 0.0, INFINITY, &h)) {
+    if (!find_hit(tr, o, d, 0.0, INFINITY, &h)) {
         color = scene->background;
         if (sigma) { /* an infinite path through an absorbing medium */
             ctx->stats.beer_evals++;
@@ -414,8 +435,15 @@ static glint_vec3 trace(const struct glint_tracer *tr, struct glint_trace_ctx *c
     m = &scene->materials[ob->material];
     surface_at(ob, h.surface, o, d, h.t, &p, &n_region, &magnitude);
 
-    /* shading normal faces the incoming ray; entering <=> d against the region normal */
-    entering = glint_vec3_dot(d, n_region) < 0.0;
+    /* shading normal faces the incoming ray; entering <=> d against the region normal.
+     * A grazing ray (d.n == 0 exactly: a tangent hit) stays on the side its origin is
+     * on; taking it as leaving would flip N inwards and start the secondary rays
+     * inside the sphere, where they creep along the surface hit after hit. */
+    {
+        double d_n = glint_vec3_dot(d, n_region);
+        entering = d_n < 0.0 ||
+                   (d_n == 0.0 && glint_vec3_dot(glint_vec3_sub(o, p), n_region) > 0.0);
+    }
     n = entering ? n_region : glint_vec3_neg(n_region);
     cos_i = -glint_vec3_dot(d, n);
     if (cos_i < 0.0) cos_i = 0.0;
@@ -529,9 +557,12 @@ glint_status glint_tracer_init(struct glint_tracer *tr, const struct glint_scene
     tr->do_texture = (effects & GLINT_EFFECT_TEXTURE) != 0;
     st = glint_camera_setup(&scene->camera, settings->width, settings->height, &tr->camera, err);
     if (st != GLINT_OK) return st;
-    if (tr->do_refraction)
+    /* the camera's media decide n_i (refraction) and Beer on the primary segment
+     * (absorption: a camera inside an absorbing, even opaque, object) */
+    if (tr->do_refraction || tr->do_absorption)
         glint_tracer_media_at(scene, scene->camera.position, &tr->camera_media);
-    return GLINT_OK;
+    /* bounding hierarchy over the finite objects, for find_hit */
+    return glint_bvh_attach(tr, scene, err);
 }
 
 glint_vec3 glint_tracer_trace_ray(const struct glint_tracer *tr, struct glint_trace_ctx *ctx,

@@ -2,10 +2,23 @@
  * setting can make it change a pixel. The tracer skips every code path whose effect
  * is absent, so this analysis must never leave out an effect that matters: the
  * effects test renders each scene with this mask and with every effect forced on
- * and requires bit-identical images. */
+ * and requires bit-identical images.
+ *
+ * Which rays can be inside which medium drives most answers:
+ *   - a ray enters an object's region only by refraction, so only objects whose
+ *     material has refract > 0 (and the fills of such shells) are media a ray can
+ *     travel in, plus whatever contains the camera (its initial medium stack);
+ *   - total internal reflection and Fresnel reflection need an interface between
+ *     two different indices; with one index everywhere R = 0 and no ray bends.
+ * The same containment rules give glint_effects_check_media, which refuses media
+ * arrangements the medium stack cannot represent. */
 #include "scene/effects.h"
 
+#include <math.h>
 #include <stddef.h>
+#include <stdio.h>
+
+#include "render/tracer.h"
 
 static const char *const effect_names[GLINT_EFFECT_COUNT] = {
     "direct",  "shadows",      "reflection", "refraction",   "fresnel",
@@ -19,47 +32,254 @@ const char *glint_effect_name(unsigned effect_bit)
     return NULL;
 }
 
-static int is_used(const struct glint_scene *scene, int material)
+/* ---- geometry of media ------------------------------------------------------ */
+
+/* Two unit plane normals are treated as parallel when |n1 x n2| is below this:
+ * the loader normalises normals to within a few ulps, so planes written with the
+ * same (or opposite) normal give a cross product of ~1e-16; 1e-12 keeps a wide
+ * margin while any deliberately tilted plane (1e-12 rad is 1 mm at 1000 km) is
+ * far above it. */
+#define GLINT_MEDIA_PARALLEL_EPS 1e-12
+
+static int is_refractive(const struct glint_scene *scene, const struct glint_object *ob)
 {
-    int k;
-    for (k = 0; k < scene->object_count; k++)
-        if (scene->objects[k].material == material || scene->objects[k].fill_material == material)
-            return 1;
-    return 0;
+    return scene->materials[ob->material].refract > 0.0;
 }
+
+static int absorbs(const struct glint_material *m)
+{
+    return m->absorption.x > 0.0 || m->absorption.y > 0.0 || m->absorption.z > 0.0;
+}
+
+/* The material whose region contains point p for object ob (its glass, or the fill
+ * of a shell's cavity), -1 if p is outside the object or in an unfilled cavity.
+ * The same rules as the tracer's camera medium stack (glint_tracer_media_at). */
+static int material_at(const struct glint_object *ob, glint_vec3 p)
+{
+    if (ob->kind == GLINT_SHAPE_PLANE)
+        return glint_vec3_dot(ob->normal, p) < ob->offset ? ob->material : -1;
+    {
+        double dist = glint_vec3_length(glint_vec3_sub(p, ob->center));
+        if (!(dist < ob->radius)) return -1;
+        if (ob->kind == GLINT_SHAPE_SPHERE || dist > ob->radius - ob->thickness)
+            return ob->material;
+        return ob->fill_material;
+    }
+}
+
+/* One bounding surface of a medium: a sphere (centre, radius) or a plane. */
+struct media_surface {
+    int object;
+    int is_plane;
+    glint_vec3 c; /* sphere centre, or plane normal */
+    double r;     /* sphere radius, or plane offset */
+};
+
+static int surfaces_of(const struct glint_object *ob, int k, struct media_surface s[2])
+{
+    s[0].object = s[1].object = k;
+    if (ob->kind == GLINT_SHAPE_PLANE) {
+        s[0].is_plane = 1;
+        s[0].c = ob->normal;
+        s[0].r = ob->offset;
+        return 1;
+    }
+    s[0].is_plane = s[1].is_plane = 0;
+    s[0].c = s[1].c = ob->center;
+    s[0].r = ob->radius;
+    if (ob->kind == GLINT_SHAPE_SPHERE) return 1;
+    s[1].r = ob->radius - ob->thickness;
+    return 2;
+}
+
+enum surface_relation { SURF_APART = 0, SURF_CROSS, SURF_COINCIDE };
+
+/* Whether two surfaces cut each other (so one region is partly inside and partly
+ * outside the other), coincide, or stay apart (disjoint, nested, or touching at
+ * one point, which no ray of positive measure sees). */
+static enum surface_relation surface_relation(const struct media_surface *a,
+                                              const struct media_surface *b)
+{
+    if (!a->is_plane && !b->is_plane) {
+        double d = glint_vec3_length(glint_vec3_sub(a->c, b->c));
+        if (d == 0.0 && a->r == b->r) return SURF_COINCIDE;
+        /* two spheres intersect in a circle iff |r1 - r2| < d < r1 + r2 */
+        return (fabs(a->r - b->r) < d && d < a->r + b->r) ? SURF_CROSS : SURF_APART;
+    }
+    if (a->is_plane && b->is_plane) {
+        double cr = glint_vec3_length(glint_vec3_cross(a->c, b->c));
+        double dt = glint_vec3_dot(a->c, b->c);
+        if (cr > GLINT_MEDIA_PARALLEL_EPS) return SURF_CROSS; /* tilted planes meet */
+        if (dt > 0.0) /* same orientation: nested half-spaces unless the same plane */
+            return a->r == b->r ? SURF_COINCIDE : SURF_APART;
+        /* opposite normals: {n.p < a} and {n.p > -b} overlap in a slab if a > -b */
+        if (a->r == -b->r) return SURF_COINCIDE;
+        return a->r > -b->r ? SURF_CROSS : SURF_APART;
+    }
+    {
+        const struct media_surface *pl = a->is_plane ? a : b, *sp = a->is_plane ? b : a;
+        double h = glint_vec3_dot(pl->c, sp->c) - pl->r; /* signed centre height */
+        return fabs(h) < sp->r ? SURF_CROSS : SURF_APART;
+    }
+}
+
+/* Whether object inner lies inside a stack-holding region of object outer (the two
+ * are known not to cross): 1 if the region holds an entry of outer's on the
+ * medium stack (its glass, or a filled cavity), else 0. */
+static int stack_entry_around(const struct glint_object *outer, const struct glint_object *inner)
+{
+    if (inner->kind == GLINT_SHAPE_PLANE) {
+        /* only a plane can hold a plane: same orientation, lower offset */
+        return outer->kind == GLINT_SHAPE_PLANE &&
+               glint_vec3_dot(outer->normal, inner->normal) > 0.0 &&
+               inner->offset < outer->offset;
+    }
+    if (outer->kind == GLINT_SHAPE_PLANE)
+        return glint_vec3_dot(outer->normal, inner->center) + inner->radius <= outer->offset;
+    {
+        double d = glint_vec3_length(glint_vec3_sub(inner->center, outer->center));
+        if (d + inner->radius > outer->radius) return 0;
+        if (outer->kind == GLINT_SHAPE_HOLLOW_SPHERE &&
+            d + inner->radius <= outer->radius - outer->thickness)
+            return outer->fill_material >= 0;
+        return 1;
+    }
+}
+
+/* ---- effect analysis -------------------------------------------------------- */
 
 unsigned glint_effects_analyze(const struct glint_scene *scene,
                                const struct glint_render_settings *settings)
 {
     unsigned e = 0;
-    int k, refractive_objects = 0, has_fill = 0, camera_in_medium = 0;
-    for (k = 0; k < scene->material_count; k++) {
-        const struct glint_material *m = &scene->materials[k];
-        if (!is_used(scene, k)) continue;
+    int k, j, any_refraction = 0, fresnel_modes = 0, nested = 0, distinct_iors = 0;
+    double ior0 = scene->ambient_ior;
+
+    /* surfaces: what each object's material does where a ray hits it */
+    for (k = 0; k < scene->object_count; k++) {
+        const struct glint_material *m = &scene->materials[scene->objects[k].material];
         if (m->reflect + m->refract < 1.0) e |= GLINT_EFFECT_DIRECT;
         if (m->reflect > 0.0) e |= GLINT_EFFECT_REFLECTION;
         if (m->refract > 0.0) {
-            /* refraction brings reflection with it: total internal reflection */
-            e |= GLINT_EFFECT_REFRACTION | GLINT_EFFECT_REFLECTION;
-            if (m->fresnel != GLINT_FRESNEL_NONE) e |= GLINT_EFFECT_FRESNEL;
+            any_refraction = 1;
+            if (m->fresnel != GLINT_FRESNEL_NONE) fresnel_modes = 1;
         }
-        if (m->absorption.x > 0.0 || m->absorption.y > 0.0 || m->absorption.z > 0.0)
-            e |= GLINT_EFFECT_ABSORPTION;
         if (m->has_checker) e |= GLINT_EFFECT_TEXTURE;
     }
+
+    /* media a ray can travel in: refractive objects, fills of refractive shells,
+     * and every region containing the camera */
     for (k = 0; k < scene->object_count; k++) {
         const struct glint_object *ob = &scene->objects[k];
-        if (scene->materials[ob->material].refract > 0.0) refractive_objects++;
-        if (ob->kind == GLINT_SHAPE_HOLLOW_SPHERE && ob->fill_material >= 0) has_fill = 1;
+        int media[3], n = 0, cam = material_at(ob, scene->camera.position);
+        if (is_refractive(scene, ob)) {
+            media[n++] = ob->material;
+            if (ob->kind == GLINT_SHAPE_HOLLOW_SPHERE && ob->fill_material >= 0)
+                media[n++] = ob->fill_material;
+        }
+        if (cam >= 0) media[n++] = cam;
+        for (j = 0; j < n; j++) {
+            const struct glint_material *m = &scene->materials[media[j]];
+            if (absorbs(m)) e |= GLINT_EFFECT_ABSORPTION;
+            if (m->ior != ior0) distinct_iors = 1;
+        }
     }
-    (void)camera_in_medium;
-    /* media inside media: a filled shell, or two refractive objects (one may sit in
-     * the other or the camera may look through both) */
-    if ((e & GLINT_EFFECT_REFRACTION) && (has_fill || refractive_objects > 1))
-        e |= GLINT_EFFECT_NESTED_MEDIA;
+
+    if (any_refraction) {
+        e |= GLINT_EFFECT_REFRACTION;
+        /* with one index everywhere no interface exists: every Fresnel mode gives
+         * R = 0 and no ray is totally reflected, so neither changes a pixel */
+        if (distinct_iors) {
+            e |= GLINT_EFFECT_REFLECTION; /* total internal reflection */
+            if (fresnel_modes) e |= GLINT_EFFECT_FRESNEL;
+        }
+        /* media inside media: a filled shell (glass next to liquid), or a medium
+         * region holding another medium object */
+        for (k = 0; k < scene->object_count && !nested; k++) {
+            const struct glint_object *ob = &scene->objects[k];
+            if (!is_refractive(scene, ob)) continue;
+            if (ob->kind == GLINT_SHAPE_HOLLOW_SPHERE && ob->fill_material >= 0) nested = 1;
+            for (j = 0; j < scene->object_count && !nested; j++)
+                if (j != k && is_refractive(scene, &scene->objects[j]) &&
+                    stack_entry_around(&scene->objects[j], ob))
+                    nested = 1;
+        }
+        if (nested) e |= GLINT_EFFECT_NESTED_MEDIA;
+    }
     if (scene->light_count > 0 && (e & GLINT_EFFECT_DIRECT)) e |= GLINT_EFFECT_SHADOWS;
     if (settings->spp > 1) e |= GLINT_EFFECT_ANTIALIASING;
     if (settings->threshold > 0.0 && (e & (GLINT_EFFECT_REFLECTION | GLINT_EFFECT_REFRACTION)))
         e |= GLINT_EFFECT_ADAPTIVE_DEPTH;
     return e;
+}
+
+/* ---- media the stack can represent ------------------------------------------ */
+
+static const char *shape_name(const struct glint_object *ob)
+{
+    switch (ob->kind) {
+    case GLINT_SHAPE_SPHERE: return "sphere";
+    case GLINT_SHAPE_PLANE: return "plane";
+    case GLINT_SHAPE_HOLLOW_SPHERE: return "hollow_sphere";
+    }
+    return "object";
+}
+
+glint_status glint_effects_check_media(const struct glint_scene *scene, struct glint_error *err)
+{
+    int a, b, i, j, deepest = 0, deepest_object = -1;
+    for (a = 0; a < scene->object_count; a++) {
+        const struct glint_object *oa = &scene->objects[a];
+        struct media_surface sa[2];
+        int na;
+        if (!is_refractive(scene, oa)) continue;
+        na = surfaces_of(oa, a, sa);
+        for (b = a + 1; b < scene->object_count; b++) {
+            const struct glint_object *ob = &scene->objects[b];
+            struct media_surface sb[2];
+            int nb;
+            if (!is_refractive(scene, ob)) continue;
+            nb = surfaces_of(ob, b, sb);
+            for (i = 0; i < na; i++) {
+                for (j = 0; j < nb; j++) {
+                    enum surface_relation rel = surface_relation(&sa[i], &sb[j]);
+                    if (rel == SURF_APART) continue;
+                    return glint_error_set(
+                        err, GLINT_EINVALID,
+                        "%s:%d:%d: this transparent %s (object %d) and the %s of line %d "
+                        "(object %d) %s; glint's medium stack needs transparent objects that "
+                        "are nested or apart, so move or resize one of them (a liquid in a "
+                        "glass is a hollow_sphere with fill:).",
+                        scene->path, ob->line, ob->col, shape_name(ob), b + 1, shape_name(oa),
+                        oa->line, a + 1,
+                        rel == SURF_COINCIDE
+                            ? "share a surface, so no ray can tell which medium it enters"
+                            : "partly overlap, so the medium between their surfaces depends on "
+                              "the order a ray crosses them");
+                }
+            }
+        }
+    }
+    /* nesting depth: a point inside k nested media holds k stack entries */
+    for (a = 0; a < scene->object_count; a++) {
+        int depth = 1;
+        if (!is_refractive(scene, &scene->objects[a])) continue;
+        for (b = 0; b < scene->object_count; b++)
+            if (b != a && is_refractive(scene, &scene->objects[b]))
+                depth += stack_entry_around(&scene->objects[b], &scene->objects[a]);
+        if (depth > deepest) {
+            deepest = depth;
+            deepest_object = a;
+        }
+    }
+    if (deepest > GLINT_MEDIUM_STACK_MAX) {
+        const struct glint_object *ob = &scene->objects[deepest_object];
+        return glint_error_set(err, GLINT_EINVALID,
+                               "%s:%d:%d: this %s (object %d) lies inside %d nested transparent "
+                               "media, more than the %d glint's medium stack holds; remove some "
+                               "of the enclosing objects.",
+                               scene->path, ob->line, ob->col, shape_name(ob), deepest_object + 1,
+                               deepest, GLINT_MEDIUM_STACK_MAX);
+    }
+    return GLINT_OK;
 }
