@@ -414,6 +414,9 @@ static void scene_deviations(const struct glint_scene *s,
                 ? &s->materials[o->fill_material] : NULL;
         double n_rel = m->ior / s->ambient_ior;
         int overlaps_medium = 0, overlaps_any = 0;
+        struct glint_povray_material pm;
+        /* the material's own deviations first, so the file header lists them */
+        glint_povray_map_material(m, s->ambient_ior, i, &pm, dev);
         if (m->reflect > 0.0 || m->refract > 0.0) any_secondary = 1;
         if (m->refract > 0.0) any_transmit = 1;
         for (j = 0; j < s->object_count; j++) {
@@ -574,10 +577,33 @@ glint_status glint_povray_camera_basis(const struct glint_camera *cam, int width
     return GLINT_OK;
 }
 
+static glint_status export_with(const struct glint_scene *s,
+                                const struct glint_render_settings *st, FILE *out,
+                                struct glint_povray_deviations *dev, struct glint_error *err);
+
 glint_status glint_povray_export(const struct glint_scene *s,
                                  const struct glint_render_settings *st, FILE *out,
                                  struct glint_povray_deviations *dev,
                                  struct glint_error *err)
+{
+    /* the file names its deviations, so they are computed even when the caller
+     * does not want them: the output never depends on dev being NULL */
+    struct glint_povray_deviations *own = NULL;
+    glint_status status;
+    if (dev == NULL) {
+        own = malloc(sizeof *own);
+        if (own == NULL)
+            return glint_error_set(err, GLINT_EIO, "Out of memory while exporting.");
+        dev = own;
+    }
+    status = export_with(s, st, out, dev, err);
+    free(own);
+    return status;
+}
+
+static glint_status export_with(const struct glint_scene *s,
+                                const struct glint_render_settings *st, FILE *out,
+                                struct glint_povray_deviations *dev, struct glint_error *err)
 {
     struct writer w = {out, 0};
     struct glint_povray_camera basis;
@@ -604,11 +630,10 @@ glint_status glint_povray_export(const struct glint_scene *s,
     put(&w, ".\n// Render: povray +I<this file> +O<out>.png +W%d +H%d -D -A +FN16 "
             "File_Gamma=1.0\n",
         st->width, st->height);
-    if (dev != NULL)
-        for (i = 0; i < dev->count; i++)
-            put(&w, "// %s: %s\n",
-                dev->items[i].severity == GLINT_POVRAY_APPROX ? "deviation" : "note",
-                dev->items[i].id);
+    for (i = 0; i < dev->count; i++)
+        put(&w, "// %s: %s\n",
+            dev->items[i].severity == GLINT_POVRAY_APPROX ? "deviation" : "note",
+            dev->items[i].id);
     put(&w, "#version 3.7;\n\nglobal_settings {\n  assumed_gamma 1.0\n"
             "  max_trace_level %d\n  adc_bailout ",
         trace_level);

@@ -44,9 +44,18 @@ static void test_committed_pov_is_current(void **state)
             fprintf(stderr, "%s: missing; run scripts/regen-povray-refs.sh\n", path);
             bad++;
         } else if (have_len != want_len || memcmp(have, want, want_len) != 0) {
-            fprintf(stderr, "%s differs from the exporter's output for scenes/%s.yaml; run "
-                            "scripts/regen-povray-refs.sh and review the diff\n",
-                    path, list.name[i]);
+            /* leave the current output beside the test for `diff` */
+            char cur[300];
+            FILE *f;
+            snprintf(cur, sizeof cur, "%s.pov.current", list.name[i]);
+            f = fopen(cur, "w");
+            if (f != NULL) {
+                fwrite(want, 1, want_len, f);
+                fclose(f);
+            }
+            fprintf(stderr, "%s differs from the exporter's output for scenes/%s.yaml (now: "
+                            "%s); run scripts/regen-povray-refs.sh and review the diff\n",
+                    path, list.name[i], cur);
             bad++;
         }
         snprintf(path, sizeof path, "%s/povray_refs/%s.png", list.root, list.name[i]);
