@@ -436,17 +436,18 @@ static glint_vec3 trace(const struct glint_tracer *tr, struct glint_trace_ctx *c
     surface_at(ob, h.surface, o, d, h.t, &p, &n_region, &magnitude);
 
     /* shading normal faces the incoming ray; entering <=> d against the region normal.
-     * A grazing ray (d.n == 0 exactly: a tangent hit) stays on the side its origin is
-     * on; taking it as leaving would flip N inwards and start the secondary rays
-     * inside the sphere, where they creep along the surface hit after hit. */
+     * A grazing ray (d.n == 0 exactly: a tangent hit; planes never give one) lies
+     * outside the sphere it touches, so N is that sphere's outward normal: the region
+     * normal on an outer surface, its negation on a shell's inner one. Taking it as
+     * leaving would flip N inwards and start the secondary rays inside the sphere,
+     * where they creep along the surface hit after hit. */
     {
         double d_n = glint_vec3_dot(d, n_region);
-        entering = d_n < 0.0 ||
-                   (d_n == 0.0 && glint_vec3_dot(glint_vec3_sub(o, p), n_region) > 0.0);
+        entering = d_n < 0.0 || (d_n == 0.0 && h.surface == 0);
     }
     n = entering ? n_region : glint_vec3_neg(n_region);
     cos_i = -glint_vec3_dot(d, n);
-    if (cos_i < 0.0) cos_i = 0.0;
+    if (cos_i <= 0.0) cos_i = 0.0; /* also -0 (grazing) to +0 */
     if (cos_i > 1.0) cos_i = 1.0;
     if (node) {
         node->hit = 1;
