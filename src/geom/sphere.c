@@ -19,9 +19,12 @@ int glint_sphere_intersect(glint_vec3 center, double radius, glint_vec3 o, glint
     q = (b > 0.0) ? -b - h : -b + h;
     lf = glint_vec3_length(f);
     c = (lf - radius) * (lf + radius);
-    if (q == 0.0) {
-        /* b == 0 and h == 0: the origin is on the sphere and the ray tangent */
-        *t0 = *t1 = 0.0;
+    if (h == 0.0) {
+        /* tangent (discriminant exactly 0): one double root q = -b. c / q would round
+         * differently from q (c carries the rounding of |f|), giving two "roots" an
+         * ulp apart and a hit with cos_i = 1e-16 instead of 0; b == 0 gives +0 (the
+         * origin on the sphere, the ray tangent) */
+        *t0 = *t1 = q;
         return 2;
     }
     ta = q;

@@ -1,0 +1,6 @@
+# Hard cases (HARD_CASES.md) that must stay numerically stable: geometry rows
+# through the library and the CLI, robust offsets at every scale, and the
+# NaN/Inf stress test. ctest label `hardcases`.
+set(GLINT_HARDCASES_DIR ${CMAKE_CURRENT_LIST_DIR})
+glint_add_test(NAME hardcases_geom LABELS hardcases
+  SOURCES ${GLINT_HARDCASES_DIR}/test_geom_hardcases.c)
