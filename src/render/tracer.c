@@ -434,6 +434,9 @@ static glint_vec3 trace(const struct glint_tracer *tr, struct glint_trace_ctx *c
     ob = &scene->objects[h.object];
     m = &scene->materials[ob->material];
     surface_at(ob, h.surface, o, d, h.t, &p, &n_region, &magnitude);
+    /* a NaN point or normal would not propagate to the colour everywhere (a NaN
+     * direction finds no hit and returns the background): count it here */
+    if (!glint_vec3_isfinite(p) || !glint_vec3_isfinite(n_region)) ctx->stats.nonfinite++;
 
     /* shading normal faces the incoming ray; entering <=> d against the region normal.
      * A grazing ray (d.n == 0 exactly: a tangent hit; planes never give one) lies
@@ -510,6 +513,10 @@ static glint_vec3 trace(const struct glint_tracer *tr, struct glint_trace_ctx *c
                 node->c_reflect = c_r;
                 node->c_refract = c_t;
             }
+            /* a NaN weight would skip its branch silently (NaN > 0 is false): count it */
+            if (!(isfinite(c_r) && isfinite(c_t) && isfinite(cos_t) &&
+                  glint_vec3_isfinite(t_dir)))
+                ctx->stats.nonfinite++;
             if (c_r > 0.0) {
                 glint_vec3 r_dir = glint_reflect(d, n);
                 glint_vec3 r_o = glint_offset_origin(p, n, magnitude, tr->settings.offset,
