@@ -9,6 +9,11 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
+/* glint reads scene files and small text files whole; anything past 256 MiB is
+ * not a scene (e.g. /dev/zero or a mistyped path to an image) and is refused
+ * rather than read until memory runs out. */
+#define GLINT_FILEIO_READ_MAX ((size_t)256 << 20)
+
 /* Directory part of path ("." if none) into dir. */
 static void dir_of(const char *path, char *dir, size_t size)
 {
@@ -113,6 +118,13 @@ glint_status glint_fileio_read_all(const char *path, char **data, size_t *len,
                                strerror(errno));
     for (;;) {
         size_t got;
+        if (n > GLINT_FILEIO_READ_MAX) {
+            free(buf);
+            fclose(f);
+            return glint_error_set(err, GLINT_EIO,
+                                   "%s: the file is larger than %zu MiB; it cannot be a scene.",
+                                   path, GLINT_FILEIO_READ_MAX >> 20);
+        }
         if (n + 4096 + 1 > cap) {
             size_t ncap = cap ? cap * 2 : 65536;
             char *nbuf = realloc(buf, ncap);
