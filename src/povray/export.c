@@ -123,11 +123,24 @@ void glint_povray_map_material(const struct glint_material *m, double outside_io
         pm->transmit = c_t;
     } else if (m->fresnel == GLINT_FRESNEL_CONSTANT) {
         /* glint: cR' = cR + R0 cT, cT' = (1 - R0) cT at every angle, with R0 of
-         * the object/outside interface: both constant, so no Fresnel block. */
+         * the object/outside interface: both constant, so no Fresnel block.
+         * Shadow rays are filtered by t [7], glint's by cT, so t = cT is kept
+         * when conserve_energy can produce cT' = cT (1 - cR - R0 cT), i.e. when
+         * cR = R0 (1 - cT) (typically cR = 0, cT = 1). */
         double n = m->ior, r0 = (n - outside_ior) / (n + outside_ior);
         r0 *= r0;
         pm->reflection_min = pm->reflection_max = c_r + r0 * c_t;
-        pm->transmit = (1.0 - r0) * c_t;
+        if (nearly_equal(c_r, r0 * (1.0 - c_t))) {
+            pm->transmit = c_t;
+            pm->conserve_energy = 1;
+        } else {
+            pm->transmit = (1.0 - r0) * c_t;
+            record(dev, "shadow_filter", GLINT_POVRAY_APPROX, object,
+                   "Material '%s' (Fresnel 'constant' with reflect > 0): POV-Ray filters "
+                   "shadow rays by the same transmit as view rays, so shadows through it "
+                   "are multiplied by (1 - R0) cT at each crossing instead of glint's cT.",
+                   m->name);
+        }
     } else {
         /* reflec = min + F (max - min) = cR + F cT with min = cR, max = cR + cT;
          * with conserve_energy filCol = t (1 - reflec). For t = cT / (1 - cR)
@@ -139,6 +152,13 @@ void glint_povray_map_material(const struct glint_material *m, double outside_io
         pm->conserve_energy = 1;
         pm->transmit = c_r < 1.0 ? c_t / (1.0 - c_r) : 0.0;
         if (pm->transmit > 1.0) pm->transmit = 1.0;
+        /* shadow rays are filtered by t [7], glint's by cT */
+        if (!nearly_equal(pm->transmit, c_t))
+            record(dev, "shadow_filter", GLINT_POVRAY_APPROX, object,
+                   "Material '%s' uses Fresnel with reflect > 0: POV-Ray filters shadow "
+                   "rays by the same transmit as view rays, cT / (1 - cR) = %.17g at each "
+                   "crossing instead of glint's cT = %.17g.",
+                   m->name, pm->transmit, c_t);
         if (local > MAP_EQUAL_EPSILON)
             record(dev, "fresnel_partial", GLINT_POVRAY_APPROX, object,
                    "Material '%s' uses Fresnel with reflect + refract = %.17g < 1: POV-Ray's "

@@ -229,10 +229,10 @@ static void test_material_formulas(void **state)
     check_glint_terms(&m, &pm, 0.0);
     glint_assert_near(pm.transmit, 1.0, 0.0);
 
-    /* exact Fresnel with cR + cT = 1: exact at every F, no deviation */
+    /* exact Fresnel with cR = 0, cT = 1: exact at every F, no deviation */
     glint_material_defaults(&m);
-    m.reflect = 0.2;
-    m.refract = 0.8;
+    m.reflect = 0.0;
+    m.refract = 1.0;
     m.ior = 1.5;
     m.fresnel = GLINT_FRESNEL_EXACT;
     m.ks = glint_vec3_make(0.7, 0.7, 0.7);
@@ -242,6 +242,16 @@ static void test_material_formulas(void **state)
     assert_true(pm.fresnel && pm.conserve_energy);
     glint_assert_near(pm.transmit, 1.0, MAP_TOL);
     assert_int_equal(dev.count, 0);
+
+    /* cR + cT = 1 with cR > 0: view rays exact at every F, but POV-Ray filters
+     * shadow rays by t = cT / (1 - cR) = 1, glint by cT: recorded */
+    m.reflect = 0.2;
+    m.refract = 0.8;
+    glint_povray_deviations_clear(&dev);
+    glint_povray_map_material(&m, 1.0, 0, &pm, &dev);
+    for (k = 0; k < 3; k++) check_glint_terms(&m, &pm, fs[k]);
+    assert_non_null(find_dev(&dev, "shadow_filter"));
+    assert_null(find_dev(&dev, "fresnel_partial"));
 
     /* Fresnel with cR + cT < 1: recorded, and exact only at F = 0 */
     m.reflect = 0.1;
@@ -266,9 +276,16 @@ static void test_material_formulas(void **state)
     glint_povray_deviations_clear(&dev);
     glint_povray_map_material(&m, 1.0, 0, &pm, &dev);
     assert_false(pm.fresnel);
-    glint_assert_near(pm.reflection_min, 0.04, MAP_TOL);
-    glint_assert_near(pm.transmit, 0.96, MAP_TOL);
+    check_glint_terms(&m, &pm, 0.04);       /* R = R0 = 0.04 at every angle */
+    glint_assert_near(pm.transmit, 1.0, MAP_TOL); /* shadows filtered by cT = 1 */
     assert_int_equal(dev.count, 0);
+    /* with reflect > 0 only the view rays can be exact */
+    m.reflect = 0.3;
+    m.refract = 0.7;
+    glint_povray_deviations_clear(&dev);
+    glint_povray_map_material(&m, 1.0, 0, &pm, &dev);
+    check_glint_terms(&m, &pm, 0.04);
+    assert_non_null(find_dev(&dev, "shadow_filter"));
 }
 
 static void test_schlick_and_colours_recorded(void **state)
