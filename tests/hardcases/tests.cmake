@@ -4,3 +4,6 @@
 set(GLINT_HARDCASES_DIR ${CMAKE_CURRENT_LIST_DIR})
 glint_add_test(NAME hardcases_geom LABELS hardcases
   SOURCES ${GLINT_HARDCASES_DIR}/test_geom_hardcases.c)
+# >= 10^7 random rays, fixed seed (printed); scaled down in sanitizer builds.
+glint_add_test(NAME hardcases_nan_stress LABELS hardcases TIMEOUT 300
+  SOURCES ${GLINT_HARDCASES_DIR}/test_nan_stress.c)
