@@ -2,3 +2,4 @@
 set(GLINT_OPTICS_TEST_DIR ${CMAKE_CURRENT_LIST_DIR})
 glint_add_test(NAME optics_hardcases LABELS hardcases
   SOURCES ${GLINT_OPTICS_TEST_DIR}/test_hardcases.c)
+glint_add_script_test(NAME optics_cli LABELS cli SCRIPT tests/optics/cli_optics.sh)
