@@ -1,2 +1,755 @@
-/* Placeholder: this module is being written. */
-typedef int glint_placeholder_report;
+/* glint report: the pipeline. Per scene: render with glint, get the POV-Ray
+ * render (fresh, or the committed reference when its .pov is still what the
+ * exporter writes), compare on linear values against the scene's thresholds,
+ * write the heat maps and measure each exporter deviation on the pixels it can
+ * touch. Then the validation suites, the optics curves and the three documents
+ * (report_write.c). */
+#define _POSIX_C_SOURCE 200809L
+#include "report/report.h"
+
+#include <errno.h>
+#include <fcntl.h>
+#include <glob.h>
+#include <math.h>
+#include <omp.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <sys/stat.h>
+#include <sys/types.h>
+#include <sys/wait.h>
+#include <time.h>
+#include <unistd.h>
+
+#include "image/compare.h"
+#include "image/image_io.h"
+#include "povray/export.h"
+#include "povray/run.h"
+#include "render/render.h"
+#include "render/tracer.h"
+#include "report/report_internal.h"
+#include "scene/effects.h"
+#include "scene/scene.h"
+#include "util/fileio.h"
+
+/* Default pass criteria (also povray_refs/thresholds.txt's `default` line):
+ * 1/255 is one step of an 8-bit display, so a pixel within it looks the same;
+ * 99.9 % within leaves room for silhouette and shadow-edge pixels only, where
+ * glint's origin offset and POV-Ray's hit-distance cut-offs can put a ray on
+ * either side of an edge; 0.02 (5 display steps) is a visible difference, and
+ * 0.01 % of the pixels over it is a few isolated edge pixels at most. */
+#define REPORT_WITHIN_ERROR (1.0 / 255.0)
+#define REPORT_MIN_WITHIN 99.9
+#define REPORT_OVER_ERROR 0.02
+#define REPORT_MAX_OVER 0.01
+/* Percentages in the thresholds file are decimal fractions that doubles do not
+ * hold exactly (99.9); a measured percentage this close to the limit counts as
+ * on it. 1e-9 percent is far below one pixel of any image glint can allocate. */
+#define REPORT_PERCENT_SLACK 1e-9
+/* Ray-tree nodes per pixel for the deviation footprints: a full binary tree of
+ * depth 12 (reflection + refraction at every hit); deeper trees are cut, which
+ * only shrinks a footprint. */
+#define REPORT_TREE_NODES 8192
+/* Objects a footprint can tell apart (bits of a 64-bit mask per pixel). */
+#define REPORT_FOOTPRINT_OBJECTS 64
+
+static double now_seconds(void)
+{
+    struct timespec ts;
+    clock_gettime(CLOCK_MONOTONIC, &ts);
+    return (double)ts.tv_sec + (double)ts.tv_nsec * 1e-9;
+}
+
+void glint_report_thresholds_default(struct glint_report_thresholds *t)
+{
+    memset(t, 0, sizeof *t);
+    t->within_error = REPORT_WITHIN_ERROR;
+    t->min_within = REPORT_MIN_WITHIN;
+    t->over_error = REPORT_OVER_ERROR;
+    t->max_over = REPORT_MAX_OVER;
+    snprintf(t->source, sizeof t->source, "built-in default");
+}
+
+glint_status glint_report_thresholds_load(const char *path, const char *name,
+                                          struct glint_report_thresholds *t, int *found,
+                                          struct glint_error *err)
+{
+    char *text = NULL, *line, *next;
+    size_t len = 0;
+    int lineno = 0, have_default = 0, have_scene = 0;
+    struct glint_report_thresholds def, mine;
+    struct stat stt;
+
+    glint_report_thresholds_default(t);
+    def = mine = *t;
+    if (found) *found = 0;
+    if (path == NULL || stat(path, &stt) != 0) return GLINT_OK;
+    if (glint_fileio_read_all(path, &text, &len, err) != GLINT_OK) return err->status;
+    for (line = text; line != NULL; line = next) {
+        char *hash, key[128], extra[8];
+        const char *reason = "";
+        double within, over;
+        int n;
+        next = strchr(line, '\n');
+        if (next != NULL) *next++ = '\0';
+        lineno++;
+        hash = strchr(line, '#');
+        if (hash) {
+            *hash = '\0';
+            reason = hash + 1;
+            while (*reason == ' ') reason++;
+        }
+        n = sscanf(line, "%127s %lf %lf %7s", key, &within, &over, extra);
+        if (n <= 0) continue; /* blank or comment-only */
+        if (n != 3 || !(within >= 0.0 && within <= 100.0) || !(over >= 0.0 && over <= 100.0)) {
+            free(text);
+            return glint_error_set(err, GLINT_EINVALID,
+                                   "%s:%d: expected 'SCENE MIN_WITHIN MAX_OVER # reason' with "
+                                   "two percentages in [0, 100].",
+                                   path, lineno);
+        }
+        if (strcmp(key, "default") == 0) {
+            def.min_within = within;
+            def.max_over = over;
+            snprintf(def.source, sizeof def.source, "%s: default", path);
+            snprintf(def.reason, sizeof def.reason, "%s", reason);
+            have_default = 1;
+        } else if (strcmp(key, name) == 0) {
+            mine.min_within = within;
+            mine.max_over = over;
+            snprintf(mine.source, sizeof mine.source, "%s: %s", path, name);
+            snprintf(mine.reason, sizeof mine.reason, "%s", reason);
+            have_scene = 1;
+        }
+    }
+    free(text);
+    if (have_scene)
+        *t = mine;
+    else if (have_default)
+        *t = def;
+    if (found) *found = have_scene || have_default;
+    return GLINT_OK;
+}
+
+void glint_report_options_init(struct glint_report_options *opt)
+{
+    memset(opt, 0, sizeof *opt);
+    opt->scenes_dir = "scenes";
+}
+
+int glint_report_exit_code(const struct glint_report_outcome *o)
+{
+    if (o->worst_error != GLINT_OK) return (int)o->worst_error;
+    if (o->scenes_failed > 0 || o->suites_failed > 0) return 1;
+    return 0;
+}
+
+glint_status glint_report_mkdirs(const char *path, struct glint_error *err)
+{
+    char buf[GLINT_REPORT_PATH_MAX + 64];
+    size_t i, n;
+    int w = snprintf(buf, sizeof buf, "%s", path);
+    if (w < 0 || (size_t)w >= sizeof buf)
+        return glint_error_set(err, GLINT_EIO, "%s: the path is too long.", path);
+    n = strlen(buf);
+    for (i = 1; i <= n; i++) {
+        if (buf[i] == '/' || buf[i] == '\0') {
+            char c = buf[i];
+            struct stat st;
+            buf[i] = '\0';
+            if (mkdir(buf, 0755) != 0 && errno != EEXIST)
+                return glint_error_set(err, GLINT_EIO, "%s: cannot create the directory (%s).",
+                                       buf, strerror(errno));
+            if (stat(buf, &st) != 0 || !S_ISDIR(st.st_mode))
+                return glint_error_set(err, GLINT_EIO, "%s: exists and is not a directory.",
+                                       buf);
+            buf[i] = c;
+        }
+    }
+    return GLINT_OK;
+}
+
+static int is_dir(const char *path)
+{
+    struct stat st;
+    return stat(path, &st) == 0 && S_ISDIR(st.st_mode);
+}
+
+static glint_status copy_file(const char *from, const char *to, struct glint_error *err)
+{
+    char *data = NULL;
+    size_t len = 0;
+    glint_status st = glint_fileio_read_all(from, &data, &len, err);
+    if (st == GLINT_OK) st = glint_fileio_write_atomic(to, data, len, err);
+    free(data);
+    return st;
+}
+
+/* ---- the committed reference's statistics (povray_refs/manifest.json) ---- */
+
+/* The value after "key": in [from, to), as a number; 0 if absent. */
+static double json_number_in(const char *from, const char *to, const char *key)
+{
+    char pat[64];
+    const char *p;
+    snprintf(pat, sizeof pat, "\"%s\":", key);
+    p = strstr(from, pat);
+    if (p == NULL || (to != NULL && p >= to)) return 0.0;
+    return strtod(p + strlen(pat), NULL);
+}
+
+/* Fills the statistics of scene `name` from the manifest the reference
+ * generator wrote next to the renders; 0 if the entry was found. */
+static int manifest_stats(const char *refs_dir, const char *name, struct glint_povray_stats *ps,
+                          char *version, size_t version_size)
+{
+    char path[GLINT_REPORT_PATH_MAX + 96], pat[GLINT_REPORT_NAME_MAX + 16];
+    char *text = NULL;
+    size_t len = 0;
+    const char *p, *end, *v;
+    struct glint_error err;
+    snprintf(path, sizeof path, "%s/manifest.json", refs_dir);
+    if (glint_fileio_read_all(path, &text, &len, &err) != GLINT_OK) return -1;
+    snprintf(pat, sizeof pat, "/%s.pov\"", name);
+    p = strstr(text, pat);
+    if (p == NULL) {
+        free(text);
+        return -1;
+    }
+    end = strstr(p, "\"scene\":");
+    ps->parse_seconds = json_number_in(p, end, "parse_seconds");
+    ps->trace_seconds = json_number_in(p, end, "render_seconds");
+    ps->wall_seconds = json_number_in(p, end, "wall_seconds");
+    ps->pixels = (uint64_t)json_number_in(p, end, "pixels");
+    ps->rays = (uint64_t)json_number_in(p, end, "rays");
+    ps->saved = (uint64_t)json_number_in(p, end, "saved");
+    ps->max_level = (int)json_number_in(p, end, "max_level");
+    ps->max_level_limit = (int)json_number_in(p, end, "max_level_limit");
+    ps->shadow_tests = (uint64_t)json_number_in(p, end, "shadow_tests");
+    ps->shadow_succeeded = (uint64_t)json_number_in(p, end, "shadow_succeeded");
+    ps->reflected = (uint64_t)json_number_in(p, end, "reflected");
+    ps->refracted = (uint64_t)json_number_in(p, end, "refracted");
+    ps->transmitted = (uint64_t)json_number_in(p, end, "transmitted");
+    v = strstr(p, "\"povray_version\": \"");
+    if (v != NULL && (end == NULL || v < end)) {
+        const char *q;
+        v += strlen("\"povray_version\": \"");
+        q = strchr(v, '"');
+        if (q) snprintf(version, version_size, "%.*s", (int)(q - v), v);
+    }
+    free(text);
+    return 0;
+}
+
+/* ---- one scene ---- */
+
+/* Pixel error: the largest channel difference (as the thresholds define it). */
+static float *pixel_errors(const struct glint_image *a, const struct glint_image *b)
+{
+    size_t n = (size_t)a->width * (size_t)a->height, i;
+    float *e = malloc(n * sizeof *e);
+    if (e == NULL) return NULL;
+    for (i = 0; i < n; i++) {
+        float m = 0.0f;
+        int c;
+        for (c = 0; c < 3; c++) {
+            float d = fabsf(a->rgb[3 * i + (size_t)c] - b->rgb[3 * i + (size_t)c]);
+            if (!(d <= m)) m = d; /* a NaN difference wins, as it fails the scene */
+        }
+        e[i] = m;
+    }
+    return e;
+}
+
+/* For every pixel, the set of objects its ray tree (pixel centre) reaches. */
+static uint64_t *footprints(const struct glint_scene *scene,
+                            const struct glint_render_settings *settings, unsigned effects,
+                            int threads, struct glint_error *err)
+{
+    struct glint_tracer tr;
+    const int w = settings->width, h = settings->height;
+    uint64_t *mask;
+    int failed = 0;
+    if (glint_tracer_init(&tr, scene, settings, effects, err) != GLINT_OK) return NULL;
+    mask = calloc((size_t)w * (size_t)h, sizeof *mask);
+    if (mask == NULL) {
+        glint_error_set(err, GLINT_EIO, "Out of memory for the deviation footprints.");
+        return NULL;
+    }
+    if (threads <= 0) threads = omp_get_num_procs();
+#pragma omp parallel num_threads(threads)
+    {
+        struct glint_raytree tree;
+        struct glint_trace_ctx ctx;
+        int j;
+        memset(&ctx, 0, sizeof ctx);
+        tree.capacity = REPORT_TREE_NODES;
+        tree.nodes = malloc((size_t)tree.capacity * sizeof *tree.nodes);
+        if (tree.nodes == NULL) {
+#pragma omp atomic write
+            failed = 1;
+        } else {
+            ctx.tree = &tree;
+#pragma omp for schedule(dynamic, 1)
+            for (j = 0; j < h; j++) {
+                int i, k;
+                for (i = 0; i < w; i++) {
+                    uint64_t m = 0;
+                    tree.count = 0;
+                    tree.truncated = 0;
+                    (void)glint_tracer_pixel_sample(&tr, &ctx, i, j, 0.5, 0.5);
+                    for (k = 0; k < tree.count; k++) {
+                        int o = tree.nodes[k].object;
+                        if (tree.nodes[k].hit && o >= 0 && o < REPORT_FOOTPRINT_OBJECTS)
+                            m |= (uint64_t)1 << o;
+                    }
+                    mask[(size_t)j * (size_t)w + (size_t)i] = m;
+                }
+            }
+            free(tree.nodes);
+        }
+    }
+    if (failed) {
+        free(mask);
+        glint_error_set(err, GLINT_EIO, "Out of memory for the ray trees of the footprints.");
+        return NULL;
+    }
+    return mask;
+}
+
+static void measure_deviations(struct glint_report_scene *s, const struct glint_scene *scene,
+                               const struct glint_render_settings *settings, const float *e,
+                               int threads)
+{
+    uint64_t *mask = NULL;
+    size_t n = (size_t)settings->width * (size_t)settings->height, p;
+    int k, need_mask = 0;
+    struct glint_error err;
+    for (k = 0; k < s->dev_count; k++)
+        if (s->devs[k].dev.object >= 0) need_mask = 1;
+    if (need_mask) mask = footprints(scene, settings, s->effects, threads, &err);
+    for (k = 0; k < s->dev_count; k++) {
+        struct glint_report_deviation *d = &s->devs[k];
+        int o = d->dev.object;
+        long long count = 0, over = 0;
+        double sum = 0.0, mx = 0.0;
+        if (o >= REPORT_FOOTPRINT_OBJECTS || (o >= 0 && mask == NULL)) {
+            d->pixels = -1; /* not measured */
+            continue;
+        }
+        for (p = 0; p < n; p++) {
+            double v;
+            if (o >= 0 && !(mask[p] & ((uint64_t)1 << o))) continue;
+            v = (double)e[p];
+            count++;
+            sum += v;
+            if (!(v <= mx)) mx = v;
+            if (!(v <= s->thr.within_error)) over++;
+        }
+        d->pixels = count;
+        d->max_error = mx;
+        d->mean_error = count ? sum / (double)count : 0.0;
+        d->over_percent = count ? 100.0 * (double)over / (double)count : 0.0;
+    }
+    free(mask);
+}
+
+/* Runs `glint cost SCENE --out DIR` (its output stays in DIR). */
+static void run_cost(struct glint_report_scene *s, const char *exe, const char *dir)
+{
+    char log[GLINT_REPORT_PATH_MAX + 400];
+    pid_t pid;
+    int status = 0;
+    struct glint_error err;
+    if (exe == NULL) {
+        snprintf(s->cost_note, sizeof s->cost_note, "The glint executable is unknown.");
+        return;
+    }
+    if (glint_report_mkdirs(dir, &err) != GLINT_OK) {
+        snprintf(s->cost_note, sizeof s->cost_note, "%s", err.message);
+        return;
+    }
+    snprintf(log, sizeof log, "%s/cost.log", dir);
+    fflush(NULL);
+    pid = fork();
+    if (pid == 0) {
+        int fd = open(log, O_WRONLY | O_CREAT | O_TRUNC, 0644);
+        int fi = open("/dev/null", O_RDONLY);
+        if (fd >= 0) {
+            dup2(fd, 1);
+            dup2(fd, 2);
+        }
+        if (fi >= 0) dup2(fi, 0);
+        execl(exe, exe, "cost", s->path, "--out", dir, (char *)NULL);
+        _exit(127);
+    }
+    if (pid < 0 || waitpid(pid, &status, 0) < 0) {
+        snprintf(s->cost_note, sizeof s->cost_note, "`glint cost` could not be started.");
+        return;
+    }
+    if (WIFEXITED(status) && WEXITSTATUS(status) == 0)
+        snprintf(s->cost_note, sizeof s->cost_note, "`glint cost` finished.");
+    else
+        snprintf(s->cost_note, sizeof s->cost_note,
+                 "`glint cost` exited with status %d; see cost/cost.log.",
+                 WIFEXITED(status) ? WEXITSTATUS(status) : -1);
+}
+
+/* The POV-Ray image of the scene into pov_png: the committed reference when
+ * asked for and still current, otherwise a fresh render. */
+static glint_status povray_image(struct glint_report *r, struct glint_report_scene *s,
+                                 const char *sdl, size_t len,
+                                 const struct glint_render_settings *settings,
+                                 const char *pov_png, struct glint_error *err)
+{
+    struct glint_povray_run run;
+    struct glint_povray_run_options ro;
+    glint_status st;
+
+    if (r->opt->use_refs) {
+        char ref_pov[GLINT_REPORT_PATH_MAX + 256], ref_png[GLINT_REPORT_PATH_MAX + 256];
+        char *committed = NULL;
+        size_t clen = 0;
+        struct glint_error e2;
+        struct stat stt;
+        snprintf(ref_pov, sizeof ref_pov, "%s/%s.pov", r->refs_dir, s->name);
+        snprintf(ref_png, sizeof ref_png, "%s/%s.png", r->refs_dir, s->name);
+        if (glint_fileio_read_all(ref_pov, &committed, &clen, &e2) != GLINT_OK) {
+            snprintf(s->pov_note, sizeof s->pov_note,
+                     "No committed reference %s; rendered with POV-Ray now.", ref_pov);
+        } else if (clen != len || memcmp(committed, sdl, len) != 0) {
+            snprintf(s->pov_note, sizeof s->pov_note,
+                     "The committed %s differs from what the exporter writes now%s; rendered "
+                     "with POV-Ray now.",
+                     ref_pov,
+                     (r->opt->width > 0) ? " (the report's --width/--height change it)" : "");
+        } else if (stat(ref_png, &stt) != 0) {
+            snprintf(s->pov_note, sizeof s->pov_note,
+                     "The committed render %s is missing; rendered with POV-Ray now.", ref_png);
+        } else {
+            free(committed);
+            st = copy_file(ref_png, pov_png, err);
+            if (st != GLINT_OK) return st;
+            s->pov_from_refs = 1;
+            s->pov.trace_seconds = s->pov.wall_seconds = s->pov.parse_seconds = -1.0;
+            if (manifest_stats(r->refs_dir, s->name, &s->pov, s->pov_version,
+                               sizeof s->pov_version) == 0)
+                snprintf(s->pov_note, sizeof s->pov_note,
+                         "Committed reference %s (its .pov equals the exporter's output); "
+                         "POV-Ray times and ray counts from its manifest.json.",
+                         ref_png);
+            else
+                snprintf(s->pov_note, sizeof s->pov_note,
+                         "Committed reference %s (its .pov equals the exporter's output); "
+                         "manifest.json has no entry for it, so POV-Ray's times are unknown.",
+                         ref_png);
+            return GLINT_OK;
+        }
+        free(committed);
+    } else {
+        snprintf(s->pov_note, sizeof s->pov_note, "Rendered with POV-Ray now.");
+    }
+
+    glint_povray_run_options_init(&ro, settings->width, settings->height);
+    ro.threads = r->opt->threads;
+    st = glint_povray_run_sdl(sdl, len, &ro, &run, err);
+    if (st != GLINT_OK) return st;
+    st = copy_file(run.image_path, pov_png, err);
+    s->pov = run.stats;
+    snprintf(s->pov_version, sizeof s->pov_version, "%s", run.version);
+    glint_povray_run_cleanup(&run);
+    return st;
+}
+
+static void clamp01(struct glint_image *img)
+{
+    size_t n = (size_t)img->width * (size_t)img->height * 3u, i;
+    for (i = 0; i < n; i++) {
+        float v = img->rgb[i];
+        img->rgb[i] = v < 0.0f ? 0.0f : (v > 1.0f ? 1.0f : v);
+    }
+}
+
+static glint_status process_scene(struct glint_report *r, struct glint_report_scene *s,
+                                  const char *out_dir, struct glint_error *err)
+{
+    struct glint_scene *scene = NULL;
+    struct glint_render_options ro;
+    struct glint_image img = {0, 0, NULL}, clamped = {0, 0, NULL}, pov = {0, 0, NULL};
+    struct glint_povray_deviations dev;
+    struct glint_compare_thresholds ct;
+    char dir[GLINT_REPORT_PATH_MAX + 200], path[GLINT_REPORT_PATH_MAX + 300];
+    char pov_png[GLINT_REPORT_PATH_MAX + 300];
+    char *sdl = NULL;
+    size_t sdl_len = 0, npix;
+    float *e = NULL;
+    glint_status st;
+    int k;
+
+    /* load and configure */
+    st = glint_scene_load(s->path, &scene, err);
+    if (st != GLINT_OK) return st;
+    glint_render_options_init(&ro, scene);
+    if (r->opt->width > 0 && r->opt->height > 0) {
+        ro.settings.width = r->opt->width;
+        ro.settings.height = r->opt->height;
+    }
+    ro.threads = r->opt->threads;
+    ro.progress = 0;
+    s->width = ro.settings.width;
+    s->height = ro.settings.height;
+    s->max_depth = ro.settings.max_depth;
+    s->spp = ro.settings.spp;
+    s->effects = glint_effects_analyze(scene, &ro.settings);
+    snprintf(dir, sizeof dir, "%s/scenes/%s", out_dir, s->name);
+    if ((st = glint_report_mkdirs(dir, err)) != GLINT_OK) goto done;
+    snprintf(path, sizeof path, "%s/scene.yaml", dir);
+    if ((st = copy_file(s->path, path, err)) != GLINT_OK) goto done;
+
+    /* glint: EXR (linear), PNG (display) and the linear 16-bit PNG */
+    if ((st = glint_render(scene, &ro, &img, &s->glint, err)) != GLINT_OK) goto done;
+    {
+        struct glint_image_attr attrs[2] = {{"glint:scene", s->path},
+                                            {"glint:version", GLINT_VERSION}};
+        snprintf(path, sizeof path, "%s/glint.exr", dir);
+        if ((st = glint_image_write(path, &img, attrs, 2, err)) != GLINT_OK) goto done;
+    }
+    snprintf(path, sizeof path, "%s/glint.png", dir);
+    if ((st = glint_image_write(path, &img, NULL, 0, err)) != GLINT_OK) goto done;
+    snprintf(path, sizeof path, "%s/glint-linear16.png", dir);
+    if ((st = glint_image_write_linear16(path, &img, err)) != GLINT_OK) goto done;
+
+    /* POV-Ray: export, then render or take the committed reference */
+    st = glint_povray_export_string(scene, &ro.settings, &sdl, &sdl_len, &dev, err);
+    if (st != GLINT_OK) goto done;
+    s->dev_count = dev.count;
+    s->dev_dropped = dev.dropped;
+    s->dev_approx = glint_povray_deviations_approx_count(&dev);
+    for (k = 0; k < dev.count; k++) s->devs[k].dev = dev.items[k];
+    snprintf(path, sizeof path, "%s/scene.pov", dir);
+    if ((st = glint_fileio_write_atomic(path, sdl, sdl_len, err)) != GLINT_OK) goto done;
+    snprintf(pov_png, sizeof pov_png, "%s/povray-linear16.png", dir);
+    if ((st = povray_image(r, s, sdl, sdl_len, &ro.settings, pov_png, err)) != GLINT_OK)
+        goto done;
+    if ((st = glint_image_read(pov_png, &pov, err)) != GLINT_OK) goto done;
+    if (pov.width != img.width || pov.height != img.height) {
+        st = glint_error_set(err, GLINT_EINVALID,
+                             "%s is %d x %d but glint rendered %d x %d.", pov_png, pov.width,
+                             pov.height, img.width, img.height);
+        goto done;
+    }
+    /* POV-Ray's linear values through the same display transform as glint.png */
+    snprintf(path, sizeof path, "%s/povray.png", dir);
+    if ((st = glint_image_write(path, &pov, NULL, 0, err)) != GLINT_OK) goto done;
+
+    /* compare: glint clamped to [0, 1] as POV-Ray's 16-bit PNG is */
+    if ((st = glint_image_create(&clamped, img.width, img.height, err)) != GLINT_OK) goto done;
+    npix = (size_t)img.width * (size_t)img.height;
+    memcpy(clamped.rgb, img.rgb, npix * 3u * sizeof *img.rgb);
+    clamp01(&clamped);
+    st = glint_report_thresholds_load(r->thresholds, s->name, &s->thr, NULL, err);
+    if (st != GLINT_OK) goto done;
+    ct.warnthresh = ct.failthresh = s->thr.within_error;
+    ct.failpercent = 100.0 - s->thr.min_within;
+    ct.hardfail = INFINITY;
+    if ((st = glint_compare_images(&clamped, &pov, &ct, &s->within, err)) != GLINT_OK) goto done;
+    ct.warnthresh = ct.failthresh = s->thr.over_error;
+    ct.failpercent = s->thr.max_over;
+    if ((st = glint_compare_images(&clamped, &pov, &ct, &s->over, err)) != GLINT_OK) goto done;
+    s->within_percent = 100.0 * (double)((long long)npix - s->within.nfail) / (double)npix;
+    s->over_percent = 100.0 * (double)s->over.nfail / (double)npix;
+    s->pass = s->within_percent >= s->thr.min_within - REPORT_PERCENT_SLACK &&
+              s->over_percent <= s->thr.max_over + REPORT_PERCENT_SLACK &&
+              isfinite(s->within.max_error);
+
+    /* heat maps: one on the fixed scale of the over threshold (comparable between
+     * scenes: saturated = visibly different), one scaled to this scene's max */
+    snprintf(path, sizeof path, "%s/heatmap.png", dir);
+    if ((st = glint_compare_heatmap(&clamped, &pov, s->thr.over_error, path, err)) != GLINT_OK)
+        goto done;
+    snprintf(path, sizeof path, "%s/heatmap-auto.png", dir);
+    {
+        double scale = s->within.max_error;
+        if (!(scale > 0.0) || !isfinite(scale)) scale = s->thr.within_error;
+        if ((st = glint_compare_heatmap(&clamped, &pov, scale, path, err)) != GLINT_OK)
+            goto done;
+    }
+
+    /* the size of each named deviation, on the pixels it can affect */
+    e = pixel_errors(&clamped, &pov);
+    if (e != NULL) measure_deviations(s, scene, &ro.settings, e, r->opt->threads);
+
+    if (r->opt->cost) {
+        snprintf(path, sizeof path, "%s/cost", dir);
+        run_cost(s, r->opt->glint_exe, path);
+    }
+    s->done = 1;
+    st = GLINT_OK;
+done:
+    free(e);
+    free(sdl);
+    glint_image_destroy(&img);
+    glint_image_destroy(&clamped);
+    free(pov.rgb);
+    glint_scene_destroy(scene);
+    return st;
+}
+
+/* ---- the whole report ---- */
+
+static void resolve_dirs(struct glint_report *r, const struct glint_report_options *opt)
+{
+    const char *root = getenv("GLINT_SOURCE_ROOT");
+    char parent[GLINT_REPORT_PATH_MAX];
+    char *slash;
+    if (root == NULL || root[0] == '\0') root = GLINT_SOURCE_ROOT;
+    /* scenes: as given; the default "scenes" falls back to the source tree's */
+    if (opt->scenes_dir != NULL && (is_dir(opt->scenes_dir) || strcmp(opt->scenes_dir, "scenes")))
+        snprintf(r->scenes_dir, sizeof r->scenes_dir, "%s", opt->scenes_dir);
+    else
+        snprintf(r->scenes_dir, sizeof r->scenes_dir, "%s/scenes", root);
+    /* references: as given, else povray_refs/ beside the scenes, else the source tree's */
+    snprintf(parent, sizeof parent, "%s", r->scenes_dir);
+    while (strlen(parent) > 1 && parent[strlen(parent) - 1] == '/') parent[strlen(parent) - 1] = '\0';
+    slash = strrchr(parent, '/');
+    if (slash == NULL)
+        snprintf(parent, sizeof parent, ".");
+    else if (slash == parent)
+        parent[1] = '\0';
+    else
+        *slash = '\0';
+    if (opt->refs_dir != NULL) {
+        snprintf(r->refs_dir, sizeof r->refs_dir, "%s", opt->refs_dir);
+    } else {
+        char beside[GLINT_REPORT_PATH_MAX + 16];
+        snprintf(beside, sizeof beside, "%s/povray_refs", parent);
+        if (is_dir(beside))
+            snprintf(r->refs_dir, sizeof r->refs_dir, "%s", beside);
+        else
+            snprintf(r->refs_dir, sizeof r->refs_dir, "%s/povray_refs", root);
+    }
+    if (opt->thresholds != NULL)
+        snprintf(r->thresholds, sizeof r->thresholds, "%s", opt->thresholds);
+    else
+        snprintf(r->thresholds, sizeof r->thresholds, "%s/thresholds.txt", r->refs_dir);
+}
+
+static glint_status list_scenes(struct glint_report *r, struct glint_error *err)
+{
+    char pattern[GLINT_REPORT_PATH_MAX + 16];
+    glob_t g;
+    size_t i;
+    int rc;
+    snprintf(pattern, sizeof pattern, "%s/*.yaml", r->scenes_dir);
+    rc = glob(pattern, 0, NULL, &g);
+    if (rc == GLOB_NOMATCH || (rc == 0 && g.gl_pathc == 0)) {
+        if (rc == 0) globfree(&g);
+        return glint_error_set(err, is_dir(r->scenes_dir) ? GLINT_EINVALID : GLINT_EIO,
+                               "%s: no scene files (*.yaml) found%s.", r->scenes_dir,
+                               is_dir(r->scenes_dir) ? "" : " (not a directory)");
+    }
+    if (rc != 0) return glint_error_set(err, GLINT_EIO, "%s: cannot list the scenes.", r->scenes_dir);
+    r->scenes = calloc(g.gl_pathc, sizeof *r->scenes);
+    if (r->scenes == NULL) {
+        globfree(&g);
+        return glint_error_set(err, GLINT_EIO, "Out of memory for %zu scenes.", g.gl_pathc);
+    }
+    for (i = 0; i < g.gl_pathc; i++) {
+        struct glint_report_scene *s = &r->scenes[r->nscenes];
+        const char *base = strrchr(g.gl_pathv[i], '/');
+        size_t n;
+        base = base ? base + 1 : g.gl_pathv[i];
+        n = strlen(base) - strlen(".yaml");
+        if (n == 0 || n >= sizeof s->name) continue;
+        snprintf(s->name, sizeof s->name, "%.*s", (int)n, base);
+        snprintf(s->path, sizeof s->path, "%s", g.gl_pathv[i]);
+        r->nscenes++;
+    }
+    globfree(&g);
+    return GLINT_OK;
+}
+
+static glint_status worse(glint_status a, glint_status b)
+{
+    /* I/O problems outrank invalid input: both make the exit code, the larger wins */
+    return (int)b > (int)a ? b : a;
+}
+
+glint_status glint_report_run(const struct glint_report_options *opt,
+                              struct glint_report_outcome *outcome, struct glint_error *err)
+{
+    struct glint_report r;
+    glint_status st;
+    char path[GLINT_REPORT_PATH_MAX + 32];
+    double t0 = now_seconds();
+    int i;
+    time_t now = time(NULL);
+    struct tm tmv;
+
+    memset(outcome, 0, sizeof *outcome);
+    memset(&r, 0, sizeof r);
+    r.opt = opt;
+    if (localtime_r(&now, &tmv) != NULL) strftime(r.started, sizeof r.started, "%Y-%m-%d %H:%M:%S", &tmv);
+    resolve_dirs(&r, opt);
+    if ((st = glint_report_mkdirs(opt->out_dir, err)) != GLINT_OK) return st;
+    snprintf(path, sizeof path, "%s/scenes", opt->out_dir);
+    if ((st = glint_report_mkdirs(path, err)) != GLINT_OK) return st;
+    if ((st = list_scenes(&r, err)) != GLINT_OK) return st;
+
+    /* scenes */
+    for (i = 0; i < r.nscenes; i++) {
+        struct glint_report_scene *s = &r.scenes[i];
+        struct glint_error se;
+        glint_error_clear(&se);
+        if (opt->progress)
+            fprintf(stderr, "glint report: [%d/%d] %s ...\n", i + 1, r.nscenes, s->name);
+        s->status = process_scene(&r, s, opt->out_dir, &se);
+        if (s->status != GLINT_OK) {
+            snprintf(s->error, sizeof s->error, "%s", se.message);
+            outcome->scenes_error++;
+            outcome->worst_error = worse(outcome->worst_error,
+                                         s->status == GLINT_EINVALID ? GLINT_EINVALID : GLINT_EIO);
+            if (opt->progress) fprintf(stderr, "glint report: %s: %s\n", s->name, se.message);
+        } else if (s->pass) {
+            outcome->scenes_passed++;
+        } else {
+            outcome->scenes_failed++;
+        }
+        if (opt->progress && s->done)
+            fprintf(stderr, "glint report: %s: %s (%.3g%% within %.3g, max error %.3g)\n",
+                    s->name, s->pass ? "PASS" : "FAIL", s->within_percent,
+                    s->thr.within_error, s->within.max_error);
+    }
+    outcome->scenes = r.nscenes;
+
+    /* validation suites */
+    if (opt->validation_dir != NULL) {
+        glint_report_run_validation(&r, opt->validation_dir, opt->out_dir);
+        for (i = 0; i < r.nsuites; i++)
+            if (r.suites[i].exit_code != 0 || r.suites[i].failed > 0) outcome->suites_failed++;
+        outcome->suites = r.nsuites;
+    } else {
+        snprintf(r.validation_note, sizeof r.validation_note,
+                 "The validation suites were not run (no build directory given).");
+    }
+
+    /* curves */
+    {
+        struct glint_error ce;
+        glint_error_clear(&ce);
+        if (glint_report_write_curves(&r, opt->out_dir, &ce) != GLINT_OK) {
+            snprintf(r.curves_error, sizeof r.curves_error, "%s", ce.message);
+            outcome->worst_error = worse(outcome->worst_error, GLINT_EIO);
+        }
+    }
+
+    /* documents */
+    r.seconds = now_seconds() - t0;
+    outcome->seconds = r.seconds;
+    st = glint_report_write_json(&r, err);
+    if (st == GLINT_OK) st = glint_report_write_csv(&r, err);
+    if (st == GLINT_OK) st = glint_report_write_html(&r, err);
+    free(r.scenes);
+    free(r.suites);
+    return st;
+}

@@ -1,0 +1,127 @@
+/* glint report internals: the results one run collects (report.c) and hands to
+ * the writers (report_write.c), the validation runner (validation.c) and the
+ * curves (curves.c). Not part of the public interface. */
+#ifndef GLINT_REPORT_INTERNAL_H
+#define GLINT_REPORT_INTERNAL_H
+
+#include <math.h>
+
+#include "image/compare.h"
+#include "povray/export.h"
+#include "povray/run.h"
+#include "render/render.h"
+#include "report/report.h"
+#include "report/textbuf.h"
+
+/* A missing number (JSON null, empty CSV field); NAN itself is a float. */
+#define GLINT_REPORT_NO_NUMBER ((double)NAN)
+
+#define GLINT_REPORT_NAME_MAX 128
+#define GLINT_REPORT_PATH_MAX 1024
+
+/* One exporter deviation with its measured size: the comparison restricted to
+ * the pixels whose ray tree (pixel centre) reaches the object, or to the whole
+ * image for a scene-wide deviation. */
+struct glint_report_deviation {
+    struct glint_povray_deviation dev;
+    long long pixels;       /* pixels in the footprint */
+    double max_error;       /* largest pixel error there */
+    double mean_error;      /* mean pixel error there (max over channels) */
+    double over_percent;    /* percent of the footprint over the within error */
+};
+
+struct glint_report_scene {
+    char name[GLINT_REPORT_NAME_MAX];       /* file name without .yaml */
+    char path[GLINT_REPORT_PATH_MAX];       /* the scene file */
+    int done;                               /* rendered, compared, images written */
+    glint_status status;                    /* GLINT_OK or why not done */
+    char error[GLINT_ERROR_MESSAGE_MAX];
+    int width, height, max_depth, spp;
+    unsigned effects;
+    struct glint_stats glint;
+    /* POV-Ray: its statistics, where the render came from */
+    struct glint_povray_stats pov;
+    char pov_version[128];
+    int pov_from_refs;                      /* 1: the committed render was used */
+    char pov_note[2 * GLINT_REPORT_PATH_MAX + 1024];                     /* why it was (re-)rendered */
+    struct glint_report_thresholds thr;
+    struct glint_compare_result within;     /* compare at thr.within_error */
+    struct glint_compare_result over;       /* compare at thr.over_error */
+    double within_percent, over_percent;
+    int pass;
+    int dev_count, dev_dropped, dev_approx;
+    struct glint_report_deviation devs[GLINT_POVRAY_DEVIATION_MAX];
+    char cost_note[GLINT_ERROR_MESSAGE_MAX];                    /* --cost: what happened */
+    int cost_files;                         /* files found in scenes/NAME/cost */
+};
+
+#define GLINT_REPORT_CHECKS_MAX 64
+
+/* One line of a validation suite's table. */
+struct glint_report_check {
+    char name[128];
+    int ok;
+    double worst, tolerance;
+    char unit[64];
+    long long samples;
+    char where[192];
+};
+
+struct glint_report_suite {
+    char name[GLINT_REPORT_NAME_MAX];  /* "snell" (from validation_snell) */
+    int exit_code;                     /* the suite's exit status; -1 if it could not run */
+    double seconds;
+    int checks, failed;
+    struct glint_report_check check[GLINT_REPORT_CHECKS_MAX];
+    char summary[1024];                /* its last line ("snell: 0 of 6 checks failed") */
+    char csv[8][GLINT_REPORT_NAME_MAX]; /* CSVs it wrote into OUT/validation */
+    int ncsv;
+};
+
+#define GLINT_REPORT_CURVES_MAX 8
+
+struct glint_report_curve {
+    char id[64];      /* file stem: "fresnel-air-glass" */
+    char title[160];
+    char note[256];   /* one sentence: what is plotted */
+};
+
+struct glint_report {
+    const struct glint_report_options *opt;
+    char scenes_dir[GLINT_REPORT_PATH_MAX];
+    char refs_dir[GLINT_REPORT_PATH_MAX + 64];
+    char thresholds[GLINT_REPORT_PATH_MAX + 96];
+    int nscenes;
+    struct glint_report_scene *scenes; /* malloc'd, nscenes entries */
+    int nsuites;
+    struct glint_report_suite *suites; /* malloc'd */
+    char validation_note[GLINT_ERROR_MESSAGE_MAX + GLINT_REPORT_PATH_MAX];
+    int ncurves;
+    struct glint_report_curve curves[GLINT_REPORT_CURVES_MAX];
+    char curves_error[GLINT_ERROR_MESSAGE_MAX];
+    double seconds;
+    char started[64]; /* local time the report started, for the page header */
+};
+
+/* report_write.c: the three documents. */
+glint_status glint_report_write_html(const struct glint_report *r, struct glint_error *err);
+glint_status glint_report_write_json(const struct glint_report *r, struct glint_error *err);
+glint_status glint_report_write_csv(const struct glint_report *r, struct glint_error *err);
+
+/* validation.c: runs every validation_* executable of dir with its output in
+ * out_dir/validation; fills r->suites. Never fails the report: a suite that
+ * cannot run is recorded with exit_code -1. */
+void glint_report_run_validation(struct glint_report *r, const char *dir, const char *out_dir);
+
+/* Parses a suite's printed table into s->check (exposed for the tests). */
+void glint_report_parse_suite_table(const char *text, struct glint_report_suite *s);
+
+/* curves.c: writes OUT/curves/ID.csv and ID.svg for the Fresnel, Snell and Beer
+ * curves, computed by the same optics functions as the renderer. */
+glint_status glint_report_write_curves(struct glint_report *r, const char *out_dir,
+                                       struct glint_error *err);
+
+/* report.c: mkdir -p (GLINT_EIO on failure). */
+glint_status glint_report_mkdirs(const char *path, struct glint_error *err);
+
+#endif

@@ -1,0 +1,885 @@
+/* glint report: the documents. index.html is one self-contained page (inline
+ * CSS and a small inline script that checks every image loaded and every table
+ * has rows, and says so in <div id="selfcheck">); summary.json and summary.csv
+ * hold the same numbers for scripts. All links are relative to OUT/. */
+#define _POSIX_C_SOURCE 200809L
+#include <glob.h>
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "report/report_internal.h"
+#include "scene/effects.h"
+#include "util/fileio.h"
+
+/* ---- small helpers ---- */
+
+/* A relative URL path segment: unreserved characters kept, the rest %XX. */
+static void url_segment(struct glint_textbuf *b, const char *s)
+{
+    const unsigned char *p;
+    for (p = (const unsigned char *)s; *p; p++) {
+        if ((*p >= 'A' && *p <= 'Z') || (*p >= 'a' && *p <= 'z') || (*p >= '0' && *p <= '9') ||
+            *p == '-' || *p == '_' || *p == '.' || *p == '~')
+            glint_textbuf_append(b, (const char *)p, 1);
+        else
+            glint_textbuf_printf(b, "%%%02X", *p);
+    }
+}
+
+/* href/src value "scenes/NAME/FILE" (already HTML-safe: only unreserved and %XX). */
+static void scene_url(struct glint_textbuf *b, const char *name, const char *file)
+{
+    glint_textbuf_puts(b, "scenes/");
+    url_segment(b, name);
+    glint_textbuf_puts(b, "/");
+    url_segment(b, file);
+}
+
+static const char *severity_name(enum glint_povray_severity s)
+{
+    return s == GLINT_POVRAY_APPROX ? "approx" : "note";
+}
+
+static unsigned long long glint_rays(const struct glint_stats *st)
+{
+    /* the rays POV-Ray's "Rays:" counts: camera, reflected and refracted */
+    return (unsigned long long)(st->primary + st->reflected + st->refracted);
+}
+
+static void effects_list(struct glint_textbuf *b, unsigned effects, const char *sep)
+{
+    int k, first = 1;
+    for (k = 0; k < GLINT_EFFECT_COUNT; k++) {
+        const char *n;
+        if (!(effects & (1u << k)) || (n = glint_effect_name(1u << k)) == NULL) continue;
+        glint_textbuf_printf(b, "%s%s", first ? "" : sep, n);
+        first = 0;
+    }
+}
+
+static int all_passed(const struct glint_report *r)
+{
+    int i;
+    for (i = 0; i < r->nscenes; i++)
+        if (!r->scenes[i].done || !r->scenes[i].pass) return 0;
+    for (i = 0; i < r->nsuites; i++)
+        if (r->suites[i].exit_code != 0 || r->suites[i].failed > 0) return 0;
+    return r->curves_error[0] == '\0';
+}
+
+static int suite_passed(const struct glint_report_suite *s)
+{
+    return s->exit_code == 0 && s->failed == 0;
+}
+
+static glint_status write_doc(struct glint_textbuf *b, const struct glint_report *r,
+                              const char *file, struct glint_error *err)
+{
+    char path[GLINT_REPORT_PATH_MAX + 32];
+    glint_status st;
+    snprintf(path, sizeof path, "%s/%s", r->opt->out_dir, file);
+    st = glint_textbuf_write(b, path, err);
+    glint_textbuf_free(b);
+    return st;
+}
+
+/* ---- summary.json ---- */
+
+static void json_key(struct glint_textbuf *b, const char *indent, const char *key)
+{
+    glint_textbuf_printf(b, "%s\"%s\": ", indent, key);
+}
+
+static void json_num_field(struct glint_textbuf *b, const char *indent, const char *key,
+                           double v, int comma)
+{
+    json_key(b, indent, key);
+    glint_textbuf_json_number(b, v);
+    glint_textbuf_puts(b, comma ? ",\n" : "\n");
+}
+
+static void json_str_field(struct glint_textbuf *b, const char *indent, const char *key,
+                           const char *v, int comma)
+{
+    json_key(b, indent, key);
+    glint_textbuf_json_string(b, v);
+    glint_textbuf_puts(b, comma ? ",\n" : "\n");
+}
+
+static void json_scene(struct glint_textbuf *b, const struct glint_report_scene *s)
+{
+    const char *in = "      ";
+    int k;
+    glint_textbuf_puts(b, "    {\n");
+    json_str_field(b, in, "scene", s->name, 1);
+    json_str_field(b, in, "file", s->path, 1);
+    json_str_field(b, in, "status", s->done ? "ok" : "error", 1);
+    if (!s->done) json_str_field(b, in, "error", s->error, 1);
+    glint_textbuf_printf(b, "%s\"pass\": %s,\n", in, s->done && s->pass ? "true" : "false");
+    glint_textbuf_printf(b, "%s\"width\": %d,\n%s\"height\": %d,\n%s\"max_depth\": %d,\n", in,
+                         s->width, in, s->height, in, s->max_depth);
+    glint_textbuf_printf(b, "%s\"effects\": [", in);
+    {
+        int kk, first = 1;
+        for (kk = 0; kk < GLINT_EFFECT_COUNT; kk++) {
+            const char *n;
+            if (!(s->effects & (1u << kk)) || (n = glint_effect_name(1u << kk)) == NULL) continue;
+            glint_textbuf_puts(b, first ? "" : ", ");
+            glint_textbuf_json_string(b, n);
+            first = 0;
+        }
+    }
+    glint_textbuf_puts(b, "],\n");
+    json_num_field(b, in, "mean_error", s->done ? s->within.mean_error : GLINT_REPORT_NO_NUMBER, 1);
+    json_num_field(b, in, "rms_error", s->done ? s->within.rms_error : GLINT_REPORT_NO_NUMBER, 1);
+    json_num_field(b, in, "psnr_db", s->done ? s->within.psnr_db : GLINT_REPORT_NO_NUMBER, 1);
+    json_num_field(b, in, "max_error", s->done ? s->within.max_error : GLINT_REPORT_NO_NUMBER, 1);
+    if (s->done)
+        glint_textbuf_printf(b, "%s\"max_error_at\": {\"x\": %d, \"y\": %d, \"channel\": \"%c\"},\n",
+                             in, s->within.max_x, s->within.max_y,
+                             (s->within.max_c >= 0 && s->within.max_c < 3) ? "RGB"[s->within.max_c]
+                                                                           : '?');
+    /* fail_percent: pixels over the within error (idiff's "over failthresh") */
+    json_num_field(b, in, "fail_percent", s->done ? 100.0 - s->within_percent : GLINT_REPORT_NO_NUMBER, 1);
+    json_num_field(b, in, "within_percent", s->done ? s->within_percent : GLINT_REPORT_NO_NUMBER, 1);
+    json_num_field(b, in, "over_percent", s->done ? s->over_percent : GLINT_REPORT_NO_NUMBER, 1);
+    glint_textbuf_printf(b, "%s\"thresholds\": {\"within_error\": ", in);
+    glint_textbuf_json_number(b, s->thr.within_error);
+    glint_textbuf_puts(b, ", \"min_within_percent\": ");
+    glint_textbuf_json_number(b, s->thr.min_within);
+    glint_textbuf_puts(b, ", \"over_error\": ");
+    glint_textbuf_json_number(b, s->thr.over_error);
+    glint_textbuf_puts(b, ", \"max_over_percent\": ");
+    glint_textbuf_json_number(b, s->thr.max_over);
+    glint_textbuf_puts(b, ", \"source\": ");
+    glint_textbuf_json_string(b, s->thr.source);
+    glint_textbuf_puts(b, ", \"reason\": ");
+    glint_textbuf_json_string(b, s->thr.reason);
+    glint_textbuf_puts(b, "},\n");
+    json_num_field(b, in, "glint_seconds", s->done ? s->glint.seconds : GLINT_REPORT_NO_NUMBER, 1);
+    json_num_field(b, in, "povray_seconds",
+                   s->done && s->pov.trace_seconds >= 0 ? s->pov.trace_seconds : GLINT_REPORT_NO_NUMBER, 1);
+    json_num_field(b, in, "povray_wall_seconds",
+                   s->done && s->pov.wall_seconds >= 0 ? s->pov.wall_seconds : GLINT_REPORT_NO_NUMBER, 1);
+    json_str_field(b, in, "povray_source", s->pov_from_refs ? "committed" : "rendered", 1);
+    json_str_field(b, in, "povray_note", s->pov_note, 1);
+    json_str_field(b, in, "povray_version", s->pov_version, 1);
+    glint_textbuf_printf(b,
+                         "%s\"glint_rays\": {\"rays\": %llu, \"primary\": %llu, \"reflected\": %llu, "
+                         "\"refracted\": %llu, \"shadow\": %llu, \"tir\": %llu, \"saved\": %llu, "
+                         "\"max_depth_reached\": %d},\n",
+                         in, glint_rays(&s->glint), (unsigned long long)s->glint.primary,
+                         (unsigned long long)s->glint.reflected,
+                         (unsigned long long)s->glint.refracted,
+                         (unsigned long long)s->glint.shadow, (unsigned long long)s->glint.tir,
+                         (unsigned long long)s->glint.saved, s->glint.max_depth_reached);
+    glint_textbuf_printf(b,
+                         "%s\"povray_rays\": {\"rays\": %llu, \"reflected\": %llu, \"refracted\": "
+                         "%llu, \"shadow_tests\": %llu, \"saved\": %llu, \"max_level\": %d, "
+                         "\"max_level_limit\": %d},\n",
+                         in, (unsigned long long)s->pov.rays,
+                         (unsigned long long)s->pov.reflected,
+                         (unsigned long long)s->pov.refracted,
+                         (unsigned long long)s->pov.shadow_tests,
+                         (unsigned long long)s->pov.saved, s->pov.max_level,
+                         s->pov.max_level_limit);
+    glint_textbuf_printf(b, "%s\"deviations\": [", in);
+    for (k = 0; k < s->dev_count; k++) {
+        const struct glint_report_deviation *d = &s->devs[k];
+        glint_textbuf_printf(b, "%s\n%s  {\"id\": ", k ? "," : "", in);
+        glint_textbuf_json_string(b, d->dev.id);
+        glint_textbuf_printf(b, ", \"severity\": \"%s\", \"object\": %d, \"text\": ",
+                             severity_name(d->dev.severity), d->dev.object);
+        glint_textbuf_json_string(b, d->dev.text);
+        glint_textbuf_printf(b, ", \"footprint_pixels\": %lld, \"max_error\": ", d->pixels);
+        glint_textbuf_json_number(b, d->pixels >= 0 ? d->max_error : GLINT_REPORT_NO_NUMBER);
+        glint_textbuf_puts(b, ", \"mean_error\": ");
+        glint_textbuf_json_number(b, d->pixels >= 0 ? d->mean_error : GLINT_REPORT_NO_NUMBER);
+        glint_textbuf_puts(b, ", \"over_within_percent\": ");
+        glint_textbuf_json_number(b, d->pixels >= 0 ? d->over_percent : GLINT_REPORT_NO_NUMBER);
+        glint_textbuf_puts(b, "}");
+    }
+    glint_textbuf_printf(b, "%s],\n", s->dev_count ? "\n      " : "");
+    glint_textbuf_printf(b, "%s\"deviations_dropped\": %d,\n", in, s->dev_dropped);
+    glint_textbuf_printf(b, "%s\"images\": {\"glint_png\": \"", in);
+    scene_url(b, s->name, "glint.png");
+    glint_textbuf_puts(b, "\", \"glint_exr\": \"");
+    scene_url(b, s->name, "glint.exr");
+    glint_textbuf_puts(b, "\", \"povray_png\": \"");
+    scene_url(b, s->name, "povray.png");
+    glint_textbuf_puts(b, "\", \"povray_linear16\": \"");
+    scene_url(b, s->name, "povray-linear16.png");
+    glint_textbuf_puts(b, "\", \"heatmap\": \"");
+    scene_url(b, s->name, "heatmap.png");
+    glint_textbuf_puts(b, "\"}\n    }");
+}
+
+glint_status glint_report_write_json(const struct glint_report *r, struct glint_error *err)
+{
+    struct glint_textbuf b;
+    int i, k;
+    glint_textbuf_init(&b);
+    glint_textbuf_puts(&b, "{\n");
+    json_str_field(&b, "  ", "generator", "glint report", 1);
+    json_str_field(&b, "  ", "glint_version", GLINT_VERSION, 1);
+    json_str_field(&b, "  ", "started", r->started, 1);
+    json_num_field(&b, "  ", "seconds", r->seconds, 1);
+    json_str_field(&b, "  ", "scenes_dir", r->scenes_dir, 1);
+    json_str_field(&b, "  ", "refs_dir", r->refs_dir, 1);
+    json_str_field(&b, "  ", "thresholds_file", r->thresholds, 1);
+    glint_textbuf_printf(&b, "  \"use_refs\": %s,\n", r->opt->use_refs ? "true" : "false");
+    glint_textbuf_printf(&b, "  \"all_passed\": %s,\n", all_passed(r) ? "true" : "false");
+    glint_textbuf_puts(&b, "  \"scenes\": [\n");
+    for (i = 0; i < r->nscenes; i++) {
+        json_scene(&b, &r->scenes[i]);
+        glint_textbuf_puts(&b, i + 1 < r->nscenes ? ",\n" : "\n");
+    }
+    glint_textbuf_puts(&b, "  ],\n  \"validation\": {\n");
+    json_str_field(&b, "    ", "note", r->validation_note, 1);
+    glint_textbuf_puts(&b, "    \"suites\": [");
+    for (i = 0; i < r->nsuites; i++) {
+        const struct glint_report_suite *s = &r->suites[i];
+        glint_textbuf_printf(&b, "%s\n      {\"suite\": ", i ? "," : "");
+        glint_textbuf_json_string(&b, s->name);
+        glint_textbuf_printf(&b, ", \"passed\": %s, \"exit_code\": %d, \"seconds\": ",
+                             suite_passed(s) ? "true" : "false", s->exit_code);
+        glint_textbuf_json_number(&b, s->seconds);
+        glint_textbuf_printf(&b, ", \"checks\": %d, \"failed\": %d, \"summary\": ", s->checks,
+                             s->failed);
+        glint_textbuf_json_string(&b, s->summary);
+        glint_textbuf_puts(&b, ", \"table\": \"validation/");
+        url_segment(&b, s->name);
+        glint_textbuf_puts(&b, ".txt\", \"results\": [");
+        for (k = 0; k < s->checks; k++) {
+            const struct glint_report_check *c = &s->check[k];
+            glint_textbuf_printf(&b, "%s\n        {\"check\": ", k ? "," : "");
+            glint_textbuf_json_string(&b, c->name);
+            glint_textbuf_printf(&b, ", \"ok\": %s, \"worst\": ", c->ok ? "true" : "false");
+            glint_textbuf_json_number(&b, c->worst);
+            glint_textbuf_puts(&b, ", \"tolerance\": ");
+            glint_textbuf_json_number(&b, c->tolerance);
+            glint_textbuf_puts(&b, ", \"unit\": ");
+            glint_textbuf_json_string(&b, c->unit);
+            glint_textbuf_printf(&b, ", \"samples\": %lld, \"where\": ", c->samples);
+            glint_textbuf_json_string(&b, c->where);
+            glint_textbuf_puts(&b, "}");
+        }
+        glint_textbuf_printf(&b, "%s]}", s->checks ? "\n      " : "");
+    }
+    glint_textbuf_printf(&b, "%s]\n  },\n  \"curves\": [", r->nsuites ? "\n    " : "");
+    for (i = 0; i < r->ncurves; i++) {
+        const struct glint_report_curve *c = &r->curves[i];
+        glint_textbuf_printf(&b, "%s\n    {\"id\": ", i ? "," : "");
+        glint_textbuf_json_string(&b, c->id);
+        glint_textbuf_puts(&b, ", \"title\": ");
+        glint_textbuf_json_string(&b, c->title);
+        glint_textbuf_printf(&b, ", \"csv\": \"curves/%s.csv\", \"svg\": \"curves/%s.svg\", "
+                                 "\"note\": ",
+                             c->id, c->id);
+        glint_textbuf_json_string(&b, c->note);
+        glint_textbuf_puts(&b, "}");
+    }
+    glint_textbuf_printf(&b, "%s]", r->ncurves ? "\n  " : "");
+    if (r->curves_error[0]) {
+        glint_textbuf_puts(&b, ",\n  \"curves_error\": ");
+        glint_textbuf_json_string(&b, r->curves_error);
+    }
+    glint_textbuf_puts(&b, "\n}\n");
+    return write_doc(&b, r, "summary.json", err);
+}
+
+/* ---- summary.csv ---- */
+
+static void csv_num(struct glint_textbuf *b, double v)
+{
+    if (isfinite(v))
+        glint_textbuf_printf(b, ",%.17g", v);
+    else
+        glint_textbuf_puts(b, ",");
+}
+
+glint_status glint_report_write_csv(const struct glint_report *r, struct glint_error *err)
+{
+    struct glint_textbuf b;
+    int i, k;
+    glint_textbuf_init(&b);
+    glint_textbuf_puts(&b, "scene,status,pass,width,height,mean_error,rms_error,psnr_db,max_error,"
+                           "fail_percent,within_percent,over_percent,within_error,min_within_percent,"
+                           "over_error,max_over_percent,glint_seconds,povray_seconds,glint_rays,"
+                           "glint_shadow_rays,povray_rays,povray_shadow_tests,povray_source,effects,"
+                           "deviations\n");
+    for (i = 0; i < r->nscenes; i++) {
+        const struct glint_report_scene *s = &r->scenes[i];
+        const int d = s->done;
+        char list[2048];
+        struct glint_textbuf l;
+        glint_textbuf_csv_field(&b, s->name);
+        glint_textbuf_printf(&b, ",%s,%d,%d,%d", d ? "ok" : "error", d && s->pass, s->width,
+                             s->height);
+        csv_num(&b, d ? s->within.mean_error : GLINT_REPORT_NO_NUMBER);
+        csv_num(&b, d ? s->within.rms_error : GLINT_REPORT_NO_NUMBER);
+        csv_num(&b, d ? s->within.psnr_db : GLINT_REPORT_NO_NUMBER);
+        csv_num(&b, d ? s->within.max_error : GLINT_REPORT_NO_NUMBER);
+        csv_num(&b, d ? 100.0 - s->within_percent : GLINT_REPORT_NO_NUMBER);
+        csv_num(&b, d ? s->within_percent : GLINT_REPORT_NO_NUMBER);
+        csv_num(&b, d ? s->over_percent : GLINT_REPORT_NO_NUMBER);
+        csv_num(&b, s->thr.within_error);
+        csv_num(&b, s->thr.min_within);
+        csv_num(&b, s->thr.over_error);
+        csv_num(&b, s->thr.max_over);
+        csv_num(&b, d ? s->glint.seconds : GLINT_REPORT_NO_NUMBER);
+        csv_num(&b, d && s->pov.trace_seconds >= 0 ? s->pov.trace_seconds : GLINT_REPORT_NO_NUMBER);
+        glint_textbuf_printf(&b, ",%llu,%llu,%llu,%llu,%s,", glint_rays(&s->glint),
+                             (unsigned long long)s->glint.shadow, (unsigned long long)s->pov.rays,
+                             (unsigned long long)s->pov.shadow_tests,
+                             s->pov_from_refs ? "committed" : "rendered");
+        glint_textbuf_init(&l);
+        effects_list(&l, s->effects, ";");
+        glint_textbuf_csv_field(&b, l.data ? l.data : "");
+        glint_textbuf_free(&l);
+        list[0] = '\0';
+        for (k = 0; k < s->dev_count; k++) {
+            size_t u = strlen(list);
+            snprintf(list + u, sizeof list - u, "%s%s", k ? ";" : "", s->devs[k].dev.id);
+        }
+        glint_textbuf_puts(&b, ",");
+        glint_textbuf_csv_field(&b, list);
+        glint_textbuf_puts(&b, "\n");
+    }
+    return write_doc(&b, r, "summary.csv", err);
+}
+
+/* ---- index.html ---- */
+
+static const char *const STYLE =
+    "body{font-family:sans-serif;margin:1.5em auto;max-width:1400px;padding:0 1em;color:#222}"
+    "h1{margin-bottom:.2em}h2{border-bottom:1px solid #ccc;padding-bottom:.2em;margin-top:2em}"
+    "table{border-collapse:collapse;margin:.6em 0}"
+    "th,td{border:1px solid #ccc;padding:.25em .6em;text-align:left;vertical-align:top}"
+    "th{background:#f0f0f0}td.num{text-align:right;font-variant-numeric:tabular-nums}"
+    ".pass{color:#fff;background:#2a7d2a;padding:.05em .5em;border-radius:3px}"
+    ".fail{color:#fff;background:#b22222;padding:.05em .5em;border-radius:3px}"
+    ".err{color:#fff;background:#8a5a00;padding:.05em .5em;border-radius:3px}"
+    ".row{display:flex;flex-wrap:wrap;gap:.8em}"
+    "figure{margin:0;flex:1 1 300px;max-width:440px}figure img{width:100%;height:auto;"
+    "border:1px solid #999;image-rendering:pixelated}"
+    "figcaption{font-size:.85em;color:#444}"
+    ".chip{display:inline-block;background:#e8eef8;border:1px solid #b8c8e8;border-radius:3px;"
+    "padding:0 .4em;margin:0 .2em .2em 0;font-size:.9em}"
+    "pre{background:#f7f7f7;border:1px solid #ddd;padding:.5em;overflow-x:auto;font-size:.8em}"
+    ".note{color:#555;font-size:.9em}.curves figure{max-width:660px;flex:1 1 560px}"
+    ".curves figure img{image-rendering:auto;border:none}"
+    "#selfcheck{margin-top:2em;font-size:.8em;color:#666}";
+
+/* Runs in the page: every image loaded, every table has body rows. */
+static const char *const SELFCHECK_SCRIPT =
+    "<script>\n"
+    "window.addEventListener('load', function () {\n"
+    "  var imgs = document.images, bad = [], empty = [], i, k, rows;\n"
+    "  for (i = 0; i < imgs.length; i++)\n"
+    "    if (!(imgs[i].complete && imgs[i].naturalWidth > 0)) bad.push(imgs[i].getAttribute('src'));\n"
+    "  var tables = document.getElementsByTagName('table');\n"
+    "  for (i = 0; i < tables.length; i++) {\n"
+    "    rows = 0;\n"
+    "    for (k = 0; k < tables[i].tBodies.length; k++) rows += tables[i].tBodies[k].rows.length;\n"
+    "    if (rows === 0) empty.push(tables[i].id || ('table#' + i));\n"
+    "  }\n"
+    "  var ok = imgs.length > 0 && tables.length > 0 && bad.length === 0 && empty.length === 0;\n"
+    "  var el = document.getElementById('selfcheck');\n"
+    "  el.setAttribute('data-images', String(imgs.length));\n"
+    "  el.setAttribute('data-tables', String(tables.length));\n"
+    "  el.setAttribute('data-bad-images', bad.join(' '));\n"
+    "  el.setAttribute('data-empty-tables', empty.join(' '));\n"
+    "  el.setAttribute('data-ok', ok ? 'true' : 'false');\n"
+    "  el.textContent = 'Page self-check: ' + imgs.length + ' images, ' + tables.length +\n"
+    "    ' tables: ' + (ok ? 'all images loaded and every table has rows.' :\n"
+    "    ('PROBLEM: images not loaded: [' + bad.join(', ') + '], empty tables: [' + empty.join(', ') + ']'));\n"
+    "});\n"
+    "</script>\n";
+
+static void badge(struct glint_textbuf *b, int done, int pass)
+{
+    if (!done)
+        glint_textbuf_puts(b, "<span class=\"err\">ERROR</span>");
+    else
+        glint_textbuf_puts(b, pass ? "<span class=\"pass\">PASS</span>" : "<span class=\"fail\">FAIL</span>");
+}
+
+static void td_num(struct glint_textbuf *b, const char *fmt, double v)
+{
+    glint_textbuf_puts(b, "<td class=\"num\">");
+    if (isfinite(v))
+        glint_textbuf_printf(b, fmt, v);
+    else if (isinf(v))
+        glint_textbuf_puts(b, v > 0 ? "inf" : "-inf");
+    else
+        glint_textbuf_puts(b, "&ndash;");
+    glint_textbuf_puts(b, "</td>");
+}
+
+static void td_text(struct glint_textbuf *b, const char *s)
+{
+    glint_textbuf_puts(b, "<td>");
+    glint_textbuf_html(b, s);
+    glint_textbuf_puts(b, "</td>");
+}
+
+static void seconds_cell(struct glint_textbuf *b, double s)
+{
+    if (s >= 0)
+        td_num(b, "%.3f s", s);
+    else
+        glint_textbuf_puts(b, "<td class=\"num\">unknown</td>");
+}
+
+static void scene_anchor(struct glint_textbuf *b, const char *name)
+{
+    glint_textbuf_puts(b, "scene-");
+    url_segment(b, name);
+}
+
+static void html_overview(struct glint_textbuf *b, const struct glint_report *r)
+{
+    int i;
+    glint_textbuf_puts(b, "<h2 id=\"overview\">Scenes against POV-Ray 3.7</h2>\n"
+                          "<table id=\"overview-table\"><thead><tr><th>scene</th><th>verdict</th>"
+                          "<th>within 1/255</th><th>over 0.02</th><th>max error</th>"
+                          "<th>PSNR</th><th>glint time</th><th>POV-Ray time</th>"
+                          "<th>deviations</th></tr></thead><tbody>\n");
+    for (i = 0; i < r->nscenes; i++) {
+        const struct glint_report_scene *s = &r->scenes[i];
+        glint_textbuf_puts(b, "<tr><td><a href=\"#");
+        scene_anchor(b, s->name);
+        glint_textbuf_puts(b, "\">");
+        glint_textbuf_html(b, s->name);
+        glint_textbuf_puts(b, "</a></td><td>");
+        badge(b, s->done, s->pass);
+        glint_textbuf_puts(b, "</td>");
+        if (s->done) {
+            glint_textbuf_printf(b, "<td class=\"num\">%.4f %% (need &ge; %g %%)</td>",
+                                 s->within_percent, s->thr.min_within);
+            glint_textbuf_printf(b, "<td class=\"num\">%.4f %% (need &le; %g %%)</td>",
+                                 s->over_percent, s->thr.max_over);
+            td_num(b, "%.3g", s->within.max_error);
+            td_num(b, "%.1f dB", s->within.psnr_db);
+            seconds_cell(b, s->glint.seconds);
+            seconds_cell(b, s->pov.trace_seconds);
+            glint_textbuf_printf(b, "<td class=\"num\">%d (%d approx)</td>", s->dev_count,
+                                 s->dev_approx);
+        } else {
+            glint_textbuf_puts(b, "<td colspan=\"7\">");
+            glint_textbuf_html(b, s->error);
+            glint_textbuf_puts(b, "</td>");
+        }
+        glint_textbuf_puts(b, "</tr>\n");
+    }
+    glint_textbuf_puts(b, "</tbody></table>\n");
+}
+
+static void figure(struct glint_textbuf *b, const struct glint_report_scene *s, const char *file,
+                   const char *alt, const char *caption)
+{
+    glint_textbuf_puts(b, "<figure><a href=\"");
+    scene_url(b, s->name, file);
+    glint_textbuf_puts(b, "\"><img src=\"");
+    scene_url(b, s->name, file);
+    glint_textbuf_puts(b, "\" alt=\"");
+    glint_textbuf_html(b, alt);
+    glint_textbuf_puts(b, "\"></a><figcaption>");
+    glint_textbuf_puts(b, caption); /* trusted markup built here */
+    glint_textbuf_puts(b, "</figcaption></figure>\n");
+}
+
+static void link(struct glint_textbuf *b, const struct glint_report_scene *s, const char *file,
+                 const char *label)
+{
+    glint_textbuf_puts(b, "<a href=\"");
+    scene_url(b, s->name, file);
+    glint_textbuf_puts(b, "\">");
+    glint_textbuf_html(b, label);
+    glint_textbuf_puts(b, "</a>");
+}
+
+static void html_scene(struct glint_textbuf *b, const struct glint_report_scene *s, int index)
+{
+    char cap[512];
+    int k;
+    glint_textbuf_puts(b, "<h2 id=\"");
+    scene_anchor(b, s->name);
+    glint_textbuf_puts(b, "\">");
+    glint_textbuf_html(b, s->name);
+    glint_textbuf_puts(b, " ");
+    badge(b, s->done, s->pass);
+    glint_textbuf_puts(b, "</h2>\n<p class=\"note\">");
+    glint_textbuf_html(b, s->path);
+    if (s->width > 0)
+        glint_textbuf_printf(b, " &middot; %d &times; %d, max_depth %d (POV-Ray max_trace_level %d), %d spp",
+                             s->width, s->height, s->max_depth, s->max_depth + 1, s->spp);
+    glint_textbuf_puts(b, "</p>\n");
+    if (!s->done) {
+        glint_textbuf_puts(b, "<p><b>This scene could not be compared:</b> ");
+        glint_textbuf_html(b, s->error);
+        glint_textbuf_puts(b, "</p>\n");
+        return;
+    }
+
+    /* the images */
+    glint_textbuf_puts(b, "<div class=\"row\">\n");
+    figure(b, s, "glint.png", "glint render", "glint (sRGB display transform of the linear render)");
+    figure(b, s, "povray.png", "POV-Ray render",
+           "POV-Ray 3.7 (its 16-bit linear PNG through the same display transform)");
+    snprintf(cap, sizeof cap,
+             "heat map of the pixel error max|glint &minus; POV-Ray|, scale 0 &ndash; %g "
+             "(the &ldquo;over&rdquo; threshold: saturated = visibly different)",
+             s->thr.over_error);
+    figure(b, s, "heatmap.png", "difference heat map, fixed scale", cap);
+    snprintf(cap, sizeof cap, "the same heat map scaled to this scene's max error (%.3g)",
+             s->within.max_error > 0 ? s->within.max_error : s->thr.within_error);
+    figure(b, s, "heatmap-auto.png", "difference heat map, scaled to the max error", cap);
+    glint_textbuf_puts(b, "</div>\n");
+
+    /* metrics */
+    glint_textbuf_printf(b, "<table id=\"metrics-%d\"><thead><tr><th>metric (linear values, glint "
+                            "clamped to [0,1])</th><th>value</th><th>threshold</th></tr></thead><tbody>\n",
+                         index);
+    glint_textbuf_printf(b, "<tr><td>pixels with error &le; %.6g (1/255)</td><td class=\"num\">%.4f %%</td>"
+                            "<td>&ge; %g %% %s</td></tr>\n",
+                         s->thr.within_error, s->within_percent, s->thr.min_within,
+                         s->within_percent >= s->thr.min_within - 1e-9 ? "&#10003;" : "&#10007;");
+    glint_textbuf_printf(b, "<tr><td>pixels with error &gt; %g</td><td class=\"num\">%.4f %%</td>"
+                            "<td>&le; %g %% %s</td></tr>\n",
+                         s->thr.over_error, s->over_percent, s->thr.max_over,
+                         s->over_percent <= s->thr.max_over + 1e-9 ? "&#10003;" : "&#10007;");
+    glint_textbuf_puts(b, "<tr><td>mean error</td>");
+    td_num(b, "%.6g", s->within.mean_error);
+    glint_textbuf_puts(b, "<td></td></tr>\n<tr><td>RMS error</td>");
+    td_num(b, "%.6g", s->within.rms_error);
+    glint_textbuf_puts(b, "<td></td></tr>\n<tr><td>PSNR</td>");
+    td_num(b, "%.2f dB", s->within.psnr_db);
+    glint_textbuf_printf(b, "<td></td></tr>\n<tr><td>max error (at pixel %d, %d, channel %c)</td>",
+                         s->within.max_x, s->within.max_y,
+                         (s->within.max_c >= 0 && s->within.max_c < 3) ? "RGB"[s->within.max_c] : '?');
+    td_num(b, "%.6g", s->within.max_error);
+    glint_textbuf_puts(b, "<td></td></tr>\n<tr><td>thresholds from</td><td colspan=\"2\">");
+    glint_textbuf_html(b, s->thr.source);
+    if (s->thr.reason[0]) {
+        glint_textbuf_puts(b, " &mdash; ");
+        glint_textbuf_html(b, s->thr.reason);
+    }
+    glint_textbuf_puts(b, "</td></tr>\n</tbody></table>\n");
+
+    /* renders side by side */
+    glint_textbuf_printf(b, "<table id=\"renders-%d\"><thead><tr><th></th><th>glint</th><th>POV-Ray</th>"
+                            "</tr></thead><tbody>\n", index);
+    glint_textbuf_puts(b, "<tr><td>trace time</td>");
+    seconds_cell(b, s->glint.seconds);
+    seconds_cell(b, s->pov.trace_seconds);
+    glint_textbuf_puts(b, "</tr>\n<tr><td>process wall time</td><td class=\"num\">&ndash;</td>");
+    seconds_cell(b, s->pov.wall_seconds);
+    glint_textbuf_printf(b, "</tr>\n<tr><td>rays (camera + reflected + refracted)</td>"
+                            "<td class=\"num\">%llu</td><td class=\"num\">%llu</td></tr>\n",
+                         glint_rays(&s->glint), (unsigned long long)s->pov.rays);
+    glint_textbuf_printf(b, "<tr><td>reflected / refracted</td><td class=\"num\">%llu / %llu</td>"
+                            "<td class=\"num\">%llu / %llu</td></tr>\n",
+                         (unsigned long long)s->glint.reflected, (unsigned long long)s->glint.refracted,
+                         (unsigned long long)s->pov.reflected, (unsigned long long)s->pov.refracted);
+    glint_textbuf_printf(b, "<tr><td>shadow rays</td><td class=\"num\">%llu</td>"
+                            "<td class=\"num\">%llu</td></tr>\n",
+                         (unsigned long long)s->glint.shadow, (unsigned long long)s->pov.shadow_tests);
+    glint_textbuf_printf(b, "<tr><td>deepest level (limit)</td><td class=\"num\">%d (%d)</td>"
+                            "<td class=\"num\">%d (%d)</td></tr>\n",
+                         s->glint.max_depth_reached, s->max_depth, s->pov.max_level,
+                         s->pov.max_level_limit);
+    glint_textbuf_printf(b, "<tr><td>rays cut by the adaptive threshold</td><td class=\"num\">%llu</td>"
+                            "<td class=\"num\">%llu</td></tr>\n",
+                         (unsigned long long)s->glint.saved, (unsigned long long)s->pov.saved);
+    glint_textbuf_puts(b, "<tr><td>source</td><td>glint " GLINT_VERSION ", rendered now</td><td>");
+    if (s->pov_version[0]) {
+        glint_textbuf_puts(b, "POV-Ray ");
+        glint_textbuf_html(b, s->pov_version);
+        glint_textbuf_puts(b, ". ");
+    }
+    glint_textbuf_html(b, s->pov_note);
+    glint_textbuf_puts(b, "</td></tr>\n</tbody></table>\n");
+
+    /* effects */
+    glint_textbuf_puts(b, "<p>Effects simulated: ");
+    for (k = 0; k < GLINT_EFFECT_COUNT; k++) {
+        const char *n;
+        if (!(s->effects & (1u << k)) || (n = glint_effect_name(1u << k)) == NULL) continue;
+        glint_textbuf_puts(b, "<span class=\"chip\">");
+        glint_textbuf_html(b, n);
+        glint_textbuf_puts(b, "</span>");
+    }
+    glint_textbuf_puts(b, "</p>\n");
+
+    /* deviations */
+    glint_textbuf_printf(b, "<table id=\"deviations-%d\"><thead><tr><th>deviation</th><th>severity</th>"
+                            "<th>object</th><th>what differs</th><th>footprint (pixels)</th>"
+                            "<th>max error there</th><th>mean error there</th>"
+                            "<th>over 1/255 there</th></tr></thead><tbody>\n", index);
+    if (s->dev_count == 0)
+        glint_textbuf_puts(b, "<tr><td colspan=\"8\">none: the exporter maps this scene exactly</td></tr>\n");
+    for (k = 0; k < s->dev_count; k++) {
+        const struct glint_report_deviation *d = &s->devs[k];
+        glint_textbuf_puts(b, "<tr>");
+        td_text(b, d->dev.id);
+        td_text(b, severity_name(d->dev.severity));
+        if (d->dev.object >= 0)
+            glint_textbuf_printf(b, "<td class=\"num\">%d</td>", d->dev.object);
+        else
+            glint_textbuf_puts(b, "<td>whole scene</td>");
+        td_text(b, d->dev.text);
+        if (d->pixels >= 0) {
+            glint_textbuf_printf(b, "<td class=\"num\">%lld</td>", d->pixels);
+            td_num(b, "%.3g", d->pixels ? d->max_error : GLINT_REPORT_NO_NUMBER);
+            td_num(b, "%.3g", d->pixels ? d->mean_error : GLINT_REPORT_NO_NUMBER);
+            td_num(b, "%.3f %%", d->pixels ? d->over_percent : GLINT_REPORT_NO_NUMBER);
+        } else {
+            glint_textbuf_puts(b, "<td colspan=\"4\">not measured</td>");
+        }
+        glint_textbuf_puts(b, "</tr>\n");
+    }
+    if (s->dev_dropped > 0)
+        glint_textbuf_printf(b, "<tr><td colspan=\"8\">%d more deviations were not recorded.</td></tr>\n",
+                             s->dev_dropped);
+    glint_textbuf_puts(b, "</tbody></table>\n");
+
+    /* files */
+    glint_textbuf_puts(b, "<p class=\"note\">Files: ");
+    link(b, s, "glint.exr", "glint.exr");
+    glint_textbuf_puts(b, " (linear float) &middot; ");
+    link(b, s, "glint-linear16.png", "glint-linear16.png");
+    glint_textbuf_puts(b, " &middot; ");
+    link(b, s, "povray-linear16.png", "povray-linear16.png");
+    glint_textbuf_puts(b, " (both 16-bit linear) &middot; ");
+    link(b, s, "scene.pov", "scene.pov");
+    glint_textbuf_puts(b, " &middot; ");
+    link(b, s, "scene.yaml", "scene.yaml");
+    glint_textbuf_puts(b, "</p>\n");
+}
+
+static void html_cost(struct glint_textbuf *b, const struct glint_report *r)
+{
+    int i;
+    glint_textbuf_puts(b, "<h2 id=\"cost\">Accuracy against time (glint cost)</h2>\n");
+    for (i = 0; i < r->nscenes; i++) {
+        const struct glint_report_scene *s = &r->scenes[i];
+        char pattern[GLINT_REPORT_PATH_MAX * 2];
+        glob_t g;
+        size_t k;
+        glint_textbuf_puts(b, "<h3>");
+        glint_textbuf_html(b, s->name);
+        glint_textbuf_puts(b, "</h3>\n<p class=\"note\">");
+        glint_textbuf_html(b, s->cost_note[0] ? s->cost_note : "not run");
+        glint_textbuf_puts(b, "</p>\n");
+        snprintf(pattern, sizeof pattern, "%s/scenes/%s/cost/*", r->opt->out_dir, s->name);
+        if (glob(pattern, 0, NULL, &g) != 0) continue;
+        glint_textbuf_puts(b, "<div class=\"row curves\">\n");
+        for (k = 0; k < g.gl_pathc; k++) {
+            const char *base = strrchr(g.gl_pathv[k], '/') + 1;
+            const char *dot = strrchr(base, '.');
+            if (dot == NULL || (strcmp(dot, ".svg") && strcmp(dot, ".png"))) continue;
+            glint_textbuf_puts(b, "<figure><img src=\"");
+            scene_url(b, s->name, "cost");
+            glint_textbuf_puts(b, "/");
+            url_segment(b, base);
+            glint_textbuf_puts(b, "\" alt=\"");
+            glint_textbuf_html(b, base);
+            glint_textbuf_puts(b, "\"><figcaption>");
+            glint_textbuf_html(b, base);
+            glint_textbuf_puts(b, "</figcaption></figure>\n");
+        }
+        glint_textbuf_puts(b, "</div>\n<p class=\"note\">Data: ");
+        for (k = 0; k < g.gl_pathc; k++) {
+            const char *base = strrchr(g.gl_pathv[k], '/') + 1;
+            const char *dot = strrchr(base, '.');
+            if (dot == NULL || (strcmp(dot, ".csv") && strcmp(dot, ".log"))) continue;
+            glint_textbuf_puts(b, "<a href=\"");
+            scene_url(b, s->name, "cost");
+            glint_textbuf_puts(b, "/");
+            url_segment(b, base);
+            glint_textbuf_puts(b, "\">");
+            glint_textbuf_html(b, base);
+            glint_textbuf_puts(b, "</a> ");
+        }
+        glint_textbuf_puts(b, "</p>\n");
+        globfree(&g);
+    }
+}
+
+static void html_validation(struct glint_textbuf *b, const struct glint_report *r)
+{
+    int i, k;
+    glint_textbuf_puts(b, "<h2 id=\"validation\">Validation suites</h2>\n"
+                          "<p class=\"note\">Physics checks against closed forms and MPFR references "
+                          "(the ctest label <code>validation</code>), run now from the build "
+                          "directory; each suite's printed table is kept verbatim below.</p>\n");
+    if (r->validation_note[0]) {
+        glint_textbuf_puts(b, "<p>");
+        glint_textbuf_html(b, r->validation_note);
+        glint_textbuf_puts(b, "</p>\n");
+    }
+    if (r->nsuites == 0) return;
+    glint_textbuf_puts(b, "<table id=\"validation-summary\"><thead><tr><th>suite</th><th>verdict</th>"
+                          "<th>checks failed</th><th>time</th><th>files</th></tr></thead><tbody>\n");
+    for (i = 0; i < r->nsuites; i++) {
+        const struct glint_report_suite *s = &r->suites[i];
+        glint_textbuf_puts(b, "<tr><td><a href=\"#suite-");
+        url_segment(b, s->name);
+        glint_textbuf_puts(b, "\">");
+        glint_textbuf_html(b, s->name);
+        glint_textbuf_puts(b, "</a></td><td>");
+        badge(b, s->exit_code >= 0, suite_passed(s));
+        glint_textbuf_printf(b, "</td><td class=\"num\">%d of %d%s</td>", s->failed, s->checks,
+                             s->exit_code > 0 ? " (non-zero exit)" : "");
+        td_num(b, "%.2f s", s->seconds);
+        glint_textbuf_puts(b, "<td><a href=\"validation/");
+        url_segment(b, s->name);
+        glint_textbuf_puts(b, ".txt\">table</a>");
+        for (k = 0; k < s->ncsv; k++) {
+            glint_textbuf_puts(b, " &middot; <a href=\"validation/");
+            url_segment(b, s->csv[k]);
+            glint_textbuf_puts(b, "\">");
+            glint_textbuf_html(b, s->csv[k]);
+            glint_textbuf_puts(b, "</a>");
+        }
+        glint_textbuf_puts(b, "</td></tr>\n");
+    }
+    glint_textbuf_puts(b, "</tbody></table>\n");
+
+    for (i = 0; i < r->nsuites; i++) {
+        const struct glint_report_suite *s = &r->suites[i];
+        char path[GLINT_REPORT_PATH_MAX + 200];
+        char *text = NULL;
+        size_t len = 0;
+        struct glint_error err;
+        glint_textbuf_puts(b, "<h3 id=\"suite-");
+        url_segment(b, s->name);
+        glint_textbuf_puts(b, "\">");
+        glint_textbuf_html(b, s->name);
+        glint_textbuf_puts(b, " ");
+        badge(b, s->exit_code >= 0, suite_passed(s));
+        glint_textbuf_puts(b, "</h3>\n");
+        if (s->checks > 0) {
+            glint_textbuf_printf(b, "<table id=\"suite-table-%d\"><thead><tr><th>check</th><th></th>"
+                                    "<th>worst</th><th>tolerance</th><th>unit</th><th>samples</th>"
+                                    "<th>where</th></tr></thead><tbody>\n", i);
+            for (k = 0; k < s->checks; k++) {
+                const struct glint_report_check *c = &s->check[k];
+                glint_textbuf_puts(b, "<tr>");
+                td_text(b, c->name);
+                glint_textbuf_puts(b, c->ok ? "<td><span class=\"pass\">ok</span></td>"
+                                            : "<td><span class=\"fail\">FAIL</span></td>");
+                td_num(b, "%.5g", c->worst);
+                td_num(b, "%.5g", c->tolerance);
+                td_text(b, c->unit);
+                glint_textbuf_printf(b, "<td class=\"num\">%lld</td>", c->samples);
+                td_text(b, c->where);
+                glint_textbuf_puts(b, "</tr>\n");
+            }
+            glint_textbuf_puts(b, "</tbody></table>\n");
+        }
+        snprintf(path, sizeof path, "%s/validation/%s.txt", r->opt->out_dir, s->name);
+        if (glint_fileio_read_all(path, &text, &len, &err) == GLINT_OK) {
+            glint_textbuf_puts(b, "<details><summary>printed table</summary><pre>");
+            glint_textbuf_html(b, text);
+            glint_textbuf_puts(b, "</pre></details>\n");
+            free(text);
+        }
+        if (s->exit_code < 0)
+            glint_textbuf_puts(b, "<p>The suite could not be run.</p>\n");
+    }
+}
+
+static void html_curves(struct glint_textbuf *b, const struct glint_report *r)
+{
+    int i;
+    glint_textbuf_puts(b, "<h2 id=\"curves\">Optics curves</h2>\n"
+                          "<p class=\"note\">Computed by the functions of src/optics/ that the "
+                          "renderer calls (exact Fresnel, Schlick, Snell, Beer). Numbers in the "
+                          "CSVs are printed with %.17g.</p>\n");
+    if (r->curves_error[0]) {
+        glint_textbuf_puts(b, "<p><b>The curves could not be written:</b> ");
+        glint_textbuf_html(b, r->curves_error);
+        glint_textbuf_puts(b, "</p>\n");
+    }
+    glint_textbuf_puts(b, "<div class=\"row curves\">\n");
+    for (i = 0; i < r->ncurves; i++) {
+        const struct glint_report_curve *c = &r->curves[i];
+        glint_textbuf_puts(b, "<figure><img src=\"curves/");
+        url_segment(b, c->id);
+        glint_textbuf_puts(b, ".svg\" alt=\"");
+        glint_textbuf_html(b, c->title);
+        glint_textbuf_puts(b, "\"><figcaption>");
+        glint_textbuf_html(b, c->note);
+        glint_textbuf_puts(b, " <a href=\"curves/");
+        url_segment(b, c->id);
+        glint_textbuf_puts(b, ".csv\">CSV</a> &middot; <a href=\"curves/");
+        url_segment(b, c->id);
+        glint_textbuf_puts(b, ".svg\">SVG</a></figcaption></figure>\n");
+    }
+    glint_textbuf_puts(b, "</div>\n");
+}
+
+glint_status glint_report_write_html(const struct glint_report *r, struct glint_error *err)
+{
+    struct glint_textbuf b;
+    int i, passed = 0, failed = 0, errors = 0, spassed = 0;
+    for (i = 0; i < r->nscenes; i++) {
+        if (!r->scenes[i].done)
+            errors++;
+        else if (r->scenes[i].pass)
+            passed++;
+        else
+            failed++;
+    }
+    for (i = 0; i < r->nsuites; i++) spassed += suite_passed(&r->suites[i]);
+
+    glint_textbuf_init(&b);
+    glint_textbuf_puts(&b, "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n"
+                           "<meta name=\"viewport\" content=\"width=device-width, initial-scale=1\">\n"
+                           "<title>glint reference report</title>\n<style>");
+    glint_textbuf_puts(&b, STYLE);
+    glint_textbuf_puts(&b, "</style>\n</head>\n<body>\n<h1>glint reference report ");
+    badge(&b, 1, all_passed(r));
+    glint_textbuf_puts(&b, "</h1>\n<p class=\"note\">");
+    glint_textbuf_printf(&b, "glint %s &middot; started %s &middot; took %.1f s &middot; scenes from ",
+                         GLINT_VERSION, r->started, r->seconds);
+    glint_textbuf_html(&b, r->scenes_dir);
+    glint_textbuf_puts(&b, " &middot; thresholds from ");
+    glint_textbuf_html(&b, r->thresholds);
+    glint_textbuf_puts(&b, r->opt->use_refs ? " &middot; committed POV-Ray references used where current"
+                                            : " &middot; POV-Ray rendered now");
+    glint_textbuf_puts(&b, "</p>\n");
+    glint_textbuf_printf(&b, "<p><b>%d of %d scenes pass</b> against POV-Ray (%d fail, %d could not "
+                             "be compared); <b>%d of %d validation suites pass</b>. "
+                             "<a href=\"summary.json\">summary.json</a> &middot; "
+                             "<a href=\"summary.csv\">summary.csv</a></p>\n",
+                         passed, r->nscenes, failed, errors, spassed, r->nsuites);
+    glint_textbuf_puts(&b, "<p class=\"note\">How to read this page: each scene is rendered by glint "
+                           "and by POV-Ray 3.7 from the exported .pov. They are compared on linear "
+                           "values (glint clamped to [0,1], as POV-Ray's 16-bit PNG is); a pixel's "
+                           "error is its largest channel difference. A scene passes when enough "
+                           "pixels are within one 8-bit step (1/255) and few exceed 0.02. Where the "
+                           "exporter cannot express glint's model exactly it names the deviation; "
+                           "its measured size is the error over the pixels whose ray tree reaches "
+                           "that object. See docs/report.md.</p>\n");
+    glint_textbuf_puts(&b, "<p><a href=\"#overview\">Scenes</a> &middot; <a href=\"#validation\">"
+                           "Validation</a> &middot; <a href=\"#curves\">Curves</a>");
+    if (r->opt->cost) glint_textbuf_puts(&b, " &middot; <a href=\"#cost\">Cost</a>");
+    glint_textbuf_puts(&b, "</p>\n");
+
+    html_overview(&b, r);
+    for (i = 0; i < r->nscenes; i++) html_scene(&b, &r->scenes[i], i);
+    html_validation(&b, r);
+    html_curves(&b, r);
+    if (r->opt->cost) html_cost(&b, r);
+    glint_textbuf_puts(&b, "<div id=\"selfcheck\" data-ok=\"pending\">Page self-check has not run "
+                           "(scripts disabled?).</div>\n");
+    glint_textbuf_puts(&b, SELFCHECK_SCRIPT);
+    glint_textbuf_puts(&b, "</body>\n</html>\n");
+    return write_doc(&b, r, "index.html", err);
+}

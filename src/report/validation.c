@@ -1,0 +1,255 @@
+/* glint report: runs the validation suites (validation_* executables of the build
+ * directory) and keeps their printed tables. Each suite prints one line per check
+ *   NAME   ok|FAIL   WORST <= TOLERANCE   SAMPLES   WHERE
+ * with the unit of WORST on the indented line below, then "NAME: k of n checks
+ * failed". The table is kept verbatim for the page and parsed for summary.json. */
+#define _POSIX_C_SOURCE 200809L
+#include <errno.h>
+#include <fcntl.h>
+#include <glob.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <sys/stat.h>
+#include <sys/types.h>
+#include <sys/wait.h>
+#include <time.h>
+#include <unistd.h>
+
+#include "report/report_internal.h"
+#include "util/fileio.h"
+
+/* A unit line of the table is indented by this many spaces or more: the check
+ * names start in column 0, so any deeper indentation continues the line above. */
+#define SUITE_UNIT_INDENT 8
+/* Suites found in one directory; the build has a handful. */
+#define SUITES_MAX 32
+
+static double now_seconds(void)
+{
+    struct timespec ts;
+    clock_gettime(CLOCK_MONOTONIC, &ts);
+    return (double)ts.tv_sec + (double)ts.tv_nsec * 1e-9;
+}
+
+static void trim(char *s)
+{
+    size_t n = strlen(s), k = 0;
+    while (n > 0 && (s[n - 1] == ' ' || s[n - 1] == '\t' || s[n - 1] == '\r')) s[--n] = '\0';
+    while (s[k] == ' ' || s[k] == '\t') k++;
+    if (k) memmove(s, s + k, n - k + 1);
+}
+
+static int parse_double(const char *s, double *v)
+{
+    char *end;
+    errno = 0;
+    *v = strtod(s, &end);
+    return end != s && *end == '\0' && errno == 0;
+}
+
+static int parse_ll(const char *s, long long *v)
+{
+    char *end;
+    errno = 0;
+    *v = strtoll(s, &end, 10);
+    return end != s && *end == '\0' && errno == 0;
+}
+
+/* Tries to read one check line; 1 on success. */
+static int parse_check_line(const char *line, struct glint_report_check *c)
+{
+    const char *tok[32];
+    size_t len[32];
+    int ntok = 0, j;
+    const char *p = line;
+    while (*p && ntok < 32) {
+        while (*p == ' ' || *p == '\t') p++;
+        if (!*p) break;
+        tok[ntok] = p;
+        while (*p && *p != ' ' && *p != '\t') p++;
+        len[ntok] = (size_t)(p - tok[ntok]);
+        ntok++;
+    }
+    for (j = 1; j + 4 < ntok; j++) {
+        char a[64], b[64], d[64];
+        double worst, tol;
+        long long n;
+        int ok;
+        if (len[j] == 2 && strncmp(tok[j], "ok", 2) == 0)
+            ok = 1;
+        else if (len[j] == 4 && strncmp(tok[j], "FAIL", 4) == 0)
+            ok = 0;
+        else
+            continue;
+        if (len[j + 2] != 2 || strncmp(tok[j + 2], "<=", 2) != 0) continue;
+        if (len[j + 1] >= sizeof a || len[j + 3] >= sizeof b || len[j + 4] >= sizeof d) continue;
+        memcpy(a, tok[j + 1], len[j + 1]);
+        a[len[j + 1]] = '\0';
+        memcpy(b, tok[j + 3], len[j + 3]);
+        b[len[j + 3]] = '\0';
+        memcpy(d, tok[j + 4], len[j + 4]);
+        d[len[j + 4]] = '\0';
+        if (!parse_double(a, &worst) || !parse_double(b, &tol) || !parse_ll(d, &n)) continue;
+        memset(c, 0, sizeof *c);
+        snprintf(c->name, sizeof c->name, "%.*s", (int)(tok[j] - line), line);
+        trim(c->name);
+        c->ok = ok;
+        c->worst = worst;
+        c->tolerance = tol;
+        c->samples = n;
+        snprintf(c->where, sizeof c->where, "%s", tok[j + 4] + len[j + 4]);
+        trim(c->where);
+        return 1;
+    }
+    return 0;
+}
+
+void glint_report_parse_suite_table(const char *text, struct glint_report_suite *s)
+{
+    const char *p = text;
+    char line[1024];
+    int last_was_check = 0;
+    s->checks = s->failed = 0;
+    s->summary[0] = '\0';
+    while (*p) {
+        const char *nl = strchr(p, '\n');
+        size_t n = nl ? (size_t)(nl - p) : strlen(p);
+        size_t indent = 0;
+        if (n >= sizeof line) n = sizeof line - 1;
+        memcpy(line, p, n);
+        line[n] = '\0';
+        p = nl ? nl + 1 : p + strlen(p);
+        while (line[indent] == ' ') indent++;
+        if (last_was_check && indent >= SUITE_UNIT_INDENT && line[indent] != '\0') {
+            /* the unit of the worst value, on the line below its check */
+            struct glint_report_check *c = &s->check[s->checks - 1];
+            snprintf(c->unit, sizeof c->unit, "%s", line + indent);
+            trim(c->unit);
+            last_was_check = 0;
+            continue;
+        }
+        last_was_check = 0;
+        if (indent == 0 && s->checks < GLINT_REPORT_CHECKS_MAX &&
+            parse_check_line(line, &s->check[s->checks])) {
+            if (!s->check[s->checks].ok) s->failed++;
+            s->checks++;
+            last_was_check = 1;
+        } else if (strstr(line, "checks failed") != NULL) {
+            snprintf(s->summary, sizeof s->summary, "%s", line);
+            trim(s->summary);
+        }
+    }
+}
+
+/* Runs exe with stdout and stderr into the given files, in directory cwd, with
+ * GLINT_VALIDATION_OUT=cwd. Returns the exit status, or -1 if it could not run. */
+static int run_suite(const char *exe, const char *cwd, const char *out_path,
+                     const char *err_path)
+{
+    pid_t pid;
+    int status;
+    fflush(NULL);
+    pid = fork();
+    if (pid < 0) return -1;
+    if (pid == 0) {
+        int fo = open(out_path, O_WRONLY | O_CREAT | O_TRUNC, 0644);
+        int fe = open(err_path, O_WRONLY | O_CREAT | O_TRUNC, 0644);
+        int fi = open("/dev/null", O_RDONLY);
+        if (fo < 0 || fe < 0 || fi < 0 || chdir(cwd) != 0) _exit(127);
+        dup2(fi, 0);
+        dup2(fo, 1);
+        dup2(fe, 2);
+        setenv("GLINT_VALIDATION_OUT", cwd, 1);
+        execl(exe, exe, (char *)NULL);
+        _exit(127);
+    }
+    while (waitpid(pid, &status, 0) < 0) {
+        if (errno != EINTR) return -1;
+    }
+    if (WIFEXITED(status)) return WEXITSTATUS(status) == 127 ? -1 : WEXITSTATUS(status);
+    return -1;
+}
+
+static int is_suite(const char *path)
+{
+    struct stat st;
+    const char *base = strrchr(path, '/');
+    base = base ? base + 1 : path;
+    /* validation_NAME, no extension (skips CSVs and build files of the same prefix) */
+    if (strchr(base, '.') != NULL) return 0;
+    return stat(path, &st) == 0 && S_ISREG(st.st_mode) && access(path, X_OK) == 0;
+}
+
+void glint_report_run_validation(struct glint_report *r, const char *dir, const char *out_dir)
+{
+    char pattern[GLINT_REPORT_PATH_MAX + 32], vdir[GLINT_REPORT_PATH_MAX + 32];
+    glob_t g;
+    size_t i;
+    struct glint_error err;
+
+    r->nsuites = 0;
+    snprintf(vdir, sizeof vdir, "%s/validation", out_dir);
+    if (glint_report_mkdirs(vdir, &err) != GLINT_OK) {
+        snprintf(r->validation_note, sizeof r->validation_note, "%s", err.message);
+        return;
+    }
+    snprintf(pattern, sizeof pattern, "%s/validation_*", dir);
+    if (glob(pattern, 0, NULL, &g) != 0) {
+        snprintf(r->validation_note, sizeof r->validation_note,
+                 "No validation suites (validation_*) were found in %s; build them or pass "
+                 "the build directory with --validation-dir.",
+                 dir);
+        return;
+    }
+    r->suites = calloc(SUITES_MAX, sizeof *r->suites);
+    if (r->suites == NULL) {
+        snprintf(r->validation_note, sizeof r->validation_note,
+                 "Out of memory for the validation results.");
+        globfree(&g);
+        return;
+    }
+    for (i = 0; i < g.gl_pathc && r->nsuites < SUITES_MAX; i++) {
+        struct glint_report_suite *s;
+        char out_path[GLINT_REPORT_PATH_MAX + 200], err_path[GLINT_REPORT_PATH_MAX + 200];
+        char tmp[GLINT_REPORT_PATH_MAX + 300], csvpat[GLINT_REPORT_PATH_MAX + 200];
+        const char *base;
+        char *text = NULL;
+        size_t len = 0;
+        double t0;
+        glob_t gc;
+        if (!is_suite(g.gl_pathv[i])) continue;
+        s = &r->suites[r->nsuites++];
+        base = strrchr(g.gl_pathv[i], '/') + 1;
+        snprintf(s->name, sizeof s->name, "%s", base + strlen("validation_"));
+        if (r->opt->progress) fprintf(stderr, "glint report: validation suite %s\n", s->name);
+        snprintf(out_path, sizeof out_path, "%s/%s.txt", vdir, s->name);
+        snprintf(err_path, sizeof err_path, "%s/%s.stderr.txt", vdir, s->name);
+        /* stdout goes to a temporary name first, renamed when the suite is done */
+        if (glint_fileio_temp_path(out_path, tmp, sizeof tmp, &err) != GLINT_OK) {
+            s->exit_code = -1;
+            continue;
+        }
+        t0 = now_seconds();
+        s->exit_code = run_suite(g.gl_pathv[i], vdir, tmp, err_path);
+        s->seconds = now_seconds() - t0;
+        if (glint_fileio_commit(tmp, out_path, &err) != GLINT_OK) continue;
+        if (glint_fileio_read_all(out_path, &text, &len, &err) == GLINT_OK) {
+            glint_report_parse_suite_table(text, s);
+            free(text);
+        }
+        /* the CSVs the suite wrote */
+        snprintf(csvpat, sizeof csvpat, "%s/*%s*.csv", vdir, s->name);
+        if (glob(csvpat, 0, NULL, &gc) == 0) {
+            size_t k;
+            for (k = 0; k < gc.gl_pathc && s->ncsv < 8; k++)
+                snprintf(s->csv[s->ncsv++], sizeof s->csv[0], "%s",
+                         strrchr(gc.gl_pathv[k], '/') + 1);
+            globfree(&gc);
+        }
+    }
+    globfree(&g);
+    if (r->nsuites == 0)
+        snprintf(r->validation_note, sizeof r->validation_note,
+                 "No validation suites (validation_*) were found in %s.", dir);
+}
