@@ -2,4 +2,9 @@
 set(GLINT_OPTICS_TEST_DIR ${CMAKE_CURRENT_LIST_DIR})
 glint_add_test(NAME optics_hardcases LABELS hardcases
   SOURCES ${GLINT_OPTICS_TEST_DIR}/test_hardcases.c)
+glint_add_test(NAME optics_unit LABELS unit
+  SOURCES ${GLINT_OPTICS_TEST_DIR}/test_optics.c)
+# Property tests: the MPFR reference of validation/ decides the sign of k.
+glint_add_test(NAME optics_properties LABELS hardcases
+  SOURCES ${GLINT_OPTICS_TEST_DIR}/test_properties.c LIBS glint_validation)
 glint_add_script_test(NAME optics_cli LABELS cli SCRIPT tests/optics/cli_optics.sh)
