@@ -66,11 +66,25 @@ add_library(glintlib STATIC
   ${GLINT_POVRAY_SOURCES} ${GLINT_REPORT_SOURCES} ${GLINT_CLI_LIB_SOURCES})
 set_target_properties(glintlib PROPERTIES OUTPUT_NAME glint)
 target_include_directories(glintlib PUBLIC ${GLINT_SOURCE_DIR})
-target_link_libraries(glintlib PUBLIC PkgConfig::OIIO PkgConfig::OCIO PkgConfig::CYAML
-  PkgConfig::YAML OpenMP::OpenMP_C ${MATH_LIBRARY})
+find_package(Threads REQUIRED)
+target_link_libraries(glintlib PUBLIC PkgConfig::CYAML PkgConfig::YAML OpenMP::OpenMP_C
+  Threads::Threads ${CMAKE_DL_LIBS} ${MATH_LIBRARY})
 target_compile_definitions(glintlib PUBLIC
   GLINT_SOURCE_ROOT="${CMAKE_CURRENT_SOURCE_DIR}" GLINT_VERSION="${PROJECT_VERSION}")
 glint_target_flags(glintlib)
+
+# libglint_image.so: the OpenImageIO/OpenColorIO bridges, loaded by image_loader.c.
+# It carries its own copy of the small util helpers and binds its symbols to
+# itself (-Bsymbolic), so it never depends on what the loading program exports.
+add_library(glint_image SHARED ${GLINT_IMAGE_BRIDGE_SOURCES}
+  ${GLINT_SOURCE_DIR}/util/error.c ${GLINT_SOURCE_DIR}/util/fileio.c)
+target_include_directories(glint_image PRIVATE ${GLINT_SOURCE_DIR})
+target_link_libraries(glint_image PRIVATE PkgConfig::OIIO PkgConfig::OCIO ${MATH_LIBRARY})
+target_link_options(glint_image PRIVATE -Wl,-Bsymbolic)
+target_compile_definitions(glint_image PRIVATE GLINT_SOURCE_ROOT="${CMAKE_CURRENT_SOURCE_DIR}")
+glint_target_flags(glint_image)
+target_compile_definitions(glintlib PRIVATE GLINT_IMAGE_LIB_PATH="$<TARGET_FILE:glint_image>")
+add_dependencies(glintlib glint_image)
 
 add_executable(glint ${GLINT_CLI_MAIN_SOURCES})
 target_link_libraries(glint PRIVATE glintlib)

@@ -8,6 +8,7 @@
 #include "cli/commands.h"
 #include "cli/common.h"
 #include "image/image_io.h"
+#include "image/image_loader.h"
 #include "render/render.h"
 #include "scene/effects.h"
 #include "util/fileio.h"
@@ -157,6 +158,8 @@ int glint_cmd_render(int argc, char **argv)
         }
     }
 
+    /* OpenImageIO's start-up overlaps with loading and tracing the scene */
+    glint_image_preload();
     rc = glint_cli_load_scene(path, &scene);
     if (rc) return rc;
     glint_render_options_init(&opt, scene);
