@@ -1,8 +1,8 @@
 /* glint report: runs the validation suites (validation_* executables of the build
  * directory) and keeps their printed tables. Each suite prints one line per check
- *   NAME   ok|FAIL   WORST <= TOLERANCE   SAMPLES   WHERE
- * with the unit of WORST on the indented line below, then "NAME: k of n checks
- * failed". The table is kept verbatim for the page and parsed for summary.json. */
+ *   NAME   ok|FAIL   WORST [UNIT] <= TOLERANCE   SAMPLES   WHERE
+ * (the unit of WORST either after it or on the indented line below), then
+ * "NAME: k of n checks failed". The table is kept verbatim for the page and parsed for summary.json. */
 #define _POSIX_C_SOURCE 200809L
 #include <errno.h>
 #include <fcntl.h>
@@ -56,14 +56,25 @@ static int parse_ll(const char *s, long long *v)
     return end != s && *end == '\0' && errno == 0;
 }
 
-/* Tries to read one check line; 1 on success. */
+/* Copies token k of the line into buf (NUL-terminated); 0 if it does not fit. */
+static int token(const char *const *tok, const size_t *len, int k, char *buf, size_t size)
+{
+    if (len[k] >= size) return 0;
+    memcpy(buf, tok[k], len[k]);
+    buf[len[k]] = '\0';
+    return 1;
+}
+
+/* Tries to read one check line; 1 on success. Two layouts are accepted:
+ *   NAME ok|FAIL WORST [UNIT words] <= TOLERANCE SAMPLES WHERE...
+ * and the older one with the unit on the indented line below. */
 static int parse_check_line(const char *line, struct glint_report_check *c)
 {
-    const char *tok[32];
-    size_t len[32];
-    int ntok = 0, j;
+    const char *tok[48];
+    size_t len[48];
+    int ntok = 0, j, k;
     const char *p = line;
-    while (*p && ntok < 32) {
+    while (*p && ntok < 48) {
         while (*p == ' ' || *p == '\t') p++;
         if (!*p) break;
         tok[ntok] = p;
@@ -75,22 +86,22 @@ static int parse_check_line(const char *line, struct glint_report_check *c)
         char a[64], b[64], d[64];
         double worst, tol;
         long long n;
-        int ok;
+        int ok, le = -1;
         if (len[j] == 2 && strncmp(tok[j], "ok", 2) == 0)
             ok = 1;
         else if (len[j] == 4 && strncmp(tok[j], "FAIL", 4) == 0)
             ok = 0;
         else
             continue;
-        if (len[j + 2] != 2 || strncmp(tok[j + 2], "<=", 2) != 0) continue;
-        if (len[j + 1] >= sizeof a || len[j + 3] >= sizeof b || len[j + 4] >= sizeof d) continue;
-        memcpy(a, tok[j + 1], len[j + 1]);
-        a[len[j + 1]] = '\0';
-        memcpy(b, tok[j + 3], len[j + 3]);
-        b[len[j + 3]] = '\0';
-        memcpy(d, tok[j + 4], len[j + 4]);
-        d[len[j + 4]] = '\0';
-        if (!parse_double(a, &worst) || !parse_double(b, &tol) || !parse_ll(d, &n)) continue;
+        if (!token(tok, len, j + 1, a, sizeof a) || !parse_double(a, &worst)) continue;
+        for (k = j + 2; k < ntok; k++)
+            if (len[k] == 2 && strncmp(tok[k], "<=", 2) == 0) {
+                le = k;
+                break;
+            }
+        if (le < 0 || le + 2 >= ntok) continue;
+        if (!token(tok, len, le + 1, b, sizeof b) || !parse_double(b, &tol)) continue;
+        if (!token(tok, len, le + 2, d, sizeof d) || !parse_ll(d, &n)) continue;
         memset(c, 0, sizeof *c);
         snprintf(c->name, sizeof c->name, "%.*s", (int)(tok[j] - line), line);
         trim(c->name);
@@ -98,7 +109,10 @@ static int parse_check_line(const char *line, struct glint_report_check *c)
         c->worst = worst;
         c->tolerance = tol;
         c->samples = n;
-        snprintf(c->where, sizeof c->where, "%s", tok[j + 4] + len[j + 4]);
+        if (le > j + 2)
+            snprintf(c->unit, sizeof c->unit, "%.*s", (int)(tok[le - 1] + len[le - 1] - tok[j + 2]),
+                     tok[j + 2]);
+        snprintf(c->where, sizeof c->where, "%s", tok[le + 2] + len[le + 2]);
         trim(c->where);
         return 1;
     }
@@ -121,7 +135,8 @@ void glint_report_parse_suite_table(const char *text, struct glint_report_suite 
         line[n] = '\0';
         p = nl ? nl + 1 : p + strlen(p);
         while (line[indent] == ' ') indent++;
-        if (last_was_check && indent >= SUITE_UNIT_INDENT && line[indent] != '\0') {
+        if (last_was_check && indent >= SUITE_UNIT_INDENT && line[indent] != '\0' &&
+            s->check[s->checks - 1].unit[0] == '\0') {
             /* the unit of the worst value, on the line below its check */
             struct glint_report_check *c = &s->check[s->checks - 1];
             snprintf(c->unit, sizeof c->unit, "%s", line + indent);

@@ -1,0 +1,200 @@
+/* Unit tests of the report's pieces: the thresholds file, the parser of the
+ * validation suites' tables, the escaping of HTML / JSON / CSV text, and the
+ * SVG plot's argument checks. */
+#define _POSIX_C_SOURCE 200809L
+#include <setjmp.h>
+#include <stdarg.h>
+#include <stddef.h>
+#include <stdint.h>
+
+#include <cmocka.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <unistd.h>
+
+#include "../common/glint_test.h"
+#include "report/plot.h"
+#include "report/report.h"
+#include "report/report_internal.h"
+#include "report/textbuf.h"
+#include "util/fileio.h"
+
+static char tmpdir[256];
+
+static void write_text(const char *path, const char *text)
+{
+    FILE *f = fopen(path, "w");
+    assert_non_null(f);
+    fputs(text, f);
+    fclose(f);
+}
+
+static void test_thresholds(void **state)
+{
+    char path[512];
+    struct glint_report_thresholds t;
+    struct glint_error err;
+    int found = -1;
+    (void)state;
+    snprintf(path, sizeof path, "%s/thresholds.txt", tmpdir);
+    write_text(path, "# comment\n\n"
+                     "default   99.5  0.05   # edges\n"
+                     "glassy    90    2      # fresnel_schlick (measured 91 %)\n");
+    assert_int_equal(glint_report_thresholds_load(path, "glassy", &t, &found, &err), GLINT_OK);
+    assert_int_equal(found, 1);
+    glint_assert_near(t.min_within, 90.0, 0.0);
+    glint_assert_near(t.max_over, 2.0, 0.0);
+    glint_assert_near(t.within_error, 1.0 / 255.0, 0.0);
+    glint_assert_near(t.over_error, 0.02, 0.0);
+    assert_string_equal(t.reason, "fresnel_schlick (measured 91 %)");
+    assert_int_equal(glint_report_thresholds_load(path, "other", &t, &found, &err), GLINT_OK);
+    glint_assert_near(t.min_within, 99.5, 0.0);
+    glint_assert_near(t.max_over, 0.05, 0.0);
+    assert_string_equal(t.reason, "edges");
+
+    /* a missing file: the built-in defaults */
+    snprintf(path, sizeof path, "%s/none.txt", tmpdir);
+    assert_int_equal(glint_report_thresholds_load(path, "x", &t, &found, &err), GLINT_OK);
+    assert_int_equal(found, 0);
+    glint_assert_near(t.min_within, 99.9, 0.0);
+    glint_assert_near(t.max_over, 0.01, 0.0);
+    assert_string_equal(t.source, "built-in default");
+
+    /* malformed lines name their line number */
+    snprintf(path, sizeof path, "%s/bad.txt", tmpdir);
+    write_text(path, "# header\n\ndefault 99.9 0.01\nscene 101 0\n");
+    assert_int_equal(glint_report_thresholds_load(path, "scene", &t, NULL, &err), GLINT_EINVALID);
+    assert_non_null(strstr(err.message, "bad.txt:4:"));
+    write_text(path, "default 99.9\n");
+    assert_int_equal(glint_report_thresholds_load(path, "x", &t, NULL, &err), GLINT_EINVALID);
+    assert_non_null(strstr(err.message, "bad.txt:1:"));
+}
+
+static const char *const SUITE_TEXT =
+    "\nvalidation suite: fresnel\n"
+    "check                                                                   worst tolerance          samples  where\n"
+    "Rs vs MPFR                                                 ok             0.5 <= 8               3000000  air->water cos_i=0.73065996722214654\n"
+    "                                                                          ulp\n"
+    "T vs MPFR                                                  FAIL        799.26 <= 8               3000000  air->vacuum cos_i=0.024077952519274793\n"
+    "                                                                          ulp\n"
+    "TIR exactly when the exact k < 0                           ok               0 <= 0               3000000  -\n"
+    "                                                                   mismatches\n"
+    "fresnel: 1 of 3 checks failed\n"
+    "fresnel: 12.80 s; sweep written to /tmp/rv/validation_fresnel.csv\n";
+
+static const char *const SUITE_TEXT_UNIT_INLINE =
+    "validation suite: critical\n"
+    "check                                                                  worst unit                     tolerance         samples  where\n"
+    "critical angle vs MPFR asin(n2/n1)                         ok        0.80936 ulp                      <= 4                   15  glass1.5->air theta_c=41.825178222197778 deg\n"
+    "theta_t vs MPFR                                            FAIL          12.5 ulp + sin(theta_i) cond  <= 8                481468  -\n"
+    "critical: 1 of 2 checks failed\n";
+
+static void test_suite_table(void **state)
+{
+    struct glint_report_suite *s = calloc(1, sizeof *s);
+    (void)state;
+    assert_non_null(s);
+    glint_report_parse_suite_table(SUITE_TEXT, s);
+    assert_int_equal(s->checks, 3);
+    assert_int_equal(s->failed, 1);
+    assert_string_equal(s->check[0].name, "Rs vs MPFR");
+    assert_true(s->check[0].ok);
+    glint_assert_near(s->check[0].worst, 0.5, 0.0);
+    glint_assert_near(s->check[0].tolerance, 8.0, 0.0);
+    assert_true(s->check[0].samples == 3000000);
+    assert_string_equal(s->check[0].unit, "ulp");
+    assert_string_equal(s->check[0].where, "air->water cos_i=0.73065996722214654");
+    assert_false(s->check[1].ok);
+    glint_assert_near(s->check[1].worst, 799.26, 0.0);
+    assert_string_equal(s->check[2].name, "TIR exactly when the exact k < 0");
+    assert_string_equal(s->check[2].unit, "mismatches");
+    assert_string_equal(s->summary, "fresnel: 1 of 3 checks failed");
+
+    /* the layout with the unit beside the worst value */
+    glint_report_parse_suite_table(SUITE_TEXT_UNIT_INLINE, s);
+    assert_int_equal(s->checks, 2);
+    assert_int_equal(s->failed, 1);
+    assert_string_equal(s->check[0].name, "critical angle vs MPFR asin(n2/n1)");
+    glint_assert_near(s->check[0].worst, 0.80936, 0.0);
+    assert_string_equal(s->check[0].unit, "ulp");
+    glint_assert_near(s->check[0].tolerance, 4.0, 0.0);
+    assert_true(s->check[0].samples == 15);
+    assert_string_equal(s->check[0].where, "glass1.5->air theta_c=41.825178222197778 deg");
+    assert_string_equal(s->check[1].unit, "ulp + sin(theta_i) cond");
+    assert_false(s->check[1].ok);
+    assert_string_equal(s->check[1].where, "-");
+    free(s);
+}
+
+static void test_escaping(void **state)
+{
+    struct glint_textbuf b;
+    (void)state;
+    glint_textbuf_init(&b);
+    glint_textbuf_html(&b, "a<b & \"c\" 'd'>");
+    assert_string_equal(b.data, "a&lt;b &amp; &quot;c&quot; &#39;d&#39;&gt;");
+    glint_textbuf_free(&b);
+    glint_textbuf_json_string(&b, "q\"\\\n\x01");
+    assert_string_equal(b.data, "\"q\\\"\\\\\\n\\u0001\"");
+    glint_textbuf_free(&b);
+    glint_textbuf_json_number(&b, 0.1);
+    glint_textbuf_puts(&b, " ");
+    glint_textbuf_json_number(&b, (double)INFINITY);
+    assert_string_equal(b.data, "0.10000000000000001 null");
+    glint_textbuf_free(&b);
+    glint_textbuf_csv_field(&b, "plain");
+    glint_textbuf_puts(&b, "|");
+    glint_textbuf_csv_field(&b, "a,\"b\"");
+    assert_string_equal(b.data, "plain|\"a,\"\"b\"\"\"");
+    glint_textbuf_free(&b);
+}
+
+static void test_plot_arguments(void **state)
+{
+    struct glint_plot p;
+    struct glint_error err;
+    char path[512];
+    static const double x[3] = {0, 1, 2}, y[3] = {0, 0.5, 1};
+    char *text = NULL;
+    size_t len = 0;
+    (void)state;
+    memset(&p, 0, sizeof p);
+    snprintf(path, sizeof path, "%s/p.svg", tmpdir);
+    p.xmin = 0;
+    p.xmax = 0; /* empty range */
+    p.ymax = 1;
+    p.xtick = p.ytick = 0.5;
+    assert_int_equal(glint_plot_write_svg(path, &p, &err), GLINT_EINVALID);
+    p.xmax = 2;
+    p.title = "a < b";
+    p.series[0] = (struct glint_plot_series){"y & x", x, y, 3, "#000000", 0};
+    p.nseries = 1;
+    assert_int_equal(glint_plot_write_svg(path, &p, &err), GLINT_OK);
+    assert_int_equal(glint_fileio_read_all(path, &text, &len, &err), GLINT_OK);
+    assert_non_null(strstr(text, "width=\"640\" height=\"400\""));
+    assert_non_null(strstr(text, "a &lt; b"));
+    assert_non_null(strstr(text, "y &amp; x"));
+    assert_non_null(strstr(text, "<polyline"));
+    free(text);
+}
+
+int main(void)
+{
+    const struct CMUnitTest tests[] = {
+        cmocka_unit_test(test_thresholds),
+        cmocka_unit_test(test_suite_table),
+        cmocka_unit_test(test_escaping),
+        cmocka_unit_test(test_plot_arguments),
+    };
+    int rc;
+    snprintf(tmpdir, sizeof tmpdir, "/tmp/glint-report-unit-XXXXXX");
+    if (mkdtemp(tmpdir) == NULL) return 1;
+    rc = cmocka_run_group_tests(tests, NULL, NULL);
+    {
+        char cmd[300];
+        snprintf(cmd, sizeof cmd, "rm -rf '%s'", tmpdir);
+        if (system(cmd) != 0) fprintf(stderr, "could not remove %s\n", tmpdir);
+    }
+    return rc;
+}

@@ -1,0 +1,10 @@
+# glint report (src/report/, `glint report`): the documents on a small scene
+# directory, and the page in headless Chromium. Both run POV-Ray (label reference).
+glint_add_script_test(NAME report_cli LABELS cli reference TIMEOUT 300
+  SCRIPT tests/report/test_report_cli.sh)
+glint_add_script_test(NAME report_browser LABELS cli reference TIMEOUT 300
+  SCRIPT tests/report/test_report_browser.sh)
+# exit 77: Chromium is not installed
+set_tests_properties(report_browser PROPERTIES SKIP_RETURN_CODE 77)
+glint_add_test(NAME report_unit LABELS unit
+  SOURCES ${CMAKE_CURRENT_LIST_DIR}/test_report_unit.c)
