@@ -476,7 +476,7 @@ static glint_vec3 trace(const struct glint_tracer *tr, struct glint_trace_ctx *c
             struct glint_medium_stack next;
             glint_vec3 t_dir = d;
             double cos_t = 0.0, fr = 0.0;
-            bool tir = false;
+            bool tir = false, matched = false;
 
             /* indices of this interface from the medium stack, then Snell */
             if (c_t > 0.0) {
@@ -488,6 +488,7 @@ static glint_vec3 trace(const struct glint_tracer *tr, struct glint_trace_ctx *c
                     t_dir = d;
                     cos_t = cos_i;
                     tir = false;
+                    matched = true;
                 }
                 if (tr->do_fresnel && m->fresnel != GLINT_FRESNEL_NONE) {
                     ctx->stats.fresnel_evals++;
@@ -527,8 +528,11 @@ static glint_vec3 trace(const struct glint_tracer *tr, struct glint_trace_ctx *c
                 color = glint_vec3_madd(color, lr, c_r);
             }
             if (c_t > 0.0) {
-                glint_vec3 t_o = glint_offset_origin(p, glint_vec3_neg(n), magnitude,
-                                                     tr->settings.offset,
+                /* an index-matched crossing continues the same line (offset along d):
+                 * an offset along -n would shift the ray sideways by eps sin(theta_i)
+                 * and lengthen its Beer chord by eps sin^2/cos near the rim */
+                glint_vec3 t_o = glint_offset_origin(p, matched ? d : glint_vec3_neg(n),
+                                                     magnitude, tr->settings.offset,
                                                      tr->settings.offset_eps);
                 glint_vec3 lt = trace_child(tr, ctx, t_o, t_dir, &next, depth + 1,
                                             weight * c_t, GLINT_RAY_REFRACTED, node_id);
