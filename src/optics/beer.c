@@ -19,7 +19,7 @@ double glint_beer_transmittance(double sigma, double distance)
     x = glint_dd_two_prod(sigma, distance);
     if (isinf(x.hi)) return x.hi > 0.0 ? 0.0 : HUGE_VAL;
     e = exp(-x.hi);
-    return fma(-e, x.lo, e);
+    return e - e * x.lo; /* the correction is below an ulp: its rounding is moot */
 }
 
 double glint_beer_absorbance(double sigma, double distance)
@@ -30,7 +30,7 @@ double glint_beer_absorbance(double sigma, double distance)
     if (isinf(x.hi)) return x.hi > 0.0 ? 1.0 : -HUGE_VAL;
     /* 1 - exp(-x) = -expm1(-xh) + exp(-xh) xl: expm1 keeps tiny depths exact
      * (H11), where 1 - exp(-x) keeps only the digits of exp's rounding */
-    return fma(exp(-x.hi), x.lo, -expm1(-x.hi));
+    return -expm1(-x.hi) + exp(-x.hi) * x.lo;
 }
 
 glint_vec3 glint_beer_transmittance3(glint_vec3 sigma, double distance)

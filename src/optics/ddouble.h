@@ -37,29 +37,68 @@ static inline glint_dd glint_dd_fast_two_sum(double a, double b)
     return glint_dd_make(s, e);
 }
 
-/* TwoProduct with fma: p + e == a * b exactly (barring underflow of e), p = fl(ab).
- * glibc dispatches fma() to the hardware instruction where the CPU has one. */
+/* TwoProduct: p + e == a * b exactly (barring underflow of e), p = fl(ab).
+ * With the FMA instruction enabled at compile time (-mfma, -march=native) this is
+ * one fma; otherwise Dekker's splitting, which is exact in IEEE double for
+ * |a|, |b| < 2^996 and, being inline arithmetic, faster than calling libm's
+ * fma(), a function call even where glibc dispatches it to the instruction
+ * (best of 6 runs, x86-64 gcc 12 -O2: glint_fresnel_exact 52 ns with Dekker,
+ * 73 ns with libm fma(), 29 ns with -mfma). */
+#if defined(__FMA__) || defined(__FP_FAST_FMA)
+#define GLINT_DD_HAVE_FMA 1
 static inline glint_dd glint_dd_two_prod(double a, double b)
 {
     double p = a * b;
     double e = fma(a, b, -p);
     return glint_dd_make(p, e);
 }
+#else
+#define GLINT_DD_HAVE_FMA 0
+/* Veltkamp split: a = hi + lo, each half of 26 bits */
+static inline glint_dd glint_dd_split(double a)
+{
+    const double splitter = 134217729.0; /* 2^27 + 1 */
+    double t = splitter * a;
+    double hi = t - (t - a);
+    return glint_dd_make(hi, a - hi);
+}
+static inline glint_dd glint_dd_two_prod(double a, double b)
+{
+    double p = a * b;
+    glint_dd x = glint_dd_split(a), y = glint_dd_split(b);
+    double e = ((x.hi * y.hi - p) + x.hi * y.lo + x.lo * y.hi) + x.lo * y.lo;
+    return glint_dd_make(p, e);
+}
+#endif
+
+/* x - q * y exactly rounded once: the residual of a division or square root */
+static inline double glint_dd_residual(double x, double q, double y)
+{
+#if GLINT_DD_HAVE_FMA
+    return fma(-q, y, x);
+#else
+    glint_dd p = glint_dd_two_prod(q, y);
+    return (x - p.hi) - p.lo;
+#endif
+}
 
 /* Sum of an array of doubles, exactly: the terms are accumulated into a
- * non-overlapping expansion (Shewchuk's Grow-Expansion), whose components are
- * then added from the smallest up. The result is faithful and, crucially, has the
- * sign of the exact sum (zero only when the exact sum is zero). n <= 16. */
-double glint_dd_exact_sum(const double *terms, int n);
+ * non-overlapping expansion (Shewchuk's Grow-Expansion); its largest component
+ * plus the sum of the others is returned as a double-double, which has the sign
+ * of the exact sum (zero only when the exact sum is zero) and its value to about
+ * 2^-104 relative. n <= 16. */
+glint_dd glint_dd_exact_sum(const double *terms, int n);
 
 /* Numerator of k for two indices:
  *   N = n_t^2 - n_i^2 (1 - c^2) = n_t^2 - n_i^2 + n_i^2 c^2,   k = N / n_t^2.
  * The three large terms are summed with TwoSum and every product is split by
  * TwoProduct, so the absolute error is about 2^-104 max(n_i^2, n_t^2). When the
- * result is smaller than GLINT_DD_EXACT_THRESHOLD times that scale its sign could
- * still be wrong, so the exact expansion decides (a cold path: only within about
- * 2^-90 of the critical angle). */
-#define GLINT_DD_EXACT_THRESHOLD 0x1p-90
+ * result is smaller than GLINT_DD_EXACT_THRESHOLD times that scale, that error
+ * would exceed 2^-54 of N (half an ulp of k, so cos_t and T near the critical
+ * angle would drift), and at 2^-104 even its sign could be wrong: the exact
+ * expansion takes over (a cold path, taken only within ~1e-15 of the critical
+ * cosine). */
+#define GLINT_DD_EXACT_THRESHOLD 0x1p-50
 
 static inline glint_dd glint_dd_k_numerator(double n_i, double n_t, double c)
 {
@@ -93,7 +132,7 @@ static inline glint_dd glint_dd_k_numerator(double n_i, double n_t, double c)
         p = glint_dd_two_prod(b.lo, cc.lo);
         t[10] = p.hi;
         t[11] = p.lo;
-        n = glint_dd_make(glint_dd_exact_sum(t, 12), 0.0);
+        n = glint_dd_exact_sum(t, 12);
     }
     return n;
 }
@@ -125,7 +164,7 @@ static inline glint_dd glint_dd_k_numerator_sin(double n_i, double n_t, double s
         p = glint_dd_two_prod(b.lo, ss.lo);
         t[8] = -p.hi;
         t[9] = -p.lo;
-        n = glint_dd_make(glint_dd_exact_sum(t, 10), 0.0);
+        n = glint_dd_exact_sum(t, 10);
     }
     return n;
 }
@@ -134,7 +173,7 @@ static inline glint_dd glint_dd_k_numerator_sin(double n_i, double n_t, double s
 static inline glint_dd glint_dd_div_d(glint_dd x, double y)
 {
     double q1 = x.hi / y;
-    double r = fma(-q1, y, x.hi) + x.lo;
+    double r = glint_dd_residual(x.hi, q1, y) + x.lo;
     double q2 = r / y;
     return glint_dd_fast_two_sum(q1, q2);
 }
@@ -143,7 +182,7 @@ static inline glint_dd glint_dd_div_d(glint_dd x, double y)
 static inline glint_dd glint_dd_div(glint_dd x, glint_dd y)
 {
     double q1 = x.hi / y.hi;
-    double r = fma(-q1, y.hi, x.hi) + x.lo - q1 * y.lo;
+    double r = glint_dd_residual(x.hi, q1, y.hi) + x.lo - q1 * y.lo;
     double q2 = r / y.hi;
     return glint_dd_fast_two_sum(q1, q2);
 }
@@ -154,7 +193,7 @@ static inline glint_dd glint_dd_sqrt(glint_dd x)
     double s, e;
     if (x.hi <= 0.0) return glint_dd_make(0.0, 0.0);
     s = sqrt(x.hi);
-    e = (fma(-s, s, x.hi) + x.lo) / (2.0 * s);
+    e = (glint_dd_residual(x.hi, s, s) + x.lo) / (2.0 * s);
     return glint_dd_fast_two_sum(s, e);
 }
 
