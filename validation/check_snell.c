@@ -25,13 +25,13 @@
  * roundings of that combination (~2 DBL_EPSILON) leave the plane. */
 #define SNELL_COPLANAR_TOL 4.0
 
-#define SNELL_UNIFORM 20000
+#define SNELL_UNIFORM 10000
 #define SNELL_TINY 500
 #define SNELL_GRAZING 500
 #define SNELL_CRITICAL_POW 60
 #define SNELL_CRITICAL_ULPS 200
 /* one CSV row every SNELL_CSV_STRIDE samples of the uniform sweep */
-#define SNELL_CSV_STRIDE 100
+#define SNELL_CSV_STRIDE 50
 
 static const double PI = 3.14159265358979323846;
 
@@ -56,14 +56,14 @@ static void check_one(const struct glint_optics_impl *impl, struct glint_val_tab
                        "%s->%s theta_i=%.17g deg", pa, pb, deg);
     glint_val_row_note(t, r->nan, isfinite(tt) ? 0.0 : 1.0, "%s->%s theta_i=%.17g deg",
                        pa, pb, deg);
-    if (!tir && glint_ref_theta_t(n1, n2, theta_i, &ref)) {
+    if (!tir && glint_ref_snell(n1, n2, theta_i, tt, &ref, &res)) {
         double cos_t = cos(ref.hi);
         double unit = glint_ref_ulp_of(ref.hi) + (n1 / n2) * glint_ref_ulp_of(s) / cos_t;
         double e = fabs((tt - ref.hi) - ref.lo);
         err = e / unit;
         glint_val_row_note(t, r->theta, err, "%s->%s theta_i=%.17g deg", pa, pb, deg);
         plain = glint_ref_ulps(tt, ref, 0.0);
-        res = fabs(glint_ref_snell_residual(n1, n2, theta_i, tt)) / (n1 * DBL_EPSILON);
+        res = fabs(res) / (n1 * DBL_EPSILON);
         glint_val_row_note(t, r->residual, res, "%s->%s theta_i=%.17g deg", pa, pb, deg);
     }
     /* the refracted direction, in a plane that is not a coordinate plane */

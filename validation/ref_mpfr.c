@@ -7,12 +7,14 @@
 
 static bool ready = false;
 static mpfr_t w[12];
+static mpfr_t wa[3]; /* angle work variables, GLINT_REF_ANGLE_PRECISION bits */
 
 static void init(void)
 {
     int i;
     if (ready) return;
     for (i = 0; i < 12; i++) mpfr_init2(w[i], GLINT_REF_PRECISION);
+    for (i = 0; i < 3; i++) mpfr_init2(wa[i], GLINT_REF_ANGLE_PRECISION);
     ready = true;
 }
 
@@ -104,30 +106,52 @@ void glint_ref_fresnel(double n_i, double n_t, double cos_i, struct glint_ref_fr
 bool glint_ref_theta_t(double n_i, double n_t, double theta_i, struct glint_ref *theta_t)
 {
     init();
-    mpfr_set_d(w[0], theta_i, MPFR_RNDN);
-    mpfr_sin(w[0], w[0], MPFR_RNDN);
-    mpfr_mul_d(w[0], w[0], n_i, MPFR_RNDN);
-    mpfr_div_d(w[0], w[0], n_t, MPFR_RNDN);
-    if (mpfr_cmp_ui(w[0], 1) > 0) {
+    mpfr_set_d(wa[0], theta_i, MPFR_RNDN);
+    mpfr_sin(wa[0], wa[0], MPFR_RNDN);
+    mpfr_mul_d(wa[0], wa[0], n_i, MPFR_RNDN);
+    mpfr_div_d(wa[0], wa[0], n_t, MPFR_RNDN);
+    if (mpfr_cmp_ui(wa[0], 1) > 0) {
         theta_t->hi = theta_t->lo = 0.0;
         return false;
     }
-    mpfr_asin(w[0], w[0], MPFR_RNDN);
-    *theta_t = to_ref(w[0]);
+    mpfr_asin(wa[0], wa[0], MPFR_RNDN);
+    *theta_t = to_ref(wa[0]);
     return true;
 }
 
 double glint_ref_snell_residual(double n_i, double n_t, double theta_i, double theta_t)
 {
     init();
-    mpfr_set_d(w[0], theta_i, MPFR_RNDN);
-    mpfr_sin(w[0], w[0], MPFR_RNDN);
-    mpfr_mul_d(w[0], w[0], n_i, MPFR_RNDN);
-    mpfr_set_d(w[1], theta_t, MPFR_RNDN);
-    mpfr_sin(w[1], w[1], MPFR_RNDN);
-    mpfr_mul_d(w[1], w[1], n_t, MPFR_RNDN);
-    mpfr_sub(w[0], w[0], w[1], MPFR_RNDN);
-    return mpfr_get_d(w[0], MPFR_RNDN);
+    mpfr_set_d(wa[0], theta_i, MPFR_RNDN);
+    mpfr_sin(wa[0], wa[0], MPFR_RNDN);
+    mpfr_mul_d(wa[0], wa[0], n_i, MPFR_RNDN);
+    mpfr_set_d(wa[1], theta_t, MPFR_RNDN);
+    mpfr_sin(wa[1], wa[1], MPFR_RNDN);
+    mpfr_mul_d(wa[1], wa[1], n_t, MPFR_RNDN);
+    mpfr_sub(wa[0], wa[0], wa[1], MPFR_RNDN);
+    return mpfr_get_d(wa[0], MPFR_RNDN);
+}
+
+bool glint_ref_snell(double n_i, double n_t, double theta_i, double theta_t_got,
+                     struct glint_ref *theta_t, double *residual)
+{
+    init();
+    mpfr_set_d(wa[0], theta_i, MPFR_RNDN);
+    mpfr_sin(wa[0], wa[0], MPFR_RNDN);
+    mpfr_mul_d(wa[0], wa[0], n_i, MPFR_RNDN); /* n_i sin theta_i */
+    mpfr_set_d(wa[1], theta_t_got, MPFR_RNDN);
+    mpfr_sin(wa[1], wa[1], MPFR_RNDN);
+    mpfr_mul_d(wa[1], wa[1], n_t, MPFR_RNDN);
+    mpfr_sub(wa[1], wa[0], wa[1], MPFR_RNDN);
+    *residual = mpfr_get_d(wa[1], MPFR_RNDN);
+    mpfr_div_d(wa[0], wa[0], n_t, MPFR_RNDN);
+    if (mpfr_cmp_ui(wa[0], 1) > 0) {
+        theta_t->hi = theta_t->lo = 0.0;
+        return false;
+    }
+    mpfr_asin(wa[0], wa[0], MPFR_RNDN);
+    *theta_t = to_ref(wa[0]);
+    return true;
 }
 
 void glint_ref_critical(double n_i, double n_t, struct glint_ref *theta_c,

@@ -12,6 +12,10 @@
  * needs at most about 2 x 106 bits when c is not tiny, so its sign is exact, and
  * every derived quantity is then correct far beyond double precision. */
 #define GLINT_REF_PRECISION 256
+/* The angle references (sin, asin) need about 2^-110 relative, the conditioning
+ * of asin next to 1 included (1/cos_t <= 2^27 at one ulp from the critical
+ * angle): 128 bits give 2^-100 there and make MPFR's sin/asin 3x faster. */
+#define GLINT_REF_ANGLE_PRECISION 128
 
 struct glint_ref {
     double hi, lo;
@@ -31,6 +35,11 @@ bool glint_ref_theta_t(double n_i, double n_t, double theta_i, struct glint_ref 
 
 /* n_i sin(theta_i) - n_t sin(theta_t), evaluated exactly on the doubles. */
 double glint_ref_snell_residual(double n_i, double n_t, double theta_i, double theta_t);
+
+/* Both at once (one sine of theta_i): the reference theta_t (false under TIR)
+ * and the residual of the computed angle theta_t_got. */
+bool glint_ref_snell(double n_i, double n_t, double theta_i, double theta_t_got,
+                     struct glint_ref *theta_t, double *residual);
 
 /* asin(n_t / n_i) and sqrt(1 - (n_t/n_i)^2), n_i > n_t. */
 void glint_ref_critical(double n_i, double n_t, struct glint_ref *theta_c,

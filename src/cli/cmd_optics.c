@@ -111,11 +111,25 @@ static int parse_number(const char *option, const char *text, double *out)
     return 0;
 }
 
+/* Indices are refused outside [1e-100, 1e100]: the optics kernels square them and
+ * multiply the squares by cos^2 (src/optics/), so past ~1e154 n^2 overflows to
+ * inf and inf - inf gives NaN (R printed as an empty field), and below ~1e-154 the
+ * squares' rounding errors underflow. 1e+-100 keeps every square, product and
+ * error term at least 1e100 away from overflow and underflow, and is still far
+ * outside any physical index. */
+#define OPTICS_INDEX_MIN 1e-100
+#define OPTICS_INDEX_MAX 1e100
+
 static int check_index(const char *option, double n)
 {
     if (!(n > 0.0) || !isfinite(n)) {
         fprintf(stderr, "glint: %s must be a finite refractive index > 0, got %g.\n", option,
                 n);
+        return -1;
+    }
+    if (n < OPTICS_INDEX_MIN || n > OPTICS_INDEX_MAX) {
+        fprintf(stderr, "glint: %s must be a refractive index between %g and %g, got %g.\n",
+                option, OPTICS_INDEX_MIN, OPTICS_INDEX_MAX, n);
         return -1;
     }
     return 0;
@@ -421,12 +435,14 @@ static int angle_sweep_args(const struct curves_opts *o, double *n1, double *n2,
                 *step);
         return 3;
     }
-    *rows = (long)ceil(90.0 / *step - 1e-9) + 1;
-    if (*rows > CURVES_MAX_ROWS) {
+    /* compare as a double first: 90 / 1e-300 does not fit a long (undefined
+     * conversion, which gave a negative row count and an empty curve) */
+    if (!(ceil(90.0 / *step - 1e-9) + 1.0 <= (double)CURVES_MAX_ROWS)) {
         fprintf(stderr, "glint curves %s: --step-deg %g gives more than %ld rows.\n", o->kind,
                 *step, CURVES_MAX_ROWS);
         return 3;
     }
+    *rows = (long)ceil(90.0 / *step - 1e-9) + 1;
     return 0;
 }
 
