@@ -193,12 +193,14 @@ unsigned glint_effects_analyze(const struct glint_scene *scene,
             e |= GLINT_EFFECT_REFLECTION; /* total internal reflection */
             if (fresnel_modes) e |= GLINT_EFFECT_FRESNEL;
         }
-        /* media inside media: a filled shell (glass next to liquid), or a medium
-         * region holding another medium object */
+        /* media inside media: a transparent shell (its cavity, air or a fill, is a
+         * medium enclosed by the glass: the DESIGN's "glass shell, the air in its
+         * cavity, and a liquid filling it"), or a medium region holding another
+         * medium object */
         for (k = 0; k < scene->object_count && !nested; k++) {
             const struct glint_object *ob = &scene->objects[k];
             if (!is_refractive(scene, ob)) continue;
-            if (ob->kind == GLINT_SHAPE_HOLLOW_SPHERE && ob->fill_material >= 0) nested = 1;
+            if (ob->kind == GLINT_SHAPE_HOLLOW_SPHERE) nested = 1;
             for (j = 0; j < scene->object_count && !nested; j++)
                 if (j != k && is_refractive(scene, &scene->objects[j]) &&
                     stack_entry_around(&scene->objects[j], ob))
