@@ -354,9 +354,15 @@ static void measure_deviations(struct glint_report_scene *s, const struct glint_
     free(mask);
 }
 
-/* Runs `glint cost SCENE --out DIR` (its output stays in DIR). */
-static void run_cost(struct glint_report_scene *s, const char *exe, const char *dir)
+/* Runs `glint cost SCENE --out DIR [--width W --height H] [--threads N] --quiet`
+ * (its output stays in DIR, its messages in DIR/cost.log). */
+static void run_cost(struct glint_report_scene *s, const struct glint_report_options *opt,
+                     const char *dir)
 {
+    const char *exe = opt->glint_exe;
+    char w[32], h[32], t[32];
+    const char *argv[16];
+    int n = 0;
     char log[GLINT_REPORT_PATH_MAX + 400];
     pid_t pid;
     int status = 0;
@@ -380,7 +386,27 @@ static void run_cost(struct glint_report_scene *s, const char *exe, const char *
             dup2(fd, 2);
         }
         if (fi >= 0) dup2(fi, 0);
-        execl(exe, exe, "cost", s->path, "--out", dir, (char *)NULL);
+        argv[n++] = exe;
+        argv[n++] = "cost";
+        argv[n++] = s->path;
+        argv[n++] = "--out";
+        argv[n++] = dir;
+        argv[n++] = "--quiet";
+        if (opt->width > 0 && opt->height > 0) {
+            snprintf(w, sizeof w, "%d", opt->width);
+            snprintf(h, sizeof h, "%d", opt->height);
+            argv[n++] = "--width";
+            argv[n++] = w;
+            argv[n++] = "--height";
+            argv[n++] = h;
+        }
+        if (opt->threads > 0) {
+            snprintf(t, sizeof t, "%d", opt->threads);
+            argv[n++] = "--threads";
+            argv[n++] = t;
+        }
+        argv[n] = NULL;
+        execv(exe, (char *const *)argv);
         _exit(127);
     }
     if (pid < 0 || waitpid(pid, &status, 0) < 0) {
@@ -581,7 +607,7 @@ static glint_status process_scene(struct glint_report *r, struct glint_report_sc
 
     if (r->opt->cost) {
         snprintf(path, sizeof path, "%s/cost", dir);
-        run_cost(s, r->opt->glint_exe, path);
+        run_cost(s, r->opt, path);
     }
     s->done = 1;
     st = GLINT_OK;
@@ -703,7 +729,9 @@ glint_status glint_report_run(const struct glint_report_options *opt,
         glint_error_clear(&se);
         if (opt->progress)
             fprintf(stderr, "glint report: [%d/%d] %s ...\n", i + 1, r.nscenes, s->name);
+        s->seconds = now_seconds();
         s->status = process_scene(&r, s, opt->out_dir, &se);
+        s->seconds = now_seconds() - s->seconds;
         if (s->status != GLINT_OK) {
             snprintf(s->error, sizeof s->error, "%s", se.message);
             outcome->scenes_error++;

@@ -51,6 +51,7 @@ struct glint_report_scene {
     int pass;
     int dev_count, dev_dropped, dev_approx;
     struct glint_report_deviation devs[GLINT_POVRAY_DEVIATION_MAX];
+    double seconds;                         /* wall time of this scene's whole work */
     char cost_note[GLINT_ERROR_MESSAGE_MAX];                    /* --cost: what happened */
     int cost_files;                         /* files found in scenes/NAME/cost */
 };

@@ -163,6 +163,7 @@ static void json_scene(struct glint_textbuf *b, const struct glint_report_scene 
                    s->done && s->pov.trace_seconds >= 0 ? s->pov.trace_seconds : GLINT_REPORT_NO_NUMBER, 1);
     json_num_field(b, in, "povray_wall_seconds",
                    s->done && s->pov.wall_seconds >= 0 ? s->pov.wall_seconds : GLINT_REPORT_NO_NUMBER, 1);
+    json_num_field(b, in, "report_seconds", s->seconds, 1);
     json_str_field(b, in, "povray_source", s->pov_from_refs ? "committed" : "rendered", 1);
     json_str_field(b, in, "povray_note", s->pov_note, 1);
     json_str_field(b, in, "povray_version", s->pov_version, 1);
@@ -342,7 +343,12 @@ glint_status glint_report_write_csv(const struct glint_report *r, struct glint_e
         list[0] = '\0';
         for (k = 0; k < s->dev_count; k++) {
             size_t u = strlen(list);
-            snprintf(list + u, sizeof list - u, "%s%s", k ? ";" : "", s->devs[k].dev.id);
+            /* id@object, or the id alone for a scene-wide deviation */
+            if (s->devs[k].dev.object >= 0)
+                snprintf(list + u, sizeof list - u, "%s%s@%d", k ? ";" : "", s->devs[k].dev.id,
+                         s->devs[k].dev.object);
+            else
+                snprintf(list + u, sizeof list - u, "%s%s", k ? ";" : "", s->devs[k].dev.id);
         }
         glint_textbuf_puts(&b, ",");
         glint_textbuf_csv_field(&b, list);
@@ -696,7 +702,9 @@ static void html_cost(struct glint_textbuf *b, const struct glint_report *r)
         for (k = 0; k < g.gl_pathc; k++) {
             const char *base = strrchr(g.gl_pathv[k], '/') + 1;
             const char *dot = strrchr(base, '.');
-            if (dot == NULL || (strcmp(dot, ".csv") && strcmp(dot, ".log"))) continue;
+            if (dot == NULL || (strcmp(dot, ".csv") && strcmp(dot, ".log") && strcmp(dot, ".txt") &&
+                                strcmp(dot, ".json")))
+                continue;
             glint_textbuf_puts(b, "<a href=\"");
             scene_url(b, s->name, "cost");
             glint_textbuf_puts(b, "/");
@@ -707,6 +715,21 @@ static void html_cost(struct glint_textbuf *b, const struct glint_report *r)
         }
         glint_textbuf_puts(b, "</p>\n");
         globfree(&g);
+        /* the study's own conclusions, verbatim */
+        {
+            char path[GLINT_REPORT_PATH_MAX * 2];
+            char *text = NULL;
+            size_t len = 0;
+            struct glint_error err;
+            snprintf(path, sizeof path, "%s/scenes/%s/cost/conclusions.txt", r->opt->out_dir,
+                     s->name);
+            if (glint_fileio_read_all(path, &text, &len, &err) == GLINT_OK) {
+                glint_textbuf_puts(b, "<pre>");
+                glint_textbuf_html(b, text);
+                glint_textbuf_puts(b, "</pre>\n");
+                free(text);
+            }
+        }
     }
 }
 
