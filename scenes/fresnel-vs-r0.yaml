@@ -9,7 +9,7 @@
 #
 # What to look for: through the middle the two spheres look the same (at normal
 # incidence R = R0); towards the rim the left sphere turns into a mirror of the
-# sky and the floor (R = 0.18 at 70 deg, 0.39 at 80 deg), while the right sphere
+# sky and the floor (R = 0.17 at 70 deg, 0.39 at 80 deg), while the right sphere
 # stays transparent to its edge with a faint 4 % reflection everywhere. Inside,
 # near the rim, the left sphere also reflects more on the way out (and totally
 # past the critical angle of 41.8 deg, which both share).

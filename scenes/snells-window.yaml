@@ -6,9 +6,11 @@
 # side opposite the normal is inside, so the camera at y = -1.5 starts in water).
 # The camera looks straight up with a 130 deg horizontal field of view.
 #
-# What to look for: a bright disc of sky (with the yellow ball hanging above the
-# water, squeezed towards the disc's edge) whose angular radius is the critical
-# angle of water, asin(1 / 1.333) = 48.6 deg; outside the disc the surface is a
+# What to look for: a bright disc of sky whose angular radius is the critical
+# angle of water, asin(1 / 1.333) = 48.6 deg: the whole sky, zenith to horizon, is
+# squeezed into it (the ray to the yellow ball hanging above the water leaves the
+# surface 24.0 deg off the zenith but reaches the camera only 17.8 deg off the
+# axis, at 0.37 of the window's angular radius); outside the disc the surface is a
 # perfect mirror showing the tiled pool floor and the coloured balls lying on it
 # (upside down), since every ray steeper than 48.6 deg is totally reflected.
 # Fresnel is off on purpose, so the window's edge is a sharp jump (with Fresnel it
