@@ -12,7 +12,7 @@
 # surface 24.0 deg off the zenith but reaches the camera only 17.8 deg off the
 # axis, at 0.37 of the window's angular radius); outside the disc the surface is a
 # perfect mirror showing the tiled pool floor and the coloured balls lying on it
-# (upside down), since every ray steeper than 48.6 deg is totally reflected.
+# (upside down), since every ray more than 48.6 deg off the vertical is totally reflected.
 # Fresnel is off on purpose, so the window's edge is a sharp jump (with Fresnel it
 # would fade continuously into the mirror): tests/effects measures its radius in
 # the rendered image along the image's centre lines and compares it with 48.6 deg.
