@@ -204,11 +204,27 @@ int glint_cmd_render(int argc, char **argv)
         attrs[4].name = "glint:version";
         attrs[4].value = GLINT_VERSION;
         (void)size_txt;
+        /* every output is written to a temporary file beside it first, and renamed
+         * into place only when all of them were written: a failure at the second -o
+         * must not leave the first one replaced by this (failed) run */
+        char staged[GLINT_RENDER_MAX_OUTPUTS][GLINT_PATH_MAX + 64];
+        int n_staged = 0;
         for (i = 0; i < n_out && rc == 0; i++) {
-            st = glint_image_write(outputs[i], &img, attrs, 5, &err);
+            st = glint_fileio_temp_path(outputs[i], staged[i], sizeof staged[i], &err);
+            if (st == GLINT_OK) st = glint_image_write(staged[i], &img, attrs, 5, &err);
             if (st != GLINT_OK) {
-                fprintf(stderr, "glint: %s\n", err.message);
+                fprintf(stderr, "glint: cannot write %s: %s\n", outputs[i], err.message);
                 rc = (int)st;
+            } else {
+                n_staged++;
+            }
+        }
+        for (i = 0; i < n_staged; i++) {
+            if (rc != 0) {
+                remove(staged[i]);
+            } else if (glint_fileio_commit(staged[i], outputs[i], &err) != GLINT_OK) {
+                fprintf(stderr, "glint: %s\n", err.message);
+                rc = 4;
             }
         }
     }
