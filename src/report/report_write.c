@@ -5,6 +5,7 @@
 #define _POSIX_C_SOURCE 200809L
 #include <glob.h>
 #include <math.h>
+#include <signal.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -756,8 +757,13 @@ static void html_validation(struct glint_textbuf *b, const struct glint_report *
         glint_textbuf_html(b, s->name);
         glint_textbuf_puts(b, "</a></td><td>");
         badge(b, s->exit_code >= 0, suite_passed(s));
-        glint_textbuf_printf(b, "</td><td class=\"num\">%d of %d%s</td>", s->failed, s->checks,
-                             s->exit_code > 0 ? " (non-zero exit)" : "");
+        if (s->exit_code > 128)
+            glint_textbuf_printf(b, "</td><td class=\"num\">%d of %d (killed by signal %d%s)</td>",
+                                 s->failed, s->checks, s->exit_code - 128,
+                                 s->exit_code - 128 == SIGALRM ? ": timed out" : "");
+        else
+            glint_textbuf_printf(b, "</td><td class=\"num\">%d of %d%s</td>", s->failed, s->checks,
+                                 s->exit_code > 0 ? " (non-zero exit)" : "");
         td_num(b, "%.2f s", s->seconds);
         glint_textbuf_puts(b, "<td><a href=\"validation/");
         url_segment(b, s->name);

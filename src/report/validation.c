@@ -22,6 +22,9 @@
 /* A unit line of the table is indented by this many spaces or more: the check
  * names start in column 0, so any deeper indentation continues the line above. */
 #define SUITE_UNIT_INDENT 8
+/* A suite still running after this long is stopped (SIGALRM): ctest gives each
+ * suite 120 s, so only a hung suite reaches 2.5 times that. */
+#define SUITE_TIMEOUT_SECONDS 300u
 /* Suites found in one directory; the build has a handful. */
 #define SUITES_MAX 32
 
@@ -158,7 +161,8 @@ void glint_report_parse_suite_table(const char *text, struct glint_report_suite 
 }
 
 /* Runs exe with stdout and stderr into the given files, in directory cwd, with
- * GLINT_VALIDATION_OUT=cwd. Returns the exit status, or -1 if it could not run. */
+ * GLINT_VALIDATION_OUT=cwd. Returns the exit status (128 + signal if it was
+ * killed, e.g. by the timeout), or -1 if it could not run. */
 static int run_suite(const char *exe, const char *cwd, const char *out_path,
                      const char *err_path)
 {
@@ -176,6 +180,7 @@ static int run_suite(const char *exe, const char *cwd, const char *out_path,
         dup2(fo, 1);
         dup2(fe, 2);
         setenv("GLINT_VALIDATION_OUT", cwd, 1);
+        alarm(SUITE_TIMEOUT_SECONDS); /* kept across exec */
         execl(exe, exe, (char *)NULL);
         _exit(127);
     }
@@ -183,6 +188,7 @@ static int run_suite(const char *exe, const char *cwd, const char *out_path,
         if (errno != EINTR) return -1;
     }
     if (WIFEXITED(status)) return WEXITSTATUS(status) == 127 ? -1 : WEXITSTATUS(status);
+    if (WIFSIGNALED(status)) return 128 + WTERMSIG(status); /* as a shell reports it */
     return -1;
 }
 
