@@ -5,6 +5,7 @@
 #include <string.h>
 
 #include "cli/args.h"
+#include "scene/effects.h"
 
 void glint_cli_overrides_init(struct glint_cli_overrides *o)
 {
@@ -53,6 +54,14 @@ int glint_cli_load_scene(const char *path, struct glint_scene **scene)
     st = glint_scene_load(path, scene, &err);
     if (st != GLINT_OK) {
         fprintf(stderr, "glint: %s\n", err.message);
+        return (int)st;
+    }
+    /* geometry the medium stack cannot represent (crossing transparent surfaces) */
+    st = glint_effects_check_media(*scene, &err);
+    if (st != GLINT_OK) {
+        fprintf(stderr, "glint: %s\n", err.message);
+        glint_scene_destroy(*scene);
+        *scene = NULL;
         return (int)st;
     }
     return 0;
