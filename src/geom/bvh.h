@@ -31,9 +31,10 @@
 #define GLINT_BVH_STACK_MAX 64
 
 /* Scenes with fewer finite objects than this are traced with the plain loop: for
- * a handful of spheres the box tests cost more than they save (measured on the
- * course scene, bench/README.md). */
-#define GLINT_BVH_MIN_OBJECTS 8
+ * a handful of spheres the box tests cost more than they save. Measured with
+ * bench_render spheres (bench/README.md): at 10 spheres the loop is ~15 % faster,
+ * at 100 the tree is ~3 x faster; 16 sits at the crossover. */
+#define GLINT_BVH_MIN_OBJECTS 16
 
 struct glint_bvh_node {
     double lo[3], hi[3]; /* box (padded, see bvh.c) */
