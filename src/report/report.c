@@ -754,7 +754,8 @@ glint_status glint_report_run(const struct glint_report_options *opt,
     if (opt->validation_dir != NULL) {
         glint_report_run_validation(&r, opt->validation_dir, opt->out_dir);
         for (i = 0; i < r.nsuites; i++)
-            if (r.suites[i].exit_code != 0 || r.suites[i].failed > 0) outcome->suites_failed++;
+            if (r.suites[i].exit_code != 0 || (r.suites[i].is_suite && r.suites[i].failed > 0))
+                outcome->suites_failed++;
         outcome->suites = r.nsuites;
     } else {
         snprintf(r.validation_note, sizeof r.validation_note,

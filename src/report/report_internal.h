@@ -70,6 +70,9 @@ struct glint_report_check {
 
 struct glint_report_suite {
     char name[GLINT_REPORT_NAME_MAX];  /* "snell" (from validation_snell) */
+    int is_suite;                      /* built from validation/suite_NAME.c; 0 for a
+                                          test of the checkers themselves, whose verdict
+                                          is its exit status (its FAIL lines are expected) */
     int exit_code;                     /* the suite's exit status; -1 if it could not run */
     double seconds;
     int checks, failed;

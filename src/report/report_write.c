@@ -60,19 +60,21 @@ static void effects_list(struct glint_textbuf *b, unsigned effects, const char *
     }
 }
 
+static int suite_passed(const struct glint_report_suite *s);
+
 static int all_passed(const struct glint_report *r)
 {
     int i;
     for (i = 0; i < r->nscenes; i++)
         if (!r->scenes[i].done || !r->scenes[i].pass) return 0;
     for (i = 0; i < r->nsuites; i++)
-        if (r->suites[i].exit_code != 0 || r->suites[i].failed > 0) return 0;
+        if (!suite_passed(&r->suites[i])) return 0;
     return r->curves_error[0] == '\0';
 }
 
 static int suite_passed(const struct glint_report_suite *s)
 {
-    return s->exit_code == 0 && s->failed == 0;
+    return s->exit_code == 0 && (!s->is_suite || s->failed == 0);
 }
 
 static glint_status write_doc(struct glint_textbuf *b, const struct glint_report *r,
@@ -245,7 +247,9 @@ glint_status glint_report_write_json(const struct glint_report *r, struct glint_
         const struct glint_report_suite *s = &r->suites[i];
         glint_textbuf_printf(&b, "%s\n      {\"suite\": ", i ? "," : "");
         glint_textbuf_json_string(&b, s->name);
-        glint_textbuf_printf(&b, ", \"passed\": %s, \"exit_code\": %d, \"seconds\": ",
+        glint_textbuf_printf(&b, ", \"kind\": \"%s\", \"passed\": %s, \"exit_code\": %d, "
+                                 "\"seconds\": ",
+                             s->is_suite ? "suite" : "checker_test",
                              suite_passed(s) ? "true" : "false", s->exit_code);
         glint_textbuf_json_number(&b, s->seconds);
         glint_textbuf_printf(&b, ", \"checks\": %d, \"failed\": %d, \"summary\": ", s->checks,
@@ -747,17 +751,23 @@ static void html_validation(struct glint_textbuf *b, const struct glint_report *
         glint_textbuf_puts(b, "</p>\n");
     }
     if (r->nsuites == 0) return;
-    glint_textbuf_puts(b, "<table id=\"validation-summary\"><thead><tr><th>suite</th><th>verdict</th>"
-                          "<th>checks failed</th><th>time</th><th>files</th></tr></thead><tbody>\n");
+    glint_textbuf_puts(b, "<table id=\"validation-summary\"><thead><tr><th>suite</th><th>kind</th>"
+                          "<th>verdict</th><th>checks failed</th><th>time</th><th>files</th></tr>"
+                          "</thead><tbody>\n");
     for (i = 0; i < r->nsuites; i++) {
         const struct glint_report_suite *s = &r->suites[i];
         glint_textbuf_puts(b, "<tr><td><a href=\"#suite-");
         url_segment(b, s->name);
         glint_textbuf_puts(b, "\">");
         glint_textbuf_html(b, s->name);
-        glint_textbuf_puts(b, "</a></td><td>");
+        glint_textbuf_puts(b, s->is_suite ? "</a></td><td>suite</td><td>"
+                                          : "</a></td><td>test of the checkers</td><td>");
         badge(b, s->exit_code >= 0, suite_passed(s));
-        if (s->exit_code > 128)
+        if (!s->is_suite)
+            glint_textbuf_printf(b, "</td><td>exit status %d (its FAIL lines are expected: it "
+                                    "checks that the checkers reject wrong code)</td>",
+                                 s->exit_code);
+        else if (s->exit_code > 128)
             glint_textbuf_printf(b, "</td><td class=\"num\">%d of %d (killed by signal %d%s)</td>",
                                  s->failed, s->checks, s->exit_code - 128,
                                  s->exit_code - 128 == SIGALRM ? ": timed out" : "");

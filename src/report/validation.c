@@ -192,6 +192,21 @@ static int run_suite(const char *exe, const char *cwd, const char *out_path,
     return -1;
 }
 
+/* validation_NAME is a suite when the source tree has validation/suite_NAME.c
+ * (glint_add_validation_suite); other validation_* executables test the checkers.
+ * Without a source tree to look in, every executable counts as a suite. */
+static int built_as_suite(const char *name)
+{
+    const char *root = getenv("GLINT_SOURCE_ROOT");
+    char path[GLINT_REPORT_PATH_MAX + 160];
+    struct stat st;
+    if (root == NULL || root[0] == '\0') root = GLINT_SOURCE_ROOT;
+    snprintf(path, sizeof path, "%s/validation", root);
+    if (stat(path, &st) != 0 || !S_ISDIR(st.st_mode)) return 1;
+    snprintf(path, sizeof path, "%s/validation/suite_%s.c", root, name);
+    return stat(path, &st) == 0;
+}
+
 static int is_suite(const char *path)
 {
     struct stat st;
@@ -243,6 +258,7 @@ void glint_report_run_validation(struct glint_report *r, const char *dir, const 
         s = &r->suites[r->nsuites++];
         base = strrchr(g.gl_pathv[i], '/') + 1;
         snprintf(s->name, sizeof s->name, "%s", base + strlen("validation_"));
+        s->is_suite = built_as_suite(s->name);
         if (r->opt->progress) fprintf(stderr, "glint report: validation suite %s\n", s->name);
         snprintf(out_path, sizeof out_path, "%s/%s.txt", vdir, s->name);
         snprintf(err_path, sizeof err_path, "%s/%s.stderr.txt", vdir, s->name);
@@ -256,7 +272,7 @@ void glint_report_run_validation(struct glint_report *r, const char *dir, const 
         s->seconds = now_seconds() - t0;
         if (glint_fileio_commit(tmp, out_path, &err) != GLINT_OK) continue;
         if (glint_fileio_read_all(out_path, &text, &len, &err) == GLINT_OK) {
-            glint_report_parse_suite_table(text, s);
+            if (s->is_suite) glint_report_parse_suite_table(text, s);
             free(text);
         }
         /* the CSVs the suite wrote */
