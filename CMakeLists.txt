@@ -19,6 +19,19 @@ option(GLINT_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitize
 option(GLINT_BUILD_TESTS "Build the test and validation suites" ON)
 option(GLINT_FUZZ "Build the libFuzzer harnesses (needs clang)" OFF)
 
+# The compensated optics (src/optics/ddouble.h) use error-free products: one fma
+# instruction with -mfma, Dekker's splitting without. Both are exact, so the results
+# are bit-identical either way; the instruction only makes them ~2x faster. On by
+# default when the build machine's CPU has it (the build runs where it is used).
+option(GLINT_FMA "Compile with -mfma when the CPU supports it" ON)
+if(GLINT_FMA AND CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64" AND EXISTS /proc/cpuinfo)
+  file(STRINGS /proc/cpuinfo GLINT_CPU_FLAGS REGEX "^flags" LIMIT_COUNT 1)
+  if(GLINT_CPU_FLAGS MATCHES " fma( |$)")
+    add_compile_options(-mfma)
+    message(STATUS "glint: using the FMA instruction")
+  endif()
+endif()
+
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(OIIO REQUIRED IMPORTED_TARGET OpenImageIO)
 pkg_check_modules(OCIO REQUIRED IMPORTED_TARGET OpenColorIO)

@@ -24,10 +24,6 @@
  * costs an extra box visit, never a different hit. */
 #define GLINT_BVH_T_SLACK_REL 1e-9
 
-/* Registry slots: one per distinct tracer address; a render's tracer lives on
- * glint_render's stack, so a process uses a handful. When all are taken, further
- * tracers use the plain loop. */
-#define GLINT_BVH_REGISTRY_SLOTS 64
 
 /* ---- one object, exactly as the tracer's linear loop tests it ---------------- */
 
@@ -294,17 +290,8 @@ bool glint_bvh_nearest(const struct glint_bvh *bvh, const struct glint_scene *sc
     return best->object >= 0;
 }
 
-/* ---- registry ---------------------------------------------------------------- */
+/* ---- switch ------------------------------------------------------------------ */
 
-struct registry_slot {
-    _Atomic(const void *) key;
-    const struct glint_scene *scene; /* the scene the hierarchy was built for */
-    int object_count;
-    struct glint_bvh *bvh;           /* NULL: this key traces with the plain loop */
-};
-
-static struct registry_slot g_slots[GLINT_BVH_REGISTRY_SLOTS];
-static atomic_int g_slot_count;
 static atomic_bool g_disabled;
 
 void glint_bvh_set_enabled(bool enabled)
@@ -315,70 +302,4 @@ void glint_bvh_set_enabled(bool enabled)
 bool glint_bvh_enabled(void)
 {
     return !atomic_load(&g_disabled);
-}
-
-glint_status glint_bvh_attach(const void *key, const struct glint_scene *scene,
-                              struct glint_error *err)
-{
-    struct glint_bvh *fresh = NULL, *old = NULL;
-    int finite = 0, k;
-    glint_status st = GLINT_OK;
-    for (k = 0; k < scene->object_count; k++)
-        if (scene->objects[k].kind != GLINT_SHAPE_PLANE) finite++;
-    if (glint_bvh_enabled() && finite >= GLINT_BVH_MIN_OBJECTS) {
-        fresh = malloc(sizeof *fresh);
-        if (fresh == NULL)
-            return glint_error_set(err, GLINT_EINVALID,
-                                   "Not enough memory for the bounding hierarchy.");
-        st = glint_bvh_build(fresh, scene, err);
-        if (st != GLINT_OK) {
-            free(fresh);
-            return st;
-        }
-    }
-#pragma omp critical(glint_bvh_registry)
-    {
-        int n = atomic_load(&g_slot_count), slot = -1;
-        for (k = 0; k < n; k++)
-            if (atomic_load(&g_slots[k].key) == key) slot = k;
-        if (slot < 0 && fresh != NULL && n < GLINT_BVH_REGISTRY_SLOTS) {
-            slot = n;
-            g_slots[slot].bvh = NULL;
-        }
-        if (slot >= 0) {
-            /* the previous owner of this address is gone: its hierarchy can go */
-            old = g_slots[slot].bvh;
-            g_slots[slot].scene = scene;
-            g_slots[slot].object_count = scene->object_count;
-            g_slots[slot].bvh = fresh;
-            fresh = NULL;
-            if (slot == n) {
-                atomic_store(&g_slots[slot].key, key);
-                atomic_store(&g_slot_count, n + 1);
-            }
-        }
-    }
-    if (old) {
-        glint_bvh_destroy(old);
-        free(old);
-    }
-    if (fresh) { /* registry full: trace with the plain loop */
-        glint_bvh_destroy(fresh);
-        free(fresh);
-    }
-    return GLINT_OK;
-}
-
-const struct glint_bvh *glint_bvh_lookup(const void *key, const struct glint_scene *scene)
-{
-    int n = atomic_load(&g_slot_count), k;
-    for (k = 0; k < n; k++) {
-        if (atomic_load(&g_slots[k].key) == key) {
-            const struct registry_slot *s = &g_slots[k];
-            if (s->bvh && s->scene == scene && s->object_count == scene->object_count)
-                return s->bvh;
-            return NULL;
-        }
-    }
-    return NULL;
 }

@@ -72,20 +72,7 @@ bool glint_bvh_nearest(const struct glint_bvh *bvh, const struct glint_scene *sc
                        glint_vec3 o, glint_vec3 d, double t_min, double t_max,
                        struct glint_bvh_hit *best);
 
-/* ---- one hierarchy per tracer --------------------------------------------------
- * A registry ties a hierarchy to the object that traces with it (the tracer), so
- * the tracer's own layout need not change. glint_bvh_attach(key, scene) (re)builds
- * the hierarchy for key, replacing the one a previous object at the same address
- * had (that object no longer exists: its memory is being reinitialised);
- * glint_bvh_lookup(key, scene) returns it, or NULL when the scene is too small,
- * the registry is full, acceleration is off or the scene is not the one it was
- * built for -- the caller then loops over every object, which gives the same
- * result. Both are thread-safe; lookup takes no lock. */
-glint_status glint_bvh_attach(const void *key, const struct glint_scene *scene,
-                              struct glint_error *err);
-const struct glint_bvh *glint_bvh_lookup(const void *key, const struct glint_scene *scene);
-
-/* Switches acceleration on (default) or off for later attachments, process-wide;
+/* Switches acceleration on (default) or off for tracers initialised later, process-wide;
  * for the equivalence test and the before/after benchmark. */
 void glint_bvh_set_enabled(bool enabled);
 bool glint_bvh_enabled(void);

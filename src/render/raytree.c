@@ -22,6 +22,7 @@ glint_status glint_raytree_trace(const struct glint_scene *scene,
     tree->truncated = 0;
     ctx.tree = tree;
     (void)glint_tracer_pixel_sample(&tr, &ctx, x, y, 0.5, 0.5);
+    glint_tracer_destroy(&tr);
     return GLINT_OK;
 }
 

@@ -167,12 +167,16 @@ glint_status glint_render(const struct glint_scene *scene,
     st = glint_tracer_init(&tr, scene, s, effects, err);
     if (st != GLINT_OK) return st;
     st = glint_image_create(img, s->width, s->height, err);
-    if (st != GLINT_OK) return st;
+    if (st != GLINT_OK) {
+        glint_tracer_destroy(&tr);
+        return st;
+    }
 
     threads = opt->threads > 0 ? opt->threads : omp_get_num_procs();
     if (threads > GLINT_MAX_THREADS) threads = GLINT_MAX_THREADS;
     ctxs = calloc((size_t)threads, sizeof *ctxs);
     if (ctxs == NULL) {
+        glint_tracer_destroy(&tr);
         glint_image_destroy(img);
         return glint_error_set(err, GLINT_EINVALID, "Not enough memory for %d threads.", threads);
     }
@@ -216,5 +220,6 @@ glint_status glint_render(const struct glint_scene *scene,
         stats->effects = effects;
     }
     free(ctxs);
+    glint_tracer_destroy(&tr);
     return GLINT_OK;
 }

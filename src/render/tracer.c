@@ -96,10 +96,9 @@ static bool nearest_hit(const struct glint_scene *scene, glint_vec3 o, glint_vec
 static bool find_hit(const struct glint_tracer *tr, glint_vec3 o, glint_vec3 d, double t_min,
                      double t_max, struct hit *best)
 {
-    const struct glint_bvh *bvh = glint_bvh_lookup(tr, tr->scene);
     struct glint_bvh_hit h;
-    if (bvh == NULL) return nearest_hit(tr->scene, o, d, t_min, t_max, best);
-    if (!glint_bvh_nearest(bvh, tr->scene, o, d, t_min, t_max, &h)) {
+    if (!tr->use_bvh) return nearest_hit(tr->scene, o, d, t_min, t_max, best);
+    if (!glint_bvh_nearest(&tr->bvh, tr->scene, o, d, t_min, t_max, &h)) {
         best->t = INFINITY;
         best->object = -1;
         best->surface = 0;
@@ -574,7 +573,23 @@ glint_status glint_tracer_init(struct glint_tracer *tr, const struct glint_scene
     if (tr->do_refraction || tr->do_absorption)
         glint_tracer_media_at(scene, scene->camera.position, &tr->camera_media);
     /* bounding hierarchy over the finite objects, for find_hit */
-    return glint_bvh_attach(tr, scene, err);
+    {
+        int k, finite = 0;
+        for (k = 0; k < scene->object_count; k++)
+            if (scene->objects[k].kind != GLINT_SHAPE_PLANE) finite++;
+        if (glint_bvh_enabled() && finite >= GLINT_BVH_MIN_OBJECTS) {
+            st = glint_bvh_build(&tr->bvh, scene, err);
+            if (st != GLINT_OK) return st;
+            tr->use_bvh = true;
+        }
+    }
+    return GLINT_OK;
+}
+
+void glint_tracer_destroy(struct glint_tracer *tr)
+{
+    if (tr->use_bvh) glint_bvh_destroy(&tr->bvh);
+    tr->use_bvh = false;
 }
 
 glint_vec3 glint_tracer_trace_ray(const struct glint_tracer *tr, struct glint_trace_ctx *ctx,

@@ -6,6 +6,7 @@
 
 #include <stdbool.h>
 
+#include "geom/bvh.h"
 #include "render/camera.h"
 #include "render/render.h"
 #include "scene/scene.h"
@@ -66,6 +67,8 @@ struct glint_tracer {
     bool do_shadows, do_reflection, do_refraction, do_fresnel, do_absorption, do_texture;
     struct glint_camera_basis camera;
     struct glint_medium_stack camera_media; /* media containing the camera */
+    struct glint_bvh bvh;      /* over the finite objects, when use_bvh */
+    bool use_bvh;              /* enough objects for the hierarchy to pay (geom/bvh.h) */
 };
 
 /* Per-thread mutable state: statistics (and the ray tree when recording). */
@@ -74,9 +77,12 @@ struct glint_trace_ctx {
     struct glint_raytree *tree; /* NULL when not recording */
 };
 
+/* Configures tr for one render; it owns a bounding hierarchy for scenes of
+ * GLINT_BVH_MIN_OBJECTS finite objects or more: free it with glint_tracer_destroy. */
 glint_status glint_tracer_init(struct glint_tracer *tr, const struct glint_scene *scene,
                                const struct glint_render_settings *settings,
                                unsigned effects, struct glint_error *err);
+void glint_tracer_destroy(struct glint_tracer *tr);
 
 /* Colour of one camera ray through (i + sx, j + sy). */
 glint_vec3 glint_tracer_pixel_sample(const struct glint_tracer *tr, struct glint_trace_ctx *ctx,

@@ -207,10 +207,12 @@ static void test_tracer_attaches_hierarchy(void **state)
     (void)state;
     glint_bvh_set_enabled(true);
     assert_int_equal(glint_tracer_init(&tr, s, &st, ~0u, &err), GLINT_OK);
-    assert_non_null(glint_bvh_lookup(&tr, s));
+    assert_true(tr.use_bvh);
+    glint_tracer_destroy(&tr);
     glint_bvh_set_enabled(false);
     assert_int_equal(glint_tracer_init(&tr, s, &st, ~0u, &err), GLINT_OK);
-    assert_null(glint_bvh_lookup(&tr, s));
+    assert_false(tr.use_bvh);
+    glint_tracer_destroy(&tr);
     glint_bvh_set_enabled(true);
     glint_scene_destroy(s);
 }
