@@ -25,7 +25,7 @@ background { color rgb <0.75, 0.88, 1> }
 
 light_source { <4, 12, -3> color rgb <1, 1, 1> }
 
-// object 0 (line 35): material 'water'
+// object 0 (line 37): material 'water'
 plane { <0, 1, 0>, 0
   texture {
     pigment { color rgbt <0, 0, 0, 1> }
@@ -38,7 +38,7 @@ plane { <0, 1, 0>, 0
   interior { ior 1.333 }
 }
 
-// object 1 (line 36): material 'tiles'
+// object 1 (line 38): material 'tiles'
 plane { <0, 1, 0>, -4
   texture {
     pigment { checker rgbt <0.85, 0.95, 0.95, 0>, rgbt <0.1, 0.35, 0.55, 0> scale 1 }
@@ -51,7 +51,7 @@ plane { <0, 1, 0>, -4
   interior { ior 1 }
 }
 
-// object 2 (line 37): material 'red'
+// object 2 (line 39): material 'red'
 sphere { <5.5, -3.2, 3>, 0.8
   texture {
     pigment { color rgbt <0.8, 0.1, 0.1, 0> }
@@ -64,7 +64,7 @@ sphere { <5.5, -3.2, 3>, 0.8
   interior { ior 1 }
 }
 
-// object 3 (line 38): material 'green'
+// object 3 (line 40): material 'green'
 sphere { <-4, -3, 6>, 1
   texture {
     pigment { color rgbt <0.1, 0.7, 0.15, 0> }
@@ -77,7 +77,7 @@ sphere { <-4, -3, 6>, 1
   interior { ior 1 }
 }
 
-// object 4 (line 39): material 'orange'
+// object 4 (line 41): material 'orange'
 sphere { <-6, -3.3, -5>, 0.7
   texture {
     pigment { color rgbt <0.9, 0.45, 0.05, 0> }
@@ -90,7 +90,7 @@ sphere { <-6, -3.3, -5>, 0.7
   interior { ior 1 }
 }
 
-// object 5 (line 40): material 'red'
+// object 5 (line 42): material 'red'
 sphere { <2, -3.4, -7>, 0.6
   texture {
     pigment { color rgbt <0.8, 0.1, 0.1, 0> }
@@ -103,7 +103,7 @@ sphere { <2, -3.4, -7>, 0.6
   interior { ior 1 }
 }
 
-// object 6 (line 41): material 'sun'
+// object 6 (line 43): material 'sun'
 sphere { <1.6, 4, 1.6>, 0.8
   texture {
     pigment { color rgbt <0.5, 0.45, 0.1, 0> }
