@@ -1,3 +1,6 @@
+/* strtok_r is POSIX, not ISO C: without this clang (strict C11) declares it
+ * implicitly as returning int, truncating the pointer (a crash on 64-bit). */
+#define _POSIX_C_SOURCE 200809L
 #include "cli/args.h"
 
 #include <errno.h>

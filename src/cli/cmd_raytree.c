@@ -1,5 +1,6 @@
 /* glint raytree SCENE --pixel X,Y [--format json|dot] [-o FILE]: one pixel's ray tree. */
 #define _POSIX_C_SOURCE 200809L
+#include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -48,7 +49,10 @@ int glint_cmd_raytree(int argc, char **argv)
             double xy[2];
             if (!(v = glint_args_value(argc, argv, &i))) return 2;
             if (glint_args_doubles("--pixel", v, 2, xy)) return 2;
-            if (xy[0] < 0 || xy[1] < 0 || xy[0] != (int)xy[0] || xy[1] != (int)xy[1]) {
+            /* range first: (int) of a double beyond INT_MAX is undefined behaviour;
+             * any coordinate past 2^30 is outside every image glint renders */
+            if (!(xy[0] >= 0 && xy[1] >= 0 && xy[0] <= 0x1p30 && xy[1] <= 0x1p30) ||
+                xy[0] != floor(xy[0]) || xy[1] != floor(xy[1])) {
                 fprintf(stderr, "glint: --pixel expects two non-negative integers X,Y, got '%s'.\n", v);
                 return 2;
             }

@@ -4,6 +4,7 @@
 #define _POSIX_C_SOURCE 200809L
 #include "render/render.h"
 
+#include <float.h>
 #include <math.h>
 #include <omp.h>
 #include <stdint.h>
@@ -199,6 +200,14 @@ glint_status glint_render(const struct glint_scene *scene,
                 if (!glint_vec3_isfinite(c)) { /* never let NaN/Inf reach a pixel */
                     ctx->stats.nonfinite++;
                     c = glint_vec3_make(0.0, 0.0, 0.0);
+                }
+                /* a finite double beyond FLT_MAX (a colour of 1e51 in a scene) would
+                 * round to Inf in the float image: saturate it, and count it */
+                if (glint_vec3_max_abs(c) > (double)FLT_MAX) {
+                    ctx->stats.nonfinite++;
+                    c = glint_vec3_make(fmax(-(double)FLT_MAX, fmin(c.x, (double)FLT_MAX)),
+                                        fmax(-(double)FLT_MAX, fmin(c.y, (double)FLT_MAX)),
+                                        fmax(-(double)FLT_MAX, fmin(c.z, (double)FLT_MAX)));
                 }
                 px[0] = (float)c.x;
                 px[1] = (float)c.y;
