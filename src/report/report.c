@@ -273,6 +273,7 @@ static uint64_t *footprints(const struct glint_scene *scene,
     if (glint_tracer_init(&tr, scene, settings, effects, err) != GLINT_OK) return NULL;
     mask = calloc((size_t)w * (size_t)h, sizeof *mask);
     if (mask == NULL) {
+        glint_tracer_destroy(&tr);
         glint_error_set(err, GLINT_EIO, "Out of memory for the deviation footprints.");
         return NULL;
     }
@@ -309,6 +310,7 @@ static uint64_t *footprints(const struct glint_scene *scene,
             free(tree.nodes);
         }
     }
+    glint_tracer_destroy(&tr);
     if (failed) {
         free(mask);
         glint_error_set(err, GLINT_EIO, "Out of memory for the ray trees of the footprints.");
@@ -515,6 +517,11 @@ static glint_status process_scene(struct glint_report *r, struct glint_report_sc
     /* load and configure */
     st = glint_scene_load(s->path, &scene, err);
     if (st != GLINT_OK) return st;
+    st = glint_effects_check_media(scene, err);
+    if (st != GLINT_OK) {
+        glint_scene_destroy(scene);
+        return st;
+    }
     glint_render_options_init(&ro, scene);
     if (r->opt->width > 0 && r->opt->height > 0) {
         ro.settings.width = r->opt->width;
