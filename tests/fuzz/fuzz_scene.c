@@ -1,0 +1,199 @@
+/* libFuzzer harness for the scene loader: glint_scene_load_string on arbitrary
+ * bytes (not NUL-terminated, so an over-read shows under AddressSanitizer).
+ * Beyond "does not crash", it checks the loader's contract (scene/scene.h):
+ *   - failure: *out is NULL and the message starts with "NAME:LINE:COL: ";
+ *   - success: every index is in range and every value the tracer relies on is
+ *     finite and in its documented range;
+ * and then uses the scene the way the CLI does: effect analysis, the media check,
+ * the POV-Ray export (to memory), and a render of at most 4 x 3 pixels, depth 3,
+ * whose image must be finite (and, with GLINT_FUZZ_STRICT=1, in which the tracer
+ * must not have replaced any non-finite value: stats.nonfinite == 0).
+ * Any violation aborts, which libFuzzer reports as a crash.
+ * The same file builds without libFuzzer into the regression driver (see
+ * fuzz_main.c), which replays every input kept in tests/fuzz/regress/. */
+#include <math.h>
+#include <stdint.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "povray/export.h"
+#include "render/render.h"
+#include "scene/effects.h"
+#include "scene/scene.h"
+
+/* The render of each accepted scene: small enough for thousands of inputs per
+ * second, big enough that the camera rays leave the centre (4 x 3 pixels). */
+#define FUZZ_RENDER_WIDTH 4
+#define FUZZ_RENDER_HEIGHT 3
+/* Recursion capped at 3 generations: 2^3 branches per pixel at most. */
+#define FUZZ_RENDER_MAX_DEPTH 3
+
+static void violation(const char *what, const char *detail)
+{
+    fprintf(stderr, "glint fuzz_scene: contract violated: %s%s%s\n", what,
+            detail ? ": " : "", detail ? detail : "");
+    abort();
+}
+
+static int finite3(glint_vec3 v)
+{
+    return isfinite(v.x) && isfinite(v.y) && isfinite(v.z);
+}
+
+static int nonneg3(glint_vec3 v)
+{
+    return v.x >= 0.0 && v.y >= 0.0 && v.z >= 0.0;
+}
+
+/* "NAME:LINE:COL: " with LINE, COL >= 1 */
+static void check_message(const char *name, const char *msg)
+{
+    size_t n = strlen(name);
+    const char *p;
+    long line, col;
+    char *end;
+    if (strncmp(msg, name, n) != 0 || msg[n] != ':') violation("message without the file name", msg);
+    p = msg + n + 1;
+    line = strtol(p, &end, 10);
+    if (end == p || *end != ':' || line < 1) violation("message without a line", msg);
+    p = end + 1;
+    col = strtol(p, &end, 10);
+    if (end == p || *end != ':' || col < 1) violation("message without a column", msg);
+    if (end[1] != ' ' || end[2] == '\0') violation("message without text", msg);
+}
+
+static void check_scene(const struct glint_scene *s)
+{
+    int k;
+    const struct glint_render_settings *st = &s->settings;
+    if (st->width < 1 || st->height < 1) violation("empty image accepted", NULL);
+    if (st->max_depth < 0 || st->spp < 1) violation("depth or spp out of range", NULL);
+    if (!(st->threshold >= 0.0 && st->threshold <= 1.0)) violation("threshold out of range", NULL);
+    if (st->offset == GLINT_OFFSET_FIXED && !(st->offset_eps > 0.0 && isfinite(st->offset_eps)))
+        violation("offset_eps out of range", NULL);
+    if (!finite3(s->camera.position) || !finite3(s->camera.look_at) || !finite3(s->camera.up))
+        violation("non-finite camera", NULL);
+    if (!(s->camera.fov_deg > 0.0 && s->camera.fov_deg < 180.0)) violation("fov out of range", NULL);
+    if (!finite3(s->background) || !nonneg3(s->background)) violation("bad background", NULL);
+    if (s->object_count < 1 || s->objects == NULL) violation("scene without objects", NULL);
+    if (s->material_count < 0 || s->light_count < 0) violation("negative counts", NULL);
+    for (k = 0; k < s->material_count; k++) {
+        const struct glint_material *m = &s->materials[k];
+        if (!finite3(m->ka) || !finite3(m->kd) || !finite3(m->ks) || !nonneg3(m->ka) ||
+            !nonneg3(m->kd) || !nonneg3(m->ks))
+            violation("bad material colour", m->name);
+        if (!(m->reflect >= 0.0 && m->refract >= 0.0 && m->reflect + m->refract <= 1.0 + 1e-12))
+            violation("reflect/refract out of range", m->name);
+        if (!(m->ior > 0.0) || !isfinite(m->ior)) violation("ior out of range", m->name);
+        if (!finite3(m->absorption) || !nonneg3(m->absorption))
+            violation("bad absorption", m->name);
+        if (!isfinite(m->shininess) || m->shininess < 0.0) violation("bad shininess", m->name);
+        if (m->has_checker && !(m->checker.size > 0.0 && isfinite(m->checker.size)))
+            violation("bad checker size", m->name);
+        if (memchr(m->name, '\0', sizeof m->name) == NULL) violation("unterminated name", NULL);
+    }
+    for (k = 0; k < s->object_count; k++) {
+        const struct glint_object *o = &s->objects[k];
+        if (o->material < 0 || o->material >= s->material_count)
+            violation("object material index out of range", NULL);
+        if (o->fill_material < -1 || o->fill_material >= s->material_count)
+            violation("fill material index out of range", NULL);
+        if (o->line < 1 || o->col < 1) violation("object without a position", NULL);
+        switch (o->kind) {
+        case GLINT_SHAPE_HOLLOW_SPHERE:
+            if (!(o->thickness > 0.0 && o->thickness < o->radius))
+                violation("thickness out of range", NULL);
+            /* fall through */
+        case GLINT_SHAPE_SPHERE:
+            if (!finite3(o->center) || !(o->radius > 0.0) || !isfinite(o->radius))
+                violation("bad sphere", NULL);
+            break;
+        case GLINT_SHAPE_PLANE:
+            if (!finite3(o->normal) || !isfinite(o->offset) ||
+                fabs(glint_vec3_length(o->normal) - 1.0) > 1e-12)
+                violation("bad plane", NULL);
+            break;
+        default: violation("unknown shape kind", NULL);
+        }
+    }
+    for (k = 0; k < s->light_count; k++)
+        if (!finite3(s->lights[k].position) || !finite3(s->lights[k].color) ||
+            !nonneg3(s->lights[k].color))
+            violation("bad light", NULL);
+}
+
+static void use_scene(const struct glint_scene *s)
+{
+    struct glint_render_options opt;
+    struct glint_image img;
+    struct glint_stats stats;
+    struct glint_error err;
+    char *pov = NULL;
+    size_t pov_len = 0;
+    long long i;
+
+    (void)glint_effects_analyze(s, &s->settings);
+    glint_error_clear(&err);
+    if (glint_effects_check_media(s, &err) != GLINT_OK) {
+        check_message("fuzz.yaml", err.message);
+        return; /* the CLI refuses such a scene before rendering */
+    }
+    glint_error_clear(&err);
+    if (glint_povray_export_string(s, &s->settings, &pov, &pov_len, NULL, &err) == GLINT_OK) {
+        if (pov == NULL || strlen(pov) != pov_len) violation("export length mismatch", NULL);
+    }
+    free(pov);
+
+    glint_render_options_init(&opt, s);
+    opt.settings.width = FUZZ_RENDER_WIDTH;
+    opt.settings.height = FUZZ_RENDER_HEIGHT;
+    if (opt.settings.max_depth > FUZZ_RENDER_MAX_DEPTH) opt.settings.max_depth = FUZZ_RENDER_MAX_DEPTH;
+    opt.settings.spp = 1;
+    opt.threads = 1;
+    glint_error_clear(&err);
+    if (glint_render(s, &opt, &img, &stats, &err) != GLINT_OK) return;
+    for (i = 0; i < (long long)FUZZ_RENDER_WIDTH * FUZZ_RENDER_HEIGHT * 3; i++)
+        if (!isfinite(img.rgb[i])) violation("non-finite pixel", NULL);
+    glint_image_destroy(&img);
+    /* Values the tracer had to replace (a NaN weight, a colour beyond FLT_MAX) come
+     * from scenes whose numbers are finite but absurd (ior 1e200, a colour of 1e51):
+     * the loader accepts them today. Counted, and fatal with GLINT_FUZZ_STRICT=1,
+     * which is how such inputs are hunted (docs/hard-cases.md lists them). */
+    if (stats.nonfinite != 0) {
+        static int strict = -1;
+        if (strict < 0) {
+            const char *e = getenv("GLINT_FUZZ_STRICT");
+            strict = e != NULL && strcmp(e, "1") == 0;
+        }
+        if (strict) {
+            char n[64];
+            snprintf(n, sizeof n, "%llu values", (unsigned long long)stats.nonfinite);
+            violation("non-finite values while rendering", n);
+        }
+    }
+}
+
+int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size);
+
+int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
+{
+    struct glint_scene *s = (struct glint_scene *)&s; /* must be overwritten */
+    struct glint_error err;
+    glint_status st;
+    glint_error_clear(&err);
+    st = glint_scene_load_string((const char *)data, size, "fuzz.yaml", &s, &err);
+    if (st == GLINT_OK) {
+        if (s == NULL) violation("success without a scene", NULL);
+        check_scene(s);
+        use_scene(s);
+        glint_scene_destroy(s);
+    } else {
+        if (s != NULL) violation("failure with a scene", err.message);
+        if (st != GLINT_EINVALID && st != GLINT_EIO) violation("unexpected status", err.message);
+        if (memchr(err.message, '\0', sizeof err.message) == NULL)
+            violation("unterminated message", NULL);
+        check_message("fuzz.yaml", err.message);
+    }
+    return 0;
+}

@@ -1,0 +1,79 @@
+# Fuzzing: libFuzzer harnesses for the scene loader and the command line.
+#
+# Every build: the regression drivers replay every input ever found to crash a
+# harness (tests/fuzz/regress/scene, tests/fuzz/regress/cli) through the same
+# harness code, without libFuzzer (labels badinput + fuzzregress, so they run in
+# the release and asan suites).
+#
+# With -DGLINT_FUZZ=ON and clang: the harnesses themselves, linked against a
+# glintlib instrumented for coverage (-fsanitize=fuzzer-no-link) and built with
+# AddressSanitizer + UndefinedBehaviorSanitizer, and one ctest entry each (label
+# `fuzz`) that fuzzes for GLINT_FUZZ_SECONDS and fails on a crash, a sanitizer
+# report, a leak or an input slower than GLINT_FUZZ_INPUT_TIMEOUT seconds. New
+# crash inputs are written to <build>/fuzz/artifacts/; copy them into
+# tests/fuzz/regress/<harness>/ to keep them.
+#   CC=clang CXX=clang++ cmake -S . -B build/fuzz -DGLINT_FUZZ=ON
+#   cmake --build build/fuzz --target fuzz_scene fuzz_cli
+#   ctest --test-dir build/fuzz -L fuzz
+set(GLINT_FUZZ_DIR ${CMAKE_CURRENT_LIST_DIR})
+
+# ---- regression replay (every compiler)
+foreach(harness scene cli)
+  add_executable(fuzz_regress_${harness} ${GLINT_FUZZ_DIR}/fuzz_${harness}.c
+    ${GLINT_FUZZ_DIR}/fuzz_main.c)
+  target_link_libraries(fuzz_regress_${harness} PRIVATE glintlib)
+  glint_target_flags(fuzz_regress_${harness})
+  add_test(NAME fuzz_regress_${harness}
+    COMMAND fuzz_regress_${harness} ${GLINT_FUZZ_DIR}/regress/${harness})
+  set_tests_properties(fuzz_regress_${harness} PROPERTIES LABELS "badinput;fuzzregress"
+    TIMEOUT 300 ENVIRONMENT "GLINT_SOURCE_ROOT=${CMAKE_SOURCE_DIR}")
+endforeach()
+
+# ---- libFuzzer harnesses (clang only)
+if(GLINT_FUZZ)
+  if(NOT CMAKE_C_COMPILER_ID STREQUAL "Clang")
+    message(WARNING "GLINT_FUZZ needs clang (CC=clang CXX=clang++); "
+                    "the fuzz harnesses are not built with ${CMAKE_C_COMPILER_ID}.")
+  else()
+    # seconds of fuzzing per harness in `ctest -L fuzz`, and per input
+    set(GLINT_FUZZ_SECONDS 60 CACHE STRING "Seconds each fuzz harness runs under ctest")
+    set(GLINT_FUZZ_INPUT_TIMEOUT 10 CACHE STRING "Seconds one fuzz input may take")
+    set(GLINT_FUZZ_SANITIZERS -fsanitize=address,undefined -fno-sanitize-recover=undefined
+        -fno-omit-frame-pointer)
+    # coverage instrumentation (and the sanitizers) for the library under test
+    target_compile_options(glintlib PRIVATE -fsanitize=fuzzer-no-link ${GLINT_FUZZ_SANITIZERS})
+    target_link_options(glintlib INTERFACE -fsanitize=address,undefined)
+    set(GLINT_FUZZ_SEEDS_scene ${CMAKE_SOURCE_DIR}/scenes ${CMAKE_SOURCE_DIR}/scenes/bad
+        ${CMAKE_SOURCE_DIR}/scenes/hard ${GLINT_FUZZ_DIR}/regress/scene)
+    set(GLINT_FUZZ_SEEDS_cli ${GLINT_FUZZ_DIR}/cli_seeds ${GLINT_FUZZ_DIR}/regress/cli)
+    # the CLI prints usage text for most inputs: close its stdout/stderr
+    # (libFuzzer keeps its own report and the sanitizers' on a duplicate)
+    set(GLINT_FUZZ_EXTRA_scene "")
+    set(GLINT_FUZZ_EXTRA_cli -close_fd_mask=3)
+    foreach(harness scene cli)
+      add_executable(fuzz_${harness} ${GLINT_FUZZ_DIR}/fuzz_${harness}.c)
+      target_link_libraries(fuzz_${harness} PRIVATE glintlib)
+      glint_target_flags(fuzz_${harness})
+      target_compile_options(fuzz_${harness} PRIVATE -fsanitize=fuzzer ${GLINT_FUZZ_SANITIZERS})
+      target_link_options(fuzz_${harness} PRIVATE -fsanitize=fuzzer ${GLINT_FUZZ_SANITIZERS})
+      set(corpus ${CMAKE_BINARY_DIR}/fuzz/corpus/${harness})
+      set(artifacts ${CMAKE_BINARY_DIR}/fuzz/artifacts)
+      file(MAKE_DIRECTORY ${corpus} ${artifacts})
+      # seeds that exist (a directory that is not there would stop libFuzzer)
+      set(seeds "")
+      foreach(d ${GLINT_FUZZ_SEEDS_${harness}})
+        if(IS_DIRECTORY ${d})
+          list(APPEND seeds ${d})
+        endif()
+      endforeach()
+      add_test(NAME fuzz_${harness}
+        COMMAND fuzz_${harness} -max_total_time=${GLINT_FUZZ_SECONDS}
+                -timeout=${GLINT_FUZZ_INPUT_TIMEOUT} -rss_limit_mb=2048 -max_len=8192
+                -print_final_stats=1 -artifact_prefix=${artifacts}/${harness}-
+                ${GLINT_FUZZ_EXTRA_${harness}} ${corpus} ${seeds})
+      set_tests_properties(fuzz_${harness} PROPERTIES LABELS "fuzz"
+        TIMEOUT 600 ENVIRONMENT
+        "ASAN_OPTIONS=detect_leaks=1:abort_on_error=1;UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1")
+    endforeach()
+  endif()
+endif()
