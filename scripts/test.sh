@@ -17,4 +17,11 @@ if [ "$quick" -eq 0 ]; then
   # leak checking needs ptrace-free LSan; halt on the first UBSan report
   ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
     ctest --preset asan -LE 'fuzz|bench'
+
+  # libFuzzer harnesses (clang 14): a bounded run of each (tests/fuzz/tests.cmake),
+  # failing on a crash, a sanitizer report, a leak or a slow input
+  CC=clang CXX=clang++ cmake -S . -B build/fuzz -DCMAKE_BUILD_TYPE=RelWithDebInfo \
+    -DGLINT_FUZZ=ON >/dev/null
+  cmake --build build/fuzz --target fuzz_scene fuzz_cli -j2
+  ctest --test-dir build/fuzz -L fuzz --output-on-failure
 fi

@@ -2,7 +2,7 @@
 #
 # Every build: the regression drivers replay every input ever found to crash a
 # harness (tests/fuzz/regress/scene, tests/fuzz/regress/cli) through the same
-# harness code, without libFuzzer (labels badinput + fuzzregress, so they run in
+# harness code, without libFuzzer (labels badinput + crashreplay, so they run in
 # the release and asan suites).
 #
 # With -DGLINT_FUZZ=ON and clang: the harnesses themselves, linked against a
@@ -25,7 +25,7 @@ foreach(harness scene cli)
   glint_target_flags(fuzz_regress_${harness})
   add_test(NAME fuzz_regress_${harness}
     COMMAND fuzz_regress_${harness} ${GLINT_FUZZ_DIR}/regress/${harness})
-  set_tests_properties(fuzz_regress_${harness} PROPERTIES LABELS "badinput;fuzzregress"
+  set_tests_properties(fuzz_regress_${harness} PROPERTIES LABELS "badinput;crashreplay"
     TIMEOUT 300 ENVIRONMENT "GLINT_SOURCE_ROOT=${CMAKE_SOURCE_DIR}")
 endforeach()
 
