@@ -7,3 +7,7 @@ glint_add_test(NAME hardcases_geom LABELS hardcases
 # >= 10^7 random rays, fixed seed (printed); scaled down in sanitizer builds.
 glint_add_test(NAME hardcases_nan_stress LABELS hardcases TIMEOUT 300
   SOURCES ${GLINT_HARDCASES_DIR}/test_nan_stress.c)
+# scenes/hard/offset-*.yaml: acne and light leaks at scale 1e-4 .. 1e12 and 1e6 from
+# the origin, with the scaled offset and the fixed bias.
+glint_add_test(NAME hardcases_offsets LABELS hardcases TIMEOUT 300
+  SOURCES ${GLINT_HARDCASES_DIR}/test_offset_scenes.c)
