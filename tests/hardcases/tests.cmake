@@ -11,3 +11,6 @@ glint_add_test(NAME hardcases_nan_stress LABELS hardcases TIMEOUT 300
 # the origin, with the scaled offset and the fixed bias.
 glint_add_test(NAME hardcases_offsets LABELS hardcases TIMEOUT 300
   SOURCES ${GLINT_HARDCASES_DIR}/test_offset_scenes.c)
+# The same rows through `glint raytree` (scenes/hard/h*.yaml) and `glint fresnel`.
+glint_add_script_test(NAME hardcases_cli LABELS hardcases
+  SCRIPT tests/hardcases/cli_hardcases.sh)

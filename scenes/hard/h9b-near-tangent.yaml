@@ -1,0 +1,16 @@
+# HARD_CASES.md H9b: near tangent, o = (-5, 1 - 2^-53, 0) (0.99999999999999989 is that
+# double), d = (1, 0, 0): t = (4.9999999850988388062, 5.0000000149011611938).
+# One pixel whose camera ray IS the hard case's ray: the 1 x 1 image's only pixel
+# centre looks exactly along look_at - position (x0 = y0 = 0), so
+# `glint raytree h9b-near-tangent.yaml --pixel 0,0` prints the hit of that ray
+# (tests/hardcases/cli_hardcases.sh checks it).
+image:  {width: 1, height: 1}
+render: {max_depth: 1}
+camera: {position: [-5, 0.99999999999999989, 0], look_at: [0, 0.99999999999999989, 0], up: [0, 1, 0], fov_deg: 30}
+background: [0.3, 0.4, 0.6]
+lights:
+  - {position: [0.25, 10, 5], color: [1, 1, 1]}
+materials:
+  white: {kd: [0.8, 0.8, 0.8]}
+objects:
+  - {sphere: {center: [0, 0, 0], radius: 1}, material: white}
