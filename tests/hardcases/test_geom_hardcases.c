@@ -302,6 +302,7 @@ static void h9_tangent_through_tracer(void **state)
                             isfinite(nd->cos_theta_i) && isfinite(nd->cos_theta_t) &&
                             isfinite(nd->fresnel_r));
         }
+        glint_tracer_destroy(&tr);
         glint_scene_destroy(s);
     }
 }

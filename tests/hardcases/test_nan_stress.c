@@ -185,6 +185,7 @@ static void stress_family(const char *name, const struct glint_scene *scene, lon
             if (!glint_vec3_isfinite(col)) bad_returned++;
         }
     }
+    glint_tracer_destroy(&tr);
     memset(res, 0, sizeof *res);
     for (k = 0; k < threads; k++) stats_sum(&res->stats, &ctxs[k].stats);
     res->rays = rays;
@@ -380,6 +381,7 @@ static void nonfinite_is_counted(void **state)
                       c.z, (unsigned long long)ctx.stats.nonfinite);
         assert_true(glint_vec3_isfinite(c));
         assert_true(ctx.stats.nonfinite > 0);
+        glint_tracer_destroy(&tr);
         glint_scene_destroy(s);
     }
 }
