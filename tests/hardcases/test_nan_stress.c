@@ -9,7 +9,7 @@
  * hit points, normals, weights, directions and colours) and that every returned
  * colour is finite.
  * The ray count is GLINT_STRESS_RAYS (environment) or STRESS_RAYS; builds with
- * AddressSanitizer trace STRESS_RAYS_ASAN rays by default (~30x slower per ray).
+ * AddressSanitizer trace STRESS_RAYS_ASAN rays by default (__SANITIZE_ADDRESS__).
  * Usage: test_nan_stress [SEED] */
 #include <math.h>
 #include <setjmp.h>
@@ -30,11 +30,12 @@
 #include "render/tracer.h"
 #include "scene/effects.h"
 
-/* 10^7 rays: the count the stress requirement names; ~15 s on 2 cores. */
+/* 10^7 rays: the count the stress requirement names; ~9 s on 2 idle cores. */
 #define STRESS_RAYS 10000000LL
-/* Under ASan+UBSan every ray costs ~30x more; 3 * 10^5 keeps the run near 15 s and
- * still reaches every code path (each family gets tens of thousands of rays). */
-#define STRESS_RAYS_ASAN 300000LL
+/* Under ASan+UBSan every ray costs ~3x more (measured: 2.7 us against 0.9 us) and
+ * the suite runs everything twice over; 2 * 10^6 keeps this test near 6 s and still
+ * gives each family hundreds of thousands of rays. */
+#define STRESS_RAYS_ASAN 2000000LL
 
 #if defined(__SANITIZE_ADDRESS__)
 #define STRESS_DEFAULT STRESS_RAYS_ASAN
