@@ -1,93 +1,49 @@
 /* glint CLI: `glint fresnel` (one CSV row) and `glint curves fresnel|snell|beer`
- * (a sweep as CSV, optionally plotted with gnuplot as SVG). Every number comes
- * from the src/optics functions the tracer calls, printed with %.17g. */
+ * (a sweep as CSV, optionally plotted with gnuplot as SVG). The rows and their
+ * %.17g formatting are optics/curves.h, the plots report/plot.h; this file parses
+ * and checks the arguments and chooses where the output goes. */
 #define _POSIX_C_SOURCE 200809L
 #include <errno.h>
 #include <math.h>
-#include <spawn.h>
-#include <stdarg.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
-#include <sys/wait.h>
-#include <unistd.h>
 
 #include "cli/args.h"
 #include "cli/commands.h"
-#include "optics/beer.h"
-#include "optics/fresnel.h"
+#include "optics/curves.h"
 #include "optics/snell.h"
+#include "report/plot.h"
 #include "util/fileio.h"
-
-extern char **environ;
-
-static const double PI = 3.14159265358979323846;
 
 /* Default sweep step of the angle curves: 0.5 degrees, 181 rows. */
 #define CURVES_DEFAULT_STEP_DEG 0.5
 /* Default number of distance intervals of the Beer curve. */
 #define CURVES_DEFAULT_BEER_STEPS 100
-/* Upper bound on rows, so a tiny step cannot ask for gigabytes. */
-#define CURVES_MAX_ROWS 10000000L
 
-#define FRESNEL_HEADER "n1,n2,theta_i_deg,cos_i,theta_t_deg,cos_t,tir,rs,rp,r,t,schlick,schlick2\n"
-#define SNELL_HEADER "n1,n2,theta_i_deg,theta_t_deg,tir,critical_deg\n"
-#define BEER_HEADER "distance,t_r,t_g,t_b\n"
+/* ---- the CSV is built in memory (open_memstream), then written atomically */
 
-/* ---- a growable text buffer (the CSV is built in memory, then written atomically) */
-
-struct buf {
+struct membuf {
+    FILE *f;
     char *data;
-    size_t len, cap;
-    int failed;
+    size_t len;
 };
 
-static void buf_printf(struct buf *b, const char *fmt, ...)
-#if defined(__GNUC__)
-    __attribute__((format(printf, 2, 3)))
-#endif
-    ;
-
-static void buf_printf(struct buf *b, const char *fmt, ...)
+static int membuf_open(struct membuf *m)
 {
-    va_list ap;
-    int n;
-    if (b->failed) return;
-    for (;;) {
-        size_t room = b->cap - b->len;
-        va_start(ap, fmt);
-        n = vsnprintf(b->data ? b->data + b->len : NULL, b->data ? room : 0, fmt, ap);
-        va_end(ap);
-        if (n < 0) {
-            b->failed = 1;
-            return;
-        }
-        if (b->data && (size_t)n < room) {
-            b->len += (size_t)n;
-            return;
-        }
-        {
-            size_t ncap = b->cap ? b->cap * 2 : 65536;
-            char *nd;
-            while (ncap < b->len + (size_t)n + 1) ncap *= 2;
-            nd = realloc(b->data, ncap);
-            if (nd == NULL) {
-                b->failed = 1;
-                return;
-            }
-            b->data = nd;
-            b->cap = ncap;
-        }
-    }
+    m->data = NULL;
+    m->len = 0;
+    m->f = open_memstream(&m->data, &m->len);
+    return m->f ? 0 : -1;
 }
 
-/* A number, or an empty field when it does not exist (NaN). */
-static void buf_num(struct buf *b, double v, const char *sep)
+/* Closes the stream (data and len are then final); -1 if any write failed. */
+static int membuf_close(struct membuf *m)
 {
-    if (isnan(v))
-        buf_printf(b, "%s", sep);
-    else
-        buf_printf(b, "%.17g%s", v, sep);
+    int bad = ferror(m->f) != 0;
+    if (fclose(m->f) != 0) bad = 1;
+    m->f = NULL;
+    return bad ? -1 : 0;
 }
 
 /* ---- argument parsing */
@@ -135,51 +91,6 @@ static int check_index(const char *option, double n)
     return 0;
 }
 
-/* cos of an angle in degrees, exact at 0 and 90 (cos(pi/2) is 6e-17, not 0). */
-static double cos_deg(double d)
-{
-    if (d == 90.0) return 0.0;
-    if (d == 0.0) return 1.0;
-    return cos(d * PI / 180.0);
-}
-
-static double sin_deg(double d)
-{
-    if (d == 90.0) return 1.0;
-    return sin(d * PI / 180.0);
-}
-
-/* ---- one Fresnel row */
-
-/* Appends the row for incidence theta_i (degrees) with cosine cos_i and sine
- * sin_i (both given so that each input form keeps its precision). */
-static void fresnel_row(struct buf *b, double n1, double n2, double theta_i_deg, double cos_i,
-                        double sin_i)
-{
-    struct glint_fresnel f;
-    double theta_t_deg = NAN, cos_t = NAN;
-    glint_fresnel_exact(n1, n2, cos_i, &f);
-    if (!f.tir) {
-        /* theta_t = atan2(sin_t, cos_t), sin_t = (n1/n2) sin_i: accurate at both
-         * ends, where acos(cos_t) or asin(sin_t) would lose digits */
-        cos_t = f.cos_theta_t;
-        theta_t_deg = (n1 == n2) ? theta_i_deg : atan2(n1 * sin_i / n2, cos_t) * 180.0 / PI;
-    }
-    buf_num(b, n1, ",");
-    buf_num(b, n2, ",");
-    buf_num(b, theta_i_deg, ",");
-    buf_num(b, cos_i, ",");
-    buf_num(b, theta_t_deg, ",");
-    buf_num(b, cos_t, ",");
-    buf_printf(b, "%d,", f.tir ? 1 : 0);
-    buf_num(b, f.rs, ",");
-    buf_num(b, f.rp, ",");
-    buf_num(b, f.r, ",");
-    buf_num(b, f.t, ",");
-    buf_num(b, glint_fresnel_schlick(n1, n2, cos_i), ",");
-    buf_num(b, glint_fresnel_schlick2(n1, n2, cos_i), "\n");
-}
-
 static void fresnel_usage(FILE *out)
 {
     fprintf(out,
@@ -195,14 +106,13 @@ static void fresnel_usage(FILE *out)
             "  --theta-i-deg D   angle of incidence in degrees, 0..90\n"
             "  --cos-i C         cosine of the angle of incidence, 0..1\n\n"
             "exit codes: 0 success, 2 usage error, 3 invalid value\n",
-            FRESNEL_HEADER);
+            GLINT_CURVES_FRESNEL_HEADER);
 }
 
 int glint_cmd_fresnel(int argc, char **argv)
 {
     const char *s_n1 = NULL, *s_n2 = NULL, *s_theta = NULL, *s_cos = NULL;
     double n1, n2, theta = 0.0, c = 0.0, s;
-    struct buf b = {NULL, 0, 0, 0};
     int i;
     for (i = 1; i < argc; i++) {
         const char **slot = NULL;
@@ -240,126 +150,36 @@ int glint_cmd_fresnel(int argc, char **argv)
                     theta);
             return 3;
         }
-        c = cos_deg(theta);
-        s = sin_deg(theta);
+        c = glint_curves_cos_deg(theta);
+        s = glint_curves_sin_deg(theta);
     } else {
         if (!(c >= 0.0 && c <= 1.0)) {
             fprintf(stderr, "glint fresnel: --cos-i must be between 0 and 1, got %g.\n", c);
             return 3;
         }
-        theta = acos(c) * 180.0 / PI;
+        theta = acos(c) * 180.0 / GLINT_PI;
         s = sqrt((1.0 - c) * (1.0 + c));
     }
-    buf_printf(&b, FRESNEL_HEADER);
-    fresnel_row(&b, n1, n2, theta, c, s);
-    if (b.failed) {
-        fprintf(stderr, "glint fresnel: out of memory.\n");
-        free(b.data);
-        return 4;
-    }
-    fwrite(b.data, 1, b.len, stdout);
-    free(b.data);
-    return fflush(stdout) == 0 ? 0 : 4;
-}
-
-/* ---- gnuplot */
-
-/* s quoted for a gnuplot single-quoted string ('' stands for '). */
-static void gp_quote(struct buf *b, const char *s)
-{
-    buf_printf(b, "'");
-    for (; *s; s++) {
-        if (*s == '\'')
-            buf_printf(b, "''");
-        else
-            buf_printf(b, "%c", *s);
-    }
-    buf_printf(b, "'");
-}
-
-/* Writes data (a CSV with one header line) and the plot commands to temporary
- * files beside plot_path, runs gnuplot on them into a temporary SVG, and renames
- * that onto plot_path. `plot_cmds` uses DATA for the data file and sets
- * everything but the terminal and output. Returns an exit code. */
-static int run_gnuplot(const char *plot_path, const struct buf *data, const char *plot_cmds)
-{
-    char data_path[4200], svg_tmp[4200], script_path[4200], base[4200];
-    struct glint_error err;
-    struct buf script = {NULL, 0, 0, 0};
-    const char *p;
-    int rc = 4, status = 0;
-    pid_t pid;
-    char *args[3];
-    if (glint_fileio_check_writable(plot_path, &err) != GLINT_OK) {
-        fprintf(stderr, "glint curves: %s\n", err.message);
-        return 4;
-    }
-    snprintf(base, sizeof base, "%s.data.csv", plot_path);
-    if (glint_fileio_temp_path(base, data_path, sizeof data_path, &err) != GLINT_OK ||
-        glint_fileio_temp_path(plot_path, svg_tmp, sizeof svg_tmp, &err) != GLINT_OK) {
-        fprintf(stderr, "glint curves: %s\n", err.message);
-        return 4;
-    }
-    snprintf(base, sizeof base, "%s.gp", plot_path);
-    if (glint_fileio_temp_path(base, script_path, sizeof script_path, &err) != GLINT_OK) {
-        fprintf(stderr, "glint curves: %s\n", err.message);
-        return 4;
-    }
-    buf_printf(&script, "set terminal svg size 900,560 dynamic enhanced "
-                        "font 'Helvetica,13' background rgb 'white'\nset output ");
-    gp_quote(&script, svg_tmp);
-    buf_printf(&script, "\nset encoding utf8\nset datafile separator ','\nset datafile missing ''\n");
-    /* substitute DATA by the quoted data path */
-    for (p = plot_cmds; *p;) {
-        if (strncmp(p, "DATA", 4) == 0) {
-            gp_quote(&script, data_path);
-            p += 4;
-        } else {
-            buf_printf(&script, "%c", *p++);
-        }
-    }
-    buf_printf(&script, "\nset output\n");
-    if (script.failed || data->failed) {
-        fprintf(stderr, "glint curves: out of memory.\n");
-        free(script.data);
-        return 4;
-    }
     {
-        FILE *f = fopen(data_path, "w");
-        FILE *g = fopen(script_path, "w");
-        int ok = f && g && fwrite(data->data, 1, data->len, f) == data->len &&
-                 fwrite(script.data, 1, script.len, g) == script.len;
-        if (f && fclose(f) != 0) ok = 0;
-        if (g && fclose(g) != 0) ok = 0;
-        free(script.data);
-        if (!ok) {
-            fprintf(stderr, "glint curves: cannot write the temporary plot files beside %s.\n",
-                    plot_path);
-            remove(data_path);
-            remove(script_path);
+        struct glint_curves_fresnel_row row;
+        struct membuf m;
+        int bad;
+        if (membuf_open(&m) != 0) {
+            fprintf(stderr, "glint fresnel: out of memory.\n");
             return 4;
         }
+        glint_curves_fresnel_eval(n1, n2, theta, c, s, &row);
+        bad = fputs(GLINT_CURVES_FRESNEL_HEADER, m.f) == EOF;
+        bad |= glint_curves_fresnel_print(m.f, &row) != 0;
+        if (membuf_close(&m) != 0 || bad) {
+            fprintf(stderr, "glint fresnel: out of memory.\n");
+            free(m.data);
+            return 4;
+        }
+        fwrite(m.data, 1, m.len, stdout);
+        free(m.data);
     }
-    args[0] = (char *)"gnuplot";
-    args[1] = script_path;
-    args[2] = NULL;
-    if (posix_spawnp(&pid, "gnuplot", NULL, NULL, args, environ) != 0) {
-        fprintf(stderr, "glint curves: cannot run gnuplot (is it installed?) for %s.\n",
-                plot_path);
-    } else if (waitpid(pid, &status, 0) < 0 || !WIFEXITED(status) ||
-               WEXITSTATUS(status) != 0) {
-        fprintf(stderr, "glint curves: gnuplot failed drawing %s.\n", plot_path);
-    } else if (access(svg_tmp, F_OK) != 0) {
-        fprintf(stderr, "glint curves: gnuplot wrote no SVG for %s.\n", plot_path);
-    } else if (glint_fileio_commit(svg_tmp, plot_path, &err) != GLINT_OK) {
-        fprintf(stderr, "glint curves: %s\n", err.message);
-    } else {
-        rc = 0;
-    }
-    remove(data_path);
-    remove(script_path);
-    if (rc != 0) remove(svg_tmp);
-    return rc;
+    return fflush(stdout) == 0 ? 0 : 4;
 }
 
 /* ---- curves */
@@ -390,27 +210,53 @@ static void curves_usage(FILE *out)
             "Schlick2 against theta_i with the critical and Brewster angles marked).\n"
             "Files are written atomically. Numbers use %%.17g.\n\n"
             "exit codes: 0 success, 2 usage error, 3 invalid value, 4 I/O error\n",
-            CURVES_DEFAULT_STEP_DEG, FRESNEL_HEADER, SNELL_HEADER, CURVES_DEFAULT_BEER_STEPS,
-            BEER_HEADER);
+            CURVES_DEFAULT_STEP_DEG, GLINT_CURVES_FRESNEL_HEADER, GLINT_CURVES_SNELL_HEADER,
+            CURVES_DEFAULT_BEER_STEPS, GLINT_CURVES_BEER_HEADER);
 }
 
-/* Writes the CSV to -o or stdout. */
-static int emit(const struct curves_opts *o, const struct buf *b)
+/* Builds the CSV with write_csv into memory and writes it to -o (atomically) or
+ * stdout. */
+static int emit(const struct curves_opts *o, glint_status (*write_csv)(FILE *, const void *,
+                                                                       struct glint_error *),
+                const void *args)
 {
     struct glint_error err;
-    if (b->failed) {
+    struct membuf m;
+    glint_status st;
+    int rc = 0;
+    if (membuf_open(&m) != 0) {
         fprintf(stderr, "glint curves: out of memory.\n");
         return 4;
     }
-    if (o->out) {
-        if (glint_fileio_write_atomic(o->out, b->data, b->len, &err) != GLINT_OK) {
-            fprintf(stderr, "glint curves: %s\n", err.message);
-            return 4;
-        }
-        return 0;
+    st = write_csv(m.f, args, &err);
+    if (membuf_close(&m) != 0 || st != GLINT_OK) {
+        fprintf(stderr, "glint curves: %s\n",
+                st != GLINT_OK ? err.message : "out of memory.");
+        free(m.data);
+        return st == GLINT_EINVALID ? 3 : 4;
     }
-    fwrite(b->data, 1, b->len, stdout);
-    return fflush(stdout) == 0 ? 0 : 4;
+    if (o->out) {
+        if (glint_fileio_write_atomic(o->out, m.data, m.len, &err) != GLINT_OK) {
+            fprintf(stderr, "glint curves: %s\n", err.message);
+            rc = 4;
+        }
+    } else {
+        fwrite(m.data, 1, m.len, stdout);
+        rc = fflush(stdout) == 0 ? 0 : 4;
+    }
+    free(m.data);
+    return rc;
+}
+
+/* Fails early (exit 4) when -o cannot be written, before any work. */
+static int check_output(const struct curves_opts *o)
+{
+    struct glint_error err;
+    if (o->out && glint_fileio_check_writable(o->out, &err) != GLINT_OK) {
+        fprintf(stderr, "glint curves: %s\n", err.message);
+        return 4;
+    }
+    return 0;
 }
 
 static int angle_sweep_args(const struct curves_opts *o, double *n1, double *n2, double *step,
@@ -435,132 +281,175 @@ static int angle_sweep_args(const struct curves_opts *o, double *n1, double *n2,
                 *step);
         return 3;
     }
-    /* compare as a double first: 90 / 1e-300 does not fit a long (undefined
-     * conversion, which gave a negative row count and an empty curve) */
-    if (!(ceil(90.0 / *step - 1e-9) + 1.0 <= (double)CURVES_MAX_ROWS)) {
+    *rows = glint_curves_angle_rows(*step);
+    if (*rows == 0) {
         fprintf(stderr, "glint curves %s: --step-deg %g gives more than %ld rows.\n", o->kind,
-                *step, CURVES_MAX_ROWS);
+                *step, GLINT_CURVES_MAX_ROWS);
         return 3;
     }
-    *rows = (long)ceil(90.0 / *step - 1e-9) + 1;
     return 0;
 }
 
-/* The i-th angle of the sweep; the last row is exactly 90 degrees. */
-static double sweep_angle(long i, long rows, double step)
+/* ---- plots (report/plot.h, gnuplot) */
+
+/* nseries + 1 arrays of n doubles (x first) in one allocation; NULL (and a
+ * message) if out of memory. */
+static double *plot_arrays(long n, int nseries, double **cols)
 {
-    double d = (double)i * step;
-    return (i == rows - 1 || d > 90.0) ? 90.0 : d;
+    double *all = malloc((size_t)n * (size_t)(nseries + 1) * sizeof *all);
+    int k;
+    if (all == NULL) {
+        fprintf(stderr, "glint curves: out of memory for the plot.\n");
+        return NULL;
+    }
+    for (k = 0; k <= nseries; k++) cols[k] = all + (size_t)k * (size_t)n;
+    return all;
 }
 
-static void marker_cmds(struct buf *b, double x, const char *label, double ylab)
+static int draw(const char *path, const struct glint_plot *p)
 {
-    buf_printf(b,
-               "set arrow from %.17g, graph 0 to %.17g, graph 1 nohead dt 2 lw 1.5 "
-               "lc rgb 'gray35'\n"
-               "set label sprintf('%s %%.2f°', %.17g) at %.17g, graph %g rotate by 90 "
-               "offset 1.2,0 tc rgb 'gray25'\n",
-               x, x, label, x, x, ylab);
+    struct glint_error err;
+    if (glint_plot_write_svg(path, p, &err) != GLINT_OK) {
+        fprintf(stderr, "glint curves: %s\n", err.message);
+        return 4;
+    }
+    return 0;
+}
+
+static void add_marker(struct glint_plot *p, double x_deg, const char *name, char *text,
+                       size_t size)
+{
+    snprintf(text, size, "%s %.2f°", name, x_deg);
+    p->markers[p->nmarkers].x = x_deg;
+    p->markers[p->nmarkers].label = text;
+    p->nmarkers++;
+}
+
+static void angle_plot(struct glint_plot *p, char *title, size_t size, const char *what,
+                       double n1, double n2, const char *ylabel, double ymax, double ytick)
+{
+    memset(p, 0, sizeof *p);
+    snprintf(title, size, "%s, n_1 = %g to n_2 = %g", what, n1, n2);
+    p->title = title;
+    p->xlabel = "angle of incidence θ_i (degrees)";
+    p->ylabel = ylabel;
+    p->xmax = 90;
+    p->ymax = ymax;
+    p->xtick = 10;
+    p->ytick = ytick;
+    p->enhanced = 1;
+    p->width = 900;
+    p->height = 560;
+}
+
+struct angle_args {
+    double n1, n2, step;
+};
+
+static glint_status fresnel_csv(FILE *f, const void *a, struct glint_error *err)
+{
+    const struct angle_args *x = a;
+    return glint_curves_fresnel_csv(f, x->n1, x->n2, x->step, err);
+}
+
+static glint_status snell_csv(FILE *f, const void *a, struct glint_error *err)
+{
+    const struct angle_args *x = a;
+    return glint_curves_snell_csv(f, x->n1, x->n2, x->step, err);
 }
 
 static int curves_fresnel(const struct curves_opts *o)
 {
-    double n1, n2, step, theta_c = 0.0;
+    struct angle_args a;
+    double theta_c = 0.0, *col[6], *all;
+    char title[160], mark[2][64];
+    struct glint_plot p;
     long i, rows;
-    int rc = angle_sweep_args(o, &n1, &n2, &step, &rows);
-    struct buf b = {NULL, 0, 0, 0};
-    if (rc) return rc;
-    if (o->out) {
-        struct glint_error err;
-        if (glint_fileio_check_writable(o->out, &err) != GLINT_OK) {
-            fprintf(stderr, "glint curves: %s\n", err.message);
-            return 4;
-        }
-    }
-    buf_printf(&b, FRESNEL_HEADER);
+    int rc = angle_sweep_args(o, &a.n1, &a.n2, &a.step, &rows);
+    if (rc || (rc = check_output(o)) != 0) return rc;
+    rc = emit(o, fresnel_csv, &a);
+    if (rc != 0 || o->plot == NULL) return rc;
+
+    if ((all = plot_arrays(rows, 5, col)) == NULL) return 4;
     for (i = 0; i < rows; i++) {
-        double d = sweep_angle(i, rows, step);
-        fresnel_row(&b, n1, n2, d, cos_deg(d), sin_deg(d));
+        struct glint_curves_fresnel_row r;
+        double d = glint_curves_sweep_angle(i, rows, a.step);
+        glint_curves_fresnel_eval(a.n1, a.n2, d, glint_curves_cos_deg(d),
+                                  glint_curves_sin_deg(d), &r);
+        col[0][i] = d;
+        col[1][i] = r.rs;
+        col[2][i] = r.rp;
+        col[3][i] = r.r;
+        col[4][i] = r.schlick;
+        col[5][i] = r.schlick2;
     }
-    rc = emit(o, &b);
-    if (rc == 0 && o->plot) {
-        struct buf cmds = {NULL, 0, 0, 0};
-        buf_printf(&cmds,
-                   "set title 'Fresnel reflectance, n_1 = %g to n_2 = %g'\n"
-                   "set xlabel 'angle of incidence {/Symbol q}_i (degrees)'\n"
-                   "set ylabel 'reflectance'\nset xrange [0:90]\nset yrange [0:1.02]\n"
-                   "set xtics 10\nset ytics 0.1\nset grid\nset key top left box opaque\n",
-                   n1, n2);
-        if (glint_critical_angle(n1, n2, &theta_c))
-            marker_cmds(&cmds, theta_c * 180.0 / PI, "critical angle", 0.3);
-        if (n1 != n2) marker_cmds(&cmds, atan2(n2, n1) * 180.0 / PI, "Brewster", 0.3);
-        buf_printf(&cmds,
-                   "plot DATA using 3:8 skip 1 with lines lw 2 lc rgb '#1f77b4' title 'R_s', \\\n"
-                   "     DATA using 3:9 skip 1 with lines lw 2 lc rgb '#2ca02c' title 'R_p', \\\n"
-                   "     DATA using 3:10 skip 1 with lines lw 3 lc rgb '#d62728' title 'R exact', \\\n"
-                   "     DATA using 3:12 skip 1 with lines lw 2 dt 2 lc rgb '#9467bd' title 'Schlick', \\\n"
-                   "     DATA using 3:13 skip 1 with lines lw 2 dt 4 lc rgb '#ff7f0e' title 'Schlick2'\n");
-        rc = cmds.failed ? 4 : run_gnuplot(o->plot, &b, cmds.data);
-        free(cmds.data);
-    }
-    free(b.data);
+    angle_plot(&p, title, sizeof title, "Fresnel reflectance", a.n1, a.n2, "reflectance", 1.02,
+               0.1);
+    if (glint_critical_angle(a.n1, a.n2, &theta_c))
+        add_marker(&p, theta_c * 180.0 / GLINT_PI, "critical angle", mark[0], sizeof mark[0]);
+    if (a.n1 != a.n2)
+        add_marker(&p, atan2(a.n2, a.n1) * 180.0 / GLINT_PI, "Brewster", mark[1], sizeof mark[1]);
+    glint_plot_add_series(&p, "R_s", col[0], col[1], (int)rows, "#1f77b4", 0);
+    glint_plot_add_series(&p, "R_p", col[0], col[2], (int)rows, "#2ca02c", 0);
+    glint_plot_add_series(&p, "R exact", col[0], col[3], (int)rows, "#d62728", 0);
+    glint_plot_add_series(&p, "Schlick", col[0], col[4], (int)rows, "#9467bd", 1);
+    glint_plot_add_series(&p, "Schlick2", col[0], col[5], (int)rows, "#ff7f0e", 2);
+    rc = draw(o->plot, &p);
+    free(all);
     return rc;
 }
 
 static int curves_snell(const struct curves_opts *o)
 {
-    double n1, n2, step, theta_c = 0.0;
+    struct angle_args a;
+    double theta_c = 0.0, *col[3], *all;
+    char title[160], mark[64];
+    struct glint_plot p;
     long i, rows;
-    int rc = angle_sweep_args(o, &n1, &n2, &step, &rows);
-    bool has_c;
-    struct buf b = {NULL, 0, 0, 0};
-    if (rc) return rc;
-    if (o->out) {
-        struct glint_error err;
-        if (glint_fileio_check_writable(o->out, &err) != GLINT_OK) {
-            fprintf(stderr, "glint curves: %s\n", err.message);
-            return 4;
-        }
-    }
-    has_c = glint_critical_angle(n1, n2, &theta_c);
-    buf_printf(&b, SNELL_HEADER);
+    int rc = angle_sweep_args(o, &a.n1, &a.n2, &a.step, &rows);
+    if (rc || (rc = check_output(o)) != 0) return rc;
+    rc = emit(o, snell_csv, &a);
+    if (rc != 0 || o->plot == NULL) return rc;
+
+    if ((all = plot_arrays(rows, 2, col)) == NULL) return 4;
     for (i = 0; i < rows; i++) {
-        double d = sweep_angle(i, rows, step), tt = 0.0;
-        bool ok = glint_snell_theta_t(n1, n2, d * PI / 180.0, &tt);
-        buf_num(&b, n1, ",");
-        buf_num(&b, n2, ",");
-        buf_num(&b, d, ",");
-        buf_num(&b, ok ? tt * 180.0 / PI : (double)NAN, ",");
-        buf_printf(&b, "%d,", ok ? 0 : 1);
-        buf_num(&b, has_c ? theta_c * 180.0 / PI : (double)NAN, "\n");
+        struct glint_curves_snell_row r;
+        glint_curves_snell_eval(a.n1, a.n2, glint_curves_sweep_angle(i, rows, a.step), &r);
+        col[0][i] = r.theta_i_deg;
+        col[1][i] = r.theta_t_deg; /* NaN under TIR: the line ends there */
+        col[2][i] = r.theta_i_deg;
     }
-    rc = emit(o, &b);
-    if (rc == 0 && o->plot) {
-        struct buf cmds = {NULL, 0, 0, 0};
-        buf_printf(&cmds,
-                   "set title 'Snell refraction, n_1 = %g to n_2 = %g'\n"
-                   "set xlabel 'angle of incidence {/Symbol q}_i (degrees)'\n"
-                   "set ylabel 'angle of refraction {/Symbol q}_t (degrees)'\n"
-                   "set xrange [0:90]\nset yrange [0:90]\nset xtics 10\nset ytics 10\n"
-                   "set grid\nset key top left box opaque\n",
-                   n1, n2);
-        if (has_c) marker_cmds(&cmds, theta_c * 180.0 / PI, "critical angle", 0.35);
-        buf_printf(&cmds,
-                   "plot DATA using 3:4 skip 1 with lines lw 3 lc rgb '#1f77b4' title '{/Symbol q}_t', \\\n"
-                   "     x with lines dt 2 lc rgb 'gray50' title 'no refraction'\n");
-        rc = cmds.failed ? 4 : run_gnuplot(o->plot, &b, cmds.data);
-        free(cmds.data);
-    }
-    free(b.data);
+    angle_plot(&p, title, sizeof title, "Snell refraction", a.n1, a.n2,
+               "angle of refraction θ_t (degrees)", 90, 10);
+    if (glint_critical_angle(a.n1, a.n2, &theta_c))
+        add_marker(&p, theta_c * 180.0 / GLINT_PI, "critical angle", mark, sizeof mark);
+    glint_plot_add_series(&p, "θ_t", col[0], col[1], (int)rows, "#1f77b4", 0);
+    glint_plot_add_series(&p, "no refraction", col[0], col[2], (int)rows, "gray50", 1);
+    rc = draw(o->plot, &p);
+    free(all);
     return rc;
+}
+
+struct beer_args {
+    glint_vec3 sigma;
+    double dmax;
+    long steps;
+};
+
+static glint_status beer_csv(FILE *f, const void *a, struct glint_error *err)
+{
+    const struct beer_args *x = a;
+    return glint_curves_beer_csv(f, x->sigma, x->dmax, x->steps, err);
 }
 
 static int curves_beer(const struct curves_opts *o)
 {
-    double sigma[3], dmax, steps_d = CURVES_DEFAULT_BEER_STEPS;
+    double sigma[3], dmax, steps_d = CURVES_DEFAULT_BEER_STEPS, *col[4], *all;
+    struct beer_args a;
+    struct glint_plot p;
+    char title[200];
     long i, steps;
     int rc;
-    struct buf b = {NULL, 0, 0, 0};
     if (o->s_abs == NULL || o->s_max == NULL) {
         fprintf(stderr, "glint curves beer: %s is required (see glint curves --help).\n",
                 o->s_abs == NULL ? "--absorption" : "--max-distance");
@@ -574,15 +463,15 @@ static int curves_beer(const struct curves_opts *o)
     {
         /* R,G,B: exactly three comma-separated numbers */
         char tmp[256];
-        char *p, *save = NULL;
+        char *q, *save = NULL;
         int n = 0;
         if (strlen(o->s_abs) >= sizeof tmp) {
             fprintf(stderr, "glint curves beer: --absorption expects R,G,B.\n");
             return 2;
         }
         strcpy(tmp, o->s_abs);
-        for (p = strtok_r(tmp, ",", &save); p; p = strtok_r(NULL, ",", &save)) {
-            if (n >= 3 || parse_number("--absorption", p, &sigma[n])) {
+        for (q = strtok_r(tmp, ",", &save); q; q = strtok_r(NULL, ",", &save)) {
+            if (n >= 3 || parse_number("--absorption", q, &sigma[n])) {
                 fprintf(stderr, "glint curves beer: --absorption expects three numbers R,G,B, "
                                 "got '%s'.\n", o->s_abs);
                 return 2;
@@ -608,44 +497,47 @@ static int curves_beer(const struct curves_opts *o)
                 dmax);
         return 3;
     }
-    if (!(steps_d >= 1.0 && steps_d <= (double)CURVES_MAX_ROWS) || steps_d != floor(steps_d)) {
+    if (!(steps_d >= 1.0 && steps_d <= (double)GLINT_CURVES_MAX_ROWS) ||
+        steps_d != floor(steps_d)) {
         fprintf(stderr, "glint curves beer: --steps must be a whole number from 1 to %ld, got "
-                        "%g.\n", CURVES_MAX_ROWS, steps_d);
+                        "%g.\n", GLINT_CURVES_MAX_ROWS, steps_d);
         return 3;
     }
     steps = (long)steps_d;
-    if (o->out) {
-        struct glint_error err;
-        if (glint_fileio_check_writable(o->out, &err) != GLINT_OK) {
-            fprintf(stderr, "glint curves: %s\n", err.message);
-            return 4;
-        }
-    }
-    buf_printf(&b, BEER_HEADER);
+    if ((rc = check_output(o)) != 0) return rc;
+    a.sigma = glint_vec3_make(sigma[0], sigma[1], sigma[2]);
+    a.dmax = dmax;
+    a.steps = steps;
+    rc = emit(o, beer_csv, &a);
+    if (rc != 0 || o->plot == NULL) return rc;
+
+    if ((all = plot_arrays(steps + 1, 3, col)) == NULL) return 4;
     for (i = 0; i <= steps; i++) {
-        double d = i == steps ? dmax : dmax * (double)i / (double)steps;
-        glint_vec3 t = glint_beer_transmittance3(glint_vec3_make(sigma[0], sigma[1], sigma[2]), d);
-        buf_num(&b, d, ",");
-        buf_num(&b, t.x, ",");
-        buf_num(&b, t.y, ",");
-        buf_num(&b, t.z, "\n");
+        struct glint_curves_beer_row r;
+        glint_curves_beer_eval(a.sigma, glint_curves_beer_distance(i, steps, dmax), &r);
+        col[0][i] = r.distance;
+        col[1][i] = r.t_r;
+        col[2][i] = r.t_g;
+        col[3][i] = r.t_b;
     }
-    rc = emit(o, &b);
-    if (rc == 0 && o->plot) {
-        struct buf cmds = {NULL, 0, 0, 0};
-        buf_printf(&cmds,
-                   "set title 'Beer-Lambert transmittance, c = (%g, %g, %g) per unit'\n"
-                   "set xlabel 'distance x'\nset ylabel 'transmittance e^{-c x}'\n"
-                   "set xrange [0:%.17g]\nset yrange [0:1.02]\nset grid\n"
-                   "set key top right box opaque\n"
-                   "plot DATA using 1:2 skip 1 with lines lw 3 lc rgb '#d62728' title 'red', \\\n"
-                   "     DATA using 1:3 skip 1 with lines lw 3 lc rgb '#2ca02c' title 'green', \\\n"
-                   "     DATA using 1:4 skip 1 with lines lw 3 lc rgb '#1f77b4' title 'blue'\n",
-                   sigma[0], sigma[1], sigma[2], dmax);
-        rc = cmds.failed ? 4 : run_gnuplot(o->plot, &b, cmds.data);
-        free(cmds.data);
-    }
-    free(b.data);
+    memset(&p, 0, sizeof p);
+    snprintf(title, sizeof title, "Beer-Lambert transmittance, c = (%g, %g, %g) per unit",
+             sigma[0], sigma[1], sigma[2]);
+    p.title = title;
+    p.xlabel = "distance x";
+    p.ylabel = "transmittance e^{-c x}";
+    p.xmax = dmax;
+    p.ymax = 1.02;
+    p.ytick = 0.1;
+    p.enhanced = 1;
+    p.key = GLINT_PLOT_KEY_TOP_RIGHT;
+    p.width = 900;
+    p.height = 560;
+    glint_plot_add_series(&p, "red", col[0], col[1], (int)(steps + 1), "#d62728", 0);
+    glint_plot_add_series(&p, "green", col[0], col[2], (int)(steps + 1), "#2ca02c", 0);
+    glint_plot_add_series(&p, "blue", col[0], col[3], (int)(steps + 1), "#1f77b4", 0);
+    rc = draw(o->plot, &p);
+    free(all);
     return rc;
 }
 

@@ -4,18 +4,18 @@
 #include "report/cost.h"
 
 #include <errno.h>
-#include <fcntl.h>
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 #include <sys/stat.h>
 #include <sys/types.h>
-#include <sys/wait.h>
 #include <time.h>
 #include <unistd.h>
 
 #include "render/render.h"
+#include "report/plot.h"
+#include "report/textbuf.h"
 #include "util/fileio.h"
 
 /* One 8-bit display level: the "visible difference" unit of the study. */
@@ -614,8 +614,9 @@ static glint_status write_conclusions(const char *dir, const struct glint_scene 
     return close_commit(f, tmp, path, err);
 }
 
-/* Writes cost_<knob>.gp (data inline) and runs gnuplot in dir to make
- * cost_<knob>.svg. A missing or failing gnuplot is reported in res->warning. */
+/* Draws cost_<knob>.svg with gnuplot (report/plot.h) and keeps the script that
+ * draws it as cost_<knob>.gp (data inline; `gnuplot cost_<knob>.gp` in dir redraws
+ * it). A missing or failing gnuplot is reported in res->warning. */
 static glint_status write_plot(const char *dir, enum glint_cost_knob knob,
                                struct glint_cost_results *res, struct glint_error *err)
 {
@@ -625,57 +626,58 @@ static glint_status write_plot(const char *dir, enum glint_cost_knob knob,
         "Fresnel model (reference: exact)",
         "samples per pixel (reference: 256)",
         "fixed shadow/secondary-ray bias (reference: scaled offset)"};
-    char path[GLINT_PATH_MAX], tmp[GLINT_PATH_MAX], base[64];
-    FILE *f;
-    int k, status = 0;
-    pid_t pid;
+    double x[GLINT_COST_ROWS_MAX], y[GLINT_COST_ROWS_MAX];
+    const char *labels[GLINT_COST_ROWS_MAX];
+    char path[GLINT_PATH_MAX], svg[64], title[256], ylabel[96];
+    struct glint_plot p;
+    struct glint_textbuf script;
+    struct glint_error plot_err;
     glint_status st;
-    snprintf(base, sizeof base, "cost_%s", knob_names[knob]);
-    snprintf(path, sizeof path, "%s/%s.gp", dir, base);
-    if (!(f = open_temp(path, tmp, sizeof tmp, err))) return err->status;
-    fprintf(f, "# glint cost study: RMS error against median render time, %s\n", titles[knob]);
-    fprintf(f, "$data << EOD\n");
+    int k, n = 0;
     for (k = 0; k < res->count; k++) {
         const struct glint_cost_row *r = &res->rows[k];
         if (r->knob != knob) continue;
-        fprintf(f, "%.17g %.17g \"%s\"\n", r->seconds_median,
-                r->rms_error > 0.0 ? r->rms_error : GLINT_COST_PLOT_FLOOR, r->value);
+        x[n] = r->seconds_median;
+        y[n] = r->rms_error > 0.0 ? r->rms_error : GLINT_COST_PLOT_FLOOR;
+        labels[n] = r->value;
+        n++;
     }
-    fprintf(f, "EOD\n"
-               "set terminal svg size 720,480 font 'sans,12' background rgb 'white'\n"
-               "set output '%s.svg'\n"
-               "set title '%s, %d x %d, median of %d runs'\n"
-               "set xlabel 'render time (s, median)'\n"
-               "set ylabel 'RMS error (linear; exact = %g)'\n"
-               "set logscale y\n"
-               "set grid\n"
-               "set key off\n"
-               "set offsets graph 0.05, graph 0.1, graph 0.05, graph 0.05\n"
-               "plot $data using 1:2 with linespoints pt 7 lc rgb '#1f77b4', \\\n"
-               "     $data using 1:2:3 with labels offset 0.8,0.8 left font 'sans,10'\n",
-            base, titles[knob], res->width, res->height, res->runs, GLINT_COST_PLOT_FLOOR);
-    st = close_commit(f, tmp, path, err);
+    snprintf(title, sizeof title, "%s, %d x %d, median of %d runs", titles[knob], res->width,
+             res->height, res->runs);
+    snprintf(ylabel, sizeof ylabel, "RMS error (linear; exact = %g)", GLINT_COST_PLOT_FLOOR);
+    memset(&p, 0, sizeof p);
+    p.title = title;
+    p.xlabel = "render time (s, median)";
+    p.ylabel = ylabel;
+    p.xauto = p.yauto = 1;
+    p.logy = 1;
+    p.key = GLINT_PLOT_KEY_NONE;
+    p.width = 720;
+    p.height = 480;
+    p.nseries = 1;
+    p.series[0].label = glint_cost_knob_name(knob);
+    p.series[0].x = x;
+    p.series[0].y = y;
+    p.series[0].n = n;
+    p.series[0].color = "#1f77b4";
+    p.series[0].points = 1;
+    p.series[0].point_labels = labels;
+
+    /* the kept script names the SVG relative to dir, where it is meant to be run */
+    snprintf(svg, sizeof svg, "cost_%s.svg", knob_names[knob]);
+    snprintf(path, sizeof path, "%s/cost_%s.gp", dir, knob_names[knob]);
+    glint_textbuf_init(&script);
+    glint_textbuf_printf(&script, "# glint cost study: RMS error against median render time, %s\n",
+                         titles[knob]);
+    st = glint_plot_script(&script, &p, svg, err);
+    if (st == GLINT_OK) st = glint_textbuf_write(&script, path, err);
+    glint_textbuf_free(&script);
     if (st != GLINT_OK) return st;
 
-    /* gnuplot writes into its working directory: run it in dir (no shell) */
-    snprintf(path, sizeof path, "%s.gp", base);
-    pid = fork();
-    if (pid == 0) {
-        int null_fd = open("/dev/null", O_WRONLY);
-        if (null_fd >= 0) {
-            dup2(null_fd, STDOUT_FILENO);
-            dup2(null_fd, STDERR_FILENO);
-        }
-        if (chdir(dir) == 0) execlp("gnuplot", "gnuplot", path, (char *)NULL);
-        _exit(127);
-    }
-    if (pid < 0 || waitpid(pid, &status, 0) < 0 || !WIFEXITED(status) ||
-        WEXITSTATUS(status) != 0) {
-        snprintf(res->warning, sizeof res->warning,
-                 "gnuplot did not make %s/%s.svg (is gnuplot installed?); the script is "
-                 "%s/%s.gp.",
-                 dir, base, dir, base);
-    }
+    snprintf(path, sizeof path, "%s/%s", dir, svg);
+    if (glint_plot_write_svg(path, &p, &plot_err) != GLINT_OK)
+        snprintf(res->warning, sizeof res->warning, "%.1500s The script is %.400s/cost_%s.gp.",
+                 plot_err.message, dir, knob_names[knob]);
     return GLINT_OK;
 }
 

@@ -1,188 +1,285 @@
+/* glint plots (plot.h): a gnuplot script with the data inline, run by gnuplot. */
+#define _POSIX_C_SOURCE 200809L
 #include "report/plot.h"
 
+#include <errno.h>
+#include <fcntl.h>
 #include <math.h>
+#include <spawn.h>
 #include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <sys/stat.h>
+#include <sys/wait.h>
+#include <unistd.h>
 
-#include "report/textbuf.h"
+#include "util/fileio.h"
 
-/* Canvas and margins in SVG pixels: room for the tick labels on the left and
- * below, the title above and the legend inside the plot area. */
-#define PLOT_WIDTH 640
-#define PLOT_HEIGHT 400
-#define PLOT_MARGIN_LEFT 64
-#define PLOT_MARGIN_RIGHT 16
-#define PLOT_MARGIN_TOP 36
-#define PLOT_MARGIN_BOTTOM 48
-/* At most this many ticks per axis; finer spacings are thinned so labels never
- * overlap. */
+extern char **environ;
+
+/* At most this many ticks per axis; finer spacings are doubled until they fit,
+ * so tick labels never overlap. */
 #define PLOT_MAX_TICKS 20
+/* Longest gnuplot error line quoted in a message (the first line names the
+ * problem; the rest is context). */
+#define PLOT_ERROR_QUOTE_MAX 300
 
-struct frame {
-    double x0, x1, y0, y1; /* plot area in pixels */
-    const struct glint_plot *p;
-};
-
-static double px(const struct frame *f, double x)
+/* s as a gnuplot single-quoted string ('' stands for '). */
+static void gp_quote(struct glint_textbuf *b, const char *s)
 {
-    return f->x0 + (x - f->p->xmin) / (f->p->xmax - f->p->xmin) * (f->x1 - f->x0);
-}
-
-static double py(const struct frame *f, double y)
-{
-    return f->y1 - (y - f->p->ymin) / (f->p->ymax - f->p->ymin) * (f->y1 - f->y0);
-}
-
-/* Tick labels with as few digits as the spacing needs ("0.25", "30"). */
-static void tick_label(char *buf, size_t size, double v, double step)
-{
-    int digits = 0;
-    double s = step;
-    while (digits < 6 && fabs(s - floor(s + 0.5)) > 1e-9 * fabs(step) + 1e-12) {
-        s *= 10.0;
-        digits++;
+    glint_textbuf_puts(b, "'");
+    for (; s && *s; s++) {
+        if (*s == '\'')
+            glint_textbuf_puts(b, "''");
+        else if (*s == '\n')
+            glint_textbuf_puts(b, " ");
+        else
+            glint_textbuf_append(b, s, 1);
     }
-    if (fabs(v) < 1e-12 * fabs(step)) v = 0.0;
-    snprintf(buf, size, "%.*f", digits, v);
+    glint_textbuf_puts(b, "'");
 }
 
-static void axes(struct glint_textbuf *b, const struct frame *f)
+/* s as a double-quoted field of a datablock (no quotes or newlines inside). */
+static void data_text(struct glint_textbuf *b, const char *s)
 {
-    const struct glint_plot *p = f->p;
-    double step, v;
-    char label[64];
+    glint_textbuf_puts(b, "\"");
+    for (; s && *s; s++) glint_textbuf_append(b, (*s == '"' || *s == '\n') ? "'" : s, 1);
+    glint_textbuf_puts(b, "\"");
+}
+
+static double thin_ticks(double step, double range)
+{
+    while (range / step > PLOT_MAX_TICKS) step *= 2.0;
+    return step;
+}
+
+static glint_status check(const struct glint_plot *p, const char *what, struct glint_error *err)
+{
     int k;
-
-    /* grid and ticks: x */
-    step = p->xtick;
-    while ((p->xmax - p->xmin) / step > PLOT_MAX_TICKS) step *= 2.0;
-    for (k = 0;; k++) {
-        v = ceil(p->xmin / step - 1e-9) * step + k * step;
-        if (v > p->xmax + 1e-9 * step) break;
-        tick_label(label, sizeof label, v, step);
-        glint_textbuf_printf(b,
-                             "<line x1=\"%.2f\" y1=\"%.2f\" x2=\"%.2f\" y2=\"%.2f\" "
-                             "stroke=\"#dddddd\"/>\n"
-                             "<text x=\"%.2f\" y=\"%.2f\" text-anchor=\"middle\">%s</text>\n",
-                             px(f, v), f->y0, px(f, v), f->y1, px(f, v), f->y1 + 16, label);
-    }
-    /* grid and ticks: y */
-    step = p->ytick;
-    while ((p->ymax - p->ymin) / step > PLOT_MAX_TICKS) step *= 2.0;
-    for (k = 0;; k++) {
-        v = ceil(p->ymin / step - 1e-9) * step + k * step;
-        if (v > p->ymax + 1e-9 * step) break;
-        tick_label(label, sizeof label, v, step);
-        glint_textbuf_printf(b,
-                             "<line x1=\"%.2f\" y1=\"%.2f\" x2=\"%.2f\" y2=\"%.2f\" "
-                             "stroke=\"#dddddd\"/>\n"
-                             "<text x=\"%.2f\" y=\"%.2f\" text-anchor=\"end\">%s</text>\n",
-                             f->x0, py(f, v), f->x1, py(f, v), f->x0 - 6, py(f, v) + 4, label);
-    }
-    /* frame, title, axis labels */
-    glint_textbuf_printf(b,
-                         "<rect x=\"%.2f\" y=\"%.2f\" width=\"%.2f\" height=\"%.2f\" "
-                         "fill=\"none\" stroke=\"#333333\"/>\n",
-                         f->x0, f->y0, f->x1 - f->x0, f->y1 - f->y0);
-    glint_textbuf_printf(b, "<text x=\"%.2f\" y=\"22\" text-anchor=\"middle\" "
-                            "font-size=\"15\" font-weight=\"bold\">",
-                         (f->x0 + f->x1) / 2);
-    glint_textbuf_html(b, p->title ? p->title : "");
-    glint_textbuf_printf(b, "</text>\n<text x=\"%.2f\" y=\"%d\" text-anchor=\"middle\">",
-                         (f->x0 + f->x1) / 2, PLOT_HEIGHT - 10);
-    glint_textbuf_html(b, p->xlabel ? p->xlabel : "");
-    glint_textbuf_printf(b,
-                         "</text>\n<text x=\"16\" y=\"%.2f\" text-anchor=\"middle\" "
-                         "transform=\"rotate(-90 16 %.2f)\">",
-                         (f->y0 + f->y1) / 2, (f->y0 + f->y1) / 2);
-    glint_textbuf_html(b, p->ylabel ? p->ylabel : "");
-    glint_textbuf_puts(b, "</text>\n");
+    if ((!p->xauto && !(p->xmax > p->xmin)) || (!p->yauto && !(p->ymax > p->ymin)))
+        return glint_error_set(err, GLINT_EINVALID, "%s: the plot needs non-empty axis ranges.",
+                               what);
+    if (!(p->xtick >= 0.0) || !(p->ytick >= 0.0) || isinf(p->xtick) || isinf(p->ytick))
+        return glint_error_set(err, GLINT_EINVALID,
+                               "%s: the plot's tick spacings must be finite and >= 0.", what);
+    if (p->logy && !p->yauto && !(p->ymin > 0.0))
+        return glint_error_set(err, GLINT_EINVALID,
+                               "%s: a logarithmic y axis needs ymin > 0, got %g.", what, p->ymin);
+    if (p->nseries < 0 || p->nseries > GLINT_PLOT_SERIES_MAX || p->nmarkers < 0 ||
+        p->nmarkers > GLINT_PLOT_MARKERS_MAX || p->width < 0 || p->height < 0)
+        return glint_error_set(err, GLINT_EINVALID,
+                               "%s: at most %d series and %d markers, and a size >= 0.", what,
+                               GLINT_PLOT_SERIES_MAX, GLINT_PLOT_MARKERS_MAX);
+    for (k = 0; k < p->nseries; k++)
+        if (p->series[k].n < 0 || (p->series[k].n > 0 && (!p->series[k].x || !p->series[k].y)))
+            return glint_error_set(err, GLINT_EINVALID, "%s: series %d has no data arrays.",
+                                   what, k + 1);
+    return GLINT_OK;
 }
 
-static void curve(struct glint_textbuf *b, const struct frame *f,
-                  const struct glint_plot_series *s)
+struct glint_plot_series *glint_plot_add_series(struct glint_plot *p, const char *label,
+                                                const double *x, const double *y, int n,
+                                                const char *color, int dashed)
 {
-    int i, open = 0;
-    for (i = 0; i < s->n; i++) {
-        double x = s->x[i], y = s->y[i];
-        if (!isfinite(x) || !isfinite(y)) {
-            if (open) glint_textbuf_puts(b, "\"/>\n");
-            open = 0;
-            continue;
+    struct glint_plot_series *s;
+    if (p->nseries < 0 || p->nseries >= GLINT_PLOT_SERIES_MAX) return NULL;
+    s = &p->series[p->nseries++];
+    memset(s, 0, sizeof *s);
+    s->label = label;
+    s->x = x;
+    s->y = y;
+    s->n = n;
+    s->color = color;
+    s->dashed = dashed;
+    return s;
+}
+
+glint_status glint_plot_script(struct glint_textbuf *b, const struct glint_plot *p,
+                               const char *svg_path, struct glint_error *err)
+{
+    static const char *const keys[] = {"set key top left box opaque\n",
+                                       "set key bottom left box opaque\n",
+                                       "set key top right box opaque\n", "set key off\n"};
+    int k, i, first = 1;
+    glint_status st = check(p, svg_path, err);
+    if (st != GLINT_OK) return st;
+
+    /* the data: one datablock per series, a blank line where the curve breaks */
+    for (k = 0; k < p->nseries; k++) {
+        const struct glint_plot_series *s = &p->series[k];
+        glint_textbuf_printf(b, "$d%d << EOD\n", k);
+        for (i = 0; i < s->n; i++) {
+            if (!isfinite(s->x[i]) || !isfinite(s->y[i])) {
+                glint_textbuf_puts(b, "\n");
+                continue;
+            }
+            glint_textbuf_printf(b, "%.17g %.17g", s->x[i], s->y[i]);
+            if (s->point_labels) {
+                glint_textbuf_puts(b, " ");
+                data_text(b, s->point_labels[i]);
+            }
+            glint_textbuf_puts(b, "\n");
         }
-        /* clip to the axis range so a curve never draws over the labels */
-        if (y > f->p->ymax) y = f->p->ymax;
-        if (y < f->p->ymin) y = f->p->ymin;
-        if (!open) {
-            glint_textbuf_printf(b,
-                                 "<polyline fill=\"none\" stroke=\"%s\" stroke-width=\"2\"%s "
-                                 "points=\"",
-                                 s->color, s->dashed ? " stroke-dasharray=\"6 4\"" : "");
-            open = 1;
-        }
-        glint_textbuf_printf(b, "%.2f,%.2f ", px(f, x), py(f, y));
+        glint_textbuf_puts(b, "EOD\n");
     }
-    if (open) glint_textbuf_puts(b, "\"/>\n");
+
+    glint_textbuf_printf(b,
+                         "set terminal svg size %d,%d fixed %s font 'sans,12' "
+                         "background rgb 'white'\nset encoding utf8\nset output ",
+                         p->width ? p->width : GLINT_PLOT_DEFAULT_WIDTH,
+                         p->height ? p->height : GLINT_PLOT_DEFAULT_HEIGHT,
+                         p->enhanced ? "enhanced" : "noenhanced");
+    gp_quote(b, svg_path);
+    glint_textbuf_puts(b, "\nset title ");
+    gp_quote(b, p->title ? p->title : "");
+    glint_textbuf_puts(b, "\nset xlabel ");
+    gp_quote(b, p->xlabel ? p->xlabel : "");
+    glint_textbuf_puts(b, "\nset ylabel ");
+    gp_quote(b, p->ylabel ? p->ylabel : "");
+    glint_textbuf_puts(b, "\nset grid\n");
+    glint_textbuf_puts(b, keys[(unsigned)p->key <= GLINT_PLOT_KEY_NONE ? p->key : 0]);
+    if (p->logy) glint_textbuf_puts(b, "set logscale y\n");
+    /* autoscaled data get a margin so the end points and their labels stay inside */
+    if (p->xauto || p->yauto)
+        glint_textbuf_puts(b, "set offsets graph 0.05, graph 0.1, graph 0.05, graph 0.05\n");
+    if (p->xauto)
+        glint_textbuf_puts(b, "set autoscale x\n");
+    else
+        glint_textbuf_printf(b, "set xrange [%.17g:%.17g]\n", p->xmin, p->xmax);
+    if (p->yauto)
+        glint_textbuf_puts(b, "set autoscale y\n");
+    else
+        glint_textbuf_printf(b, "set yrange [%.17g:%.17g]\n", p->ymin, p->ymax);
+    if (p->xtick > 0.0)
+        glint_textbuf_printf(b, "set xtics %.17g\n",
+                             p->xauto ? p->xtick : thin_ticks(p->xtick, p->xmax - p->xmin));
+    if (p->ytick > 0.0 && !p->logy)
+        glint_textbuf_printf(b, "set ytics %.17g\n",
+                             p->yauto ? p->ytick : thin_ticks(p->ytick, p->ymax - p->ymin));
+
+    /* markers: dashed vertical lines, the label along the line from the top */
+    for (k = 0; k < p->nmarkers; k++) {
+        double x = p->markers[k].x;
+        if (!isfinite(x) || (!p->xauto && !(x >= p->xmin && x <= p->xmax))) continue;
+        glint_textbuf_printf(b,
+                             "set arrow from %.17g, graph 0 to %.17g, graph 1 nohead dt 2 "
+                             "lw 1.5 lc rgb '#595959' front\nset label ",
+                             x, x);
+        gp_quote(b, p->markers[k].label ? p->markers[k].label : "");
+        glint_textbuf_printf(b,
+                             " at %.17g, graph 0.97 right rotate by 90 offset -0.8,0 "
+                             "tc rgb '#404040' front\n",
+                             x);
+    }
+
+    for (k = 0; k < p->nseries; k++) {
+        const struct glint_plot_series *s = &p->series[k];
+        /* gnuplot dash types: 1 solid, 2 dashed, 4 dash-dot */
+        int dt = s->dashed == 2 ? 4 : s->dashed ? 2 : 1;
+        glint_textbuf_printf(b, "%s$d%d using 1:2 with %s lw 2 dt %d lc rgb ",
+                             first ? "plot " : ", \\\n     ", k,
+                             s->points ? "linespoints pt 7 ps 0.6" : "lines", dt);
+        gp_quote(b, s->color ? s->color : "black");
+        glint_textbuf_puts(b, " title ");
+        gp_quote(b, s->label ? s->label : "");
+        first = 0;
+        if (s->point_labels)
+            glint_textbuf_printf(b, ", \\\n     $d%d using 1:2:3 with labels offset 0.8,0.8 left "
+                                    "font ',10' notitle", k);
+    }
+    /* a plot without series still draws its axes */
+    if (first) glint_textbuf_puts(b, "plot NaN notitle");
+    glint_textbuf_puts(b, "\nset output\n");
+    return b->failed ? glint_error_set(err, GLINT_EIO, "%s: out of memory for the plot.",
+                                       svg_path)
+                     : GLINT_OK;
+}
+
+/* The first line of gnuplot's error output (in path), for the message. */
+static void first_error_line(const char *path, char *out, size_t size)
+{
+    struct glint_error ignored;
+    char *text = NULL, *line;
+    size_t len = 0;
+    out[0] = '\0';
+    if (glint_fileio_read_all(path, &text, &len, &ignored) != GLINT_OK) return;
+    /* gnuplot echoes the script line, then a caret line, then the error: take the
+     * first line that is neither empty nor only blanks and a caret */
+    for (line = strtok(text, "\n"); line; line = strtok(NULL, "\n")) {
+        const char *c = line;
+        while (*c == ' ' || *c == '^' || *c == '\t') c++;
+        if (*c == '\0') continue;
+        snprintf(out, size, "%.*s", PLOT_ERROR_QUOTE_MAX, c);
+        if (strstr(c, "line") || strstr(c, "rror") || strstr(c, "arning")) break;
+    }
+    free(text);
 }
 
 glint_status glint_plot_write_svg(const char *path, const struct glint_plot *p,
                                   struct glint_error *err)
 {
-    struct glint_textbuf b;
-    struct frame f;
+    char base[4200], script_path[4200], svg_tmp[4200], err_path[4200], why[PLOT_ERROR_QUOTE_MAX + 8];
+    struct glint_textbuf script;
+    posix_spawn_file_actions_t fa;
+    struct stat sb;
+    char *args[3];
+    pid_t pid;
+    int status = 0, rc;
     glint_status st;
-    int k;
 
-    if (!(p->xmax > p->xmin) || !(p->ymax > p->ymin) || !(p->xtick > 0) || !(p->ytick > 0))
-        return glint_error_set(err, GLINT_EINVALID,
-                               "%s: the plot needs non-empty axis ranges and positive tick "
-                               "spacings.", path);
-    f.p = p;
-    f.x0 = PLOT_MARGIN_LEFT;
-    f.x1 = PLOT_WIDTH - PLOT_MARGIN_RIGHT;
-    f.y0 = PLOT_MARGIN_TOP;
-    f.y1 = PLOT_HEIGHT - PLOT_MARGIN_BOTTOM;
+    if ((st = check(p, path, err)) != GLINT_OK) return st;
+    if ((st = glint_fileio_check_writable(path, err)) != GLINT_OK) return st;
+    snprintf(base, sizeof base, "%s.gp", path);
+    if ((st = glint_fileio_temp_path(path, svg_tmp, sizeof svg_tmp, err)) != GLINT_OK ||
+        (st = glint_fileio_temp_path(base, script_path, sizeof script_path, err)) != GLINT_OK)
+        return st;
+    snprintf(base, sizeof base, "%s.gnuplot-err", path);
+    if ((st = glint_fileio_temp_path(base, err_path, sizeof err_path, err)) != GLINT_OK) return st;
 
-    glint_textbuf_init(&b);
-    glint_textbuf_printf(&b,
-                         "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n"
-                         "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"%d\" height=\"%d\" "
-                         "viewBox=\"0 0 %d %d\" font-family=\"sans-serif\" font-size=\"12\">\n"
-                         "<rect width=\"100%%\" height=\"100%%\" fill=\"white\"/>\n",
-                         PLOT_WIDTH, PLOT_HEIGHT, PLOT_WIDTH, PLOT_HEIGHT);
-    axes(&b, &f);
+    glint_textbuf_init(&script);
+    st = glint_plot_script(&script, p, svg_tmp, err);
+    if (st == GLINT_OK) st = glint_textbuf_write(&script, script_path, err);
+    glint_textbuf_free(&script);
+    if (st != GLINT_OK) return st;
 
-    /* markers: dotted vertical lines with their label at the top */
-    for (k = 0; k < p->nmarkers && k < GLINT_PLOT_MARKERS_MAX; k++) {
-        double x = p->markers[k].x;
-        if (!(x >= p->xmin && x <= p->xmax)) continue;
-        glint_textbuf_printf(&b,
-                             "<line x1=\"%.2f\" y1=\"%.2f\" x2=\"%.2f\" y2=\"%.2f\" "
-                             "stroke=\"#777777\" stroke-dasharray=\"2 3\"/>\n"
-                             "<text x=\"%.2f\" y=\"%.2f\" text-anchor=\"end\" fill=\"#555555\">",
-                             px(&f, x), f.y0, px(&f, x), f.y1, px(&f, x) - 4,
-                             f.y0 + 14 + 14 * k);
-        glint_textbuf_html(&b, p->markers[k].label ? p->markers[k].label : "");
-        glint_textbuf_puts(&b, "</text>\n");
+    /* gnuplot SCRIPT, stdout to /dev/null, stderr kept for the message; no shell */
+    args[0] = (char *)"gnuplot";
+    args[1] = script_path;
+    args[2] = NULL;
+    if (posix_spawn_file_actions_init(&fa) != 0) {
+        remove(script_path);
+        return glint_error_set(err, GLINT_EIO, "%s: cannot prepare to run gnuplot.", path);
     }
-
-    for (k = 0; k < p->nseries && k < GLINT_PLOT_SERIES_MAX; k++) curve(&b, &f, &p->series[k]);
-
-    /* legend, top (or bottom) left inside the plot area */
-    for (k = 0; k < p->nseries && k < GLINT_PLOT_SERIES_MAX; k++) {
-        int nshown = p->nseries < GLINT_PLOT_SERIES_MAX ? p->nseries : GLINT_PLOT_SERIES_MAX;
-        double y = p->legend_bottom ? f.y1 - 12 - 18 * (nshown - 1 - k) : f.y0 + 16 + 18 * k;
-        glint_textbuf_printf(&b,
-                             "<line x1=\"%.2f\" y1=\"%.2f\" x2=\"%.2f\" y2=\"%.2f\" "
-                             "stroke=\"%s\" stroke-width=\"2\"%s/>\n"
-                             "<text x=\"%.2f\" y=\"%.2f\">",
-                             f.x0 + 10, y, f.x0 + 36, y, p->series[k].color,
-                             p->series[k].dashed ? " stroke-dasharray=\"6 4\"" : "", f.x0 + 42,
-                             y + 4);
-        glint_textbuf_html(&b, p->series[k].label ? p->series[k].label : "");
-        glint_textbuf_puts(&b, "</text>\n");
+    posix_spawn_file_actions_addopen(&fa, STDIN_FILENO, "/dev/null", O_RDONLY, 0);
+    posix_spawn_file_actions_addopen(&fa, STDOUT_FILENO, "/dev/null", O_WRONLY, 0);
+    posix_spawn_file_actions_addopen(&fa, STDERR_FILENO, err_path,
+                                     O_WRONLY | O_CREAT | O_TRUNC, 0600);
+    rc = posix_spawnp(&pid, "gnuplot", &fa, NULL, args, environ);
+    posix_spawn_file_actions_destroy(&fa);
+    if (rc != 0) {
+        st = glint_error_set(err, GLINT_EIO,
+                             "Cannot draw %s: gnuplot %s (scripts/install-deps.sh installs "
+                             "gnuplot-nox).",
+                             path, rc == ENOENT ? "is not installed or not on PATH"
+                                                : "could not be started");
+    } else if (waitpid(pid, &status, 0) < 0 || !WIFEXITED(status) ||
+               WEXITSTATUS(status) != 0) {
+        first_error_line(err_path, why, sizeof why);
+        if (WIFEXITED(status) && WEXITSTATUS(status) == 127)
+            st = glint_error_set(err, GLINT_EIO,
+                                 "Cannot draw %s: gnuplot is not installed or not on PATH "
+                                 "(scripts/install-deps.sh installs gnuplot-nox).",
+                                 path);
+        else
+            st = glint_error_set(err, GLINT_EIO, "gnuplot failed drawing %s%s%s", path,
+                                 why[0] ? ": " : ".", why);
+    } else if (stat(svg_tmp, &sb) != 0 || sb.st_size == 0) {
+        st = glint_error_set(err, GLINT_EIO, "gnuplot wrote no SVG for %s.", path);
+    } else {
+        st = glint_fileio_commit(svg_tmp, path, err);
     }
-    glint_textbuf_puts(&b, "</svg>\n");
-    st = glint_textbuf_write(&b, path, err);
-    glint_textbuf_free(&b);
+    remove(script_path);
+    remove(err_path);
+    if (st != GLINT_OK) remove(svg_tmp);
     return st;
 }

@@ -1,6 +1,7 @@
 /* Unit tests of the report's pieces: the thresholds file, the parser of the
  * validation suites' tables, the escaping of HTML / JSON / CSV text, and the
- * SVG plot's argument checks. */
+ * plots (argument checks, the gnuplot script, the SVG gnuplot draws, and the
+ * message when gnuplot is missing). */
 #define _POSIX_C_SOURCE 200809L
 #include <setjmp.h>
 #include <stdarg.h>
@@ -11,6 +12,7 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include "../common/glint_test.h"
@@ -155,9 +157,6 @@ static void test_plot_arguments(void **state)
     struct glint_plot p;
     struct glint_error err;
     char path[512];
-    static const double x[3] = {0, 1, 2}, y[3] = {0, 0.5, 1};
-    char *text = NULL;
-    size_t len = 0;
     (void)state;
     memset(&p, 0, sizeof p);
     snprintf(path, sizeof path, "%s/p.svg", tmpdir);
@@ -167,16 +166,123 @@ static void test_plot_arguments(void **state)
     p.xtick = p.ytick = 0.5;
     assert_int_equal(glint_plot_write_svg(path, &p, &err), GLINT_EINVALID);
     p.xmax = 2;
-    p.title = "a < b";
-    p.series[0] = (struct glint_plot_series){"y & x", x, y, 3, "#000000", 0};
-    p.nseries = 1;
-    assert_int_equal(glint_plot_write_svg(path, &p, &err), GLINT_OK);
+    p.xtick = -1; /* negative tick spacing */
+    assert_int_equal(glint_plot_write_svg(path, &p, &err), GLINT_EINVALID);
+    p.xtick = 0.5;
+    p.logy = 1; /* log axis from 0 */
+    assert_int_equal(glint_plot_write_svg(path, &p, &err), GLINT_EINVALID);
+    p.yauto = 1; /* ... is fine when the range comes from the data */
+    p.nseries = GLINT_PLOT_SERIES_MAX + 1;
+    assert_int_equal(glint_plot_write_svg(path, &p, &err), GLINT_EINVALID);
+    assert_int_equal(access(path, F_OK), -1);
+}
+
+static const double plot_x[4] = {0, 1, 1.5, 2}, plot_y[4] = {0.25, 0.5, (double)NAN, 1};
+
+static void sample_plot(struct glint_plot *p)
+{
+    memset(p, 0, sizeof *p);
+    p->title = "a < b";
+    p->xlabel = "incidence (degrees)";
+    p->ylabel = "reflectance";
+    p->xmax = 2;
+    p->ymax = 1;
+    p->xtick = p->ytick = 0.5;
+    p->series[0] = (struct glint_plot_series){"y & x", plot_x, plot_y, 4, "#ff0000", 0, 0, NULL};
+    p->series[1] = (struct glint_plot_series){"second", plot_x, plot_x, 4, "#0000ff", 1, 0, NULL};
+    p->nseries = 2;
+    p->markers[0] = (struct glint_plot_marker){1.25, "critical"};
+    p->nmarkers = 1;
+}
+
+/* The script carries every point inline, breaks the line at the NaN, and sets
+ * the labels and the marker. */
+static void test_plot_script(void **state)
+{
+    struct glint_plot p;
+    struct glint_textbuf b;
+    struct glint_error err;
+    (void)state;
+    sample_plot(&p);
+    glint_textbuf_init(&b);
+    assert_int_equal(glint_plot_script(&b, &p, "out.svg", &err), GLINT_OK);
+    assert_non_null(strstr(b.data, "$d0 << EOD\n0 0.25\n1 0.5\n\n2 1\nEOD\n"));
+    assert_non_null(strstr(b.data, "$d1 << EOD\n0 0\n1 1\n1.5 1.5\n2 2\nEOD\n"));
+    assert_non_null(strstr(b.data, "set output 'out.svg'"));
+    assert_non_null(strstr(b.data, "set xlabel 'incidence (degrees)'"));
+    assert_non_null(strstr(b.data, "set arrow from 1.25, graph 0 to 1.25, graph 1"));
+    assert_non_null(strstr(b.data, "title 'y & x'"));
+    assert_null(strstr(b.data, "logscale"));
+    glint_textbuf_free(&b);
+    /* a quote in a label is doubled for gnuplot, and log axes are passed on */
+    p.title = "it's";
+    p.logy = 1;
+    p.ymin = 1e-3;
+    glint_textbuf_init(&b);
+    assert_int_equal(glint_plot_script(&b, &p, "out.svg", &err), GLINT_OK);
+    assert_non_null(strstr(b.data, "set title 'it''s'"));
+    assert_non_null(strstr(b.data, "set logscale y"));
+    glint_textbuf_free(&b);
+}
+
+/* gnuplot draws the SVG: fixed size, both series, the escaped labels, the
+ * marker, and no temporary files left beside it. */
+static void test_plot_svg(void **state)
+{
+    struct glint_plot p;
+    struct glint_error err;
+    char path[512], cmd[600];
+    char *text = NULL;
+    size_t len = 0;
+    glint_status st;
+    (void)state;
+    sample_plot(&p);
+    snprintf(path, sizeof path, "%s/plot/p.svg", tmpdir);
+    snprintf(cmd, sizeof cmd, "%s/plot", tmpdir);
+    assert_int_equal(mkdir(cmd, 0700), 0);
+    st = glint_plot_write_svg(path, &p, &err);
+    if (st != GLINT_OK && strstr(err.message, "not installed")) {
+        print_message("gnuplot is not installed: %s\n", err.message);
+        skip();
+    }
+    assert_int_equal(st, GLINT_OK);
     assert_int_equal(glint_fileio_read_all(path, &text, &len, &err), GLINT_OK);
+    assert_non_null(strstr(text, "<svg"));
     assert_non_null(strstr(text, "width=\"640\" height=\"400\""));
     assert_non_null(strstr(text, "a &lt; b"));
     assert_non_null(strstr(text, "y &amp; x"));
-    assert_non_null(strstr(text, "<polyline"));
+    assert_non_null(strstr(text, "second"));
+    assert_non_null(strstr(text, "incidence (degrees)"));
+    assert_non_null(strstr(text, "reflectance"));
+    assert_non_null(strstr(text, "critical"));
+    assert_non_null(strstr(text, "rgb(255,   0,   0)")); /* the first series' colour */
+    assert_non_null(strstr(text, "rgb(  0,   0, 255)")); /* the second's */
     free(text);
+    /* only p.svg in the directory: the script, error log and temporary SVG are gone */
+    snprintf(cmd, sizeof cmd, "test \"$(ls -A %s/plot)\" = p.svg", tmpdir);
+    assert_int_equal(system(cmd), 0);
+}
+
+/* Without gnuplot on PATH the plot fails with GLINT_EIO and says why. */
+static void test_plot_without_gnuplot(void **state)
+{
+    struct glint_plot p;
+    struct glint_error err;
+    char path[512], *old = getenv("PATH"), *saved = old ? strdup(old) : NULL;
+    glint_status st;
+    (void)state;
+    sample_plot(&p);
+    snprintf(path, sizeof path, "%s/nognuplot.svg", tmpdir);
+    setenv("PATH", tmpdir, 1);
+    st = glint_plot_write_svg(path, &p, &err);
+    if (saved) {
+        setenv("PATH", saved, 1);
+        free(saved);
+    }
+    assert_int_equal(st, GLINT_EIO);
+    assert_non_null(strstr(err.message, "gnuplot"));
+    assert_non_null(strstr(err.message, "not installed"));
+    assert_int_equal(access(path, F_OK), -1);
 }
 
 int main(void)
@@ -186,6 +292,9 @@ int main(void)
         cmocka_unit_test(test_suite_table),
         cmocka_unit_test(test_escaping),
         cmocka_unit_test(test_plot_arguments),
+        cmocka_unit_test(test_plot_script),
+        cmocka_unit_test(test_plot_svg),
+        cmocka_unit_test(test_plot_without_gnuplot),
     };
     int rc;
     snprintf(tmpdir, sizeof tmpdir, "/tmp/glint-report-unit-XXXXXX");

@@ -1,0 +1,205 @@
+/* glint optics curves (curves.h): the sweeps and their CSV rows. */
+#include "optics/curves.h"
+
+#include <math.h>
+
+#include "optics/beer.h"
+#include "optics/fresnel.h"
+#include "optics/snell.h"
+
+/* 90 / step rounds up to the next whole number of intervals, less this slack
+ * (in intervals): a step that divides 90 exactly but not in binary
+ * (90 / 0.1 = 900.0000000000001) must not get an extra row. 1e-9 is far above
+ * that rounding for the steps one types (about 1e-13 for 0.1, 0.25, 0.37) and far
+ * below any real fraction of a step. */
+#define CURVES_STEP_SLACK 1e-9
+
+double glint_curves_cos_deg(double deg)
+{
+    if (deg == 90.0) return 0.0;
+    if (deg == 0.0) return 1.0;
+    return cos(deg * GLINT_PI / 180.0);
+}
+
+double glint_curves_sin_deg(double deg)
+{
+    if (deg == 90.0) return 1.0;
+    return sin(deg * GLINT_PI / 180.0);
+}
+
+long glint_curves_angle_rows(double step_deg)
+{
+    double intervals;
+    if (!(step_deg > 0.0 && step_deg <= 90.0)) return 0;
+    intervals = ceil(90.0 / step_deg - CURVES_STEP_SLACK);
+    /* compare as a double first: 90 / 1e-300 does not fit a long */
+    if (!(intervals + 1.0 <= (double)GLINT_CURVES_MAX_ROWS)) return 0;
+    return (long)intervals + 1;
+}
+
+double glint_curves_sweep_angle(long i, long rows, double step_deg)
+{
+    double d = (double)i * step_deg;
+    return (i == rows - 1 || d > 90.0) ? 90.0 : d;
+}
+
+double glint_curves_beer_distance(long i, long steps, double max_distance)
+{
+    return i == steps ? max_distance : max_distance * (double)i / (double)steps;
+}
+
+void glint_curves_fresnel_eval(double n1, double n2, double theta_i_deg, double cos_i,
+                               double sin_i, struct glint_curves_fresnel_row *row)
+{
+    struct glint_fresnel f;
+    glint_fresnel_exact(n1, n2, cos_i, &f);
+    row->n1 = n1;
+    row->n2 = n2;
+    row->theta_i_deg = theta_i_deg;
+    row->cos_i = cos_i;
+    row->theta_t_deg = (double)NAN;
+    row->cos_t = (double)NAN;
+    if (!f.tir) {
+        /* theta_t = atan2(sin_t, cos_t), sin_t = (n1/n2) sin_i: accurate at both
+         * ends, where acos(cos_t) or asin(sin_t) would lose digits */
+        row->cos_t = f.cos_theta_t;
+        row->theta_t_deg =
+            (n1 == n2) ? theta_i_deg : atan2(n1 * sin_i / n2, f.cos_theta_t) * 180.0 / GLINT_PI;
+    }
+    row->tir = f.tir ? 1 : 0;
+    row->rs = f.rs;
+    row->rp = f.rp;
+    row->r = f.r;
+    row->t = f.t;
+    row->schlick = glint_fresnel_schlick(n1, n2, cos_i);
+    row->schlick2 = glint_fresnel_schlick2(n1, n2, cos_i);
+}
+
+void glint_curves_snell_eval(double n1, double n2, double theta_i_deg,
+                             struct glint_curves_snell_row *row)
+{
+    double tt = 0.0, theta_c = 0.0;
+    bool ok = glint_snell_theta_t(n1, n2, theta_i_deg * GLINT_PI / 180.0, &tt);
+    bool has_c = glint_critical_angle(n1, n2, &theta_c);
+    row->n1 = n1;
+    row->n2 = n2;
+    row->theta_i_deg = theta_i_deg;
+    row->theta_t_deg = ok ? tt * 180.0 / GLINT_PI : (double)NAN;
+    row->tir = ok ? 0 : 1;
+    row->critical_deg = has_c ? theta_c * 180.0 / GLINT_PI : (double)NAN;
+}
+
+void glint_curves_beer_eval(glint_vec3 sigma, double d, struct glint_curves_beer_row *row)
+{
+    glint_vec3 t = glint_beer_transmittance3(sigma, d);
+    row->distance = d;
+    row->t_r = t.x;
+    row->t_g = t.y;
+    row->t_b = t.z;
+}
+
+/* A number, or an empty field when it does not exist (NaN), then sep. */
+static int num(FILE *f, double v, char sep)
+{
+    if (isnan(v)) return fputc(sep, f) == EOF ? -1 : 0;
+    return fprintf(f, "%.17g%c", v, sep) < 0 ? -1 : 0;
+}
+
+int glint_curves_fresnel_print(FILE *f, const struct glint_curves_fresnel_row *row)
+{
+    int bad = 0;
+    bad |= num(f, row->n1, ',');
+    bad |= num(f, row->n2, ',');
+    bad |= num(f, row->theta_i_deg, ',');
+    bad |= num(f, row->cos_i, ',');
+    bad |= num(f, row->theta_t_deg, ',');
+    bad |= num(f, row->cos_t, ',');
+    bad |= fprintf(f, "%d,", row->tir) < 0 ? -1 : 0;
+    bad |= num(f, row->rs, ',');
+    bad |= num(f, row->rp, ',');
+    bad |= num(f, row->r, ',');
+    bad |= num(f, row->t, ',');
+    bad |= num(f, row->schlick, ',');
+    bad |= num(f, row->schlick2, '\n');
+    return bad ? -1 : 0;
+}
+
+int glint_curves_snell_print(FILE *f, const struct glint_curves_snell_row *row)
+{
+    int bad = 0;
+    bad |= num(f, row->n1, ',');
+    bad |= num(f, row->n2, ',');
+    bad |= num(f, row->theta_i_deg, ',');
+    bad |= num(f, row->theta_t_deg, ',');
+    bad |= fprintf(f, "%d,", row->tir) < 0 ? -1 : 0;
+    bad |= num(f, row->critical_deg, '\n');
+    return bad ? -1 : 0;
+}
+
+int glint_curves_beer_print(FILE *f, const struct glint_curves_beer_row *row)
+{
+    int bad = 0;
+    bad |= num(f, row->distance, ',');
+    bad |= num(f, row->t_r, ',');
+    bad |= num(f, row->t_g, ',');
+    bad |= num(f, row->t_b, '\n');
+    return bad ? -1 : 0;
+}
+
+static glint_status write_failed(const char *what, struct glint_error *err)
+{
+    return glint_error_set(err, GLINT_EIO, "Cannot write the %s curve CSV.", what);
+}
+
+glint_status glint_curves_fresnel_csv(FILE *f, double n1, double n2, double step_deg,
+                                      struct glint_error *err)
+{
+    long i, rows = glint_curves_angle_rows(step_deg);
+    if (rows == 0)
+        return glint_error_set(err, GLINT_EINVALID,
+                               "The angle step %g must be in (0, 90] and give at most %ld rows.",
+                               step_deg, GLINT_CURVES_MAX_ROWS);
+    if (fputs(GLINT_CURVES_FRESNEL_HEADER, f) == EOF) return write_failed("Fresnel", err);
+    for (i = 0; i < rows; i++) {
+        struct glint_curves_fresnel_row row;
+        double d = glint_curves_sweep_angle(i, rows, step_deg);
+        glint_curves_fresnel_eval(n1, n2, d, glint_curves_cos_deg(d), glint_curves_sin_deg(d),
+                                  &row);
+        if (glint_curves_fresnel_print(f, &row) != 0) return write_failed("Fresnel", err);
+    }
+    return ferror(f) ? write_failed("Fresnel", err) : GLINT_OK;
+}
+
+glint_status glint_curves_snell_csv(FILE *f, double n1, double n2, double step_deg,
+                                    struct glint_error *err)
+{
+    long i, rows = glint_curves_angle_rows(step_deg);
+    if (rows == 0)
+        return glint_error_set(err, GLINT_EINVALID,
+                               "The angle step %g must be in (0, 90] and give at most %ld rows.",
+                               step_deg, GLINT_CURVES_MAX_ROWS);
+    if (fputs(GLINT_CURVES_SNELL_HEADER, f) == EOF) return write_failed("Snell", err);
+    for (i = 0; i < rows; i++) {
+        struct glint_curves_snell_row row;
+        glint_curves_snell_eval(n1, n2, glint_curves_sweep_angle(i, rows, step_deg), &row);
+        if (glint_curves_snell_print(f, &row) != 0) return write_failed("Snell", err);
+    }
+    return ferror(f) ? write_failed("Snell", err) : GLINT_OK;
+}
+
+glint_status glint_curves_beer_csv(FILE *f, glint_vec3 sigma, double max_distance, long steps,
+                                   struct glint_error *err)
+{
+    long i;
+    if (steps < 1 || steps > GLINT_CURVES_MAX_ROWS)
+        return glint_error_set(err, GLINT_EINVALID,
+                               "The Beer curve needs 1 to %ld distance steps, got %ld.",
+                               GLINT_CURVES_MAX_ROWS, steps);
+    if (fputs(GLINT_CURVES_BEER_HEADER, f) == EOF) return write_failed("Beer", err);
+    for (i = 0; i <= steps; i++) {
+        struct glint_curves_beer_row row;
+        glint_curves_beer_eval(sigma, glint_curves_beer_distance(i, steps, max_distance), &row);
+        if (glint_curves_beer_print(f, &row) != 0) return write_failed("Beer", err);
+    }
+    return ferror(f) ? write_failed("Beer", err) : GLINT_OK;
+}
