@@ -98,6 +98,12 @@ target_compile_definitions(glint_image PRIVATE GLINT_SOURCE_ROOT="${CMAKE_CURREN
 glint_target_flags(glint_image)
 target_compile_definitions(glintlib PRIVATE GLINT_IMAGE_LIB_PATH="$<TARGET_FILE:glint_image>")
 add_dependencies(glintlib glint_image)
+if(GLINT_SANITIZE)
+  # LeakSanitizer (gcc 12) crashes scanning the dynamic TLS of libraries that were
+  # dlopen'ed (OpenImageIO's tree has some): under the sanitizers the image library
+  # is linked at start-up instead, and image_loader.c's dlopen finds it loaded.
+  target_link_libraries(glintlib PUBLIC -Wl,--no-as-needed glint_image -Wl,--as-needed)
+endif()
 
 add_executable(glint ${GLINT_CLI_MAIN_SOURCES})
 target_link_libraries(glint PRIVATE glintlib)
