@@ -21,9 +21,6 @@
  * task, enough to amortise scheduling, small enough to balance 2 threads. */
 #define GLINT_TILE_SIZE 32
 
-/* Largest image glint allocates: 2^28 pixels (16384 x 16384) is 3 GiB of float RGB,
- * within the 24 GiB machines it runs on with room for the PNG/EXR copies. */
-#define GLINT_MAX_PIXELS (1LL << 28)
 
 /* Per-thread stats slots; more threads than this share nothing but are refused. */
 #define GLINT_MAX_THREADS 256
@@ -38,11 +35,11 @@ glint_status glint_image_create(struct glint_image *img, int width, int height,
         return glint_error_set(err, GLINT_EINVALID,
                                "The image size %d x %d is empty; width and height must be >= 1.",
                                width, height);
-    if (pixels > GLINT_MAX_PIXELS)
+    if (pixels > GLINT_IMAGE_MAX_PIXELS)
         return glint_error_set(err, GLINT_EINVALID,
                                "The image size %d x %d (%lld pixels) is larger than glint's "
                                "limit of %lld pixels.",
-                               width, height, pixels, (long long)GLINT_MAX_PIXELS);
+                               width, height, pixels, (long long)GLINT_IMAGE_MAX_PIXELS);
     img->rgb = calloc((size_t)pixels * 3u, sizeof(float));
     if (img->rgb == NULL)
         return glint_error_set(err, GLINT_EINVALID,

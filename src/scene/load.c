@@ -34,10 +34,9 @@
 /* Deepest nesting accepted in the YAML tree. The schema needs 5 levels; this
  * bound keeps validation of hostile input cheap and non-recursive in effect. */
 #define NESTING_MAX 32
-/* Largest image, in pixels: 1e8 pixels of RGB float framebuffer is 1.2 GB, the
- * most this tool should take from a 24 GB machine without being asked twice,
- * and it keeps width * height * 12 far below 2^31 * 12 in every size_t. */
-#define IMAGE_PIXELS_MAX 100000000LL
+/* Largest image, in pixels: the renderer's limit (scene.h), so a scene the loader
+ * accepts is one glint can render; it keeps width * height * 12 far below 2^31 * 12. */
+#define IMAGE_PIXELS_MAX GLINT_IMAGE_MAX_PIXELS
 /* Largest recursion depth. Whitted trees double per level; past 64 levels the
  * weight of any branch is below 2^-64 of the pixel for any c < 1/2. */
 #define MAX_DEPTH_MAX 64

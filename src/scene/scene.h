@@ -14,6 +14,11 @@ extern "C" {
 #define GLINT_NAME_MAX 64
 #define GLINT_PATH_MAX 4096
 
+/* Largest image glint renders, in pixels, whether the size comes from a scene file
+ * or the command line: 1e8 pixels of float RGB is 1.2 GB, which leaves room for the
+ * PNG/EXR copies on the 24 GiB machines glint runs on. */
+#define GLINT_IMAGE_MAX_PIXELS 100000000LL
+
 /* How Fresnel reflectance modulates a refractive material (course notes:
  * R computed per hit, cR += R cT, cT -= R cT). */
 enum glint_fresnel_mode {
