@@ -46,6 +46,37 @@
  * 0.7 + 0.2 + ... are not exact in binary, and a sum a few ulps above 1 is the
  * user's 1, not an energy-creating material. */
 #define COEFF_SUM_TOL (4.0 * DBL_EPSILON)
+/* Largest |coordinate| (centers, positions, look_at, plane offset, radius,
+ * thickness, checker size): below 2^53 = 9.0e15 every integer coordinate is
+ * exact (ulp(1e15) = 0.125), squares and products of differences such as |f|^2
+ * and b^2 - |f|^2 r^2 stay below ~1e62, far from DBL_MAX, and the scaled offset
+ * (a multiple of ulp(|p|)) stays a small fraction of any object a scene at that
+ * scale can hold. The hard-case scenes reach 1e13. */
+#define COORD_MAX 1e15
+/* Largest colour channel (ka, kd, ks, checker a and b, light colour,
+ * background): the framebuffer is float (FLT_MAX = 3.4e38), and a pixel sums
+ * products of a few such factors over many lights and up to 2^64 branches of
+ * weight < 1; 1e30 leaves eight orders of magnitude of room below FLT_MAX. */
+#define COLOUR_MAX 1e30
+/* Largest Beer coefficient, per scene unit: exp(-c d) is already 0 in double
+ * for c d > 746, so at 1e30 any path longer than 1e-27 units is black; more is
+ * a typo, and c * d stays finite for every distance up to 1e278. */
+#define ABSORPTION_MAX 1e30
+/* Largest Phong exponent: at h = 1e6 the highlight cos^h(a) falls to 1/2 at
+ * a = sqrt(2 ln 2 / h) = 1.2e-3 rad, about one pixel of a 640-pixel 60 degree
+ * view; a larger h is a point no pixel grid resolves, and cos^h loses all
+ * relative precision as h ulp(1) approaches 1. */
+#define SHININESS_MAX 1e6
+/* Range of indices of refraction (ior, ambient_ior): the ratio eta = n_i / n_t
+ * of two of them then lies in [1e-12, 1e12] and eta^2 (Snell's
+ * 1 - eta^2 (1 - cos_i^2)) in [1e-24, 1e24], finite and far from underflow,
+ * and R0 = ((n_i - n_t) / (n_i + n_t))^2 keeps relative precision. Real media
+ * lie in [1, 4]; the wide range keeps the hard cases expressible. */
+#define IOR_MIN 1e-6
+#define IOR_MAX 1e6
+/* The text of a limit in messages, as written above ("1e15"). */
+#define LIMIT_TEXT_(x) #x
+#define LIMIT_TEXT(x) LIMIT_TEXT_(x)
 /* The camera's up vector must make a sine of at least this with the view
  * direction: below it the right vector cross(dir, up) is dominated by rounding
  * of the inputs (relative error ~ 1e-16 / sine grows past 1e-10). */
@@ -651,9 +682,40 @@ static glint_vec3 unit_of(glint_vec3 v, double m)
     return glint_vec3_normalize(glint_vec3_make(v.x / m, v.y / m, v.z / m));
 }
 
+/* 1 if a scalar node is a whole number as YAML writes it: a plain (unquoted)
+ * scalar that strtod reads to its last byte. libcyaml stops wherever strtod
+ * stops, so "1 2" or "1x" would otherwise load as 1. libyaml's scalar text is
+ * NUL-terminated and a plain scalar holds no NUL byte. */
+static int number_text_ok(const yaml_node_t *node)
+{
+    const char *t;
+    char *end;
+    if (node->data.scalar.style != YAML_PLAIN_SCALAR_STYLE || node->data.scalar.length == 0)
+        return 0;
+    t = (const char *)node->data.scalar.value;
+    (void)strtod(t, &end);
+    return end == t + node->data.scalar.length;
+}
+
+/* The node at path must be written as a number (see number_text_ok). */
+static glint_status number_text(struct load_ctx *c, yaml_node_t *base, const char *path)
+{
+    yaml_node_t *node = glint_scene_doc_path(&c->doc, base, path);
+    if (node == NULL || node->type != YAML_SCALAR_NODE || number_text_ok(node))
+        return GLINT_OK;
+    if (node->data.scalar.style != YAML_PLAIN_SCALAR_STYLE)
+        return fail_at(c, node,
+                       "%s must be a number, got the quoted text %s (write numbers "
+                       "without quotes).",
+                       leaf(path), got(c, base, path));
+    return fail_at(c, node, "%s must be a number, got %s.", leaf(path), got(c, base, path));
+}
+
 static glint_status num(struct load_ctx *c, yaml_node_t *base, const char *path,
                         double v, double *out)
 {
+    glint_status st = number_text(c, base, path);
+    if (st != GLINT_OK) return st;
     if (!isfinite(v))
         return fail_path(c, base, path, "%s must be a finite number, got %s.", leaf(path),
                          got(c, base, path));
@@ -661,24 +723,87 @@ static glint_status num(struct load_ctx *c, yaml_node_t *base, const char *path,
     return GLINT_OK;
 }
 
-/* A 3-vector at path; nonneg: colours and absorption (every channel >= 0). */
+/* A length at path (radius, thickness, checker size): > 0 is checked by the
+ * caller, which has the message for it; here v <= COORD_MAX. */
+static glint_status length_max(struct load_ctx *c, yaml_node_t *base, const char *path,
+                               double v)
+{
+    if (v > COORD_MAX)
+        return fail_path(c, base, path,
+                         "%s must be at most " LIMIT_TEXT(COORD_MAX) " (glint's coordinate "
+                         "limit), got %s.",
+                         leaf(path), got(c, base, path));
+    return GLINT_OK;
+}
+
+/* What a 3-vector holds, which sets its range. */
+enum vec_kind {
+    VEC_DIRECTION, /* normal, up: any finite value, normalised by the caller */
+    VEC_POINT,     /* |x| <= COORD_MAX */
+    VEC_COLOUR,    /* 0 <= x <= COLOUR_MAX */
+    VEC_ABSORPTION /* 0 <= x <= ABSORPTION_MAX */
+};
+
+/* A 3-vector at path, each component checked for its kind. */
 static glint_status vec(struct load_ctx *c, yaml_node_t *base, const char *path,
-                        const double *v, int nonneg, glint_vec3 *out)
+                        const double *v, enum vec_kind kind, glint_vec3 *out)
 {
     double w[3];
     int i;
     for (i = 0; i < 3; i++) {
         char p[96];
+        glint_status st;
         snprintf(p, sizeof p, "%s[%d]", path, i);
+        if ((st = number_text(c, base, p))) return st;
         if (!isfinite(v[i]))
             return fail_path(c, base, p, "%s must be a finite number, got %s.", leaf(p),
                              got(c, base, p));
-        if (nonneg && v[i] < 0.0)
-            return fail_path(c, base, p, "%s must be >= 0, got %s.", leaf(p),
-                             got(c, base, p));
+        switch (kind) {
+        case VEC_DIRECTION: break;
+        case VEC_POINT:
+            if (fabs(v[i]) > COORD_MAX)
+                return fail_path(c, base, p,
+                                 "%s must be between -" LIMIT_TEXT(COORD_MAX) " and "
+                                 LIMIT_TEXT(COORD_MAX) " (glint's coordinate limit), got %s.",
+                                 leaf(p), got(c, base, p));
+            break;
+        case VEC_COLOUR:
+        case VEC_ABSORPTION:
+            if (v[i] < 0.0)
+                return fail_path(c, base, p, "%s must be >= 0, got %s.", leaf(p),
+                                 got(c, base, p));
+            if (kind == VEC_COLOUR && v[i] > COLOUR_MAX)
+                return fail_path(c, base, p,
+                                 "%s must be at most " LIMIT_TEXT(COLOUR_MAX)
+                                 " (glint's colour limit), got %s.",
+                                 leaf(p), got(c, base, p));
+            if (kind == VEC_ABSORPTION && v[i] > ABSORPTION_MAX)
+                return fail_path(c, base, p,
+                                 "%s must be at most " LIMIT_TEXT(ABSORPTION_MAX)
+                                 " per scene unit, got %s.",
+                                 leaf(p), got(c, base, p));
+            break;
+        }
         w[i] = v[i];
     }
     *out = glint_vec3_make(w[0], w[1], w[2]);
+    return GLINT_OK;
+}
+
+/* An index of refraction at path: > 0 (its own message) and in [IOR_MIN, IOR_MAX]. */
+static glint_status ior_value(struct load_ctx *c, yaml_node_t *base, const char *path,
+                              double v, double *out)
+{
+    glint_status st = num(c, base, path, v, out);
+    if (st != GLINT_OK) return st;
+    if (!(v > 0.0))
+        return fail_path(c, base, path, "%s must be > 0, got %s.", leaf(path),
+                         got(c, base, path));
+    if (v < IOR_MIN || v > IOR_MAX)
+        return fail_path(c, base, path,
+                         "%s must be between " LIMIT_TEXT(IOR_MIN) " and " LIMIT_TEXT(
+                             IOR_MAX) ", got %s.",
+                         leaf(path), got(c, base, path));
     return GLINT_OK;
 }
 
@@ -691,6 +816,11 @@ static glint_status integer(struct load_ctx *c, yaml_node_t *base, const char *p
     if (node != NULL && node->type == YAML_SCALAR_NODE) {
         size_t i = 0, n = node->data.scalar.length;
         const unsigned char *t = node->data.scalar.value;
+        if (node->data.scalar.style != YAML_PLAIN_SCALAR_STYLE)
+            return fail_at(c, node,
+                           "%s must be an integer, got the quoted text %s (write numbers "
+                           "without quotes).",
+                           leaf(path), got(c, base, path));
         if (i < n && (t[i] == '-' || t[i] == '+')) i++;
         if (i == n)
             return fail_at(c, node, "%s must be an integer, got %s.", leaf(path),
@@ -766,11 +896,11 @@ static glint_status camera_from_raw(struct load_ctx *c, yaml_node_t *root,
     glint_status st;
     glint_vec3 dir, up;
     double m;
-    if (rc->position && (st = vec(c, cn, "position", rc->position, 0, &cam->position)))
+    if (rc->position && (st = vec(c, cn, "position", rc->position, VEC_POINT, &cam->position)))
         return st;
-    if (rc->look_at && (st = vec(c, cn, "look_at", rc->look_at, 0, &cam->look_at)))
+    if (rc->look_at && (st = vec(c, cn, "look_at", rc->look_at, VEC_POINT, &cam->look_at)))
         return st;
-    if (rc->up && (st = vec(c, cn, "up", rc->up, 0, &cam->up))) return st;
+    if (rc->up && (st = vec(c, cn, "up", rc->up, VEC_DIRECTION, &cam->up))) return st;
     if (rc->fov_deg) {
         if ((st = num(c, cn, "fov_deg", *rc->fov_deg, &cam->fov_deg))) return st;
         if (!(cam->fov_deg > 0.0 && cam->fov_deg < 180.0))
@@ -810,11 +940,12 @@ static glint_status lights_from_raw(struct load_ctx *c, yaml_node_t *root,
     for (i = 0; i < raw->lights_count; i++) {
         yaml_node_t *node = glint_scene_doc_seq_get(&c->doc, ln, i);
         struct glint_light *l = &s->lights[i];
-        glint_status st = vec(c, node, "position", raw->lights[i].position, 0, &l->position);
+        glint_status st =
+            vec(c, node, "position", raw->lights[i].position, VEC_POINT, &l->position);
         if (st) return st;
         l->color = glint_vec3_make(1.0, 1.0, 1.0);
         if (raw->lights[i].color &&
-            (st = vec(c, node, "color", raw->lights[i].color, 1, &l->color)))
+            (st = vec(c, node, "color", raw->lights[i].color, VEC_COLOUR, &l->color)))
             return st;
         s->light_count++;
     }
@@ -827,13 +958,18 @@ static glint_status material_from_raw(struct load_ctx *c, yaml_node_t *mn,
 {
     glint_status st;
     if (rm == NULL) return GLINT_OK; /* {}: every default */
-    if (rm->ka && (st = vec(c, mn, "ka", rm->ka, 1, &m->ka))) return st;
-    if (rm->kd && (st = vec(c, mn, "kd", rm->kd, 1, &m->kd))) return st;
-    if (rm->ks && (st = vec(c, mn, "ks", rm->ks, 1, &m->ks))) return st;
+    if (rm->ka && (st = vec(c, mn, "ka", rm->ka, VEC_COLOUR, &m->ka))) return st;
+    if (rm->kd && (st = vec(c, mn, "kd", rm->kd, VEC_COLOUR, &m->kd))) return st;
+    if (rm->ks && (st = vec(c, mn, "ks", rm->ks, VEC_COLOUR, &m->ks))) return st;
     if (rm->shininess) {
         if ((st = num(c, mn, "shininess", *rm->shininess, &m->shininess))) return st;
         if (m->shininess < 0.0)
             return fail_path(c, mn, "shininess", "shininess must be >= 0, got %s.",
+                             got(c, mn, "shininess"));
+        if (m->shininess > SHININESS_MAX)
+            return fail_path(c, mn, "shininess",
+                             "shininess must be at most " LIMIT_TEXT(SHININESS_MAX)
+                             ", got %s.",
                              got(c, mn, "shininess"));
     }
     if (rm->reflect) {
@@ -853,21 +989,21 @@ static glint_status material_from_raw(struct load_ctx *c, yaml_node_t *mn,
                          "reflect + refract must be <= 1, got %.17g + %.17g = %.17g.",
                          m->reflect, m->refract, m->reflect + m->refract);
     if (rm->ior) {
-        if ((st = num(c, mn, "ior", *rm->ior, &m->ior))) return st;
-        if (!(m->ior > 0.0))
-            return fail_path(c, mn, "ior", "ior must be > 0, got %s.", got(c, mn, "ior"));
+        if ((st = ior_value(c, mn, "ior", *rm->ior, &m->ior))) return st;
     }
-    if (rm->absorption && (st = vec(c, mn, "absorption", rm->absorption, 1, &m->absorption)))
+    if (rm->absorption &&
+        (st = vec(c, mn, "absorption", rm->absorption, VEC_ABSORPTION, &m->absorption)))
         return st;
     if (rm->fresnel) m->fresnel = *rm->fresnel;
     if (rm->checker) {
-        if ((st = vec(c, mn, "checker.a", rm->checker->a, 1, &m->checker.a))) return st;
-        if ((st = vec(c, mn, "checker.b", rm->checker->b, 1, &m->checker.b))) return st;
+        if ((st = vec(c, mn, "checker.a", rm->checker->a, VEC_COLOUR, &m->checker.a))) return st;
+        if ((st = vec(c, mn, "checker.b", rm->checker->b, VEC_COLOUR, &m->checker.b))) return st;
         if ((st = num(c, mn, "checker.size", rm->checker->size, &m->checker.size)))
             return st;
         if (!(m->checker.size > 0.0))
             return fail_path(c, mn, "checker.size", "size must be > 0, got %s.",
                              got(c, mn, "checker.size"));
+        if ((st = length_max(c, mn, "checker.size", m->checker.size))) return st;
         m->has_checker = 1;
     }
     return GLINT_OK;
@@ -1049,23 +1185,26 @@ static glint_status object_from_raw(struct load_ctx *c, yaml_node_t *on, unsigne
     /* the shape */
     if (ro->sphere) {
         o->kind = GLINT_SHAPE_SPHERE;
-        if ((st = vec(c, on, "sphere.center", ro->sphere->center, 0, &o->center))) return st;
+        if ((st = vec(c, on, "sphere.center", ro->sphere->center, VEC_POINT, &o->center))) return st;
         if ((st = num(c, on, "sphere.radius", ro->sphere->radius, &o->radius))) return st;
         if (!(o->radius > 0.0))
             return fail_path(c, on, "sphere.radius", "radius must be > 0, got %s.",
                              got(c, on, "sphere.radius"));
+        if ((st = length_max(c, on, "sphere.radius", o->radius))) return st;
     } else if (ro->hollow_sphere) {
         const struct glint_raw_hollow_sphere *h = ro->hollow_sphere;
         o->kind = GLINT_SHAPE_HOLLOW_SPHERE;
-        if ((st = vec(c, on, "hollow_sphere.center", h->center, 0, &o->center))) return st;
+        if ((st = vec(c, on, "hollow_sphere.center", h->center, VEC_POINT, &o->center))) return st;
         if ((st = num(c, on, "hollow_sphere.radius", h->radius, &o->radius))) return st;
         if (!(o->radius > 0.0))
             return fail_path(c, on, "hollow_sphere.radius", "radius must be > 0, got %s.",
                              got(c, on, "hollow_sphere.radius"));
+        if ((st = length_max(c, on, "hollow_sphere.radius", o->radius))) return st;
         if ((st = num(c, on, "hollow_sphere.thickness", h->thickness, &o->thickness)))
             return st;
         /* thickness < radius keeps the inner radius radius - thickness > 0 (exact
-         * in binary: a > b implies a - b > 0 with gradual underflow) */
+         * in binary: a > b implies a - b > 0 with gradual underflow); with
+         * radius <= COORD_MAX it also keeps thickness within the coordinate limit */
         if (!(o->thickness > 0.0 && o->thickness < o->radius))
             return fail_path(c, on, "hollow_sphere.thickness",
                              "thickness must be > 0 and < radius (%.17g), got %s.",
@@ -1074,16 +1213,21 @@ static glint_status object_from_raw(struct load_ctx *c, yaml_node_t *on, unsigne
         glint_vec3 nrm;
         double m;
         o->kind = GLINT_SHAPE_PLANE;
-        if ((st = vec(c, on, "plane.normal", ro->plane->normal, 0, &nrm))) return st;
+        if ((st = vec(c, on, "plane.normal", ro->plane->normal, VEC_DIRECTION, &nrm))) return st;
         m = glint_vec3_max_abs(nrm);
         if (!(m > 0.0))
             return fail_path(c, on, "plane.normal", "plane normal must be nonzero.");
         /* scale by the largest component first: |n| neither under- nor overflows */
         o->normal = unit_of(nrm, m);
         o->offset = 0.0;
-        if (ro->plane->offset &&
-            (st = num(c, on, "plane.offset", *ro->plane->offset, &o->offset)))
-            return st;
+        if (ro->plane->offset) {
+            if ((st = num(c, on, "plane.offset", *ro->plane->offset, &o->offset))) return st;
+            if (fabs(o->offset) > COORD_MAX)
+                return fail_path(c, on, "plane.offset",
+                                 "offset must be between -" LIMIT_TEXT(COORD_MAX) " and "
+                                 LIMIT_TEXT(COORD_MAX) " (glint's coordinate limit), got %s.",
+                                 got(c, on, "plane.offset"));
+        }
     }
     return GLINT_OK;
 }
@@ -1097,15 +1241,12 @@ static glint_status scene_from_raw(struct load_ctx *c, const char *text, size_t 
     unsigned i;
     if ((st = settings_from_raw(c, root, raw, s))) return st;
     if ((st = camera_from_raw(c, root, raw->camera, &s->camera))) return st;
-    if (raw->background && (st = vec(c, root, "background", raw->background, 1,
+    if (raw->background && (st = vec(c, root, "background", raw->background, VEC_COLOUR,
                                      &s->background)))
         return st;
     if (raw->ambient_ior) {
-        if ((st = num(c, root, "ambient_ior", *raw->ambient_ior, &s->ambient_ior)))
+        if ((st = ior_value(c, root, "ambient_ior", *raw->ambient_ior, &s->ambient_ior)))
             return st;
-        if (!(s->ambient_ior > 0.0))
-            return fail_path(c, root, "ambient_ior", "ambient_ior must be > 0, got %s.",
-                             got(c, root, "ambient_ior"));
     }
     if ((st = lights_from_raw(c, root, raw, s))) return st;
     if ((st = materials_load(c, text, len, root, s))) return st;
