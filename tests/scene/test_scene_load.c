@@ -261,6 +261,140 @@ static void test_tiny_and_huge_normals(void **state)
     glint_scene_destroy(s);
 }
 
+/* Values exactly at every magnitude limit load unchanged (the limits are
+ * inclusive and compared on the double the text rounds to). */
+static void test_values_at_the_limits(void **state)
+{
+    struct glint_scene *s = load_good("limits.yaml");
+    const struct glint_material *m;
+    (void)state;
+    assert_vec(s->camera.position, 1e15, -1e15, 1e15);
+    assert_vec(s->camera.look_at, -1e15, 1e15, -1e15);
+    assert_vec(s->background, 1e30, 0, 1e30);
+    assert_true(s->ambient_ior == 1e-6);
+    assert_int_equal(s->light_count, 1);
+    assert_vec(s->lights[0].position, -1e15, 1e15, 0);
+    assert_vec(s->lights[0].color, 1e30, 1e30, 1e30);
+    m = &s->materials[material_named(s, "bright")];
+    assert_vec(m->ka, 1e30, 0, 0);
+    assert_vec(m->kd, 0, 1e30, 0);
+    assert_vec(m->ks, 0, 0, 1e30);
+    assert_true(m->shininess == 1e6);
+    m = &s->materials[material_named(s, "dense")];
+    assert_true(m->ior == 1e6);
+    assert_vec(m->absorption, 1e30, 0, 1e30);
+    assert_true(s->materials[material_named(s, "thin")].ior == 1e-6);
+    m = &s->materials[material_named(s, "floor")];
+    assert_true(m->has_checker);
+    assert_vec(m->checker.a, 1e30, 1e30, 1e30);
+    assert_true(m->checker.size == 1e15);
+    assert_int_equal(s->object_count, 3);
+    assert_vec(s->objects[0].center, 1e15, 0, -1e15);
+    assert_true(s->objects[0].radius == 1e15);
+    assert_vec(s->objects[1].center, 0, -1e15, 0);
+    assert_true(s->objects[1].radius == 1e15);
+    assert_true(s->objects[1].thickness == 9.99e14);
+    assert_true(s->objects[2].offset == -1e15);
+    glint_scene_destroy(s);
+}
+
+/* One ulp past each limit is refused: the next double above 1e15 is
+ * 1e15 + 0.125, above 1e30 it is 1e30 + 2^47, and so on. Each text is a scene
+ * with one value changed; each must fail at that value's line. */
+static void test_one_ulp_past_the_limits(void **state)
+{
+    static const char *const values[][2] = {
+        /* material keys; radius and center follow below */
+        {"m: {ior: %.17g}", "ior"},
+        {"m: {shininess: %.17g}", "shininess"},
+        {"m: {kd: [0, %.17g, 0]}", "kd[1]"},
+        {"m: {absorption: [%.17g, 0, 0]}", "absorption[0]"},
+    };
+    static const double limits[] = {1e6, 1e6, 1e30, 1e30};
+    char text[512], frag[64];
+    struct glint_scene *s;
+    struct glint_error err;
+    size_t i;
+    (void)state;
+    for (i = 0; i < sizeof limits / sizeof limits[0]; i++) {
+        char mat[128];
+        snprintf(mat, sizeof mat, values[i][0], nextafter(limits[i], INFINITY));
+        snprintf(text, sizeof text,
+                 "camera: {}\nmaterials: {%s}\n"
+                 "objects: [{sphere: {center: [0, 0, 5], radius: 1}, material: m}]\n",
+                 mat);
+        s = (struct glint_scene *)&s;
+        assert_int_equal(load_text(text, &s, &err), GLINT_EINVALID);
+        assert_null(s);
+        snprintf(frag, sizeof frag, "mem.yaml:2:");
+        assert_true(strncmp(err.message, frag, strlen(frag)) == 0);
+        snprintf(frag, sizeof frag, "%s must be", values[i][1]);
+        assert_non_null(strstr(err.message, frag));
+    }
+    /* ior just below IOR_MIN, and coordinates just past COORD_MAX */
+    snprintf(text, sizeof text,
+             "camera: {}\nmaterials: {m: {ior: %.17g}}\n"
+             "objects: [{sphere: {center: [0, 0, 5], radius: 1}, material: m}]\n",
+             nextafter(1e-6, 0.0));
+    assert_int_equal(load_text(text, &s, &err), GLINT_EINVALID);
+    assert_non_null(strstr(err.message, "ior must be between 1e-6 and 1e6"));
+    snprintf(text, sizeof text,
+             "camera: {}\nmaterials: {m: {}}\n"
+             "objects: [{sphere: {center: [0, 0, 5], radius: %.17g}, material: m}]\n",
+             nextafter(1e15, INFINITY));
+    assert_int_equal(load_text(text, &s, &err), GLINT_EINVALID);
+    assert_non_null(strstr(err.message, "radius must be at most 1e15"));
+    snprintf(text, sizeof text,
+             "camera: {}\nmaterials: {m: {}}\n"
+             "objects: [{sphere: {center: [0, %.17g, 5], radius: 1}, material: m}]\n",
+             -nextafter(1e15, INFINITY));
+    assert_int_equal(load_text(text, &s, &err), GLINT_EINVALID);
+    assert_non_null(strstr(err.message, "center[1] must be between -1e15 and 1e15"));
+}
+
+/* The number forms YAML and strtod share load with their values; text after a
+ * number, or a number in quotes, is refused at that value. */
+static void test_number_forms(void **state)
+{
+    static const struct {
+        const char *text;
+        double value;
+    } good[] = {{"1", 1.0},     {"-0.5", -0.5}, {".5", 0.5},      {"+2", 2.0},
+                {"3.", 3.0},    {"1e-4", 1e-4}, {"2.5E+3", 2500.0}, {"-0", 0.0}};
+    static const char *const bad[] = {"1 2", "1x", "12%", "1_0", "0.5.1", "'1'", "\"1\"",
+                                      "1e", "1 e3"};
+    char text[256], want[96];
+    struct glint_scene *s;
+    struct glint_error err;
+    size_t i;
+    (void)state;
+    for (i = 0; i < sizeof good / sizeof good[0]; i++) {
+        snprintf(text, sizeof text,
+                 "camera: {}\nmaterials: {m: {}}\n"
+                 "objects: [{plane: {normal: [0, 1, 0], offset: %s}, material: m}]\n",
+                 good[i].text);
+        if (load_text(text, &s, &err) != GLINT_OK) fprintf(stderr, "%s\n", err.message);
+        assert_non_null(s);
+        assert_true(s->objects[0].offset == good[i].value);
+        glint_scene_destroy(s);
+    }
+    for (i = 0; i < sizeof bad / sizeof bad[0]; i++) {
+        snprintf(text, sizeof text,
+                 "camera: {}\nmaterials: {m: {}}\n"
+                 "objects: [{plane: {normal: [0, 1, 0], offset: %s}, material: m}]\n",
+                 bad[i]);
+        s = (struct glint_scene *)&s;
+        assert_int_equal(load_text(text, &s, &err), GLINT_EINVALID);
+        assert_null(s);
+        /* at the value: line 3, column of the value's first character */
+        snprintf(want, sizeof want, "mem.yaml:3:%d: offset must be a number",
+                 (int)(strstr(text, bad[i]) - strstr(text, "objects:")) + 1);
+        if (strncmp(err.message, want, strlen(want)) != 0)
+            fprintf(stderr, "[%s] %s\n  expected %s\n", bad[i], err.message, want);
+        assert_true(strncmp(err.message, want, strlen(want)) == 0);
+    }
+}
+
 static void test_string_matches_file(void **state)
 {
     char path[4096], *text;
@@ -356,6 +490,9 @@ int main(void)
         cmocka_unit_test(test_block_style_and_late_materials),
         cmocka_unit_test(test_utf8_and_byte_order_mark),
         cmocka_unit_test(test_tiny_and_huge_normals),
+        cmocka_unit_test(test_values_at_the_limits),
+        cmocka_unit_test(test_one_ulp_past_the_limits),
+        cmocka_unit_test(test_number_forms),
         cmocka_unit_test(test_string_matches_file),
         cmocka_unit_test(test_length_bounds_the_text),
         cmocka_unit_test(test_prefixes_and_mutations),

@@ -1,0 +1,6 @@
+camera: {position: [0, 1, -5], look_at: [0, 1, 0]}
+lights: [{position: [0, 5, -5], color: [1e300, 1e300, 1e300]}]
+materials:
+  red: {kd: [0.8, 0.1, 0.1]}
+objects:
+  - {sphere: {center: [0, 1, 0], radius: 1}, material: red}
