@@ -156,10 +156,11 @@ static void use_scene(const struct glint_scene *s)
     for (i = 0; i < (long long)FUZZ_RENDER_WIDTH * FUZZ_RENDER_HEIGHT * 3; i++)
         if (!isfinite(img.rgb[i])) violation("non-finite pixel", NULL);
     glint_image_destroy(&img);
-    /* Values the tracer had to replace (a NaN weight, a colour beyond FLT_MAX) come
-     * from scenes whose numbers are finite but absurd (ior 1e200, a colour of 1e51):
-     * the loader accepts them today. Counted, and fatal with GLINT_FUZZ_STRICT=1,
-     * which is how such inputs are hunted (docs/hard-cases.md lists them). */
+    /* Values the tracer had to replace (a NaN weight, a colour beyond FLT_MAX) came
+     * from scenes whose numbers were finite but absurd (ior 1e200, a colour of 1e51);
+     * the loader now refuses those (magnitude limits), so any left are new findings.
+     * Counted, and fatal with GLINT_FUZZ_STRICT=1, which is how such inputs are
+     * hunted (docs/hard-cases.md lists them). */
     if (stats.nonfinite != 0) {
         static int strict = -1;
         if (strict < 0) {
