@@ -128,29 +128,36 @@ static void *preload_main(void *arg)
     return NULL;
 }
 
+/* A program that returns from main while the loading thread is still inside
+ * dlopen would tear the libraries down under it (and LeakSanitizer crashes on the
+ * half-loaded TLS): exit waits for the thread. */
+static void join_preload(void)
+{
+    int started;
+    pthread_mutex_lock(&load_lock);
+    started = preload_started;
+    preload_started = 0;
+    pthread_mutex_unlock(&load_lock);
+    if (started) pthread_join(preload_thread, NULL);
+}
+
 void glint_image_preload(void)
 {
     const char *env = getenv("GLINT_IMAGE_PRELOAD"); /* "0": load on first use only */
     if (env && strcmp(env, "0") == 0) return;
     pthread_mutex_lock(&load_lock);
     if (loaded == 0 && !preload_started &&
-        pthread_create(&preload_thread, NULL, preload_main, NULL) == 0)
+        pthread_create(&preload_thread, NULL, preload_main, NULL) == 0) {
+        static int registered = 0;
         preload_started = 1;
+        if (!registered) registered = atexit(join_preload) == 0;
+    }
     pthread_mutex_unlock(&load_lock);
 }
 
 static int ensure(struct glint_error *err)
 {
-    if (preload_started) {
-        pthread_mutex_lock(&load_lock);
-        if (preload_started) {
-            preload_started = 0;
-            pthread_mutex_unlock(&load_lock);
-            pthread_join(preload_thread, NULL);
-        } else {
-            pthread_mutex_unlock(&load_lock);
-        }
-    }
+    join_preload();
     pthread_mutex_lock(&load_lock);
     if (loaded == 0) load_now();
     pthread_mutex_unlock(&load_lock);
