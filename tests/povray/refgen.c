@@ -10,6 +10,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "image/image_io.h"
 #include "povray/export.h"
 #include "povray/run.h"
 #include "scene/scene.h"
@@ -38,6 +39,21 @@ static void base_name(const char *path, char *name, size_t size)
     b = b ? b + 1 : path;
     dot = strrchr(b, '.');
     snprintf(name, size, "%.*s", (int)(dot ? (size_t)(dot - b) : strlen(b)), b);
+}
+
+/* 1 if the images at a and b decode to the same pixels. POV-Ray's PNGs differ
+ * byte-wise on every run (tIME and tEXt chunks), so the bytes cannot tell. */
+static int same_pixels(const char *a, const char *b)
+{
+    struct glint_image ia = {0, 0, NULL}, ib = {0, 0, NULL};
+    struct glint_error err;
+    int same = 0;
+    if (glint_image_read(a, &ia, &err) == GLINT_OK && glint_image_read(b, &ib, &err) == GLINT_OK)
+        same = ia.width == ib.width && ia.height == ib.height &&
+               memcmp(ia.rgb, ib.rgb, (size_t)ia.width * (size_t)ia.height * 3 * sizeof(float)) == 0;
+    free(ia.rgb);
+    free(ib.rgb);
+    return same;
 }
 
 static int copy_file(const char *from, const char *to)
@@ -110,7 +126,10 @@ int main(int argc, char **argv)
             continue;
         }
         snprintf(path, sizeof path, "%s/%s.png", out_dir, name);
-        if (copy_file(run.image_path, path) != 0) failures++;
+        /* keep the committed file when no pixel changed, so the diff shows only
+         * real changes */
+        if (!same_pixels(run.image_path, path) && copy_file(run.image_path, path) != 0)
+            failures++;
         fprintf(stderr, "glint-povray-refgen: %s: %dx%d, %.3f s trace, %llu rays, %d deviations\n",
                 name, scene->settings.width, scene->settings.height, run.stats.trace_seconds,
                 (unsigned long long)run.stats.rays, dev.count);
