@@ -3,9 +3,10 @@
  *   NAME   ok|FAIL   WORST [UNIT] <= TOLERANCE   SAMPLES   WHERE
  * (the unit of WORST either after it or on the indented line below), then
  * "NAME: k of n checks failed". The table is kept verbatim for the page and parsed for summary.json. */
-#define _POSIX_C_SOURCE 200809L
+#define _XOPEN_SOURCE 700 /* realpath */
 #include <errno.h>
 #include <fcntl.h>
+#include <limits.h>
 #include <glob.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -161,13 +162,17 @@ void glint_report_parse_suite_table(const char *text, struct glint_report_suite 
 }
 
 /* Runs exe with stdout and stderr into the given files, in directory cwd, with
- * GLINT_VALIDATION_OUT=cwd. Returns the exit status (128 + signal if it was
+ * GLINT_VALIDATION_OUT=. (the suite's CSV lands in cwd). Returns the exit status (128 + signal if it was
  * killed, e.g. by the timeout), or -1 if it could not run. */
 static int run_suite(const char *exe, const char *cwd, const char *out_path,
                      const char *err_path)
 {
     pid_t pid;
     int status;
+    char exe_abs[PATH_MAX];
+    /* the child changes directory first: a relative exe would no longer resolve */
+    if (realpath(exe, exe_abs) == NULL) return -1;
+    exe = exe_abs;
     fflush(NULL);
     pid = fork();
     if (pid < 0) return -1;
@@ -179,7 +184,7 @@ static int run_suite(const char *exe, const char *cwd, const char *out_path,
         dup2(fi, 0);
         dup2(fo, 1);
         dup2(fe, 2);
-        setenv("GLINT_VALIDATION_OUT", cwd, 1);
+        setenv("GLINT_VALIDATION_OUT", ".", 1); /* relative to cwd, where it now is */
         alarm(SUITE_TIMEOUT_SECONDS); /* kept across exec */
         execl(exe, exe, (char *)NULL);
         _exit(127);

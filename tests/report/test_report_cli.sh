@@ -176,4 +176,19 @@ if not (sc["c-bad"]["status"] == "error" and "c-bad.yaml:1:" in sc["c-bad"]["err
     print("FAIL: invalid scene handling: %r" % sc); sys.exit(1)
 PY
 
+# --- relative paths: the validation suites run in their own directory, so a
+# relative --out once sent their CSVs to a directory that did not exist there and
+# every suite failed; run from inside $T with relative --scenes and --out ---
+mkdir -p "$T/rel/scenes"
+cp "$T/scenes/b-beer.yaml" "$T/rel/scenes/"
+( cd "$T/rel" && run 0 "relative --scenes and --out, with validation" "$G" report \
+    --scenes scenes --out out/rep --width 40 --height 30; exit $fail ) || fail=1
+python3 - "$T/rel/out/rep/summary.json" <<'PY' || fail=1
+import json, sys
+v = json.load(open(sys.argv[1]))["validation"]["suites"]
+bad = [x["suite"] for x in v if not x["passed"]]
+if not v or bad:
+    print("FAIL: relative --out: validation suites failed: %r" % bad); sys.exit(1)
+PY
+
 exit $fail
