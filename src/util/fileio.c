@@ -3,6 +3,7 @@
 
 #include <ctype.h>
 #include <errno.h>
+#include <fcntl.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -33,7 +34,8 @@ static void dir_of(const char *path, char *dir, size_t size)
 glint_status glint_fileio_check_writable(const char *path, struct glint_error *err)
 {
     struct stat st;
-    char dir[4096];
+    char dir[4096], probe[4200];
+    int fd;
     if (path == NULL || path[0] == '\0')
         return glint_error_set(err, GLINT_EUSAGE, "An output path is empty.");
     if (stat(path, &st) == 0 && S_ISDIR(st.st_mode))
@@ -43,9 +45,18 @@ glint_status glint_fileio_check_writable(const char *path, struct glint_error *e
     if (stat(dir, &st) != 0 || !S_ISDIR(st.st_mode))
         return glint_error_set(err, GLINT_EIO,
                                "%s: the directory '%s' does not exist.", path, dir);
-    if (access(dir, W_OK) != 0)
-        return glint_error_set(err, GLINT_EIO,
-                               "%s: the directory '%s' is not writable.", path, dir);
+    /* access(W_OK) says yes to root everywhere (even /proc): create the kind of
+     * temporary file the real write will use, then remove it */
+    {
+        glint_status ts = glint_fileio_temp_path(path, probe, sizeof probe, err);
+        if (ts != GLINT_OK) return ts;
+    }
+    fd = open(probe, O_WRONLY | O_CREAT | O_EXCL, 0644);
+    if (fd < 0)
+        return glint_error_set(err, GLINT_EIO, "%s: cannot create files in '%s' (%s).", path,
+                               dir, strerror(errno));
+    close(fd);
+    unlink(probe);
     return GLINT_OK;
 }
 

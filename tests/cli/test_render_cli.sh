@@ -75,4 +75,11 @@ expect_exit 2 "$GLINT" render "$S" -o "$TMP/x.tiff"
 expect_err "unknown output format"
 expect_exit 4 "$GLINT" render "$TMP/missing.yaml" -o "$TMP/m.png"
 expect_exit 4 "$GLINT" render "$S" -o "$TMP/no/such/dir/x.png"
+# a directory where nothing can be created is refused before rendering, also as root
+# (access() says yes to root everywhere; /proc accepts no new files)
+if [ -d /proc/self ]; then
+  expect_exit 4 "$GLINT" render "$S" -o /proc/glint-test.png --stats
+  expect_err "cannot create files"
+  grep -q "Primary rays" "$TMP/out" && fail "rendered before refusing /proc" || ok
+fi
 finish
