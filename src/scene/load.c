@@ -684,8 +684,9 @@ static glint_vec3 unit_of(glint_vec3 v, double m)
 
 /* 1 if a scalar node is a whole number as YAML writes it: a plain (unquoted)
  * scalar that strtod reads to its last byte. libcyaml stops wherever strtod
- * stops, so "1 2" or "1x" would otherwise load as 1. libyaml's scalar text is
- * NUL-terminated and a plain scalar holds no NUL byte. */
+ * stops, so "1 2" or "1x" would otherwise load as 1. C's hexadecimal floats
+ * ("0x1p2"), which strtod also reads, are not YAML numbers and are refused.
+ * libyaml's scalar text is NUL-terminated and a plain scalar holds no NUL byte. */
 static int number_text_ok(const yaml_node_t *node)
 {
     const char *t;
@@ -693,6 +694,7 @@ static int number_text_ok(const yaml_node_t *node)
     if (node->data.scalar.style != YAML_PLAIN_SCALAR_STYLE || node->data.scalar.length == 0)
         return 0;
     t = (const char *)node->data.scalar.value;
+    if (strpbrk(t, "xX") != NULL) return 0;
     (void)strtod(t, &end);
     return end == t + node->data.scalar.length;
 }

@@ -79,6 +79,7 @@ static const struct bad_case cases[] = {
     {"negative_colour.yaml", GLINT_EINVALID, 5, 39, "color[1] must be >= 0, got -1."},
     /* a number is a whole plain scalar: libcyaml alone reads '1 2' as 1 */
     {"number_trailing_text.yaml", GLINT_EINVALID, 5, 42, "radius must be a number, got '1 2'."},
+    {"number_hex_float.yaml", GLINT_EINVALID, 5, 42, "radius must be a number, got 0x1p0."},
     {"number_unit_suffix.yaml", GLINT_EINVALID, 1, 16, "width must be an integer, got '640px'."},
     {"vector_trailing_text.yaml", GLINT_EINVALID, 5, 27, "center[1] must be a number, got '1x'."},
     {"colour_trailing_text.yaml", GLINT_EINVALID, 2, 47, "color[2] must be a number, got '1 1'."},
