@@ -95,29 +95,56 @@ glint_vec3 glint_reflect(glint_vec3 d, glint_vec3 n)
     return glint_vec3_madd(d, n, -2.0 * glint_vec3_dot(d, n));
 }
 
+/* The direction of Snell's law once cos_t is known (or TIR is), shared by both
+ * entry points: T = eta D + (eta cos_i - cos_t) N (course notes, N.I = -cos_i). */
+static bool refract_with(glint_vec3 d, glint_vec3 n, double eta, double cos_i, bool ok,
+                         double cos_t, glint_vec3 *t, double *cos_theta_t)
+{
+    /* handle total internal reflection: report it, and leave the mirror
+     * direction (where all the light goes) rather than a zero vector */
+    if (!ok) {
+        *t = glint_reflect(d, n);
+        if (cos_theta_t) *cos_theta_t = 0.0;
+        return false;
+    }
+    *t = glint_vec3_madd(glint_vec3_scale(d, eta), n, eta * cos_i - cos_t);
+    if (cos_theta_t) *cos_theta_t = cos_t;
+    return true;
+}
+
 bool glint_refract(glint_vec3 d, glint_vec3 n, double eta, glint_vec3 *t,
                    double *cos_theta_t)
 {
     double cos_i, cos_t;
+    bool ok;
     /* index matched: the direction is d itself, bit for bit */
     if (eta == 1.0) {
         *t = d;
         if (cos_theta_t) *cos_theta_t = clamp_cos(glint_vec3_dot(d, n));
         return true;
     }
-    /* a normal on the far side is flipped so the formula below sees N.D <= 0 */
+    /* a normal on the far side is flipped so the formula sees N.D <= 0 */
     cos_i = glint_vec3_dot(d, n);
     if (cos_i > 0.0) n = glint_vec3_neg(n);
     cos_i = clamp_cos(cos_i);
-    /* handle total internal reflection: report it, and leave the mirror
-     * direction (where all the light goes) rather than a zero vector */
-    if (!glint_snell_cos_t(eta, cos_i, &cos_t)) {
-        *t = glint_reflect(d, n);
-        if (cos_theta_t) *cos_theta_t = 0.0;
-        return false;
+    ok = glint_snell_cos_t(eta, cos_i, &cos_t);
+    return refract_with(d, n, eta, cos_i, ok, cos_t, t, cos_theta_t);
+}
+
+bool glint_refract_n(glint_vec3 d, glint_vec3 n, double n_i, double n_t, glint_vec3 *t,
+                     double *cos_theta_t)
+{
+    double cos_i, cos_t;
+    bool ok;
+    if (n_i == n_t) {
+        *t = d;
+        if (cos_theta_t) *cos_theta_t = clamp_cos(glint_vec3_dot(d, n));
+        return true;
     }
-    /* T = eta D + (eta cos_i - cos_t) N (course notes, with N.I = -cos_i) */
-    *t = glint_vec3_madd(glint_vec3_scale(d, eta), n, eta * cos_i - cos_t);
-    if (cos_theta_t) *cos_theta_t = cos_t;
-    return true;
+    cos_i = glint_vec3_dot(d, n);
+    if (cos_i > 0.0) n = glint_vec3_neg(n);
+    cos_i = clamp_cos(cos_i);
+    /* TIR decided from the two indices, as glint_fresnel_exact decides it */
+    ok = glint_snell_cos_t_n(n_i, n_t, cos_i, &cos_t);
+    return refract_with(d, n, n_i / n_t, cos_i, ok, cos_t, t, cos_theta_t);
 }

@@ -40,6 +40,13 @@ glint_vec3 glint_reflect(glint_vec3 d, glint_vec3 n);
 bool glint_refract(glint_vec3 d, glint_vec3 n, double eta, glint_vec3 *t,
                    double *cos_theta_t);
 
+/* glint_refract with the two indices instead of their rounded ratio: total internal
+ * reflection and cos_t are decided exactly as the Fresnel functions decide them
+ * (glint_snell_cos_t_n), so the tracer never refracts where exact Fresnel says TIR.
+ * n_i == n_t leaves d unchanged, bit for bit. */
+bool glint_refract_n(glint_vec3 d, glint_vec3 n, double n_i, double n_t, glint_vec3 *t,
+                     double *cos_theta_t);
+
 /* cos(theta_t) from the two indices themselves (no rounded eta): what the Fresnel
  * functions use. false under total internal reflection (exactly when the exact
  * k = 1 - (n_i/n_t)^2 (1 - cos_theta_i^2) is negative), leaving *cos_theta_t = 0;

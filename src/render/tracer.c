@@ -482,7 +482,7 @@ static glint_vec3 trace(const struct glint_tracer *tr, struct glint_trace_ctx *c
                 double n_i = medium_ior(scene, media), n_t;
                 medium_cross(scene, media, h.object, h.surface, entering, &next, &ctx->stats);
                 n_t = medium_ior(scene, &next);
-                tir = !glint_refract(d, n, n_i / n_t, &t_dir, &cos_t);
+                tir = !glint_refract_n(d, n, n_i, n_t, &t_dir, &cos_t);
                 if (n_i == n_t) { /* index matched: straight through, bit for bit */
                     t_dir = d;
                     cos_t = cos_i;
