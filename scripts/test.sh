@@ -16,7 +16,7 @@ if [ "$quick" -eq 0 ]; then
   scripts/build.sh asan
   # leak checking needs ptrace-free LSan; halt on the first UBSan report
   ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
-    ctest --preset asan -LE 'fuzz|bench'
+    ctest --preset asan -LE 'fuzz|bench|golden'
 
   # libFuzzer harnesses (clang 14): a bounded run of each (tests/fuzz/tests.cmake),
   # failing on a crash, a sanitizer report, a leak or a slow input

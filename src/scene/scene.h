@@ -4,6 +4,7 @@
 #ifndef GLINT_SCENE_H
 #define GLINT_SCENE_H
 
+#include "scene/limits.h"
 #include "util/error.h"
 #include "util/vec3.h"
 
@@ -14,10 +15,6 @@ extern "C" {
 #define GLINT_NAME_MAX 64
 #define GLINT_PATH_MAX 4096
 
-/* Largest image glint renders, in pixels, whether the size comes from a scene file
- * or the command line: 1e8 pixels of float RGB is 1.2 GB, which leaves room for the
- * PNG/EXR copies on the 24 GiB machines glint runs on. */
-#define GLINT_IMAGE_MAX_PIXELS 100000000LL
 
 /* How Fresnel reflectance modulates a refractive material (course notes:
  * R computed per hit, cR += R cT, cT -= R cT). */

@@ -22,3 +22,8 @@ glint_status glint_error_set(struct glint_error *err, glint_status status,
     }
     return status;
 }
+
+int glint_status_exit_code(glint_status status)
+{
+    return status == GLINT_ENOMEM ? (int)GLINT_EIO : (int)status;
+}
