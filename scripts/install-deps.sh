@@ -16,6 +16,7 @@ packages=(
   chromium                               # headless check of the HTML report
   fonts-dejavu-core                      # labels in heat-map legends
   python3                                # small helpers in tests
+  universal-ctags                        # scripts/longest-functions.sh
 )
 
 missing=()
