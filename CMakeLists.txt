@@ -90,7 +90,8 @@ glint_target_flags(glintlib)
 # It carries its own copy of the small util helpers and binds its symbols to
 # itself (-Bsymbolic), so it never depends on what the loading program exports.
 add_library(glint_image SHARED ${GLINT_IMAGE_BRIDGE_SOURCES}
-  ${GLINT_SOURCE_DIR}/util/error.c ${GLINT_SOURCE_DIR}/util/fileio.c)
+  ${GLINT_SOURCE_DIR}/util/error.c ${GLINT_SOURCE_DIR}/util/fileio.c
+  ${GLINT_SOURCE_DIR}/util/image.c)
 target_include_directories(glint_image PRIVATE ${GLINT_SOURCE_DIR})
 target_link_libraries(glint_image PRIVATE PkgConfig::OIIO PkgConfig::OCIO ${MATH_LIBRARY})
 target_link_options(glint_image PRIVATE -Wl,-Bsymbolic)

@@ -158,7 +158,7 @@ int glint_cmd_compare(int argc, char **argv)
     struct glint_compare_thresholds t;
     struct glint_compare_result r;
     struct glint_error err;
-    struct glint_image a = {0, 0, NULL}, b = {0, 0, NULL};
+    struct glint_image a = {0}, b = {0};
     const char *paths[2] = {NULL, NULL};
     const char *diff = NULL, *map = "inferno";
     double scale = 0.0;

@@ -85,7 +85,7 @@ int glint_cmd_render(int argc, char **argv)
     struct glint_cli_overrides ov;
     struct glint_render_options opt;
     struct glint_scene *scene = NULL;
-    struct glint_image img = {0, 0, NULL};
+    struct glint_image img = {0};
     struct glint_stats stats;
     struct glint_error err;
     const char *path = NULL, *outputs[GLINT_RENDER_MAX_OUTPUTS];

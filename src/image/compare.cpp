@@ -263,7 +263,7 @@ extern "C" glint_status glint_compare_heatmap_map(const struct glint_image *a,
     // the colour map values are linear, so they become sRGB codes.
     std::vector<float> rgb(static_cast<size_t>(cw) * static_cast<size_t>(ch) * 3u);
     canvas.get_pixels(ROI(0, cw, 0, ch, 0, 1, 0, 3), TypeDesc::FLOAT, rgb.data());
-    struct glint_image out;
+    struct glint_image out{}; // no extra channels: a PNG holds the beauty only
     out.width = cw;
     out.height = ch;
     out.rgb = rgb.data();

@@ -3,7 +3,7 @@
 #ifndef GLINT_COMPARE_H
 #define GLINT_COMPARE_H
 
-#include "render/render.h"
+#include "util/image.h"
 #include "util/error.h"
 
 #ifdef __cplusplus

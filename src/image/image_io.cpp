@@ -73,10 +73,22 @@ glint_status check_image(const char *path, const struct glint_image *img,
                 static_cast<double>(img->rgb[i]));
         }
     }
+    for (int k = 0; k < img->channel_count; ++k) {
+        const float *data = img->channels[k].data;
+        for (size_t i = 0; i < n / 3u; ++i) {
+            if (!std::isfinite(data[i]))
+                return glint_error_set(
+                    err, GLINT_EINVALID,
+                    "%s: pixel (%d, %d) of channel %s is not finite (%g); nothing was written.",
+                    path, static_cast<int>(i % static_cast<size_t>(img->width)),
+                    static_cast<int>(i / static_cast<size_t>(img->width)),
+                    img->channels[k].name, static_cast<double>(data[i]));
+        }
+    }
     return GLINT_OK;
 }
 
-// Writes pixels (of type `type`, 3 channels) to `path` through a temporary
+// Writes pixels (of type `type`, spec.nchannels interleaved channels) to `path` through a temporary
 // file beside it, then renames. On failure the temporary is removed and any
 // existing file at `path` is untouched.
 glint_status write_atomic(const char *path, const ImageSpec &spec, TypeDesc type,
@@ -126,12 +138,31 @@ glint_status write_exr(const char *path, const struct glint_image *img,
                        const struct glint_image_attr *attrs, int attr_count,
                        struct glint_error *err)
 {
-    ImageSpec spec(img->width, img->height, 3, TypeDesc::FLOAT);
+    const int extra = img->channel_count;
+    ImageSpec spec(img->width, img->height, 3 + extra, TypeDesc::FLOAT);
     spec.channelnames = {"R", "G", "B"};
+    for (int k = 0; k < extra; ++k) spec.channelnames.push_back(img->channels[k].name);
     spec.attribute("compression", "zip");
     spec.attribute("oiio:ColorSpace", "Linear");
     add_attrs(spec, attrs, attr_count);
-    return write_atomic(path, spec, TypeDesc::FLOAT, img->rgb, err);
+    // The beauty alone is written straight from the image, as it always was; extra
+    // channels (docs/aov.md) are interleaved after R, G, B into one buffer.
+    if (extra == 0) return write_atomic(path, spec, TypeDesc::FLOAT, img->rgb, err);
+    const size_t pixels = static_cast<size_t>(img->width) * static_cast<size_t>(img->height);
+    const size_t stride = 3u + static_cast<size_t>(extra);
+    std::vector<float> all;
+    try {
+        all.resize(pixels * stride);
+    } catch (const std::bad_alloc &) {
+        return glint_error_set(err, GLINT_ENOMEM, "%s: out of memory writing %d channels.",
+                               path, 3 + extra);
+    }
+    for (size_t p = 0; p < pixels; ++p) {
+        float *dst = &all[p * stride];
+        std::memcpy(dst, &img->rgb[p * 3u], 3u * sizeof(float));
+        for (int k = 0; k < extra; ++k) dst[3 + k] = img->channels[k].data[p];
+    }
+    return write_atomic(path, spec, TypeDesc::FLOAT, all.data(), err);
 }
 
 glint_status write_png8(const char *path, const struct glint_image *img,
@@ -162,6 +193,29 @@ std::string config_path()
     const char *root = std::getenv("GLINT_SOURCE_ROOT");
     if (root == nullptr || root[0] == '\0') root = GLINT_SOURCE_ROOT;
     return std::string(root) + "/ocio/config.ocio";
+}
+
+// Keeps the named extra channels (docs/aov.md) of a file read into img: every
+// channel after the first three whose name follows the naming scheme. Alpha and
+// other bare names (A, Z) are not glint's and are dropped.
+glint_status read_channels(const ImageSpec &spec,
+                           const std::vector<float> &all, struct glint_image *img,
+                           struct glint_error *err)
+{
+    const size_t c = static_cast<size_t>(spec.nchannels);
+    const size_t pixels = static_cast<size_t>(img->width) * static_cast<size_t>(img->height);
+    for (size_t k = 3; k < c; ++k) {
+        const std::string &name = spec.channel_name(static_cast<int>(k));
+        if (glint_image_check_channel_name(name.c_str(), nullptr) != GLINT_OK) continue;
+        float *data = nullptr;
+        glint_status st = glint_image_add_channel(img, name.c_str(), &data, err);
+        if (st != GLINT_OK) { // out of memory, or a name the file holds twice
+            glint_image_destroy(img);
+            return st;
+        }
+        for (size_t p = 0; p < pixels; ++p) data[p] = all[p * c + k];
+    }
+    return GLINT_OK;
 }
 
 } // namespace
@@ -242,8 +296,7 @@ extern "C" glint_status glint_image_read(const char *path, struct glint_image *i
 {
     if (img == nullptr)
         return glint_error_set(err, GLINT_EUSAGE, "No image was given to read into.");
-    img->width = img->height = 0;
-    img->rgb = nullptr;
+    std::memset(img, 0, sizeof *img);
     if (path == nullptr || path[0] == '\0')
         return glint_error_set(err, GLINT_EUSAGE, "An input image path is empty.");
 
@@ -306,5 +359,5 @@ extern "C" glint_status glint_image_read(const char *path, struct glint_image *i
     img->width = spec.width;
     img->height = spec.height;
     img->rgb = rgb;
-    return GLINT_OK;
+    return read_channels(spec, all, img, err);
 }

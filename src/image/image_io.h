@@ -3,7 +3,7 @@
 #ifndef GLINT_IMAGE_IO_H
 #define GLINT_IMAGE_IO_H
 
-#include "render/render.h"
+#include "util/image.h"
 #include "util/error.h"
 
 #ifdef __cplusplus
@@ -17,9 +17,11 @@ struct glint_image_attr {
 };
 
 /* Writes img to path; the format follows the extension:
- *   .exr  scene-linear 32-bit float RGB, with the attributes as metadata;
+ *   .exr  scene-linear 32-bit float R, G, B, then img's extra channels under their
+ *         names (docs/aov.md), with the attributes as metadata;
  *   .png  display-referred 8-bit sRGB through the OpenColorIO display transform
- *         (config: $OCIO, else the config shipped in ocio/ of the source tree);
+ *         (config: $OCIO, else the config shipped in ocio/ of the source tree),
+ *         the beauty only;
  *   .png16 is not an extension: use glint_image_write_linear16 for linear PNG.
  * The file is written to a temporary name and renamed, so a failure leaves any
  * existing file untouched. Non-finite pixels are refused (GLINT_EINVALID). */
@@ -33,10 +35,11 @@ glint_status glint_image_write_linear16(const char *path, const struct glint_ima
                                         struct glint_error *err);
 
 /* Reads any image OpenImageIO reads into linear float RGB (no colour conversion:
- * integer codes are divided by their maximum; grey is expanded to RGB, alpha and
- * further channels are dropped). Fills img: img->rgb is allocated with malloc
- * (the caller frees it, with glint_image_destroy or free). GLINT_EIO with the path
- * if the file is missing or not a readable image. */
+ * integer codes are divided by their maximum; grey is expanded to RGB). The first
+ * three channels are the beauty; later channels named by the scheme of docs/aov.md
+ * ("weight.dropped") become img's extra channels, and alpha and other bare names
+ * are dropped. Fills img, which the caller frees with glint_image_destroy. GLINT_EIO
+ * with the path if the file is missing or not a readable image. */
 glint_status glint_image_read(const char *path, struct glint_image *img,
                               struct glint_error *err);
 

@@ -25,38 +25,6 @@
 /* Per-thread stats slots; more threads than this share nothing but are refused. */
 #define GLINT_MAX_THREADS 256
 
-glint_status glint_image_create(struct glint_image *img, int width, int height,
-                                struct glint_error *err)
-{
-    long long pixels = (long long)width * (long long)height;
-    img->width = img->height = 0;
-    img->rgb = NULL;
-    if (width < 1 || height < 1)
-        return glint_error_set(err, GLINT_EINVALID,
-                               "The image size %d x %d is empty; width and height must be >= 1.",
-                               width, height);
-    if (pixels > GLINT_IMAGE_MAX_PIXELS)
-        return glint_error_set(err, GLINT_EINVALID,
-                               "The image size %d x %d (%lld pixels) is larger than glint's "
-                               "limit of %lld pixels.",
-                               width, height, pixels, (long long)GLINT_IMAGE_MAX_PIXELS);
-    img->rgb = calloc((size_t)pixels * 3u, sizeof(float));
-    if (img->rgb == NULL)
-        return glint_error_set(err, GLINT_EINVALID,
-                               "Not enough memory for a %d x %d image.", width, height);
-    img->width = width;
-    img->height = height;
-    return GLINT_OK;
-}
-
-void glint_image_destroy(struct glint_image *img)
-{
-    if (img == NULL) return;
-    free(img->rgb);
-    img->rgb = NULL;
-    img->width = img->height = 0;
-}
-
 void glint_render_options_init(struct glint_render_options *opt,
                                const struct glint_scene *scene)
 {
@@ -152,6 +120,7 @@ glint_status glint_render(const struct glint_scene *scene,
     const struct glint_render_settings *s = &opt->settings;
     int progress = opt->progress && isatty(STDERR_FILENO);
 
+    memset(img, 0, sizeof *img); /* empty on every failure, so destroying it is safe */
     if (s->max_depth < 0)
         return glint_error_set(err, GLINT_EINVALID, "The recursion depth must be >= 0, got %d.",
                                s->max_depth);
@@ -161,6 +130,13 @@ glint_status glint_render(const struct glint_scene *scene,
     if (!(s->threshold >= 0.0) || !(s->threshold <= 1.0))
         return glint_error_set(err, GLINT_EINVALID,
                                "The adaptive threshold must be in [0, 1], got %g.", s->threshold);
+    /* the pixel limit is policy (scene/limits.h), checked before allocating */
+    if ((long long)s->width * (long long)s->height > GLINT_IMAGE_MAX_PIXELS)
+        return glint_error_set(err, GLINT_EINVALID,
+                               "The image size %d x %d (%lld pixels) is larger than glint's "
+                               "limit of %lld pixels.",
+                               s->width, s->height, (long long)s->width * (long long)s->height,
+                               (long long)GLINT_IMAGE_MAX_PIXELS);
     effects = opt->force_all_effects ? GLINT_EFFECT_ALL : glint_effects_analyze(scene, s);
     st = glint_tracer_init(&tr, scene, s, effects, err);
     if (st != GLINT_OK) return st;

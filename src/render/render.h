@@ -1,28 +1,17 @@
 /* glint renderer: Whitted recursion over a scene into a linear float image.
- * Owns nothing of the scene; the caller owns the image buffer through
- * glint_image_create/_destroy. */
+ * Owns nothing of the scene; the caller owns the image it fills (util/image.h)
+ * and frees it with glint_image_destroy. */
 #ifndef GLINT_RENDER_H
 #define GLINT_RENDER_H
 
 #include <stdint.h>
 
 #include "scene/scene.h"
+#include "util/image.h"
 
 #ifdef __cplusplus
 extern "C" {
 #endif
-
-/* Linear scene-referred RGB, 3 floats per pixel, top row first. */
-struct glint_image {
-    int width, height;
-    float *rgb;
-};
-
-/* Allocates a width x height image (zeroed). Refuses (GLINT_EINVALID) sizes whose
- * buffer would not fit in memory, before allocating. */
-glint_status glint_image_create(struct glint_image *img, int width, int height,
-                                struct glint_error *err);
-void glint_image_destroy(struct glint_image *img);
 
 /* Ray statistics, summed over threads in a fixed order (deterministic). */
 struct glint_stats {

@@ -257,7 +257,7 @@ static glint_status study_knob(struct cost_run *cr, enum glint_cost_knob knob,
                                struct glint_cost_results *res, struct glint_error *err)
 {
     struct cost_case cases[24];
-    struct glint_image ref = {0, 0, NULL}, img = {0, 0, NULL};
+    struct glint_image ref = {0}, img = {0};
     struct glint_cost_row ref_row;
     int n = knob_cases(knob, base, cases), k, first;
     glint_status st;

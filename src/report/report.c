@@ -503,7 +503,7 @@ static glint_status process_scene(struct glint_report *r, struct glint_report_sc
 {
     struct glint_scene *scene = NULL;
     struct glint_render_options ro;
-    struct glint_image img = {0, 0, NULL}, clamped = {0, 0, NULL}, pov = {0, 0, NULL};
+    struct glint_image img = {0}, clamped = {0}, pov = {0};
     struct glint_povray_deviations dev;
     struct glint_compare_thresholds ct;
     char dir[GLINT_REPORT_PATH_MAX + 200], path[GLINT_REPORT_PATH_MAX + 300];

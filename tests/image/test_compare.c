@@ -30,7 +30,7 @@
 
 static struct glint_image make_const(int w, int h, float v)
 {
-    struct glint_image img;
+    struct glint_image img = {0};
     size_t i, n = (size_t)w * (size_t)h * 3u;
     img.width = w;
     img.height = h;

@@ -56,7 +56,7 @@ static void path_in_dir(char *out, size_t size, const char *name)
  * not dyadic, values above 1, tiny values and zero. */
 static struct glint_image make_image(int w, int h)
 {
-    struct glint_image img;
+    struct glint_image img = {0};
     size_t i, n = (size_t)w * (size_t)h * 3u;
     img.width = w;
     img.height = h;
@@ -100,7 +100,7 @@ static void test_exr_round_trip_bit_exact(void **state)
 {
     struct glint_error err;
     char path[512];
-    struct glint_image img = make_image(37, 23), back = {0, 0, NULL};
+    struct glint_image img = make_image(37, 23), back = {0};
     (void)state;
     path_in_dir(path, sizeof path, "round.exr");
     assert_int_equal(glint_image_write(path, &img, NULL, 0, &err), GLINT_OK);
@@ -138,7 +138,7 @@ static void test_png_srgb_half_is_188(void **state)
 {
     struct glint_error err;
     char path[512];
-    struct glint_image img, back = {0, 0, NULL};
+    struct glint_image img = {0}, back = {0};
     /* Linear values and their sRGB 8-bit codes from the IEC 61966-2-1 curve:
      * 0.5 -> 1.055 * 0.5^(1/2.4) - 0.055 = 0.735357 -> 188;
      * 0.001 -> 12.92 * 0.001 = 0.01292 -> 3; 0 -> 0; 1 -> 255; 2 clamps to 255;
@@ -166,7 +166,7 @@ static void test_linear16_round_trip(void **state)
 {
     struct glint_error err;
     char path[512];
-    struct glint_image img, back = {0, 0, NULL};
+    struct glint_image img = {0}, back = {0};
     size_t i, n;
     (void)state;
     img.width = 64;
@@ -286,7 +286,7 @@ static void test_unknown_extension_and_bad_reads(void **state)
 {
     struct glint_error err;
     char path[512];
-    struct glint_image img = make_image(2, 2), back = {0, 0, NULL};
+    struct glint_image img = make_image(2, 2), back = {0};
     FILE *f;
     (void)state;
     path_in_dir(path, sizeof path, "x.tiff");
@@ -316,7 +316,7 @@ static void test_read_grey_and_alpha(void **state)
 {
     struct glint_error err;
     char path[512], cmd[1024], out[1024];
-    struct glint_image back = {0, 0, NULL};
+    struct glint_image back = {0};
     (void)state;
     /* A grey 8-bit image of code 51 (0.2) and an RGBA 16-bit image made by
      * OpenImageIO's tool: grey expands to RGB, alpha is dropped. */
@@ -354,7 +354,7 @@ static void test_ocio_environment(void **state)
 {
     struct glint_error err;
     char path[512], cfg[512];
-    struct glint_image img = make_image(2, 2), back = {0, 0, NULL};
+    struct glint_image img = make_image(2, 2), back = {0};
     uint64_t before;
     FILE *f;
     (void)state;

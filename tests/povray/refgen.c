@@ -45,7 +45,7 @@ static void base_name(const char *path, char *name, size_t size)
  * byte-wise on every run (tIME and tEXt chunks), so the bytes cannot tell. */
 static int same_pixels(const char *a, const char *b)
 {
-    struct glint_image ia = {0, 0, NULL}, ib = {0, 0, NULL};
+    struct glint_image ia = {0}, ib = {0};
     struct glint_error err;
     int same = 0;
     if (glint_image_read(a, &ia, &err) == GLINT_OK && glint_image_read(b, &ib, &err) == GLINT_OK)

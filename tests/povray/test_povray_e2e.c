@@ -107,7 +107,7 @@ static void test_diffuse_spheres(void **state)
              "objects:\n"
              "  - {sphere: {center: [-1.5, 0, 0], radius: 1}, material: red}\n"
              "  - {sphere: {center: [1.5, 0, 0], radius: 1}, material: green}\n");
-    struct glint_image img = {0, 0, NULL};
+    struct glint_image img = {0};
     struct glint_povray_stats stats;
     int i, j, k, checked = 0, left_red = 0, right_green = 0;
     (void)state;
@@ -177,7 +177,7 @@ static void test_checker_phase(void **state)
              "ka: [1, 1, 1], kd: [0, 0, 0], ks: [0, 0, 0]}\n"
              "objects:\n"
              "  - {plane: {normal: [0, 1, 0], offset: 0}, material: floor}\n");
-    struct glint_image img = {0, 0, NULL};
+    struct glint_image img = {0};
     struct glint_povray_stats stats;
     const struct glint_checker *ck = &s->materials[0].checker;
     int i, j, checked = 0, seen_a = 0, seen_b = 0;

@@ -98,7 +98,7 @@ static int check_scene(const char *root, const char *name, const struct limits_f
     struct glint_error err;
     struct glint_povray_deviations dev;
     struct glint_render_options opt;
-    struct glint_image mine = {0, 0, NULL}, ref = {0, 0, NULL};
+    struct glint_image mine = {0}, ref = {0};
     struct glint_stats stats;
     const struct limits *own = scene_limits(lf, name), *use;
     char *text = NULL;
