@@ -21,3 +21,9 @@ glint_target_flags(bench_fresnel)
 add_executable(bench_render ${CMAKE_CURRENT_LIST_DIR}/bench_render.c)
 target_link_libraries(bench_render PRIVATE glintlib)
 glint_target_flags(bench_render)
+
+# The Embree peer (bench only, opt-in: -DGLINT_BENCH_EMBREE=ON; bench/run.sh sets it).
+option(GLINT_BENCH_EMBREE "Build the Embree 3 peer of the speed benchmark (needs libembree-dev)" OFF)
+if(GLINT_BENCH_EMBREE)
+  include(${CMAKE_CURRENT_LIST_DIR}/peer_embree/peer.cmake)
+endif()

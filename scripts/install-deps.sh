@@ -1,6 +1,9 @@
 #!/usr/bin/env bash
 # Installs the Debian packages glint builds, tests and reports with. Idempotent: it
 # asks apt only for what is missing. Needs root (or sudo) on Debian 12.
+# Usage: scripts/install-deps.sh [--bench]
+#   --bench  also the benchmark-only packages (Embree 3 for bench/peer_embree/);
+#            the normal build, the tests and CI never need them.
 set -euo pipefail
 
 packages=(
@@ -18,6 +21,13 @@ packages=(
   python3                                # small helpers in tests
   universal-ctags                        # scripts/longest-functions.sh
 )
+
+if [ "${1:-}" = "--bench" ]; then
+  packages+=(libembree-dev bc)          # the Embree peer; bench/run.sh's arithmetic
+elif [ $# -gt 0 ]; then
+  echo "usage: scripts/install-deps.sh [--bench]" >&2
+  exit 2
+fi
 
 missing=()
 for p in "${packages[@]}"; do
