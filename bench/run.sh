@@ -1,13 +1,20 @@
 #!/usr/bin/env bash
 # glint benchmarks: builds Release, runs every benchmark, writes bench/results/*.csv
 # and prints the tables. Usage: bench/run.sh [RUNS]   (RUNS >= 5, default 5)
-# Environment: BUILD_DIR (default build/bench), POVRAY (default povray), JOBS (2).
+# Environment: BUILD_DIR (default build/bench), POVRAY (default povray), JOBS (2),
+#   BASELINE (git revision of the baseline glint, default v0.1), OUT_DIR (default
+#   bench/results), SECTIONS (comma list of fresnel,mrays,versus,effects,scaling;
+#   default all of them). bench/install-deps.sh installs what it needs (Embree).
 #
-# Timing rules: every figure is a median of RUNS runs; glint and POV-Ray are run
-# ALTERNATELY inside one loop so that a change of machine load hits both alike.
+# Timing rules: every figure is a median of RUNS runs. The contenders (glint at the
+# baseline tag, glint at this checkout, the Embree peer with user geometry and with
+# built-in spheres, POV-Ray) are built in this same run and run ALTERNATELY inside
+# one loop, so that a change of machine load hits all of them alike.
 # Whole-process time is the wall time of the command (start-up, parsing, image
 # output included); trace-only time is what each program reports (glint --stats
-# "Trace time", POV-Ray's "Trace Time" in its statistics on stderr).
+# "Trace time", the peer's trace_seconds, POV-Ray's "Trace Time" on stderr).
+# The ray counts of every glint and peer run are checked against this checkout's:
+# a relative difference above 0.01 % in any kind fails the bench.
 set -euo pipefail
 
 ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
@@ -15,7 +22,10 @@ RUNS="${1:-5}"
 BUILD_DIR="${BUILD_DIR:-$ROOT/build/bench}"
 POVRAY="${POVRAY:-povray}"
 JOBS="${JOBS:-2}"
-OUT="$ROOT/bench/results"
+OUT="${OUT_DIR:-$ROOT/bench/results}"
+BASELINE="${BASELINE:-v0.1}"
+SECTIONS=",${SECTIONS:-fresnel,mrays,versus,effects,scaling},"
+want() { case "$SECTIONS" in *",$1,"*) return 0 ;; *) return 1 ;; esac; }
 SCENE="$ROOT/scenes/course-spheres.yaml"
 if [ "$RUNS" -lt 5 ]; then
   echo "bench/run.sh: RUNS must be >= 5 (medians of at least 5 runs)" >&2
@@ -23,13 +33,33 @@ if [ "$RUNS" -lt 5 ]; then
 fi
 mkdir -p "$OUT"
 WORK="$(mktemp -d /tmp/glint-bench.XXXXXX)"
-trap 'rm -rf "$WORK"' EXIT
+BASE_SRC="$WORK/glint-baseline"
+cleanup() {
+  # the baseline's temporary worktree is removed by its path (never a prune)
+  if [ -d "$BASE_SRC" ]; then git -C "$ROOT" worktree remove --force "$BASE_SRC" || true; fi
+  rm -rf "$WORK"
+}
+trap cleanup EXIT
 
 echo "== build (Release) in $BUILD_DIR" >&2
-cmake -S "$ROOT" -B "$BUILD_DIR" -DCMAKE_BUILD_TYPE=Release >/dev/null
+cmake -S "$ROOT" -B "$BUILD_DIR" -DCMAKE_BUILD_TYPE=Release -DGLINT_BENCH_EMBREE=ON >/dev/null
 cmake --build "$BUILD_DIR" -j"$JOBS" --target glint bench_fresnel bench_render >/dev/null
 GLINT="$BUILD_DIR/glint"
 BR="$BUILD_DIR/bench_render"
+PEER="$BUILD_DIR/peer_embree"
+if want versus; then
+  if ! cmake --build "$BUILD_DIR" -j"$JOBS" --target peer_embree >/dev/null 2>&1; then
+    echo "bench/run.sh: the Embree peer did not build; run bench/install-deps.sh (libembree-dev)" >&2
+    exit 1
+  fi
+  # the baseline glint, built from a temporary worktree of its tag in this same run
+  echo "== build glint $BASELINE (Release) in $WORK" >&2
+  git -C "$ROOT" worktree add --detach "$BASE_SRC" "$BASELINE" >/dev/null 2>&1
+  cmake -S "$BASE_SRC" -B "$WORK/build-baseline" -DCMAKE_BUILD_TYPE=Release \
+    -DGLINT_BUILD_TESTS=OFF >/dev/null
+  cmake --build "$WORK/build-baseline" -j"$JOBS" --target glint >/dev/null
+  GLINT_BASE="$WORK/build-baseline/glint"
+fi
 
 # ---- machine ----------------------------------------------------------------------
 {
@@ -38,6 +68,8 @@ BR="$BUILD_DIR/bench_render"
   echo "compiler: $(${CC:-cc} --version | head -1)"
   echo "build: Release (-O3 as CMake's default Release flags, -fno-fast-math -ffp-contract=off)"
   echo "povray: $("$POVRAY" --version 2>&1 | sed -n 's/^POV-Ray \([^ ]*\).*/\1/p' | head -1)"
+  echo "glint: $(git -C "$ROOT" describe --always --dirty) (this checkout); baseline $BASELINE = $(git -C "$ROOT" rev-parse --short "$BASELINE^{commit}")"
+  echo "embree: $(dpkg-query -W -f='${Version}' libembree-dev 2>/dev/null || echo none)"
   echo "date: $(date -u +%Y-%m-%dT%H:%M:%SZ)"
   echo "load average at start: $(cut -d' ' -f1-3 /proc/loadavg)"
 } > "$OUT/machine.txt"
@@ -48,63 +80,56 @@ now() { date +%s.%N; }
 table() { column -t -s, "$1"; echo; }
 
 # ---- function level: Fresnel ------------------------------------------------------
-echo "== Fresnel functions (ns per evaluation, worst error against MPFR)" >&2
-"$BUILD_DIR/bench_fresnel" > "$OUT/fresnel.csv"
-table "$OUT/fresnel.csv"
+if want fresnel; then
+  echo "== Fresnel functions (ns per evaluation, worst error against MPFR)" >&2
+  "$BUILD_DIR/bench_fresnel" > "$OUT/fresnel.csv"
+  table "$OUT/fresnel.csv"
+fi
 
 # ---- renderer throughput ----------------------------------------------------------
-echo "== Mrays/s, course scene 1920x1440 depth 10" >&2
-{
-  "$BR" mrays "$SCENE" 1920 1440 10 1 "$RUNS"
-  "$BR" mrays "$SCENE" 1920 1440 10 2 "$RUNS" | tail -n +2
-} > "$OUT/mrays.csv"
-table "$OUT/mrays.csv"
+if want mrays; then
+  echo "== Mrays/s, course scene 1920x1440 depth 10 (in process, no image output)" >&2
+  {
+    "$BR" mrays "$SCENE" 1920 1440 10 1 "$RUNS"
+    "$BR" mrays "$SCENE" 1920 1440 10 2 "$RUNS" | tail -n +2
+  } > "$OUT/mrays.csv"
+  table "$OUT/mrays.csv"
+fi
 
-# ---- glint against POV-Ray ----------------------------------------------------------
-# vs_povray_runs.csv: every run; vs_povray.csv: medians and ratios.
-echo "== glint against POV-Ray 3.7 (alternating runs)" >&2
-echo "config,run,program,wall_seconds,trace_seconds" > "$OUT/vs_povray_runs.csv"
-echo "config,width,height,glint_depth,pov_max_trace_level,threads,runs,glint_wall_median,pov_wall_median,wall_ratio_glint_over_pov,glint_trace_median,pov_trace_median,trace_ratio_glint_over_pov" > "$OUT/vs_povray.csv"
-vs_povray() { # name width height depth threads
-  local name=$1 w=$2 h=$3 d=$4 t=$5 i t0 t1 trace
-  "$GLINT" export-pov "$SCENE" -o "$WORK/$name.pov" --width "$w" --height "$h" --depth "$d" 2>/dev/null
-  for i in $(seq 1 "$RUNS"); do
-    t0=$(now)
-    trace=$("$GLINT" render "$SCENE" -o "$WORK/$name-glint.png" --width "$w" --height "$h" \
-              --depth "$d" --threads "$t" --stats --quiet | awk '/Trace time/ {print $3}')
-    t1=$(now)
-    echo "$name,$i,glint,$(echo "$t1 - $t0" | bc -l),$trace" >> "$OUT/vs_povray_runs.csv"
-    t0=$(now)
-    trace=$(cd "$WORK" && "$POVRAY" "+I$name.pov" "+O$name-pov.png" "+W$w" "+H$h" -D -A +FN16 \
-              File_Gamma=1.0 "+WT$t" 2>&1 >/dev/null | sed -n 's/.*Trace Time:.*(\([0-9.]*\) seconds).*/\1/p')
-    t1=$(now)
-    echo "$name,$i,povray,$(echo "$t1 - $t0" | bc -l),$trace" >> "$OUT/vs_povray_runs.csv"
-  done
-  local gw pw gt pt
-  gw=$(awk -F, -v n="$name" '$1==n && $3=="glint" {print $4}' "$OUT/vs_povray_runs.csv" | median)
-  pw=$(awk -F, -v n="$name" '$1==n && $3=="povray" {print $4}' "$OUT/vs_povray_runs.csv" | median)
-  gt=$(awk -F, -v n="$name" '$1==n && $3=="glint" {print $5}' "$OUT/vs_povray_runs.csv" | median)
-  pt=$(awk -F, -v n="$name" '$1==n && $3=="povray" {print $5}' "$OUT/vs_povray_runs.csv" | median)
-  echo "$name,$w,$h,$d,$((d + 1)),$t,$RUNS,$gw,$pw,$(echo "$gw / $pw" | bc -l | xargs printf '%.3f'),$gt,$pt,$(echo "$gt / $pt" | bc -l | xargs printf '%.3f')" >> "$OUT/vs_povray.csv"
-}
-vs_povray course-1920-d10-t1 1920 1440 10 1
-vs_povray course-1920-d10-t2 1920 1440 10 2
-vs_povray course-800-d5-t2 800 600 5 2
-# the cost of starting each program (dynamic loading, no render)
-{
-  echo "program,startup_wall_median"
-  for p in glint povray; do
-    for i in $(seq 1 "$RUNS"); do
-      t0=$(now)
-      if [ $p = glint ]; then "$GLINT" --version >/dev/null; else "$POVRAY" --version >/dev/null 2>&1 || true; fi
-      t1=$(now); echo "$t1 - $t0" | bc -l
-    done | median | sed "s/^/$p,/"
-  done
-} > "$OUT/startup.csv"
-table "$OUT/vs_povray.csv"
-table "$OUT/startup.csv"
+# ---- the contenders, alternately: baseline glint, glint, Embree peer, POV-Ray ----------
+if want versus; then
+  # shellcheck source=bench/versus.sh
+  . "$ROOT/bench/versus.sh"
+  versus_all
+  # glint against POV-Ray alone, in the columns of earlier runs
+  echo "config,width,height,glint_depth,pov_max_trace_level,threads,runs,glint_wall_median,pov_wall_median,wall_ratio_glint_over_pov,glint_trace_median,pov_trace_median,trace_ratio_glint_over_pov" > "$OUT/vs_povray.csv"
+  awk -F, 'NR > 1 && $8 == "current" {c[$1] = $0} NR > 1 && $8 == "povray" {p[$1] = $0}
+           END {for (k in p) {split(c[k], g, ","); split(p[k], q, ",");
+                printf "%s,%s,%s,%s,%d,%s,%s,%s,%s,%.3f,%s,%s,%.3f\n", k, g[3], g[4], g[5], g[5] + 1,
+                       g[6], g[7], g[9], q[9], g[9] / q[9], g[10], q[10], g[10] / q[10]}}' \
+      "$OUT/versus.csv" | sort >> "$OUT/vs_povray.csv"
+  echo "config,run,program,wall_seconds,trace_seconds" > "$OUT/vs_povray_runs.csv"
+  awk -F, '$3 == "current" || $3 == "povray" {print $1 "," $2 "," ($3 == "current" ? "glint" : $3) "," $4 "," $5}' \
+      "$OUT/versus_runs.csv" | grep '^course' >> "$OUT/vs_povray_runs.csv"
+  # the cost of starting each program (dynamic loading, no render)
+  {
+    echo "program,startup_wall_median"
+    for p in glint povray; do
+      for i in $(seq 1 "$RUNS"); do
+        t0=$(now)
+        if [ $p = glint ]; then "$GLINT" --version >/dev/null; else "$POVRAY" --version >/dev/null 2>&1 || true; fi
+        t1=$(now); echo "$t1 - $t0" | bc -l
+      done | median | sed "s/^/$p,/"
+    done
+  } > "$OUT/startup.csv"
+  table "$OUT/versus.csv"
+  table "$OUT/raycheck.csv"
+  table "$OUT/vs_povray.csv"
+  table "$OUT/startup.csv"
+fi
 
 # ---- effect-driven against everything on ---------------------------------------------
+if want effects; then
 echo "== analysed effects against --all-effects" >&2
 cat > "$WORK/diffuse.yaml" <<'EOF'
 # diffuse spheres on a checkered floor: direct light and shadows only
@@ -129,13 +154,20 @@ EOF
   "$BR" effects "$SCENE" 1920 1440 10 2 "$RUNS" | tail -n +2 | sed "s|$ROOT/||"
 } > "$OUT/effects.csv"
 table "$OUT/effects.csv"
+fi
 
 # ---- scaling ---------------------------------------------------------------------------
+if want scaling; then
 echo "== scaling with image size (course scene, depth 10, 2 threads)" >&2
 "$BR" size "$SCENE" 10 2 "$RUNS" > "$OUT/scaling_size.csv"
 table "$OUT/scaling_size.csv"
 echo "== scaling with the number of spheres (grid, 320x240, 2 threads): BVH against the plain loop" >&2
 "$BR" spheres 320 240 2 "$RUNS" > "$OUT/scaling_spheres.csv"
 table "$OUT/scaling_spheres.csv"
+fi
 echo "load average at end: $(cut -d' ' -f1-3 /proc/loadavg)" >> "$OUT/machine.txt"
 echo "results in $OUT" >&2
+if [ "${VERSUS_FAILED:-0}" -ne 0 ]; then
+  echo "!!!! BENCH FAILED: ray counts differ by more than 0.01 % (see $OUT/raycheck.csv)" >&2
+  exit 1
+fi

@@ -7,7 +7,6 @@
 #include <float.h>
 #include <math.h>
 #include <stdlib.h>
-#include <string.h>
 
 #include "peer_geom.h"
 
@@ -120,22 +119,6 @@ static int build_planes(struct peer_geometry *g, struct builtin_priv *p, enum RT
     return 0;
 }
 
-static void ray_init(struct RTCRay *ray, vec3 o, vec3 d, float tnear, double t_max)
-{
-    ray->org_x = (float)o.x;
-    ray->org_y = (float)o.y;
-    ray->org_z = (float)o.z;
-    ray->dir_x = (float)d.x;
-    ray->dir_y = (float)d.y;
-    ray->dir_z = (float)d.z;
-    ray->tnear = tnear;
-    ray->tfar = isinf(t_max) ? INFINITY : (float)t_max;
-    ray->time = 0.0f;
-    ray->mask = ~0u;
-    ray->id = 0;
-    ray->flags = 0;
-}
-
 /* The double t of the surface Embree found: the root nearest its float t (Embree's
  * own t if the double test disagrees, a grazing ray). */
 static double refine(const struct peer_object *ob, int surface, vec3 o, vec3 d, double tf)
@@ -156,7 +139,7 @@ static int builtin_nearest(const struct peer_geometry *g, vec3 o, vec3 d, double
     struct RTCRayHit rh;
     float tnear = (float)t_min > p->tnear ? (float)t_min : p->tnear;
     rtcInitIntersectContext(&ctx);
-    ray_init(&rh.ray, o, d, tnear, t_max);
+    peer_ray_set(&rh.ray, o, d, tnear, (float)t_max);
     rh.hit.geomID = RTC_INVALID_GEOMETRY_ID;
     rtcIntersect1(g->scene, &ctx, &rh);
     if (rh.hit.geomID == RTC_INVALID_GEOMETRY_ID) return 0;
@@ -177,7 +160,7 @@ static int builtin_occluded(const struct peer_geometry *g, vec3 o, vec3 d, doubl
     struct RTCIntersectContext ctx;
     struct RTCRay ray;
     rtcInitIntersectContext(&ctx);
-    ray_init(&ray, o, d, p->tnear, t_max);
+    peer_ray_set(&ray, o, d, p->tnear, (float)t_max);
     rtcOccluded1(g->scene, &ctx, &ray);
     return ray.tfar == -INFINITY;
 }
@@ -195,27 +178,18 @@ static void builtin_release(struct peer_geometry *g)
 int peer_builtin_create(struct peer_geometry *g, const struct peer_scene *s,
                         enum peer_quality quality)
 {
-    double t0 = peer_seconds();
     enum RTCBuildQuality q = peer_rtc_quality(quality);
     struct builtin_priv *p;
-    int rc;
-    memset(g, 0, sizeof *g);
-    g->name = "builtin";
-    g->model = s;
+    int rc = peer_geometry_begin(g, s, "builtin", quality);
+    if (rc) return rc;
     g->nearest = builtin_nearest;
     g->occluded = builtin_occluded;
     g->release = builtin_release;
     g->priv = p = calloc(1, sizeof *p);
     if (p == NULL) return 5;
     p->tnear = PEER_FLOAT_TNEAR_ULPS * FLT_EPSILON * (float)peer_scene_scale(s);
-    g->pad = p->tnear;
-    rc = peer_device_create(g);
-    if (rc) return rc;
-    rtcSetSceneBuildQuality(g->scene, q);
+    g->pad = (double)p->tnear;
     rc = build_spheres(g, p, q);
     if (rc == 0) rc = build_planes(g, p, q);
-    if (rc) return rc;
-    rtcCommitScene(g->scene);
-    g->build_seconds = peer_seconds() - t0;
-    return rtcGetDeviceError(g->device) == RTC_ERROR_NONE ? 0 : 4;
+    return rc ? rc : peer_geometry_commit(g);
 }

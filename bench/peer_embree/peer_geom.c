@@ -3,6 +3,7 @@
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
+#include <string.h>
 #include <time.h>
 
 #include "peer_geom.h"
@@ -46,6 +47,22 @@ int peer_plane_t(vec3 n, double offset, vec3 o, vec3 d, double *t)
     return 1;
 }
 
+void peer_ray_set(struct RTCRay *ray, vec3 o, vec3 d, float tnear, float tfar)
+{
+    ray->org_x = (float)o.x;
+    ray->org_y = (float)o.y;
+    ray->org_z = (float)o.z;
+    ray->dir_x = (float)d.x;
+    ray->dir_y = (float)d.y;
+    ray->dir_z = (float)d.z;
+    ray->tnear = tnear;
+    ray->tfar = tfar;
+    ray->time = 0.0f;
+    ray->mask = ~0u;
+    ray->id = 0;
+    ray->flags = 0;
+}
+
 float peer_float_up(double t)
 {
     float f = (float)t;
@@ -76,8 +93,13 @@ static void report_error(void *user, enum RTCError code, const char *message)
     fprintf(stderr, "peer_embree: Embree error %d: %s\n", (int)code, message ? message : "");
 }
 
-int peer_device_create(struct peer_geometry *g)
+int peer_geometry_begin(struct peer_geometry *g, const struct peer_scene *s, const char *name,
+                        enum peer_quality quality)
 {
+    memset(g, 0, sizeof *g);
+    g->name = name;
+    g->model = s;
+    g->build_seconds = peer_seconds();
     g->device = rtcNewDevice(NULL);
     if (g->device == NULL) {
         fprintf(stderr, "peer_embree: Embree could not create a device (error %d).\n",
@@ -86,7 +108,15 @@ int peer_device_create(struct peer_geometry *g)
     }
     rtcSetDeviceErrorFunction(g->device, report_error, NULL);
     g->scene = rtcNewScene(g->device);
+    rtcSetSceneBuildQuality(g->scene, peer_rtc_quality(quality));
     return 0;
+}
+
+int peer_geometry_commit(struct peer_geometry *g)
+{
+    rtcCommitScene(g->scene);
+    g->build_seconds = peer_seconds() - g->build_seconds;
+    return rtcGetDeviceError(g->device) == RTC_ERROR_NONE ? 0 : 4;
 }
 
 double peer_seconds(void)

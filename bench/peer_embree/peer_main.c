@@ -3,6 +3,7 @@
  *
  *   peer_embree SCENE [--variant user|builtin] [--threads N] [--width W --height H]
  *               [--depth N] [--quality low|medium|high] [-o OUT.pfm]
+ *   peer_embree SCENE --info     prints "width height depth" of the scene and exits
  *
  * Output (one line on stdout, key=value):
  *   peer variant=user threads=2 width=1920 height=1440 depth=10 objects=5
@@ -37,7 +38,7 @@ struct worker {
 
 struct options {
     const char *scene, *out;
-    int builtin, threads, width, height, depth;
+    int builtin, threads, width, height, depth, info;
     enum peer_quality quality;
 };
 
@@ -118,7 +119,7 @@ static int usage(void)
 {
     fprintf(stderr, "usage: peer_embree SCENE [--variant user|builtin] [--threads N] "
                     "[--width W --height H] [--depth N] [--quality low|medium|high] "
-                    "[-o OUT.pfm]\n");
+                    "[-o OUT.pfm]\n       peer_embree SCENE --info\n");
     return 2;
 }
 
@@ -142,6 +143,7 @@ static int parse(int argc, char **argv, struct options *o)
         const char *a = argv[i], *v = i + 1 < argc ? argv[i + 1] : NULL;
         int ok = 1;
         if (a[0] != '-' && o->scene == NULL) { o->scene = a; continue; }
+        if (!strcmp(a, "--info")) { o->info = 1; continue; }
         if (!strcmp(a, "--variant") && v)
             ok = (o->builtin = !strcmp(v, "builtin")) || !strcmp(v, "user");
         else if (!strcmp(a, "--threads")) ok = parse_int(v, 1, PEER_MAX_THREADS, &o->threads);
@@ -191,6 +193,11 @@ int main(int argc, char **argv)
     memset(&s, 0, sizeof s);
     rc = peer_scene_load(o.scene, o.width, o.height, o.depth, &s);
     if (rc) return rc;
+    if (o.info) {
+        printf("%d %d %d\n", s.width, s.height, s.max_depth);
+        peer_scene_free(&s);
+        return 0;
+    }
     if (s.filtered_shadows)
         fprintf(stderr, "peer_embree: note: %s asks for filtered shadows; the peer traces opaque "
                         "ones (the ray counts are the same).\n", o.scene);

@@ -6,6 +6,7 @@
 #include <stdlib.h>
 
 #include "peer.h"
+#include "render/camera.h"
 #include "scene/scene.h"
 
 static enum peer_fresnel fresnel_of(enum glint_fresnel_mode m)
@@ -95,21 +96,21 @@ static void camera_media(struct peer_scene *s)
     s->media_count = n;
 }
 
-/* Camera basis: the view direction, a right vector from up x view and an up vector
- * scaled by the image aspect; fov_deg is the full horizontal field of view. */
+/* The camera is glint's own mapping of the scene's camera to a view basis
+ * (render/camera.h: what fov_deg and up mean), so the peer's primary rays are
+ * glint's to the bit. */
 static int camera_basis(const struct glint_camera *c, struct peer_scene *s)
 {
-    vec3 d = glint_vec3_normalize(glint_vec3_sub(c->look_at, c->position));
-    vec3 r = glint_vec3_cross(c->up, d), u;
-    double len_r = glint_vec3_length(r), span;
-    if (!(len_r > 0.0)) return 3;
-    r = glint_vec3_scale(r, 1.0 / len_r);
-    u = glint_vec3_cross(d, r);
-    span = 2.0 * tan(c->fov_deg * (GLINT_PI / 360.0));
-    s->eye = c->position;
-    s->dir = d;
-    s->right = glint_vec3_scale(r, span);
-    s->up = glint_vec3_scale(u, span * (double)s->height / (double)s->width);
+    struct glint_camera_basis b;
+    struct glint_error err;
+    if (glint_camera_setup(c, s->width, s->height, &b, &err) != GLINT_OK) {
+        fprintf(stderr, "peer_embree: %s\n", err.message);
+        return 3;
+    }
+    s->eye = b.origin;
+    s->dir = b.dir;
+    s->right = b.right;
+    s->up = b.up;
     return 0;
 }
 

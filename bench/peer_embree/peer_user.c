@@ -6,7 +6,6 @@
  * the double ray hits, and tfar is rounded up so that it never cuts off the double
  * nearest hit. */
 #include <math.h>
-#include <string.h>
 
 #include "peer_geom.h"
 
@@ -119,18 +118,7 @@ static void query_init(struct user_query *q, const struct peer_geometry *g, vec3
     q->best.t = INFINITY;
     q->best.object = -1;
     q->best.surface = 0;
-    ray->org_x = (float)o.x;
-    ray->org_y = (float)o.y;
-    ray->org_z = (float)o.z;
-    ray->dir_x = (float)d.x;
-    ray->dir_y = (float)d.y;
-    ray->dir_z = (float)d.z;
-    ray->tnear = 0.0f;
-    ray->tfar = isinf(t_max) ? INFINITY : peer_float_up(t_max);
-    ray->time = 0.0f;
-    ray->mask = ~0u;
-    ray->id = 0;
-    ray->flags = 0;
+    peer_ray_set(ray, o, d, 0.0f, peer_float_up(t_max)); /* inf stays inf */
 }
 
 static int user_nearest(const struct peer_geometry *g, vec3 o, vec3 d, double t_min,
@@ -157,17 +145,11 @@ static int user_occluded_query(const struct peer_geometry *g, vec3 o, vec3 d, do
 int peer_user_create(struct peer_geometry *g, const struct peer_scene *s, enum peer_quality quality)
 {
     RTCGeometry geom;
-    double t0 = peer_seconds();
-    int rc;
-    memset(g, 0, sizeof *g);
-    g->name = "user";
-    g->model = s;
+    int rc = peer_geometry_begin(g, s, "user", quality);
+    if (rc) return rc;
     g->nearest = user_nearest;
     g->occluded = user_occluded_query;
     g->pad = PEER_BOX_PAD_REL * peer_scene_scale(s);
-    rc = peer_device_create(g);
-    if (rc) return rc;
-    rtcSetSceneBuildQuality(g->scene, peer_rtc_quality(quality));
     geom = rtcNewGeometry(g->device, RTC_GEOMETRY_TYPE_USER);
     rtcSetGeometryUserPrimitiveCount(geom, (unsigned)s->object_count);
     rtcSetGeometryUserData(geom, g);
@@ -178,7 +160,5 @@ int peer_user_create(struct peer_geometry *g, const struct peer_scene *s, enum p
     rtcCommitGeometry(geom);
     rtcAttachGeometry(g->scene, geom);
     rtcReleaseGeometry(geom);
-    rtcCommitScene(g->scene);
-    g->build_seconds = peer_seconds() - t0;
-    return rtcGetDeviceError(g->device) == RTC_ERROR_NONE ? 0 : 4;
+    return peer_geometry_commit(g);
 }
