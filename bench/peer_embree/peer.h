@@ -101,8 +101,11 @@ struct peer_geometry {
 
 enum peer_quality { PEER_QUALITY_LOW, PEER_QUALITY_MEDIUM, PEER_QUALITY_HIGH };
 
-int peer_user_create(struct peer_geometry *g, const struct peer_scene *s, enum peer_quality q);
-int peer_builtin_create(struct peer_geometry *g, const struct peer_scene *s, enum peer_quality q);
+/* Build the scene for one back end with Embree using `threads` threads. */
+int peer_user_create(struct peer_geometry *g, const struct peer_scene *s, enum peer_quality q,
+                     int threads);
+int peer_builtin_create(struct peer_geometry *g, const struct peer_scene *s, enum peer_quality q,
+                        int threads);
 void peer_geometry_destroy(struct peer_geometry *g);
 enum RTCBuildQuality peer_rtc_quality(enum peer_quality q);
 

@@ -176,11 +176,11 @@ static void builtin_release(struct peer_geometry *g)
 }
 
 int peer_builtin_create(struct peer_geometry *g, const struct peer_scene *s,
-                        enum peer_quality quality)
+                        enum peer_quality quality, int threads)
 {
     enum RTCBuildQuality q = peer_rtc_quality(quality);
     struct builtin_priv *p;
-    int rc = peer_geometry_begin(g, s, "builtin", quality);
+    int rc = peer_geometry_begin(g, s, "builtin", quality, threads);
     if (rc) return rc;
     g->nearest = builtin_nearest;
     g->occluded = builtin_occluded;

@@ -94,13 +94,17 @@ static void report_error(void *user, enum RTCError code, const char *message)
 }
 
 int peer_geometry_begin(struct peer_geometry *g, const struct peer_scene *s, const char *name,
-                        enum peer_quality quality)
+                        enum peer_quality quality, int threads)
 {
+    char config[64];
     memset(g, 0, sizeof *g);
     g->name = name;
     g->model = s;
     g->build_seconds = peer_seconds();
-    g->device = rtcNewDevice(NULL);
+    /* Embree's own build threads: as many as the render uses, so a 1-thread run
+     * is one thread throughout */
+    snprintf(config, sizeof config, "threads=%d", threads);
+    g->device = rtcNewDevice(config);
     if (g->device == NULL) {
         fprintf(stderr, "peer_embree: Embree could not create a device (error %d).\n",
                 (int)rtcGetDeviceError(NULL));

@@ -21,10 +21,10 @@ float peer_float_up(double t);
  * (at least 1): the size against which float tolerances are set. */
 double peer_scene_scale(const struct peer_scene *s);
 
-/* Clears g, starts its build clock, creates g->device and an empty g->scene of the
- * given build quality; 0 or an exit code. */
+/* Clears g, starts its build clock, creates g->device (with that many build
+ * threads) and an empty g->scene of the given build quality; 0 or an exit code. */
 int peer_geometry_begin(struct peer_geometry *g, const struct peer_scene *s, const char *name,
-                        enum peer_quality quality);
+                        enum peer_quality quality, int threads);
 
 /* Commits g->scene (Embree builds the hierarchy) and stops the build clock. */
 int peer_geometry_commit(struct peer_geometry *g);

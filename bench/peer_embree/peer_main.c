@@ -201,7 +201,8 @@ int main(int argc, char **argv)
     if (s.filtered_shadows)
         fprintf(stderr, "peer_embree: note: %s asks for filtered shadows; the peer traces opaque "
                         "ones (the ray counts are the same).\n", o.scene);
-    rc = o.builtin ? peer_builtin_create(&g, &s, o.quality) : peer_user_create(&g, &s, o.quality);
+    rc = o.builtin ? peer_builtin_create(&g, &s, o.quality, o.threads)
+                   : peer_user_create(&g, &s, o.quality, o.threads);
     rgb = calloc((size_t)s.width * (size_t)s.height * 3u, sizeof(float));
     if (rc == 0 && rgb == NULL) rc = 5;
     if (rc == 0) {

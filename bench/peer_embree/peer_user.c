@@ -142,10 +142,11 @@ static int user_occluded_query(const struct peer_geometry *g, vec3 o, vec3 d, do
     return ray.tfar == -INFINITY;
 }
 
-int peer_user_create(struct peer_geometry *g, const struct peer_scene *s, enum peer_quality quality)
+int peer_user_create(struct peer_geometry *g, const struct peer_scene *s, enum peer_quality quality,
+                     int threads)
 {
     RTCGeometry geom;
-    int rc = peer_geometry_begin(g, s, "user", quality);
+    int rc = peer_geometry_begin(g, s, "user", quality, threads);
     if (rc) return rc;
     g->nearest = user_nearest;
     g->occluded = user_occluded_query;
