@@ -2,11 +2,12 @@
  * ImageBufAlgo::compare), its report lines and verdict, an optional heat map of
  * the differences and a JSON form of the metrics. */
 #include <math.h>
+#include <stddef.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 
-#include "cli/args.h"
+#include "cli/common.h"
 #include "cli/commands.h"
 #include "image/compare.h"
 #include "image/image_io.h"
@@ -15,48 +16,79 @@
  * so the map is all black and the legend still reads 0 .. 1. */
 #define DEFAULT_EMPTY_SCALE 1.0
 
-static void usage(FILE *f)
+struct compare_opts {
+    struct glint_compare_thresholds t;
+    const char *diff, *map;
+    double scale; /* 0: the max error */
+    int json;
+};
+
+/* --hardfail X: a difference >= 0, or inf (never fail outright, idiff's default). */
+static glint_status parse_hardfail(const char *cmd, const struct glint_opt *opt,
+                                   const char *value, void *values)
 {
-    fprintf(f,
-            "usage: glint compare A B [--warnthresh X] [--failthresh X] [--failpercent P]\n"
-            "                     [--hardfail X] [--diff OUT.png] [--diff-scale S]\n"
-            "                     [--diff-map inferno|heat] [--json]\n"
-            "\n"
-            "Compares two images of the same size channel by channel, as idiff does\n"
-            "(OpenImageIO's ImageBufAlgo::compare), on their stored values: EXR floats\n"
-            "as they are, integer codes divided by their maximum, no colour conversion.\n"
-            "\n"
-            "  --warnthresh X   a channel difference above X warns (default 1e-6)\n"
-            "  --failthresh X   a channel difference above X fails (default 1e-6)\n"
-            "  --failpercent P  percent of pixels allowed over failthresh (default 0)\n"
-            "  --hardfail X     any difference above X fails outright (default inf)\n"
-            "  --diff OUT.png   write a heat map of max over RGB of |A - B| with a legend\n"
-            "  --diff-scale S   difference shown at the top of the map (default: the\n"
-            "                   max error)\n"
-            "  --diff-map M     colour map: inferno (default) or heat\n"
-            "  --json           print the metrics as one JSON object instead of text\n"
-            "\n"
-            "The verdict is idiff's: FAIL if more than P%% of the pixels differ by more\n"
-            "than failthresh in any channel, or any difference exceeds hardfail; a\n"
-            "non-finite difference (NaN or Inf in one image) also fails.\n"
-            "Exit status: 0 pass, 1 fail, 2 usage error, 3 sizes differ, 4 an image\n"
-            "cannot be read or the heat map cannot be written.\n");
+    struct compare_opts *o = values;
+    double x;
+    if (strcmp(value, "inf") == 0 || strcmp(value, "infinity") == 0) {
+        o->t.hardfail = INFINITY;
+        return GLINT_OK;
+    }
+    if (glint_opts_number(cmd, opt, value, 1, &x) != GLINT_OK) return GLINT_EUSAGE;
+    if (x < 0.0) return glint_opts_refuse(cmd, "--hardfail must be >= 0, got '%s'.", value);
+    o->t.hardfail = x;
+    return GLINT_OK;
 }
 
-/* A threshold: a finite number >= 0, or "inf" (only where infinity makes sense). */
-static int parse_threshold(const char *option, const char *text, int allow_inf, double *out)
+/* --diff-scale S: the top of the heat map's scale, > 0. */
+static glint_status parse_scale(const char *cmd, const struct glint_opt *opt, const char *value,
+                                void *values)
 {
-    if (text != NULL && allow_inf && (strcmp(text, "inf") == 0 || strcmp(text, "infinity") == 0)) {
-        *out = INFINITY;
-        return 0;
-    }
-    if (glint_args_double(option, text, out) != 0) return -1;
-    if (*out < 0.0) {
-        fprintf(stderr, "glint: %s must be >= 0, got '%s'.\n", option, text);
-        return -1;
-    }
-    return 0;
+    struct compare_opts *o = values;
+    double x;
+    if (glint_opts_number(cmd, opt, value, 1, &x) != GLINT_OK) return GLINT_EUSAGE;
+    if (!(x > 0.0)) return glint_opts_refuse(cmd, "--diff-scale must be > 0, got '%s'.", value);
+    o->scale = x;
+    return GLINT_OK;
 }
+
+static const struct glint_opt compare_opts[] = {
+    {.name = "warnthresh", .kind = GLINT_OPT_NUMBER,
+     .offset = offsetof(struct compare_opts, t.warnthresh), .metavar = "X", .min = 0,
+     .max = INFINITY, .help = "a channel difference above X warns (default 1e-6)"},
+    {.name = "failthresh", .kind = GLINT_OPT_NUMBER,
+     .offset = offsetof(struct compare_opts, t.failthresh), .metavar = "X", .min = 0,
+     .max = INFINITY, .help = "a channel difference above X fails (default 1e-6)"},
+    {.name = "failpercent", .kind = GLINT_OPT_NUMBER,
+     .offset = offsetof(struct compare_opts, t.failpercent), .metavar = "P", .min = 0,
+     .max = 100, .help = "percent of pixels allowed over failthresh (default 0)"},
+    {.name = "hardfail", .kind = GLINT_OPT_CUSTOM, .metavar = "X", .parse = parse_hardfail,
+     .help = "any difference above X fails outright (default inf)"},
+    {.name = "diff", .kind = GLINT_OPT_TEXT, .offset = offsetof(struct compare_opts, diff),
+     .metavar = "OUT.png", .help = "write a heat map of max over RGB of |A - B| with a legend"},
+    {.name = "diff-scale", .kind = GLINT_OPT_CUSTOM, .metavar = "S", .parse = parse_scale,
+     .help = "difference at the top of the map (default: the max error)"},
+    {.name = "diff-map", .kind = GLINT_OPT_CHOICE, .offset = offsetof(struct compare_opts, map),
+     .metavar = "M", .choices = "inferno|heat", .help = "colour map: inferno (default) or heat"},
+    {.name = "json", .kind = GLINT_OPT_FLAG, .offset = offsetof(struct compare_opts, json),
+     .help = "print the metrics as one JSON object instead of text"},
+};
+
+static const struct glint_cmd_spec compare_spec = {
+    .name = "compare",
+    .synopsis = "usage: glint compare A B [--warnthresh X] [--failthresh X] [--failpercent P]\n"
+                "                     [--hardfail X] [--diff OUT.png] [--diff-scale S]\n"
+                "                     [--diff-map inferno|heat] [--json]\n",
+    .about = "Compares two images of the same size channel by channel, as idiff does\n"
+             "(OpenImageIO's ImageBufAlgo::compare), on their stored values: EXR floats\n"
+             "as they are, integer codes divided by their maximum, no colour conversion.\n",
+    .epilogue = "The verdict is idiff's: FAIL if more than P% of the pixels differ by more\n"
+                "than failthresh in any channel, or any difference exceeds hardfail; a\n"
+                "non-finite difference (NaN or Inf in one image) also fails.\n"
+                "Exit status: 0 pass, 1 fail, 2 usage error, 3 sizes differ, 4 an image\n"
+                "cannot be read or the heat map cannot be written.\n",
+    GLINT_OPTS_TABLE(compare_opts),
+    .operands = "two images A and B", .min_operands = 2, .max_operands = 2,
+};
 
 /* JSON has no infinity: non-finite numbers become null. */
 static void json_number(const char *key, double v, int last)
@@ -153,127 +185,73 @@ static void print_json(const char *a_path, const char *b_path, const struct glin
     printf("  \"pass\": %s\n}\n", r->pass ? "true" : "false");
 }
 
-int glint_cmd_compare(int argc, char **argv)
+/* Reads A and B; on failure neither is left allocated. */
+static glint_status read_pair(const char *const paths[2], struct glint_image *a,
+                              struct glint_image *b)
 {
-    struct glint_compare_thresholds t;
+    struct glint_error err;
+    glint_status st = glint_image_read(paths[0], a, &err);
+    if (st != GLINT_OK) return glint_cli_fail(st, &err);
+    st = glint_image_read(paths[1], b, &err);
+    if (st != GLINT_OK) {
+        glint_image_destroy(a);
+        return glint_cli_fail(st, &err);
+    }
+    return GLINT_OK;
+}
+
+/* Draws the heat map: GLINT_OK, or the status of the failure (after a message). */
+static glint_status draw_heatmap(struct compare_opts *o, const struct glint_image *a,
+                                 const struct glint_image *b, const struct glint_compare_result *r)
+{
+    struct glint_error err;
+    glint_status st;
+    if (o->scale == 0.0)
+        o->scale = (isfinite(r->max_error) && r->max_error > 0.0) ? r->max_error
+                                                                 : DEFAULT_EMPTY_SCALE;
+    st = glint_compare_heatmap_map(a, b, o->scale, o->map, o->diff, &err);
+    if (st != GLINT_OK) return glint_cli_fail(st, &err);
+    if (!glint_compare_heatmap_has_labels())
+        fprintf(stderr, "glint: note: no font was found for the heat-map legend; its "
+                        "ticks are drawn without labels.\n");
+    return GLINT_OK;
+}
+
+glint_status glint_cmd_compare(int argc, char **argv)
+{
+    struct compare_opts o = {.map = "inferno"};
+    struct glint_opts_result args;
     struct glint_compare_result r;
     struct glint_error err;
     struct glint_image a = {0}, b = {0};
-    const char *paths[2] = {NULL, NULL};
-    const char *diff = NULL, *map = "inferno";
-    double scale = 0.0;
-    int have_scale = 0, json = 0, npaths = 0, i, code;
-    glint_status st;
+    const char *const *paths = args.operands;
+    glint_status st, drawn = GLINT_OK;
 
-    glint_compare_thresholds_default(&t);
-
-    /* parse the command line */
-    for (i = 1; i < argc; ++i) {
-        const char *arg = argv[i];
-        const char *v;
-        if (glint_args_is_help(arg)) {
-            usage(stdout);
-            return 0;
-        } else if (strcmp(arg, "--json") == 0) {
-            json = 1;
-        } else if (strcmp(arg, "--warnthresh") == 0 || strcmp(arg, "--failthresh") == 0 ||
-                   strcmp(arg, "--failpercent") == 0 || strcmp(arg, "--hardfail") == 0 ||
-                   strcmp(arg, "--diff-scale") == 0) {
-            double x;
-            if ((v = glint_args_value(argc, argv, &i)) == NULL) return 2;
-            if (parse_threshold(arg, v, strcmp(arg, "--hardfail") == 0, &x) != 0) return 2;
-            if (strcmp(arg, "--warnthresh") == 0) {
-                t.warnthresh = x;
-            } else if (strcmp(arg, "--failthresh") == 0) {
-                t.failthresh = x;
-            } else if (strcmp(arg, "--hardfail") == 0) {
-                t.hardfail = x;
-            } else if (strcmp(arg, "--failpercent") == 0) {
-                if (x > 100.0) {
-                    fprintf(stderr, "glint: --failpercent must be between 0 and 100, got '%s'.\n",
-                            v);
-                    return 2;
-                }
-                t.failpercent = x;
-            } else {
-                if (!(x > 0.0)) {
-                    fprintf(stderr, "glint: --diff-scale must be > 0, got '%s'.\n", v);
-                    return 2;
-                }
-                scale = x;
-                have_scale = 1;
-            }
-        } else if (strcmp(arg, "--diff") == 0) {
-            if ((diff = glint_args_value(argc, argv, &i)) == NULL) return 2;
-        } else if (strcmp(arg, "--diff-map") == 0) {
-            if ((map = glint_args_value(argc, argv, &i)) == NULL) return 2;
-            if (strcmp(map, "inferno") != 0 && strcmp(map, "heat") != 0) {
-                fprintf(stderr, "glint: --diff-map expects inferno or heat, got '%s'.\n", map);
-                return 2;
-            }
-        } else if (arg[0] == '-' && arg[1] != '\0') {
-            fprintf(stderr, "glint: compare: unknown option '%s' (see glint compare --help).\n",
-                    arg);
-            return 2;
-        } else {
-            if (npaths == 2) {
-                fprintf(stderr, "glint: compare takes two images; '%s' is a third.\n", arg);
-                return 2;
-            }
-            paths[npaths++] = arg;
-        }
-    }
-    if (npaths != 2) {
-        fprintf(stderr, "glint: compare needs two images A and B (see glint compare --help).\n");
-        return 2;
-    }
-    if ((have_scale || strcmp(map, "inferno") != 0) && diff == NULL) {
-        fprintf(stderr, "glint: --diff-scale and --diff-map need --diff OUT.png.\n");
-        return 2;
-    }
-
-    /* read both images */
-    if (glint_image_read(paths[0], &a, &err) != GLINT_OK) {
-        fprintf(stderr, "glint: %s\n", err.message);
-        return 4;
-    }
-    if (glint_image_read(paths[1], &b, &err) != GLINT_OK) {
-        fprintf(stderr, "glint: %s\n", err.message);
-        free(a.rgb);
-        return 4;
-    }
+    glint_compare_thresholds_default(&o.t);
+    st = glint_opts_parse(&compare_spec, argc, argv, &o, &args);
+    if (st != GLINT_OK || args.help) return st;
+    if ((o.scale > 0.0 || strcmp(o.map, "inferno") != 0) && o.diff == NULL)
+        return glint_opts_refuse("compare", "--diff-scale and --diff-map need --diff OUT.png.");
+    if ((st = read_pair(paths, &a, &b)) != GLINT_OK) return st;
 
     /* compare, then draw the heat map if asked */
-    st = glint_compare_images(&a, &b, &t, &r, &err);
+    st = glint_compare_images(&a, &b, &o.t, &r, &err);
     if (st != GLINT_OK) {
         fprintf(stderr, "glint: %s: %s\n", paths[1], err.message);
-        free(a.rgb);
-        free(b.rgb);
-        return (int)st;
-    }
-    code = r.pass ? 0 : 1;
-    if (diff != NULL) {
-        if (!have_scale)
-            scale = (isfinite(r.max_error) && r.max_error > 0.0) ? r.max_error
-                                                                  : DEFAULT_EMPTY_SCALE;
-        st = glint_compare_heatmap_map(&a, &b, scale, map, diff, &err);
-        if (st != GLINT_OK) {
-            fprintf(stderr, "glint: %s\n", err.message);
-            code = (int)st;
-        } else if (!glint_compare_heatmap_has_labels()) {
-            fprintf(stderr, "glint: note: no font was found for the heat-map legend; its "
-                            "ticks are drawn without labels.\n");
+    } else {
+        if (o.diff != NULL) drawn = draw_heatmap(&o, &a, &b, &r);
+        if (o.json) {
+            print_json(paths[0], paths[1], &a, &o.t, &r, drawn == GLINT_OK ? o.diff : NULL,
+                       o.scale);
+        } else {
+            print_text(paths[0], paths[1], &a, &b, &o.t, &r);
+            if (o.diff != NULL && drawn == GLINT_OK)
+                printf("Heat map: %s (max over RGB of |A - B|, %s, top of the scale %g)\n",
+                       o.diff, o.map, o.scale);
         }
+        st = drawn != GLINT_OK ? drawn : r.pass ? GLINT_OK : GLINT_ECOMPARE;
     }
-    if (json)
-        print_json(paths[0], paths[1], &a, &t, &r, (diff && code <= 1) ? diff : NULL, scale);
-    else {
-        print_text(paths[0], paths[1], &a, &b, &t, &r);
-        if (diff != NULL && code <= 1)
-            printf("Heat map: %s (max over RGB of |A - B|, %s, top of the scale %g)\n", diff,
-                   map, scale);
-    }
-    free(a.rgb);
-    free(b.rgb);
-    return code;
+    glint_image_destroy(&a);
+    glint_image_destroy(&b);
+    return st;
 }

@@ -3,13 +3,13 @@
  * %.17g formatting are optics/curves.h, the plots report/plot.h; this file parses
  * and checks the arguments and chooses where the output goes. */
 #define _POSIX_C_SOURCE 200809L
-#include <errno.h>
 #include <math.h>
+#include <stddef.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 
-#include "cli/args.h"
+#include "cli/opts.h"
 #include "cli/commands.h"
 #include "optics/curves.h"
 #include "optics/snell.h"
@@ -46,26 +46,7 @@ static int membuf_close(struct membuf *m)
     return bad ? -1 : 0;
 }
 
-/* ---- argument parsing */
-
-/* Parses a whole string as a number. "nan" and "inf" parse (they are invalid
- * values, exit 3, not usage errors); anything else that is not a number is a
- * usage error (exit 2). */
-static int parse_number(const char *option, const char *text, double *out)
-{
-    char *end = NULL;
-    if (text == NULL || text[0] == '\0') {
-        fprintf(stderr, "glint: %s expects a number, got an empty value.\n", option);
-        return -1;
-    }
-    errno = 0;
-    *out = strtod(text, &end);
-    if (end == text || *end != '\0') {
-        fprintf(stderr, "glint: %s expects a number, got '%s'.\n", option, text);
-        return -1;
-    }
-    return 0;
-}
+/* ---- values */
 
 /* Indices are refused outside [1e-100, 1e100]: the optics kernels square them and
  * multiply the squares by cos^2 (src/optics/), so past ~1e154 n^2 overflows to
@@ -76,12 +57,12 @@ static int parse_number(const char *option, const char *text, double *out)
 #define OPTICS_INDEX_MIN 1e-100
 #define OPTICS_INDEX_MAX 1e100
 
-static int check_index(const char *option, double n)
+static glint_status check_index(const char *option, double n)
 {
     if (!(n > 0.0) || !isfinite(n)) {
         fprintf(stderr, "glint: %s must be a finite refractive index > 0, got %g.\n", option,
                 n);
-        return -1;
+        return GLINT_EINVALID;
     }
     if (n < OPTICS_INDEX_MIN || n > OPTICS_INDEX_MAX) {
         fprintf(stderr, "glint: %s must be a refractive index between %g and %g, got %g.\n",
@@ -91,111 +72,139 @@ static int check_index(const char *option, double n)
     return 0;
 }
 
-static void fresnel_usage(FILE *out)
+struct fresnel_opts {
+    double n1, n2, theta, c;
+};
+
+static const struct glint_opt fresnel_opts[] = {
+    {.name = "n1", .kind = GLINT_OPT_REAL, .offset = offsetof(struct fresnel_opts, n1),
+     .metavar = "A", .required = 1, .help = "refractive index of the incident side (> 0)"},
+    {.name = "n2", .kind = GLINT_OPT_REAL, .offset = offsetof(struct fresnel_opts, n2),
+     .metavar = "B", .required = 1, .help = "refractive index of the transmitted side (> 0)"},
+    {.name = "theta-i-deg", .kind = GLINT_OPT_REAL,
+     .offset = offsetof(struct fresnel_opts, theta), .metavar = "D",
+     .help = "angle of incidence in degrees, 0..90"},
+    {.name = "cos-i", .kind = GLINT_OPT_REAL, .offset = offsetof(struct fresnel_opts, c),
+     .metavar = "C", .help = "cosine of the angle of incidence, 0..1"},
+};
+
+static void fresnel_about(FILE *out)
 {
     fprintf(out,
-            "usage: glint fresnel --n1 A --n2 B (--theta-i-deg D | --cos-i C)\n\n"
             "Prints one CSV row (with its header) of the reflectance of the interface\n"
             "from index A into index B at one angle of incidence:\n"
             "  %s"
             "theta_t_deg and cos_t are empty under total internal reflection (tir = 1).\n"
             "R and T are the exact Fresnel equations (unpolarised, T computed directly),\n"
-            "schlick and schlick2 Schlick's approximation with cos_i and with cos_t.\n\n"
-            "  --n1 A            refractive index of the incident side (> 0)\n"
-            "  --n2 B            refractive index of the transmitted side (> 0)\n"
-            "  --theta-i-deg D   angle of incidence in degrees, 0..90\n"
-            "  --cos-i C         cosine of the angle of incidence, 0..1\n\n"
-            "exit codes: 0 success, 2 usage error, 3 invalid value\n",
+            "schlick and schlick2 Schlick's approximation with cos_i and with cos_t.\n",
             GLINT_CURVES_FRESNEL_HEADER);
 }
 
-int glint_cmd_fresnel(int argc, char **argv)
+static const struct glint_cmd_spec fresnel_spec = {
+    .name = "fresnel",
+    .synopsis = "usage: glint fresnel --n1 A --n2 B (--theta-i-deg D | --cos-i C)\n",
+    .about_fn = fresnel_about,
+    .epilogue = "exit codes: 0 success, 2 usage error, 3 invalid value\n",
+    GLINT_OPTS_TABLE(fresnel_opts),
+    .operands = "no operands",
+};
+
+/* The angle of incidence from --theta-i-deg or --cos-i, as theta, cos and sin. */
+static glint_status incidence(struct fresnel_opts *o, int by_theta, double *s)
 {
-    const char *s_n1 = NULL, *s_n2 = NULL, *s_theta = NULL, *s_cos = NULL;
-    double n1, n2, theta = 0.0, c = 0.0, s;
-    int i;
-    for (i = 1; i < argc; i++) {
-        const char **slot = NULL;
-        if (glint_args_is_help(argv[i])) {
-            fresnel_usage(stdout);
-            return 0;
+    if (by_theta) {
+        if (!(o->theta >= 0.0 && o->theta <= 90.0)) {
+            fprintf(stderr, "glint: fresnel: --theta-i-deg must be between 0 and 90, got %g.\n",
+                    o->theta);
+            return GLINT_EINVALID;
         }
-        if (strcmp(argv[i], "--n1") == 0) slot = &s_n1;
-        else if (strcmp(argv[i], "--n2") == 0) slot = &s_n2;
-        else if (strcmp(argv[i], "--theta-i-deg") == 0) slot = &s_theta;
-        else if (strcmp(argv[i], "--cos-i") == 0) slot = &s_cos;
-        else {
-            fprintf(stderr, "glint fresnel: unknown argument '%s' (see glint fresnel --help).\n",
-                    argv[i]);
-            return 2;
-        }
-        if ((*slot = glint_args_value(argc, argv, &i)) == NULL) return 2;
-    }
-    if (s_n1 == NULL || s_n2 == NULL) {
-        fprintf(stderr, "glint fresnel: %s is required (see glint fresnel --help).\n",
-                s_n1 == NULL ? "--n1" : "--n2");
-        return 2;
-    }
-    if ((s_theta == NULL) == (s_cos == NULL)) {
-        fprintf(stderr, "glint fresnel: give exactly one of --theta-i-deg and --cos-i.\n");
-        return 2;
-    }
-    if (parse_number("--n1", s_n1, &n1) || parse_number("--n2", s_n2, &n2)) return 2;
-    if (s_theta && parse_number("--theta-i-deg", s_theta, &theta)) return 2;
-    if (s_cos && parse_number("--cos-i", s_cos, &c)) return 2;
-    if (check_index("--n1", n1) || check_index("--n2", n2)) return 3;
-    if (s_theta) {
-        if (!(theta >= 0.0 && theta <= 90.0)) {
-            fprintf(stderr, "glint fresnel: --theta-i-deg must be between 0 and 90, got %g.\n",
-                    theta);
-            return 3;
-        }
-        c = glint_curves_cos_deg(theta);
-        s = glint_curves_sin_deg(theta);
+        o->c = glint_curves_cos_deg(o->theta);
+        *s = glint_curves_sin_deg(o->theta);
     } else {
-        if (!(c >= 0.0 && c <= 1.0)) {
-            fprintf(stderr, "glint fresnel: --cos-i must be between 0 and 1, got %g.\n", c);
-            return 3;
+        if (!(o->c >= 0.0 && o->c <= 1.0)) {
+            fprintf(stderr, "glint: fresnel: --cos-i must be between 0 and 1, got %g.\n", o->c);
+            return GLINT_EINVALID;
         }
-        theta = acos(c) * 180.0 / GLINT_PI;
-        s = sqrt((1.0 - c) * (1.0 + c));
+        o->theta = acos(o->c) * 180.0 / GLINT_PI;
+        *s = sqrt((1.0 - o->c) * (1.0 + o->c));
     }
-    {
-        struct glint_curves_fresnel_row row;
-        struct membuf m;
-        int bad;
-        if (membuf_open(&m) != 0) {
-            fprintf(stderr, "glint fresnel: out of memory.\n");
-            return 4;
-        }
-        glint_curves_fresnel_eval(n1, n2, theta, c, s, &row);
-        bad = fputs(GLINT_CURVES_FRESNEL_HEADER, m.f) == EOF;
-        bad |= glint_curves_fresnel_print(m.f, &row) != 0;
-        if (membuf_close(&m) != 0 || bad) {
-            fprintf(stderr, "glint fresnel: out of memory.\n");
-            free(m.data);
-            return 4;
-        }
-        fwrite(m.data, 1, m.len, stdout);
+    return GLINT_OK;
+}
+
+glint_status glint_cmd_fresnel(int argc, char **argv)
+{
+    struct fresnel_opts o = {0.0, 0.0, 0.0, 0.0};
+    struct glint_opts_result args;
+    struct glint_curves_fresnel_row row;
+    struct membuf m;
+    double s;
+    int by_theta, bad;
+    glint_status st = glint_opts_parse(&fresnel_spec, argc, argv, &o, &args);
+    if (st != GLINT_OK || args.help) return st;
+    by_theta = glint_opts_given(&fresnel_spec, &args, "theta-i-deg");
+    if (by_theta == glint_opts_given(&fresnel_spec, &args, "cos-i"))
+        return glint_opts_refuse("fresnel", "give exactly one of --theta-i-deg and --cos-i.");
+    if (check_index("--n1", o.n1) || check_index("--n2", o.n2)) return GLINT_EINVALID;
+    if ((st = incidence(&o, by_theta, &s)) != GLINT_OK) return st;
+    if (membuf_open(&m) != 0) {
+        fprintf(stderr, "glint: fresnel: out of memory.\n");
+        return GLINT_ENOMEM;
+    }
+    glint_curves_fresnel_eval(o.n1, o.n2, o.theta, o.c, s, &row);
+    bad = fputs(GLINT_CURVES_FRESNEL_HEADER, m.f) == EOF;
+    bad |= glint_curves_fresnel_print(m.f, &row) != 0;
+    if (membuf_close(&m) != 0 || bad) {
+        fprintf(stderr, "glint: fresnel: out of memory.\n");
         free(m.data);
+        return GLINT_ENOMEM;
     }
-    return fflush(stdout) == 0 ? 0 : 4;
+    fwrite(m.data, 1, m.len, stdout);
+    free(m.data);
+    if (fflush(stdout) == 0) return GLINT_OK;
+    fprintf(stderr, "glint: fresnel: writing the row to stdout failed.\n");
+    return GLINT_EIO;
 }
 
 /* ---- curves */
 
 struct curves_opts {
     const char *kind;
-    const char *s_n1, *s_n2, *s_step, *s_abs, *s_max, *s_steps, *out, *plot;
+    double n1, n2, step, sigma[3], dmax, steps;
+    const char *out, *plot;
+    struct glint_opts_result args; /* which options the command line gave */
 };
 
-static void curves_usage(FILE *out)
+/* --absorption R,G,B: three numbers (nan and inf read here, refused later as
+ * invalid values). */
+static glint_status parse_absorption(const char *cmd, const struct glint_opt *opt,
+                                     const char *value, void *values)
+{
+    return glint_opts_doubles(cmd, opt, value, 3, 0, ((struct curves_opts *)values)->sigma);
+}
+
+static const struct glint_opt curves_opts[] = {
+    {.name = "n1", .kind = GLINT_OPT_REAL, .offset = offsetof(struct curves_opts, n1),
+     .metavar = "A", .help = "fresnel, snell: refractive index of the incident side"},
+    {.name = "n2", .kind = GLINT_OPT_REAL, .offset = offsetof(struct curves_opts, n2),
+     .metavar = "B", .help = "fresnel, snell: refractive index of the transmitted side"},
+    {.name = "step-deg", .kind = GLINT_OPT_REAL, .offset = offsetof(struct curves_opts, step),
+     .metavar = "S", .help = "fresnel, snell: angle step in degrees, in (0, 90]"},
+    {.name = "absorption", .kind = GLINT_OPT_CUSTOM, .metavar = "R,G,B",
+     .parse = parse_absorption, .help = "beer: absorption per scene unit, each >= 0"},
+    {.name = "max-distance", .kind = GLINT_OPT_REAL, .offset = offsetof(struct curves_opts, dmax),
+     .metavar = "D", .help = "beer: largest distance, > 0"},
+    {.name = "steps", .kind = GLINT_OPT_REAL, .offset = offsetof(struct curves_opts, steps),
+     .metavar = "N", .help = "beer: number of distance intervals"},
+    {.name = "output", .short_name = 'o', .kind = GLINT_OPT_TEXT,
+     .offset = offsetof(struct curves_opts, out), .metavar = "FILE.csv",
+     .help = "write the CSV to FILE.csv (atomically) instead of stdout"},
+    {.name = "plot", .kind = GLINT_OPT_TEXT, .offset = offsetof(struct curves_opts, plot),
+     .metavar = "FILE.svg", .help = "also draw the curves with gnuplot as an SVG"},
+};
+
+static void curves_about(FILE *out)
 {
     fprintf(out,
-            "usage: glint curves fresnel --n1 A --n2 B [--step-deg S] [-o FILE.csv] [--plot FILE.svg]\n"
-            "       glint curves snell   --n1 A --n2 B [--step-deg S] [-o FILE.csv] [--plot FILE.svg]\n"
-            "       glint curves beer    --absorption R,G,B --max-distance D [--steps N]\n"
-            "                            [-o FILE.csv] [--plot FILE.svg]\n\n"
             "Sweeps one optical effect and prints CSV (to FILE.csv with -o, else stdout):\n"
             "  fresnel: theta_i from 0 to 90 degrees in steps of S (default %g), columns\n"
             "           %s"
@@ -208,86 +217,94 @@ static void curves_usage(FILE *out)
             "           transmittance exp(-c x) for the absorption c = (R, G, B) per unit.\n"
             "--plot draws the curves with gnuplot as an SVG (Fresnel: Rs, Rp, R, Schlick,\n"
             "Schlick2 against theta_i with the critical and Brewster angles marked).\n"
-            "Files are written atomically. Numbers use %%.17g.\n\n"
-            "exit codes: 0 success, 2 usage error, 3 invalid value, 4 I/O error\n",
+            "Files are written atomically. Numbers use %%.17g.\n",
             CURVES_DEFAULT_STEP_DEG, GLINT_CURVES_FRESNEL_HEADER, GLINT_CURVES_SNELL_HEADER,
             CURVES_DEFAULT_BEER_STEPS, GLINT_CURVES_BEER_HEADER);
 }
 
+static const struct glint_cmd_spec curves_spec = {
+    .name = "curves",
+    .synopsis =
+        "usage: glint curves fresnel --n1 A --n2 B [--step-deg S] [-o FILE.csv] [--plot FILE.svg]\n"
+        "       glint curves snell   --n1 A --n2 B [--step-deg S] [-o FILE.csv] [--plot FILE.svg]\n"
+        "       glint curves beer    --absorption R,G,B --max-distance D [--steps N]\n"
+        "                            [-o FILE.csv] [--plot FILE.svg]\n",
+    .about_fn = curves_about,
+    .epilogue = "exit codes: 0 success, 2 usage error, 3 invalid value, 4 I/O error\n",
+    GLINT_OPTS_TABLE(curves_opts),
+    .operands = "a curve: fresnel, snell or beer", .min_operands = 1, .max_operands = 1,
+};
+
+static int given(const struct curves_opts *o, const char *name)
+{
+    return glint_opts_given(&curves_spec, &o->args, name);
+}
+
 /* Builds the CSV with write_csv into memory and writes it to -o (atomically) or
  * stdout. */
-static int emit(const struct curves_opts *o, glint_status (*write_csv)(FILE *, const void *,
-                                                                       struct glint_error *),
-                const void *args)
+static glint_status emit(const struct curves_opts *o,
+                         glint_status (*write_csv)(FILE *, const void *, struct glint_error *),
+                         const void *args)
 {
     struct glint_error err;
     struct membuf m;
     glint_status st;
-    int rc = 0;
     if (membuf_open(&m) != 0) {
-        fprintf(stderr, "glint curves: out of memory.\n");
-        return 4;
+        fprintf(stderr, "glint: curves: out of memory.\n");
+        return GLINT_ENOMEM;
     }
     st = write_csv(m.f, args, &err);
-    if (membuf_close(&m) != 0 || st != GLINT_OK) {
-        fprintf(stderr, "glint curves: %s\n",
-                st != GLINT_OK ? err.message : "out of memory.");
-        free(m.data);
-        return st == GLINT_EINVALID ? 3 : 4;
+    if (membuf_close(&m) != 0 && st == GLINT_OK) {
+        /* the memory stream is the only thing that can fail to grow */
+        st = glint_error_set(&err, GLINT_ENOMEM, "out of memory.");
     }
-    if (o->out) {
-        if (glint_fileio_write_atomic(o->out, m.data, m.len, &err) != GLINT_OK) {
-            fprintf(stderr, "glint curves: %s\n", err.message);
-            rc = 4;
-        }
-    } else {
+    if (st == GLINT_OK && o->out) {
+        st = glint_fileio_write_atomic(o->out, m.data, m.len, &err);
+    } else if (st == GLINT_OK) {
         fwrite(m.data, 1, m.len, stdout);
-        rc = fflush(stdout) == 0 ? 0 : 4;
+        if (fflush(stdout) != 0)
+            st = glint_error_set(&err, GLINT_EIO, "writing the CSV to stdout failed.");
     }
+    if (st != GLINT_OK) fprintf(stderr, "glint: curves: %s\n", err.message);
     free(m.data);
-    return rc;
+    return st;
 }
 
-/* Fails early (exit 4) when -o cannot be written, before any work. */
-static int check_output(const struct curves_opts *o)
+/* Fails early when -o cannot be written, before any work. */
+static glint_status check_output(const struct curves_opts *o)
 {
     struct glint_error err;
-    if (o->out && glint_fileio_check_writable(o->out, &err) != GLINT_OK) {
-        fprintf(stderr, "glint curves: %s\n", err.message);
-        return 4;
-    }
-    return 0;
+    glint_status st = GLINT_OK;
+    if (o->out && (st = glint_fileio_check_writable(o->out, &err)) != GLINT_OK)
+        fprintf(stderr, "glint: curves: %s\n", err.message);
+    return st;
 }
 
-static int angle_sweep_args(const struct curves_opts *o, double *n1, double *n2, double *step,
-                            long *rows)
+static glint_status angle_sweep_args(const struct curves_opts *o, double *n1, double *n2,
+                                     double *step, long *rows)
 {
-    if (o->s_n1 == NULL || o->s_n2 == NULL) {
-        fprintf(stderr, "glint curves %s: %s is required (see glint curves --help).\n",
-                o->kind, o->s_n1 == NULL ? "--n1" : "--n2");
-        return 2;
-    }
-    if (o->s_abs || o->s_max || o->s_steps) {
-        fprintf(stderr, "glint curves %s: --absorption, --max-distance and --steps belong to "
-                        "'glint curves beer'.\n", o->kind);
-        return 2;
-    }
-    *step = CURVES_DEFAULT_STEP_DEG;
-    if (parse_number("--n1", o->s_n1, n1) || parse_number("--n2", o->s_n2, n2)) return 2;
-    if (o->s_step && parse_number("--step-deg", o->s_step, step)) return 2;
-    if (check_index("--n1", *n1) || check_index("--n2", *n2)) return 3;
+    if (!given(o, "n1") || !given(o, "n2"))
+        return glint_opts_refuse("curves", "%s: %s is required (see glint curves --help).",
+                                 o->kind, given(o, "n1") ? "--n2" : "--n1");
+    if (given(o, "absorption") || given(o, "max-distance") || given(o, "steps"))
+        return glint_opts_refuse("curves", "%s: --absorption, --max-distance and --steps "
+                                 "belong to 'glint curves beer'.", o->kind);
+    *n1 = o->n1;
+    *n2 = o->n2;
+    *step = o->step;
+    if (check_index("--n1", *n1) || check_index("--n2", *n2)) return GLINT_EINVALID;
     if (!(*step > 0.0 && *step <= 90.0)) {
-        fprintf(stderr, "glint curves %s: --step-deg must be in (0, 90], got %g.\n", o->kind,
+        fprintf(stderr, "glint: curves %s: --step-deg must be in (0, 90], got %g.\n", o->kind,
                 *step);
-        return 3;
+        return GLINT_EINVALID;
     }
     *rows = glint_curves_angle_rows(*step);
     if (*rows == 0) {
-        fprintf(stderr, "glint curves %s: --step-deg %g gives more than %ld rows.\n", o->kind,
+        fprintf(stderr, "glint: curves %s: --step-deg %g gives more than %ld rows.\n", o->kind,
                 *step, GLINT_CURVES_MAX_ROWS);
-        return 3;
+        return GLINT_EINVALID;
     }
-    return 0;
+    return GLINT_OK;
 }
 
 /* ---- plots (report/plot.h, gnuplot) */
@@ -299,21 +316,19 @@ static double *plot_arrays(long n, int nseries, double **cols)
     double *all = malloc((size_t)n * (size_t)(nseries + 1) * sizeof *all);
     int k;
     if (all == NULL) {
-        fprintf(stderr, "glint curves: out of memory for the plot.\n");
+        fprintf(stderr, "glint: curves: out of memory for the plot.\n");
         return NULL;
     }
     for (k = 0; k <= nseries; k++) cols[k] = all + (size_t)k * (size_t)n;
     return all;
 }
 
-static int draw(const char *path, const struct glint_plot *p)
+static glint_status draw(const char *path, const struct glint_plot *p)
 {
     struct glint_error err;
-    if (glint_plot_write_svg(path, p, &err) != GLINT_OK) {
-        fprintf(stderr, "glint curves: %s\n", err.message);
-        return 4;
-    }
-    return 0;
+    glint_status st = glint_plot_write_svg(path, p, &err);
+    if (st != GLINT_OK) fprintf(stderr, "glint: curves: %s\n", err.message);
+    return st;
 }
 
 static void add_marker(struct glint_plot *p, double x_deg, const char *name, char *text,
@@ -358,19 +373,19 @@ static glint_status snell_csv(FILE *f, const void *a, struct glint_error *err)
     return glint_curves_snell_csv(f, x->n1, x->n2, x->step, err);
 }
 
-static int curves_fresnel(const struct curves_opts *o)
+static glint_status curves_fresnel(const struct curves_opts *o)
 {
     struct angle_args a;
     double theta_c = 0.0, *col[6], *all;
     char title[160], mark[2][64];
     struct glint_plot p;
     long i, rows;
-    int rc = angle_sweep_args(o, &a.n1, &a.n2, &a.step, &rows);
-    if (rc || (rc = check_output(o)) != 0) return rc;
+    glint_status rc = angle_sweep_args(o, &a.n1, &a.n2, &a.step, &rows);
+    if (rc != GLINT_OK || (rc = check_output(o)) != GLINT_OK) return rc;
     rc = emit(o, fresnel_csv, &a);
-    if (rc != 0 || o->plot == NULL) return rc;
+    if (rc != GLINT_OK || o->plot == NULL) return rc;
 
-    if ((all = plot_arrays(rows, 5, col)) == NULL) return 4;
+    if ((all = plot_arrays(rows, 5, col)) == NULL) return GLINT_ENOMEM;
     for (i = 0; i < rows; i++) {
         struct glint_curves_fresnel_row r;
         double d = glint_curves_sweep_angle(i, rows, a.step);
@@ -399,19 +414,19 @@ static int curves_fresnel(const struct curves_opts *o)
     return rc;
 }
 
-static int curves_snell(const struct curves_opts *o)
+static glint_status curves_snell(const struct curves_opts *o)
 {
     struct angle_args a;
     double theta_c = 0.0, *col[3], *all;
     char title[160], mark[64];
     struct glint_plot p;
     long i, rows;
-    int rc = angle_sweep_args(o, &a.n1, &a.n2, &a.step, &rows);
-    if (rc || (rc = check_output(o)) != 0) return rc;
+    glint_status rc = angle_sweep_args(o, &a.n1, &a.n2, &a.step, &rows);
+    if (rc != GLINT_OK || (rc = check_output(o)) != GLINT_OK) return rc;
     rc = emit(o, snell_csv, &a);
-    if (rc != 0 || o->plot == NULL) return rc;
+    if (rc != GLINT_OK || o->plot == NULL) return rc;
 
-    if ((all = plot_arrays(rows, 2, col)) == NULL) return 4;
+    if ((all = plot_arrays(rows, 2, col)) == NULL) return GLINT_ENOMEM;
     for (i = 0; i < rows; i++) {
         struct glint_curves_snell_row r;
         glint_curves_snell_eval(a.n1, a.n2, glint_curves_sweep_angle(i, rows, a.step), &r);
@@ -442,76 +457,47 @@ static glint_status beer_csv(FILE *f, const void *a, struct glint_error *err)
     return glint_curves_beer_csv(f, x->sigma, x->dmax, x->steps, err);
 }
 
-static int curves_beer(const struct curves_opts *o)
+static glint_status curves_beer(const struct curves_opts *o)
 {
-    double sigma[3], dmax, steps_d = CURVES_DEFAULT_BEER_STEPS, *col[4], *all;
+    const double *sigma = o->sigma;
+    double dmax = o->dmax, steps_d = o->steps, *col[4], *all;
     struct beer_args a;
     struct glint_plot p;
     char title[200];
     long i, steps;
-    int rc;
-    if (o->s_abs == NULL || o->s_max == NULL) {
-        fprintf(stderr, "glint curves beer: %s is required (see glint curves --help).\n",
-                o->s_abs == NULL ? "--absorption" : "--max-distance");
-        return 2;
-    }
-    if (o->s_n1 || o->s_n2 || o->s_step) {
-        fprintf(stderr, "glint curves beer: --n1, --n2 and --step-deg belong to 'glint curves "
-                        "fresnel' and 'glint curves snell'.\n");
-        return 2;
-    }
-    {
-        /* R,G,B: exactly three comma-separated numbers */
-        char tmp[256];
-        char *q, *save = NULL;
-        int n = 0;
-        if (strlen(o->s_abs) >= sizeof tmp) {
-            fprintf(stderr, "glint curves beer: --absorption expects R,G,B.\n");
-            return 2;
-        }
-        strcpy(tmp, o->s_abs);
-        for (q = strtok_r(tmp, ",", &save); q; q = strtok_r(NULL, ",", &save)) {
-            if (n >= 3 || parse_number("--absorption", q, &sigma[n])) {
-                fprintf(stderr, "glint curves beer: --absorption expects three numbers R,G,B, "
-                                "got '%s'.\n", o->s_abs);
-                return 2;
-            }
-            n++;
-        }
-        if (n != 3) {
-            fprintf(stderr, "glint curves beer: --absorption expects three numbers R,G,B, got "
-                            "'%s'.\n", o->s_abs);
-            return 2;
-        }
-    }
-    if (parse_number("--max-distance", o->s_max, &dmax)) return 2;
-    if (o->s_steps && parse_number("--steps", o->s_steps, &steps_d)) return 2;
+    glint_status rc;
+    if (!given(o, "absorption") || !given(o, "max-distance"))
+        return glint_opts_refuse("curves", "beer: %s is required (see glint curves --help).",
+                                 given(o, "absorption") ? "--max-distance" : "--absorption");
+    if (given(o, "n1") || given(o, "n2") || given(o, "step-deg"))
+        return glint_opts_refuse("curves", "beer: --n1, --n2 and --step-deg belong to 'glint "
+                                 "curves fresnel' and 'glint curves snell'.");
     for (i = 0; i < 3; i++)
         if (!(sigma[i] >= 0.0) || !isfinite(sigma[i])) {
-            fprintf(stderr, "glint curves beer: --absorption components must be finite and "
+            fprintf(stderr, "glint: curves beer: --absorption components must be finite and "
                             ">= 0, got %g.\n", sigma[i]);
-            return 3;
+            return GLINT_EINVALID;
         }
     if (!(dmax > 0.0) || !isfinite(dmax)) {
-        fprintf(stderr, "glint curves beer: --max-distance must be finite and > 0, got %g.\n",
+        fprintf(stderr, "glint: curves beer: --max-distance must be finite and > 0, got %g.\n",
                 dmax);
-        return 3;
+        return GLINT_EINVALID;
     }
     if (!(steps_d >= 1.0 && steps_d <= (double)GLINT_CURVES_MAX_ROWS) ||
         steps_d != floor(steps_d)) {
-        fprintf(stderr, "glint curves beer: --steps must be a whole number from 1 to %ld, got "
+        fprintf(stderr, "glint: curves beer: --steps must be a whole number from 1 to %ld, got "
                         "%g.\n", GLINT_CURVES_MAX_ROWS, steps_d);
-        return 3;
+        return GLINT_EINVALID;
     }
     steps = (long)steps_d;
-    if ((rc = check_output(o)) != 0) return rc;
+    if ((rc = check_output(o)) != GLINT_OK) return rc;
     a.sigma = glint_vec3_make(sigma[0], sigma[1], sigma[2]);
     a.dmax = dmax;
     a.steps = steps;
     rc = emit(o, beer_csv, &a);
-    if (rc != 0 || o->plot == NULL) return rc;
+    if (rc != GLINT_OK || o->plot == NULL) return rc;
 
-    if ((all = plot_arrays(steps + 1, 3, col)) == NULL) return 4;
+    if ((all = plot_arrays(steps + 1, 3, col)) == NULL) return GLINT_ENOMEM;
     for (i = 0; i <= steps; i++) {
         struct glint_curves_beer_row r;
         glint_curves_beer_eval(a.sigma, glint_curves_beer_distance(i, steps, dmax), &r);
@@ -541,48 +527,15 @@ static int curves_beer(const struct curves_opts *o)
     return rc;
 }
 
-int glint_cmd_curves(int argc, char **argv)
+glint_status glint_cmd_curves(int argc, char **argv)
 {
-    struct curves_opts o;
-    int i;
-    memset(&o, 0, sizeof o);
-    if (argc < 2) {
-        curves_usage(stderr);
-        return 2;
-    }
-    if (glint_args_is_help(argv[1])) {
-        curves_usage(stdout);
-        return 0;
-    }
-    o.kind = argv[1];
-    if (strcmp(o.kind, "fresnel") != 0 && strcmp(o.kind, "snell") != 0 &&
-        strcmp(o.kind, "beer") != 0) {
-        fprintf(stderr, "glint curves: unknown curve '%s'; expected fresnel, snell or beer.\n",
-                o.kind);
-        return 2;
-    }
-    for (i = 2; i < argc; i++) {
-        const char **slot = NULL;
-        if (glint_args_is_help(argv[i])) {
-            curves_usage(stdout);
-            return 0;
-        }
-        if (strcmp(argv[i], "--n1") == 0) slot = &o.s_n1;
-        else if (strcmp(argv[i], "--n2") == 0) slot = &o.s_n2;
-        else if (strcmp(argv[i], "--step-deg") == 0) slot = &o.s_step;
-        else if (strcmp(argv[i], "--absorption") == 0) slot = &o.s_abs;
-        else if (strcmp(argv[i], "--max-distance") == 0) slot = &o.s_max;
-        else if (strcmp(argv[i], "--steps") == 0) slot = &o.s_steps;
-        else if (strcmp(argv[i], "-o") == 0 || strcmp(argv[i], "--output") == 0) slot = &o.out;
-        else if (strcmp(argv[i], "--plot") == 0) slot = &o.plot;
-        else {
-            fprintf(stderr, "glint curves %s: unknown argument '%s' (see glint curves --help).\n",
-                    o.kind, argv[i]);
-            return 2;
-        }
-        if ((*slot = glint_args_value(argc, argv, &i)) == NULL) return 2;
-    }
+    struct curves_opts o = {.step = CURVES_DEFAULT_STEP_DEG, .steps = CURVES_DEFAULT_BEER_STEPS};
+    glint_status st = glint_opts_parse(&curves_spec, argc, argv, &o, &o.args);
+    if (st != GLINT_OK || o.args.help) return st;
+    o.kind = o.args.operands[0];
     if (strcmp(o.kind, "fresnel") == 0) return curves_fresnel(&o);
     if (strcmp(o.kind, "snell") == 0) return curves_snell(&o);
-    return curves_beer(&o);
+    if (strcmp(o.kind, "beer") == 0) return curves_beer(&o);
+    return glint_opts_refuse("curves", "unknown curve '%s'; expected fresnel, snell or beer.",
+                             o.kind);
 }

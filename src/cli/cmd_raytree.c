@@ -1,11 +1,11 @@
 /* glint raytree SCENE --pixel X,Y [--format json|dot] [-o FILE]: one pixel's ray tree. */
 #define _POSIX_C_SOURCE 200809L
 #include <math.h>
+#include <stddef.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 
-#include "cli/args.h"
 #include "cli/commands.h"
 #include "cli/common.h"
 #include "render/raytree.h"
@@ -16,108 +16,115 @@
  * buffer at ~30 MB; deeper trees are marked truncated. */
 #define GLINT_RAYTREE_CAPACITY 65536
 
-static void help(FILE *out)
+struct raytree_opts {
+    struct glint_cli_overrides ov;
+    int px, py;
+    const char *format, *out_path;
+};
+
+/* X,Y: two whole numbers >= 0; whether they lie inside the image is checked
+ * when the image size is known (glint_raytree_trace). */
+static glint_status parse_pixel(const char *cmd, const struct glint_opt *opt, const char *value,
+                                void *values)
 {
-    fprintf(out, "usage: glint raytree SCENE --pixel X,Y [--format json|dot] [-o FILE]\n"
-                 "                    [--width W --height H] [--depth N] [--threshold T]\n\n"
-                 "Traces the centre of pixel (X, Y) (0,0 = top left) and prints its ray tree:\n"
-                 "nodes are hits (or the background), edges are primary, reflected, refracted,\n"
-                 "total-internal-reflection and shadow rays, with their weights.\n");
+    struct raytree_opts *o = values;
+    double xy[2];
+    if (glint_opts_doubles(cmd, opt, value, 2, 1, xy) != GLINT_OK) return GLINT_EUSAGE;
+    /* range first: (int) of a double beyond INT_MAX is undefined behaviour;
+     * any coordinate past 2^30 is outside every image glint renders */
+    if (!(xy[0] >= 0 && xy[1] >= 0 && xy[0] <= 0x1p30 && xy[1] <= 0x1p30) ||
+        xy[0] != floor(xy[0]) || xy[1] != floor(xy[1]))
+        return glint_opts_refuse(cmd, "--pixel expects two non-negative integers X,Y, got '%s'.",
+                                 value);
+    o->px = (int)xy[0];
+    o->py = (int)xy[1];
+    return GLINT_OK;
 }
 
-int glint_cmd_raytree(int argc, char **argv)
+static const struct glint_opt raytree_opts[] = {
+    {.name = "pixel", .kind = GLINT_OPT_CUSTOM, .metavar = "X,Y", .parse = parse_pixel,
+     .required = 1, .help = "the pixel to trace, 0,0 = top left"},
+    {.name = "format", .kind = GLINT_OPT_CHOICE, .offset = offsetof(struct raytree_opts, format),
+     .choices = "json|dot", .help = "JSON (default) or Graphviz DOT"},
+    {.name = "output", .short_name = 'o', .kind = GLINT_OPT_TEXT,
+     .offset = offsetof(struct raytree_opts, out_path), .metavar = "FILE",
+     .help = "write to FILE (atomically) instead of stdout"},
+    GLINT_CLI_SIZE_DEPTH_OPTS(struct raytree_opts, ov),
+    GLINT_CLI_QUALITY_OPTS(struct raytree_opts, ov),
+};
+
+static const struct glint_cmd_spec raytree_spec = {
+    .name = "raytree",
+    .synopsis = "usage: glint raytree SCENE --pixel X,Y [--format json|dot] [-o FILE]\n"
+                "                    [--width W --height H] [--depth N] [--threshold T]\n",
+    .about = "Traces the centre of pixel (X, Y) (0,0 = top left) and prints its ray tree:\n"
+             "nodes are hits (or the background), edges are primary, reflected, refracted,\n"
+             "total-internal-reflection and shadow rays, with their weights.\n",
+    GLINT_OPTS_TABLE(raytree_opts),
+    .operands = "a SCENE file", .min_operands = 1, .max_operands = 1,
+};
+
+/* Prints the tree as JSON or DOT to stdout, or writes it to out_path atomically. */
+static glint_status write_tree(const struct raytree_opts *o, const struct glint_scene *scene,
+                               const struct glint_raytree *tree)
 {
-    struct glint_cli_overrides ov;
+    struct glint_error err;
+    glint_status st = GLINT_OK;
+    char *buf = NULL;
+    size_t len = 0;
+    FILE *mem = o->out_path ? open_memstream(&buf, &len) : stdout;
+    if (mem == NULL) {
+        fprintf(stderr, "glint: raytree: out of memory for the ray tree's text.\n");
+        return GLINT_ENOMEM;
+    }
+    if (!strcmp(o->format, "dot"))
+        glint_raytree_write_dot(mem, scene, tree, o->px, o->py);
+    else
+        glint_raytree_write_json(mem, scene, tree, o->px, o->py);
+    if (o->out_path) {
+        if (ferror(mem) | fclose(mem)) {
+            fprintf(stderr, "glint: raytree: out of memory for the ray tree's text.\n");
+            st = GLINT_ENOMEM;
+        } else if ((st = glint_fileio_write_atomic(o->out_path, buf, len, &err)) != GLINT_OK) {
+            glint_cli_fail(st, &err);
+        }
+        free(buf);
+    }
+    return st;
+}
+
+glint_status glint_cmd_raytree(int argc, char **argv)
+{
+    struct raytree_opts o = {.format = "json"};
+    struct glint_opts_result args;
     struct glint_render_settings s;
     struct glint_scene *scene = NULL;
     struct glint_raytree tree;
     struct glint_error err;
-    const char *path = NULL, *format = "json", *out_path = NULL;
-    int px = -1, py = -1, have_pixel = 0, i, rc;
-    glint_cli_overrides_init(&ov);
-    for (i = 1; i < argc; i++) {
-        int r;
-        const char *v;
-        if (glint_args_is_help(argv[i])) {
-            help(stdout);
-            return 0;
-        }
-        r = glint_cli_parse_override(argc, argv, &i, &ov);
-        if (r < 0) return 2;
-        if (r > 0) continue;
-        if (!strcmp(argv[i], "--pixel")) {
-            double xy[2];
-            if (!(v = glint_args_value(argc, argv, &i))) return 2;
-            if (glint_args_doubles("--pixel", v, 2, xy)) return 2;
-            /* range first: (int) of a double beyond INT_MAX is undefined behaviour;
-             * any coordinate past 2^30 is outside every image glint renders */
-            if (!(xy[0] >= 0 && xy[1] >= 0 && xy[0] <= 0x1p30 && xy[1] <= 0x1p30) ||
-                xy[0] != floor(xy[0]) || xy[1] != floor(xy[1])) {
-                fprintf(stderr, "glint: --pixel expects two non-negative integers X,Y, got '%s'.\n", v);
-                return 2;
-            }
-            px = (int)xy[0];
-            py = (int)xy[1];
-            have_pixel = 1;
-        } else if (!strcmp(argv[i], "--format")) {
-            if (!(v = glint_args_value(argc, argv, &i))) return 2;
-            if (strcmp(v, "json") && strcmp(v, "dot")) {
-                fprintf(stderr, "glint: --format must be json or dot, got '%s'.\n", v);
-                return 2;
-            }
-            format = v;
-        } else if (!strcmp(argv[i], "-o")) {
-            if (!(out_path = glint_args_value(argc, argv, &i))) return 2;
-        } else if (argv[i][0] == '-' || path) {
-            fprintf(stderr, "glint: raytree: unexpected argument '%s'.\n", argv[i]);
-            help(stderr);
-            return 2;
-        } else {
-            path = argv[i];
-        }
-    }
-    if (!path || !have_pixel) {
-        fprintf(stderr, "glint: raytree needs a SCENE and --pixel X,Y.\n");
-        help(stderr);
-        return 2;
-    }
+    glint_status st;
+
+    glint_cli_overrides_init(&o.ov);
+    st = glint_opts_parse(&raytree_spec, argc, argv, &o, &args);
+    if (st != GLINT_OK || args.help) return st;
     glint_error_clear(&err);
-    if (out_path && glint_fileio_check_writable(out_path, &err) != GLINT_OK) {
-        fprintf(stderr, "glint: %s\n", err.message);
-        return 4;
-    }
-    rc = glint_cli_load_scene(path, &scene);
-    if (rc) return rc;
-    glint_cli_apply_overrides(scene, &ov, &s);
+    if (o.out_path && (st = glint_fileio_check_writable(o.out_path, &err)) != GLINT_OK)
+        return glint_cli_fail(st, &err);
+    if ((st = glint_cli_load_scene(args.operands[0], &scene)) != GLINT_OK) return st;
+    glint_cli_apply_overrides(scene, &o.ov, &s);
     tree.capacity = GLINT_RAYTREE_CAPACITY;
     tree.count = 0;
     tree.nodes = malloc((size_t)tree.capacity * sizeof *tree.nodes);
     if (!tree.nodes) {
         glint_scene_destroy(scene);
-        fprintf(stderr, "glint: not enough memory for the ray tree.\n");
-        return 3;
+        fprintf(stderr, "glint: raytree: out of memory for the ray tree.\n");
+        return GLINT_ENOMEM;
     }
-    rc = (int)glint_raytree_trace(scene, &s, px, py, &tree, &err);
-    if (rc) {
-        fprintf(stderr, "glint: %s\n", err.message);
-    } else {
-        char *buf = NULL;
-        size_t len = 0;
-        FILE *mem = out_path ? open_memstream(&buf, &len) : stdout;
-        if (!strcmp(format, "dot"))
-            glint_raytree_write_dot(mem, scene, &tree, px, py);
-        else
-            glint_raytree_write_json(mem, scene, &tree, px, py);
-        if (out_path) {
-            fclose(mem);
-            if (glint_fileio_write_atomic(out_path, buf, len, &err) != GLINT_OK) {
-                fprintf(stderr, "glint: %s\n", err.message);
-                rc = 4;
-            }
-            free(buf);
-        }
-    }
+    st = glint_raytree_trace(scene, &s, o.px, o.py, &tree, &err);
+    if (st != GLINT_OK)
+        glint_cli_fail(st, &err);
+    else
+        st = write_tree(&o, scene, &tree);
     free(tree.nodes);
     glint_scene_destroy(scene);
-    return rc;
+    return st;
 }

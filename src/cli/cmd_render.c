@@ -1,10 +1,10 @@
 /* glint render SCENE [-o OUT.exr] [-o OUT.png] ...: the main renderer command. */
 #define _POSIX_C_SOURCE 200809L
+#include <stddef.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 
-#include "cli/args.h"
 #include "cli/commands.h"
 #include "cli/common.h"
 #include "image/image_io.h"
@@ -13,27 +13,56 @@
 #include "scene/effects.h"
 #include "util/fileio.h"
 
+/* Outputs one render writes: one EXR and one PNG is the usual case; eight
+ * leave room for copies in several places without an unbounded list. */
 #define GLINT_RENDER_MAX_OUTPUTS 8
 
-static void help(FILE *out)
+struct render_opts {
+    struct glint_cli_overrides ov;
+    const char *outputs[GLINT_RENDER_MAX_OUTPUTS];
+    int n_out, threads, stats, quiet, all_effects;
+};
+
+/* -o may be given once per output file. */
+static glint_status add_output(const char *cmd, const struct glint_opt *opt, const char *value,
+                               void *values)
 {
-    fprintf(out,
-            "usage: glint render SCENE [-o OUT.exr] [-o OUT.png] [--width W --height H]\n"
-            "                    [--depth N] [--threshold T] [--spp N] [--threads N]\n"
-            "                    [--stats] [--quiet] [--all-effects]\n\n"
-            "Renders SCENE (YAML). Outputs by extension: .exr is scene-linear float with the\n"
-            "scene, settings and ray statistics as metadata; .png is display-referred sRGB\n"
-            "through OpenColorIO ($OCIO or the config in ocio/). Without -o, writes\n"
-            "SCENE-NAME.png in the current directory. Outputs are written to a temporary\n"
-            "file and renamed, so a failed run never damages an existing file.\n\n"
-            "  --depth N       recursion depth (scene render.max_depth)\n"
-            "  --threshold T   adaptive termination: skip branches weighing less than T\n"
-            "  --spp N         samples per pixel (stratified, fixed seed)\n"
-            "  --threads N     worker threads (default: all CPUs); the image is identical\n"
-            "  --stats         print ray statistics (like POV-Ray's render statistics)\n"
-            "  --all-effects   trace with every effect enabled (for checking the analysis)\n"
-            "  --quiet         no progress bar\n");
+    struct render_opts *o = values;
+    (void)opt;
+    if (o->n_out == GLINT_RENDER_MAX_OUTPUTS)
+        return glint_opts_refuse(cmd, "at most %d outputs (-o).", GLINT_RENDER_MAX_OUTPUTS);
+    o->outputs[o->n_out++] = value;
+    return GLINT_OK;
 }
+
+static const struct glint_opt render_opts[] = {
+    {.name = "output", .short_name = 'o', .kind = GLINT_OPT_CUSTOM, .metavar = "OUT",
+     .parse = add_output, .help = "write OUT.exr or OUT.png (repeatable; default SCENE-NAME.png)"},
+    GLINT_CLI_SIZE_DEPTH_OPTS(struct render_opts, ov),
+    GLINT_CLI_QUALITY_OPTS(struct render_opts, ov),
+    GLINT_CLI_THREADS_OPT(struct render_opts, threads),
+    {.name = "stats", .kind = GLINT_OPT_FLAG, .offset = offsetof(struct render_opts, stats),
+     .help = "print ray statistics (like POV-Ray's render statistics)"},
+    {.name = "all-effects", .kind = GLINT_OPT_FLAG,
+     .offset = offsetof(struct render_opts, all_effects),
+     .help = "trace with every effect enabled (for checking the analysis)"},
+    {.name = "quiet", .kind = GLINT_OPT_FLAG, .offset = offsetof(struct render_opts, quiet),
+     .help = "no progress bar"},
+};
+
+static const struct glint_cmd_spec render_spec = {
+    .name = "render",
+    .synopsis = "usage: glint render SCENE [-o OUT.exr] [-o OUT.png] [--width W --height H]\n"
+                "                    [--depth N] [--threshold T] [--spp N] [--threads N]\n"
+                "                    [--stats] [--quiet] [--all-effects]\n",
+    .about = "Renders SCENE (YAML). Outputs by extension: .exr is scene-linear float with the\n"
+             "scene, settings and ray statistics as metadata; .png is display-referred sRGB\n"
+             "through OpenColorIO ($OCIO or the config in ocio/). Without -o, writes\n"
+             "SCENE-NAME.png in the current directory. Outputs are written to a temporary\n"
+             "file and renamed, so a failed run never damages an existing file.\n",
+    GLINT_OPTS_TABLE(render_opts),
+    .operands = "a SCENE file", .min_operands = 1, .max_operands = 1,
+};
 
 static void effects_string(unsigned e, char *buf, size_t size)
 {
@@ -80,156 +109,141 @@ static void print_stats(FILE *out, const struct glint_stats *st, const struct gl
             s->max_depth, st->seconds, st->seconds > 0 ? (double)total / st->seconds * 1e-6 : 0.0);
 }
 
-int glint_cmd_render(int argc, char **argv)
+/* Without -o: SCENE-NAME.png in the current directory. */
+static void default_output(const char *path, char *buf, size_t size)
 {
-    struct glint_cli_overrides ov;
+    const char *base = strrchr(path, '/');
+    const char *dot;
+    base = base ? base + 1 : path;
+    dot = strrchr(base, '.');
+    snprintf(buf, size, "%.*s.png", (int)(dot ? (size_t)(dot - base) : strlen(base)), base);
+}
+
+/* Every output is checked before any time is spent on the render. */
+static glint_status check_outputs(const struct render_opts *o)
+{
+    struct glint_error err;
+    glint_status st;
+    int i;
+    glint_error_clear(&err);
+    for (i = 0; i < o->n_out; i++) {
+        char ext[16];
+        glint_fileio_extension(o->outputs[i], ext, sizeof ext);
+        if (strcmp(ext, "exr") && strcmp(ext, "png"))
+            return glint_opts_refuse("render", "%s: unknown output format; use .exr or .png.",
+                                     o->outputs[i]);
+        st = glint_fileio_check_writable(o->outputs[i], &err);
+        if (st != GLINT_OK) return glint_cli_fail(st, &err);
+    }
+    return GLINT_OK;
+}
+
+/* The EXR metadata: scene, settings, statistics, effects, version. */
+struct render_attrs {
+    char settings[512], stats[1024], effects[256];
+    struct glint_image_attr list[5];
+};
+
+static void make_attrs(const char *path, const struct glint_render_settings *s,
+                       const struct glint_stats *stats, struct render_attrs *a)
+{
+    effects_string(stats->effects, a->effects, sizeof a->effects);
+    snprintf(a->settings, sizeof a->settings,
+             "width=%d height=%d max_depth=%d threshold=%.17g spp=%d shadows=%s offset=%s "
+             "offset_eps=%.17g",
+             s->width, s->height, s->max_depth, s->threshold, s->spp,
+             s->shadows == GLINT_SHADOW_OPAQUE ? "opaque" : "filtered",
+             s->offset == GLINT_OFFSET_FIXED ? "fixed" : "scaled", s->offset_eps);
+    snprintf(a->stats, sizeof a->stats,
+             "primary=%llu shadow=%llu reflected=%llu refracted=%llu tir=%llu saved=%llu "
+             "nonfinite=%llu max_depth_reached=%d seconds=%.6f",
+             (unsigned long long)stats->primary, (unsigned long long)stats->shadow,
+             (unsigned long long)stats->reflected, (unsigned long long)stats->refracted,
+             (unsigned long long)stats->tir, (unsigned long long)stats->saved,
+             (unsigned long long)stats->nonfinite, stats->max_depth_reached, stats->seconds);
+    a->list[0].name = "glint:scene";
+    a->list[0].value = path;
+    a->list[1].name = "glint:settings";
+    a->list[1].value = a->settings;
+    a->list[2].name = "glint:stats";
+    a->list[2].value = a->stats;
+    a->list[3].name = "glint:effects";
+    a->list[3].value = a->effects;
+    a->list[4].name = "glint:version";
+    a->list[4].value = GLINT_VERSION;
+}
+
+/* Every output is written to a temporary file beside it first, and renamed into
+ * place only when all of them were written: a failure at the second -o must not
+ * leave the first one replaced by this (failed) run. */
+static glint_status write_outputs(const struct render_opts *o, const struct glint_image *img,
+                                  const struct render_attrs *a)
+{
+    char staged[GLINT_RENDER_MAX_OUTPUTS][GLINT_PATH_MAX + 64];
+    struct glint_error err;
+    glint_status st = GLINT_OK;
+    int i, n_staged = 0;
+    glint_error_clear(&err);
+    for (i = 0; i < o->n_out && st == GLINT_OK; i++) {
+        st = glint_fileio_temp_path(o->outputs[i], staged[i], sizeof staged[i], &err);
+        if (st == GLINT_OK) st = glint_image_write(staged[i], img, a->list, 5, &err);
+        if (st != GLINT_OK)
+            fprintf(stderr, "glint: cannot write %s: %s\n", o->outputs[i], err.message);
+        else
+            n_staged++;
+    }
+    for (i = 0; i < n_staged; i++) {
+        glint_status commit;
+        if (st != GLINT_OK) {
+            remove(staged[i]);
+        } else if ((commit = glint_fileio_commit(staged[i], o->outputs[i], &err)) != GLINT_OK) {
+            st = glint_cli_fail(commit, &err);
+        }
+    }
+    return st;
+}
+
+glint_status glint_cmd_render(int argc, char **argv)
+{
+    struct render_opts o = {.n_out = 0};
+    struct glint_opts_result args;
     struct glint_render_options opt;
     struct glint_scene *scene = NULL;
     struct glint_image img = {0};
     struct glint_stats stats;
     struct glint_error err;
-    const char *path = NULL, *outputs[GLINT_RENDER_MAX_OUTPUTS];
+    struct render_attrs attrs;
     char default_out[GLINT_PATH_MAX];
-    int n_out = 0, threads = 0, want_stats = 0, quiet = 0, all_effects = 0, i, rc = 0;
     glint_status st;
 
-    glint_cli_overrides_init(&ov);
-    for (i = 1; i < argc; i++) {
-        int r;
-        const char *v;
-        if (glint_args_is_help(argv[i])) {
-            help(stdout);
-            return 0;
-        }
-        r = glint_cli_parse_override(argc, argv, &i, &ov);
-        if (r < 0) return 2;
-        if (r > 0) continue;
-        if (!strcmp(argv[i], "-o")) {
-            if (!(v = glint_args_value(argc, argv, &i))) return 2;
-            if (n_out == GLINT_RENDER_MAX_OUTPUTS) {
-                fprintf(stderr, "glint: at most %d outputs (-o).\n", GLINT_RENDER_MAX_OUTPUTS);
-                return 2;
-            }
-            outputs[n_out++] = v;
-        } else if (!strcmp(argv[i], "--threads")) {
-            if (!(v = glint_args_value(argc, argv, &i))) return 2;
-            if (glint_args_int("--threads", v, 1, 256, &threads)) return 2;
-        } else if (!strcmp(argv[i], "--stats")) {
-            want_stats = 1;
-        } else if (!strcmp(argv[i], "--quiet")) {
-            quiet = 1;
-        } else if (!strcmp(argv[i], "--all-effects")) {
-            all_effects = 1;
-        } else if (argv[i][0] == '-' || path) {
-            fprintf(stderr, "glint: render: unexpected argument '%s'.\n", argv[i]);
-            help(stderr);
-            return 2;
-        } else {
-            path = argv[i];
-        }
+    glint_cli_overrides_init(&o.ov);
+    st = glint_opts_parse(&render_spec, argc, argv, &o, &args);
+    if (st != GLINT_OK || args.help) return st;
+    if (o.n_out == 0) {
+        default_output(args.operands[0], default_out, sizeof default_out);
+        o.outputs[o.n_out++] = default_out;
     }
-    if (!path) {
-        fprintf(stderr, "glint: render needs a SCENE file.\n");
-        help(stderr);
-        return 2;
-    }
-    if (n_out == 0) {
-        const char *base = strrchr(path, '/');
-        const char *dot;
-        base = base ? base + 1 : path;
-        dot = strrchr(base, '.');
-        snprintf(default_out, sizeof default_out, "%.*s.png",
-                 (int)(dot ? (size_t)(dot - base) : strlen(base)), base);
-        outputs[n_out++] = default_out;
-    }
+    if ((st = check_outputs(&o)) != GLINT_OK) return st;
 
-    /* check every output before spending time on the render */
-    glint_error_clear(&err);
-    for (i = 0; i < n_out; i++) {
-        char ext[16];
-        glint_fileio_extension(outputs[i], ext, sizeof ext);
-        if (strcmp(ext, "exr") && strcmp(ext, "png")) {
-            fprintf(stderr, "glint: %s: unknown output format; use .exr or .png.\n", outputs[i]);
-            return 2;
-        }
-        if (glint_fileio_check_writable(outputs[i], &err) != GLINT_OK) {
-            fprintf(stderr, "glint: %s\n", err.message);
-            return 4;
-        }
-    }
-
-    rc = glint_cli_load_scene(path, &scene);
-    if (rc) return rc;
+    if ((st = glint_cli_load_scene(args.operands[0], &scene)) != GLINT_OK) return st;
     /* OpenImageIO's start-up (~0.4 s of dynamic loading) overlaps with the trace */
     glint_image_preload();
     glint_render_options_init(&opt, scene);
-    glint_cli_apply_overrides(scene, &ov, &opt.settings);
-    opt.threads = threads;
-    opt.progress = !quiet;
-    opt.force_all_effects = all_effects;
+    glint_cli_apply_overrides(scene, &o.ov, &opt.settings);
+    opt.threads = o.threads;
+    opt.progress = !o.quiet;
+    opt.force_all_effects = o.all_effects;
+    glint_error_clear(&err);
     st = glint_render(scene, &opt, &img, &stats, &err);
     if (st != GLINT_OK) {
-        fprintf(stderr, "glint: %s: %s\n", path, err.message);
+        fprintf(stderr, "glint: %s: %s\n", args.operands[0], err.message);
         glint_scene_destroy(scene);
-        return (int)st;
+        return st;
     }
-
-    {
-        char settings[512], stats_txt[1024], eff[256], size_txt[64];
-        struct glint_image_attr attrs[5];
-        const struct glint_render_settings *s = &opt.settings;
-        effects_string(stats.effects, eff, sizeof eff);
-        snprintf(size_txt, sizeof size_txt, "%dx%d", s->width, s->height);
-        snprintf(settings, sizeof settings,
-                 "width=%d height=%d max_depth=%d threshold=%.17g spp=%d shadows=%s offset=%s "
-                 "offset_eps=%.17g",
-                 s->width, s->height, s->max_depth, s->threshold, s->spp,
-                 s->shadows == GLINT_SHADOW_OPAQUE ? "opaque" : "filtered",
-                 s->offset == GLINT_OFFSET_FIXED ? "fixed" : "scaled", s->offset_eps);
-        snprintf(stats_txt, sizeof stats_txt,
-                 "primary=%llu shadow=%llu reflected=%llu refracted=%llu tir=%llu saved=%llu "
-                 "nonfinite=%llu max_depth_reached=%d seconds=%.6f",
-                 (unsigned long long)stats.primary, (unsigned long long)stats.shadow,
-                 (unsigned long long)stats.reflected, (unsigned long long)stats.refracted,
-                 (unsigned long long)stats.tir, (unsigned long long)stats.saved,
-                 (unsigned long long)stats.nonfinite, stats.max_depth_reached, stats.seconds);
-        attrs[0].name = "glint:scene";
-        attrs[0].value = path;
-        attrs[1].name = "glint:settings";
-        attrs[1].value = settings;
-        attrs[2].name = "glint:stats";
-        attrs[2].value = stats_txt;
-        attrs[3].name = "glint:effects";
-        attrs[3].value = eff;
-        attrs[4].name = "glint:version";
-        attrs[4].value = GLINT_VERSION;
-        (void)size_txt;
-        /* every output is written to a temporary file beside it first, and renamed
-         * into place only when all of them were written: a failure at the second -o
-         * must not leave the first one replaced by this (failed) run */
-        char staged[GLINT_RENDER_MAX_OUTPUTS][GLINT_PATH_MAX + 64];
-        int n_staged = 0;
-        for (i = 0; i < n_out && rc == 0; i++) {
-            st = glint_fileio_temp_path(outputs[i], staged[i], sizeof staged[i], &err);
-            if (st == GLINT_OK) st = glint_image_write(staged[i], &img, attrs, 5, &err);
-            if (st != GLINT_OK) {
-                fprintf(stderr, "glint: cannot write %s: %s\n", outputs[i], err.message);
-                rc = (int)st;
-            } else {
-                n_staged++;
-            }
-        }
-        for (i = 0; i < n_staged; i++) {
-            if (rc != 0) {
-                remove(staged[i]);
-            } else if (glint_fileio_commit(staged[i], outputs[i], &err) != GLINT_OK) {
-                fprintf(stderr, "glint: %s\n", err.message);
-                rc = 4;
-            }
-        }
-    }
-    if (want_stats) print_stats(stdout, &stats, &opt.settings);
+    make_attrs(args.operands[0], &opt.settings, &stats, &attrs);
+    st = write_outputs(&o, &img, &attrs);
+    if (o.stats) print_stats(stdout, &stats, &opt.settings);
     glint_image_destroy(&img);
     glint_scene_destroy(scene);
-    return rc;
+    return st;
 }

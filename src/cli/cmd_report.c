@@ -2,48 +2,74 @@
  * (src/report/report.h). Progress goes to stderr only when it is a terminal. */
 #define _POSIX_C_SOURCE 200809L
 #include <limits.h>
+#include <stddef.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 #include <unistd.h>
 
-#include "cli/args.h"
+#include "cli/common.h"
 #include "cli/commands.h"
 #include "report/report.h"
 #include "scene/scene.h"
 
-static void usage(FILE *out)
-{
-    fprintf(out,
-            "usage: glint report [--scenes DIR] --out DIR [--use-refs] [--width W --height H]\n"
-            "                    [--threads N] [--validation-dir DIR | --no-validation]\n"
-            "                    [--refs DIR] [--thresholds FILE] [--cost]\n"
-            "\n"
-            "For every scene DIR/*.yaml (sorted; default scenes/): renders it with glint,\n"
-            "renders the exported .pov with POV-Ray 3.7, compares the two on linear values\n"
-            "against the scene's thresholds and draws a heat map of the differences; then\n"
-            "runs the validation suites and draws the Fresnel, Snell and Beer curves.\n"
-            "Writes OUT/index.html (offline, relative links), OUT/summary.json and\n"
-            "OUT/summary.csv, with the images under OUT/scenes/NAME/.\n"
-            "\n"
-            "  --scenes DIR          scene directory (default: scenes)\n"
-            "  --out DIR             output directory (created if missing)\n"
-            "  --use-refs            use the committed POV-Ray render of povray_refs/ when its\n"
-            "                        .pov equals what the exporter writes now (else render)\n"
-            "  --refs DIR            committed references (default: povray_refs beside the\n"
-            "                        scene directory, else the source tree's)\n"
-            "  --thresholds FILE     pass criteria (default: REFS/thresholds.txt)\n"
-            "  --width W --height H  render every scene at this size\n"
-            "  --threads N           glint and POV-Ray threads (default: all CPUs)\n"
-            "  --validation-dir DIR  where the validation_* suites are (default: the\n"
-            "                        directory of this glint executable)\n"
-            "  --no-validation       do not run the validation suites\n"
-            "  --cost                also run `glint cost` on every scene\n"
-            "\n"
-            "exit codes: 0 everything passed, 1 a scene failed its thresholds or a suite\n"
-            "failed (the report is still written), 2 usage error, 3 invalid scene,\n"
-            "4 I/O error (including POV-Ray missing)\n");
-}
+struct report_opts {
+    struct glint_report_options run;
+    int no_validation;
+};
+
+static const struct glint_opt report_opts[] = {
+    {.name = "scenes", .kind = GLINT_OPT_TEXT,
+     .offset = offsetof(struct report_opts, run.scenes_dir), .metavar = "DIR",
+     .help = "scene directory (default: scenes)"},
+    {.name = "out", .kind = GLINT_OPT_TEXT, .offset = offsetof(struct report_opts, run.out_dir),
+     .metavar = "DIR", .required = 1, .help = "output directory (created if missing)"},
+    {.name = "use-refs", .kind = GLINT_OPT_FLAG,
+     .offset = offsetof(struct report_opts, run.use_refs),
+     .help = "use the committed POV-Ray render of povray_refs/ when its .pov equals what "
+             "the exporter writes now (else render)"},
+    {.name = "refs", .kind = GLINT_OPT_TEXT, .offset = offsetof(struct report_opts, run.refs_dir),
+     .metavar = "DIR",
+     .help = "committed references (default: povray_refs beside the scene directory, else "
+             "the source tree's)"},
+    {.name = "thresholds", .kind = GLINT_OPT_TEXT,
+     .offset = offsetof(struct report_opts, run.thresholds), .metavar = "FILE",
+     .help = "pass criteria (default: REFS/thresholds.txt)"},
+    {.name = "width", .kind = GLINT_OPT_INT, .offset = offsetof(struct report_opts, run.width),
+     .metavar = "W", .min = 1, .max = GLINT_IMAGE_MAX_SIDE,
+     .help = "render every scene at this width (with --height)"},
+    {.name = "height", .kind = GLINT_OPT_INT, .offset = offsetof(struct report_opts, run.height),
+     .metavar = "H", .min = 1, .max = GLINT_IMAGE_MAX_SIDE,
+     .help = "render every scene at this height (with --width)"},
+    GLINT_CLI_THREADS_OPT(struct report_opts, run.threads),
+    {.name = "validation-dir", .kind = GLINT_OPT_TEXT,
+     .offset = offsetof(struct report_opts, run.validation_dir), .metavar = "DIR",
+     .help = "where the validation_* suites are (default: the directory of this glint "
+             "executable)"},
+    {.name = "no-validation", .kind = GLINT_OPT_FLAG,
+     .offset = offsetof(struct report_opts, no_validation),
+     .help = "do not run the validation suites"},
+    {.name = "cost", .kind = GLINT_OPT_FLAG, .offset = offsetof(struct report_opts, run.cost),
+     .help = "also run `glint cost` on every scene"},
+};
+
+static const struct glint_cmd_spec report_spec = {
+    .name = "report",
+    .synopsis = "usage: glint report [--scenes DIR] --out DIR [--use-refs] [--width W --height H]\n"
+                "                    [--threads N] [--validation-dir DIR | --no-validation]\n"
+                "                    [--refs DIR] [--thresholds FILE] [--cost]\n",
+    .about = "For every scene DIR/*.yaml (sorted; default scenes/): renders it with glint,\n"
+             "renders the exported .pov with POV-Ray 3.7, compares the two on linear values\n"
+             "against the scene's thresholds and draws a heat map of the differences; then\n"
+             "runs the validation suites and draws the Fresnel, Snell and Beer curves.\n"
+             "Writes OUT/index.html (offline, relative links), OUT/summary.json and\n"
+             "OUT/summary.csv, with the images under OUT/scenes/NAME/.\n",
+    .epilogue = "exit codes: 0 everything passed, 1 a scene failed its thresholds or a suite\n"
+                "failed (the report is still written), 2 usage error, 3 invalid scene,\n"
+                "4 I/O error (including POV-Ray missing)\n",
+    GLINT_OPTS_TABLE(report_opts),
+    .operands = "no operands", .min_operands = 0, .max_operands = 0,
+};
 
 /* The directory of the running executable (from /proc/self/exe) into dir. */
 static int exe_path(char *path, size_t size)
@@ -54,73 +80,24 @@ static int exe_path(char *path, size_t size)
     return 0;
 }
 
-int glint_cmd_report(int argc, char **argv)
+glint_status glint_cmd_report(int argc, char **argv)
 {
-    struct glint_report_options opt;
+    struct report_opts o = {.no_validation = 0};
+    struct glint_opts_result args;
     struct glint_report_outcome outcome;
     struct glint_error err;
     char exe[GLINT_PATH_MAX], exe_dir[GLINT_PATH_MAX];
-    int i, no_validation = 0, have_exe;
+    int have_exe;
     glint_status st;
 
-    glint_report_options_init(&opt);
-    for (i = 1; i < argc; i++) {
-        const char *a = argv[i], *v;
-        if (glint_args_is_help(a)) {
-            usage(stdout);
-            return 0;
-        } else if (!strcmp(a, "--scenes")) {
-            if (!(v = glint_args_value(argc, argv, &i))) return 2;
-            opt.scenes_dir = v;
-        } else if (!strcmp(a, "--out")) {
-            if (!(v = glint_args_value(argc, argv, &i))) return 2;
-            opt.out_dir = v;
-        } else if (!strcmp(a, "--refs")) {
-            if (!(v = glint_args_value(argc, argv, &i))) return 2;
-            opt.refs_dir = v;
-        } else if (!strcmp(a, "--thresholds")) {
-            if (!(v = glint_args_value(argc, argv, &i))) return 2;
-            opt.thresholds = v;
-        } else if (!strcmp(a, "--use-refs")) {
-            opt.use_refs = 1;
-        } else if (!strcmp(a, "--width")) {
-            if (!(v = glint_args_value(argc, argv, &i)) ||
-                glint_args_int(a, v, 1, 100000, &opt.width))
-                return 2;
-        } else if (!strcmp(a, "--height")) {
-            if (!(v = glint_args_value(argc, argv, &i)) ||
-                glint_args_int(a, v, 1, 100000, &opt.height))
-                return 2;
-        } else if (!strcmp(a, "--threads")) {
-            if (!(v = glint_args_value(argc, argv, &i)) ||
-                glint_args_int(a, v, 1, 256, &opt.threads))
-                return 2;
-        } else if (!strcmp(a, "--validation-dir")) {
-            if (!(v = glint_args_value(argc, argv, &i))) return 2;
-            opt.validation_dir = v;
-        } else if (!strcmp(a, "--no-validation")) {
-            no_validation = 1;
-        } else if (!strcmp(a, "--cost")) {
-            opt.cost = 1;
-        } else {
-            fprintf(stderr, "glint: report: unexpected argument '%s' (see glint report --help).\n",
-                    a);
-            return 2;
-        }
-    }
-    if (opt.out_dir == NULL) {
-        fprintf(stderr, "glint: report needs --out DIR.\n");
-        usage(stderr);
-        return 2;
-    }
-    if ((opt.width > 0) != (opt.height > 0)) {
-        fprintf(stderr, "glint: --width and --height go together.\n");
-        return 2;
-    }
-    if (no_validation && opt.validation_dir != NULL) {
-        fprintf(stderr, "glint: --validation-dir and --no-validation exclude each other.\n");
-        return 2;
-    }
+    glint_report_options_init(&o.run);
+    st = glint_opts_parse(&report_spec, argc, argv, &o, &args);
+    if (st != GLINT_OK || args.help) return st;
+    if ((o.run.width > 0) != (o.run.height > 0))
+        return glint_opts_refuse("report", "--width and --height go together.");
+    if (o.no_validation && o.run.validation_dir != NULL)
+        return glint_opts_refuse("report",
+                                 "--validation-dir and --no-validation exclude each other.");
 
     have_exe = exe_path(exe, sizeof exe) == 0;
     if (have_exe) {
@@ -128,21 +105,21 @@ int glint_cmd_report(int argc, char **argv)
         snprintf(exe_dir, sizeof exe_dir, "%s", exe);
         slash = strrchr(exe_dir, '/');
         if (slash != NULL) *slash = '\0';
-        opt.glint_exe = exe;
+        o.run.glint_exe = exe;
     }
-    if (!no_validation && opt.validation_dir == NULL && have_exe) opt.validation_dir = exe_dir;
-    opt.progress = isatty(STDERR_FILENO);
+    if (!o.no_validation && o.run.validation_dir == NULL && have_exe)
+        o.run.validation_dir = exe_dir;
+    o.run.progress = isatty(STDERR_FILENO);
 
     glint_error_clear(&err);
-    st = glint_report_run(&opt, &outcome, &err);
-    if (st != GLINT_OK) {
-        fprintf(stderr, "glint: %s\n", err.message);
-        return (int)st;
-    }
+    st = glint_report_run(&o.run, &outcome, &err);
+    if (st != GLINT_OK) return glint_cli_fail(st, &err);
     printf("glint report: %s/index.html: %d of %d scenes pass (%d fail, %d errors), "
            "%d of %d validation suites pass, %.1f s\n",
-           opt.out_dir, outcome.scenes_passed, outcome.scenes, outcome.scenes_failed,
+           o.run.out_dir, outcome.scenes_passed, outcome.scenes, outcome.scenes_failed,
            outcome.scenes_error, outcome.suites - outcome.suites_failed, outcome.suites,
            outcome.seconds);
-    return glint_report_exit_code(&outcome);
+    /* a scene that could not be run outweighs one that failed its thresholds */
+    if (outcome.worst_error != GLINT_OK) return outcome.worst_error;
+    return outcome.scenes_failed > 0 || outcome.suites_failed > 0 ? GLINT_ECOMPARE : GLINT_OK;
 }

@@ -2,6 +2,10 @@
 #ifndef GLINT_CLI_COMMON_H
 #define GLINT_CLI_COMMON_H
 
+#include <stddef.h>
+
+#include "cli/opts.h"
+#include "scene/limits.h"
 #include "scene/scene.h"
 
 /* Render overrides from the command line; a field < 0 (or NaN for threshold) means
@@ -13,17 +17,42 @@ struct glint_cli_overrides {
 
 void glint_cli_overrides_init(struct glint_cli_overrides *o);
 
-/* If argv[*i] is one of --width --height --depth --threshold --spp, parses its value,
- * advances *i and returns 1; returns -1 after printing a message for a bad value,
- * and 0 if argv[*i] is not one of them. */
-int glint_cli_parse_override(int argc, char **argv, int *i, struct glint_cli_overrides *o);
+/* Option rows of the overrides, for a command whose option struct `type` holds
+ * a struct glint_cli_overrides named `member`. The limits are the loader's
+ * (scene/limits.h), so a size the command line takes a scene file takes too. */
+#define GLINT_CLI_SIZE_DEPTH_OPTS(type, member)                                            \
+    {.name = "width", .kind = GLINT_OPT_INT, .offset = offsetof(type, member.width),      \
+     .metavar = "W", .min = 1, .max = GLINT_IMAGE_MAX_SIDE,                               \
+     .help = "image width (default: the scene's)"},                                       \
+    {.name = "height", .kind = GLINT_OPT_INT, .offset = offsetof(type, member.height),    \
+     .metavar = "H", .min = 1, .max = GLINT_IMAGE_MAX_SIDE,                               \
+     .help = "image height (default: the scene's)"},                                      \
+    {.name = "depth", .kind = GLINT_OPT_INT, .offset = offsetof(type, member.depth),      \
+     .metavar = "N", .min = 0, .max = GLINT_DEPTH_MAX,                                    \
+     .help = "recursion depth (default: the scene's render.max_depth)"}
+#define GLINT_CLI_QUALITY_OPTS(type, member)                                               \
+    {.name = "threshold", .kind = GLINT_OPT_NUMBER,                                       \
+     .offset = offsetof(type, member.threshold), .metavar = "T", .min = 0, .max = 1,      \
+     .help = "adaptive termination: skip branches weighing less than T"},                 \
+    {.name = "spp", .kind = GLINT_OPT_INT, .offset = offsetof(type, member.spp),          \
+     .metavar = "N", .min = 1, .max = GLINT_SPP_MAX,                                      \
+     .help = "samples per pixel (stratified, fixed seed)"}
+#define GLINT_CLI_THREADS_OPT(type, field)                                                 \
+    {.name = "threads", .kind = GLINT_OPT_INT, .offset = offsetof(type, field),           \
+     .metavar = "N", .min = 1, .max = GLINT_THREADS_MAX,                                  \
+     .help = "worker threads (default: all CPUs); the image is identical"}
 
 /* The scene's settings with the overrides applied. */
 void glint_cli_apply_overrides(const struct glint_scene *scene,
                                const struct glint_cli_overrides *o,
                                struct glint_render_settings *out);
 
-/* Loads a scene, printing "glint: <message>" on failure. Returns an exit code. */
-int glint_cli_load_scene(const char *path, struct glint_scene **scene);
+/* Loads a scene and checks that the medium stack can represent it, printing
+ * "glint: <message>" on failure. The caller destroys *scene on GLINT_OK. */
+glint_status glint_cli_load_scene(const char *path, struct glint_scene **scene);
+
+/* Prints "glint: <err's message>" to stderr and returns st (the status of the
+ * call that filled err). */
+glint_status glint_cli_fail(glint_status st, const struct glint_error *err);
 
 #endif

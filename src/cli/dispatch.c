@@ -1,12 +1,11 @@
 #include <stdio.h>
 #include <string.h>
 
-#include "cli/args.h"
 #include "cli/commands.h"
 
 struct command {
     const char *name;
-    int (*run)(int argc, char **argv);
+    glint_status (*run)(int argc, char **argv);
     const char *summary;
 };
 
@@ -33,25 +32,25 @@ static void usage(FILE *out)
                  "            3 invalid input, 4 I/O error\n");
 }
 
-int glint_cli_main(int argc, char **argv)
+glint_status glint_cli_main(int argc, char **argv)
 {
     size_t i;
     if (argc < 2) {
         usage(stderr);
-        return 2;
+        return GLINT_EUSAGE;
     }
-    if (glint_args_is_help(argv[1])) {
+    if (strcmp(argv[1], "-h") == 0 || strcmp(argv[1], "--help") == 0) {
         usage(stdout);
-        return 0;
+        return GLINT_OK;
     }
     if (strcmp(argv[1], "--version") == 0) {
         printf("glint %s\n", GLINT_VERSION);
-        return 0;
+        return GLINT_OK;
     }
     for (i = 0; i < sizeof commands / sizeof commands[0]; i++)
         if (strcmp(argv[1], commands[i].name) == 0)
             return commands[i].run(argc - 1, argv + 1);
     fprintf(stderr, "glint: unknown command '%s'.\n\n", argv[1]);
     usage(stderr);
-    return 2;
+    return GLINT_EUSAGE;
 }

@@ -1,6 +1,6 @@
 set(GLINT_CLI_LIB_SOURCES
   ${GLINT_SOURCE_DIR}/cli/dispatch.c
-  ${GLINT_SOURCE_DIR}/cli/args.c
+  ${GLINT_SOURCE_DIR}/cli/opts.c
   ${GLINT_SOURCE_DIR}/cli/common.c
   ${GLINT_SOURCE_DIR}/cli/cmd_render.c
   ${GLINT_SOURCE_DIR}/cli/cmd_effects.c

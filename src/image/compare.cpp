@@ -18,6 +18,8 @@ extern "C" {
 #include "util/fileio.h"
 }
 
+#include "image/cxx_guard.hpp"
+
 #include <string>
 #include <vector>
 
@@ -116,11 +118,9 @@ extern "C" void glint_compare_thresholds_default(struct glint_compare_thresholds
     t->hardfail = std::numeric_limits<double>::infinity();
 }
 
-extern "C" glint_status glint_compare_images(const struct glint_image *a,
-                                             const struct glint_image *b,
-                                             const struct glint_compare_thresholds *t,
-                                             struct glint_compare_result *res,
-                                             struct glint_error *err)
+static glint_status compare_images(const struct glint_image *a, const struct glint_image *b,
+                                   const struct glint_compare_thresholds *t,
+                                   struct glint_compare_result *res, struct glint_error *err)
 {
     struct glint_compare_thresholds defaults;
     glint_compare_thresholds_default(&defaults);
@@ -180,10 +180,9 @@ extern "C" glint_status glint_compare_heatmap(const struct glint_image *a,
     return glint_compare_heatmap_map(a, b, scale, "inferno", path, err);
 }
 
-extern "C" glint_status glint_compare_heatmap_map(const struct glint_image *a,
-                                                  const struct glint_image *b, double scale,
-                                                  const char *colormap, const char *path,
-                                                  struct glint_error *err)
+static glint_status heatmap_map(const struct glint_image *a, const struct glint_image *b,
+                                double scale, const char *colormap, const char *path,
+                                struct glint_error *err)
 {
     glint_status st = check_pair(a, b, err);
     if (st != GLINT_OK) return st;
@@ -278,4 +277,23 @@ extern "C" glint_status glint_compare_heatmap_map(const struct glint_image *a,
                               : "ticks at 0, 1/4, 1/2, 3/4, 1 of the scale; no font, no labels"},
     };
     return glint_image_write(path, &out, attrs, 3, err);
+}
+
+extern "C" glint_status glint_compare_images(const struct glint_image *a,
+                                             const struct glint_image *b,
+                                             const struct glint_compare_thresholds *t,
+                                             struct glint_compare_result *res,
+                                             struct glint_error *err)
+{
+    return glint_image_guard("comparing two images", err,
+                             [&] { return compare_images(a, b, t, res, err); });
+}
+
+extern "C" glint_status glint_compare_heatmap_map(const struct glint_image *a,
+                                                  const struct glint_image *b, double scale,
+                                                  const char *colormap, const char *path,
+                                                  struct glint_error *err)
+{
+    return glint_image_guard(path, err,
+                             [&] { return heatmap_map(a, b, scale, colormap, path, err); });
 }

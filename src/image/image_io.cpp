@@ -19,6 +19,8 @@ extern "C" {
 #include "util/fileio.h"
 }
 
+#include "image/cxx_guard.hpp"
+
 #include <memory>
 #include <string>
 #include <vector>
@@ -220,8 +222,8 @@ glint_status read_channels(const ImageSpec &spec,
 
 } // namespace
 
-extern "C" glint_status glint_image_display_transform(float *rgb, int width, int height,
-                                                       struct glint_error *err)
+static glint_status display_transform(float *rgb, int width, int height,
+                                      struct glint_error *err)
 {
     // Scene-linear (the config's scene_linear role) to the default display and
     // view of the config (the shipped config: sRGB / Standard).
@@ -244,9 +246,9 @@ extern "C" glint_status glint_image_display_transform(float *rgb, int width, int
     return GLINT_OK;
 }
 
-extern "C" glint_status glint_image_write(const char *path, const struct glint_image *img,
-                                          const struct glint_image_attr *attrs,
-                                          int attr_count, struct glint_error *err)
+static glint_status write_image(const char *path, const struct glint_image *img,
+                                const struct glint_image_attr *attrs, int attr_count,
+                                struct glint_error *err)
 {
     if (path == nullptr || path[0] == '\0')
         return glint_error_set(err, GLINT_EUSAGE, "An output image path is empty.");
@@ -265,9 +267,8 @@ extern "C" glint_status glint_image_write(const char *path, const struct glint_i
                   : write_png8(path, img, attrs, attr_count, err);
 }
 
-extern "C" glint_status glint_image_write_linear16(const char *path,
-                                                   const struct glint_image *img,
-                                                   struct glint_error *err)
+static glint_status write_linear16(const char *path, const struct glint_image *img,
+                                   struct glint_error *err)
 {
     if (path == nullptr || path[0] == '\0')
         return glint_error_set(err, GLINT_EUSAGE, "An output image path is empty.");
@@ -291,8 +292,8 @@ extern "C" glint_status glint_image_write_linear16(const char *path,
     return write_atomic(path, spec, TypeDesc::UINT16, codes.data(), err);
 }
 
-extern "C" glint_status glint_image_read(const char *path, struct glint_image *img,
-                                         struct glint_error *err)
+static glint_status read_image(const char *path, struct glint_image *img,
+                               struct glint_error *err)
 {
     if (img == nullptr)
         return glint_error_set(err, GLINT_EUSAGE, "No image was given to read into.");
@@ -331,7 +332,7 @@ extern "C" glint_status glint_image_read(const char *path, struct glint_image *i
     try {
         all.resize(w * h * c);
     } catch (const std::bad_alloc &) {
-        return glint_error_set(err, GLINT_EIO, "%s: out of memory reading it.", path);
+        return glint_error_set(err, GLINT_ENOMEM, "%s: out of memory reading it.", path);
     }
     if (!in->read_image(0, 0, 0, nch, TypeDesc::FLOAT, all.data())) {
         std::string why = in->geterror();
@@ -342,7 +343,7 @@ extern "C" glint_status glint_image_read(const char *path, struct glint_image *i
 
     float *rgb = static_cast<float *>(std::malloc(w * h * 3u * sizeof(float)));
     if (rgb == nullptr)
-        return glint_error_set(err, GLINT_EIO, "%s: out of memory reading it.", path);
+        return glint_error_set(err, GLINT_ENOMEM, "%s: out of memory reading it.", path);
     // Grey (with or without alpha) is expanded to RGB; channels past the third
     // (alpha, depth, ...) are dropped.
     for (size_t p = 0; p < w * h; ++p) {
@@ -360,4 +361,32 @@ extern "C" glint_status glint_image_read(const char *path, struct glint_image *i
     img->height = spec.height;
     img->rgb = rgb;
     return read_channels(spec, all, img, err);
+}
+
+extern "C" glint_status glint_image_write(const char *path, const struct glint_image *img,
+                                          const struct glint_image_attr *attrs,
+                                          int attr_count, struct glint_error *err)
+{
+    return glint_image_guard(path, err,
+                             [&] { return write_image(path, img, attrs, attr_count, err); });
+}
+
+extern "C" glint_status glint_image_write_linear16(const char *path,
+                                                   const struct glint_image *img,
+                                                   struct glint_error *err)
+{
+    return glint_image_guard(path, err, [&] { return write_linear16(path, img, err); });
+}
+
+extern "C" glint_status glint_image_read(const char *path, struct glint_image *img,
+                                         struct glint_error *err)
+{
+    return glint_image_guard(path, err, [&] { return read_image(path, img, err); });
+}
+
+extern "C" glint_status glint_image_display_transform(float *rgb, int width, int height,
+                                                       struct glint_error *err)
+{
+    return glint_image_guard("the display transform", err,
+                             [&] { return display_transform(rgb, width, height, err); });
 }

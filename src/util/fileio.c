@@ -142,7 +142,8 @@ glint_status glint_fileio_read_all(const char *path, char **data, size_t *len,
             if (nbuf == NULL) {
                 free(buf);
                 fclose(f);
-                return glint_error_set(err, GLINT_EIO, "%s: out of memory reading it.", path);
+                return glint_error_set(err, GLINT_ENOMEM, "%s: out of memory reading it.",
+                                       path);
             }
             buf = nbuf;
             cap = ncap;

@@ -12,10 +12,12 @@
  *     directories) are skipped;
  *   - numeric values of --width/--height above FUZZ_MAX_SIZE, --spp above
  *     FUZZ_MAX_SPP, --depth above FUZZ_MAX_DEPTH and --threads above
- *     FUZZ_MAX_THREADS are clamped before the call (the options themselves and
- *     their refusals stay reachable: 0, -1, "x", "nan" pass through unchanged).
- * A crash, sanitizer report, leak or timeout is a bug; so is an exit code outside
- * 0..4 (DESIGN.md). */
+ *     FUZZ_MAX_THREADS are clamped before the call, given as the next argument
+ *     or after '=' (--width=N); the CLI takes no abbreviations (--wid), so these
+ *     spellings are all there are. The options themselves and their refusals
+ *     stay reachable: 0, -1, "x", "nan" pass through unchanged.
+ * A crash, sanitizer report, leak or timeout is a bug; so is a status that is
+ * not a glint_status, or one whose exit code is outside 0..4 (DESIGN.md). */
 #define _POSIX_C_SOURCE 200809L
 #include <dirent.h>
 #include <stdint.h>
@@ -76,7 +78,7 @@ int LLVMFuzzerInitialize(int *argc, char ***argv)
     }
     write_file("a.yaml", scene_a);
     write_file("bad.yaml", scene_bad);
-    if (glint_cli_main(6, args) != 0) {
+    if (glint_cli_main(6, args) != GLINT_OK) {
         fprintf(stderr, "glint fuzz_cli: cannot render a.exr in %s\n", dir);
         abort();
     }
@@ -104,13 +106,42 @@ static void clean_scratch(void)
     closedir(d);
 }
 
-/* Clamps the value after a size-like option: only plain decimal numbers above
- * the cap are rewritten, so every refusal path stays reachable. */
-static void clamp_value(char *value, long cap)
+/* Clamps the value of a size-like option: only plain decimal numbers above
+ * the cap are rewritten, so every refusal path stays reachable. value has room
+ * for `room` characters and the NUL. */
+static void clamp_value(char *value, size_t room, long cap)
 {
     char *end;
     long v = strtol(value, &end, 10);
-    if (end != value && *end == '\0' && v > cap) snprintf(value, FUZZ_MAX_ARG_LEN + 1, "%ld", cap);
+    if (end != value && *end == '\0' && v > cap) snprintf(value, room + 1, "%ld", cap);
+}
+
+struct fuzz_cap {
+    const char *option;
+    long cap;
+};
+
+static const struct fuzz_cap caps[] = {
+    {"--width", FUZZ_MAX_SIZE},   {"--height", FUZZ_MAX_SIZE},     {"--spp", FUZZ_MAX_SPP},
+    {"--depth", FUZZ_MAX_DEPTH}, {"--threads", FUZZ_MAX_THREADS},
+};
+
+/* Clamps the values of the size-like options of argv, as "--width N" and as
+ * "--width=N". */
+static void clamp_args(int argc, char **argv)
+{
+    int k;
+    size_t c;
+    for (k = 1; k < argc; k++) {
+        for (c = 0; c < sizeof caps / sizeof caps[0]; c++) {
+            size_t len = strlen(caps[c].option);
+            if (strncmp(argv[k], caps[c].option, len) != 0) continue;
+            if (argv[k][len] == '=')
+                clamp_value(argv[k] + len + 1, FUZZ_MAX_ARG_LEN - len - 1, caps[c].cap);
+            else if (argv[k][len] == '\0' && k + 1 < argc)
+                clamp_value(argv[k + 1], FUZZ_MAX_ARG_LEN, caps[c].cap);
+        }
+    }
 }
 
 int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size);
@@ -120,6 +151,7 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
     static char storage[FUZZ_MAX_ARGS][FUZZ_MAX_ARG_LEN + 1];
     char *argv[FUZZ_MAX_ARGS + 2];
     int argc = 1, k, rc;
+    glint_status st;
     size_t i = 0;
 
     /* split on newlines (and NUL bytes): each piece is one argument */
@@ -141,22 +173,15 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
     if (argc >= 2 && (strcmp(argv[1], "report") == 0 || strcmp(argv[1], "cost") == 0)) return 0;
     for (k = 1; k < argc; k++)
         if (strchr(argv[k], '/')) return 0;
-    for (k = 1; k + 1 < argc; k++) {
-        if (!strcmp(argv[k], "--width") || !strcmp(argv[k], "--height"))
-            clamp_value(argv[k + 1], FUZZ_MAX_SIZE);
-        else if (!strcmp(argv[k], "--spp"))
-            clamp_value(argv[k + 1], FUZZ_MAX_SPP);
-        else if (!strcmp(argv[k], "--depth"))
-            clamp_value(argv[k + 1], FUZZ_MAX_DEPTH);
-        else if (!strcmp(argv[k], "--threads"))
-            clamp_value(argv[k + 1], FUZZ_MAX_THREADS);
-    }
+    clamp_args(argc, argv);
 
-    rc = glint_cli_main(argc, argv);
+    st = glint_cli_main(argc, argv);
     fflush(stdout);
     clean_scratch();
-    if (rc < 0 || rc > 4) {
-        fprintf(stderr, "glint fuzz_cli: exit code %d is outside 0..4\n", rc);
+    rc = glint_status_exit_code(st);
+    if (st < GLINT_OK || st > GLINT_ENOMEM || rc < 0 || rc > 4) {
+        fprintf(stderr, "glint fuzz_cli: status %d (exit code %d) is outside DESIGN.md's "
+                        "0..4\n", (int)st, rc);
         abort();
     }
     return 0;
