@@ -108,6 +108,42 @@ std::string tick_label(double v)
     return buf;
 }
 
+// Draws the legend under the map: the colour bar (x from x0 to x1 inclusive runs
+// over 0 .. scale) and ticks at k/4 of the scale, labelled when a font is found.
+// Returns the font used, or nullptr when the ticks have no labels.
+const char *draw_legend(ImageBuf &canvas, int bar_y, int tick_y, const char *colormap,
+                        double scale)
+{
+    const int cw = canvas.spec().width, ch = canvas.spec().height;
+    const int x0 = kLegendMargin, x1 = cw - 1 - kLegendMargin;
+    std::vector<float> ramp(static_cast<size_t>(x1 - x0 + 1) * kBarHeight);
+    for (int y = 0; y < kBarHeight; ++y)
+        for (int x = x0; x <= x1; ++x)
+            ramp[static_cast<size_t>(y) * static_cast<size_t>(x1 - x0 + 1) +
+                 static_cast<size_t>(x - x0)] =
+                static_cast<float>(static_cast<double>(x - x0) / static_cast<double>(x1 - x0));
+    ImageBuf R(ImageSpec(x1 - x0 + 1, kBarHeight, 1, TypeDesc::FLOAT), ramp.data());
+    ImageBuf bar = IBA::color_map(R, 0, colormap);
+    IBA::paste(canvas, x0, bar_y, 0, 0, bar);
+
+    const char *font = find_font();
+    const float white[3] = {1.0f, 1.0f, 1.0f};
+    for (int k = 0; k < kTickCount; ++k) {
+        const double f = static_cast<double>(k) / (kTickCount - 1);
+        const int x = x0 + static_cast<int>(std::lround(f * (x1 - x0)));
+        IBA::fill(canvas, white, ROI(x, x + 1, tick_y, tick_y + kTickLength, 0, 1, 0, 3));
+        if (font != nullptr) {
+            std::string label = tick_label(f * scale);
+            if (k == kTickCount - 1) label = ">=" + label;
+            const IBA::TextAlignX align = k == 0 ? IBA::TextAlignX::Left
+                                           : k == kTickCount - 1 ? IBA::TextAlignX::Right
+                                                                 : IBA::TextAlignX::Center;
+            IBA::render_text(canvas, x, ch - 4, label, kFontSize, font, white, align);
+        }
+    }
+    return font;
+}
+
 } // namespace
 
 extern "C" void glint_compare_thresholds_default(struct glint_compare_thresholds *t)
@@ -229,34 +265,7 @@ static glint_status heatmap_map(const struct glint_image *a, const struct glint_
         return glint_error_set(err, GLINT_EIO, "%s: the colour map failed (%s).", path,
                                OIIO::geterror().c_str());
 
-    // The colour bar: x from x0 to x1 (inclusive) runs over 0 .. scale.
-    const int x0 = kLegendMargin, x1 = cw - 1 - kLegendMargin;
-    std::vector<float> ramp(static_cast<size_t>(x1 - x0 + 1) * kBarHeight);
-    for (int y = 0; y < kBarHeight; ++y)
-        for (int x = x0; x <= x1; ++x)
-            ramp[static_cast<size_t>(y) * static_cast<size_t>(x1 - x0 + 1) +
-                 static_cast<size_t>(x - x0)] =
-                static_cast<float>(static_cast<double>(x - x0) / static_cast<double>(x1 - x0));
-    ImageBuf R(ImageSpec(x1 - x0 + 1, kBarHeight, 1, TypeDesc::FLOAT), ramp.data());
-    ImageBuf bar = IBA::color_map(R, 0, colormap);
-    IBA::paste(canvas, x0, bar_y, 0, 0, bar);
-
-    // Ticks at k/4 of the scale, labelled when a font is found.
-    const char *font = find_font();
-    const float white[3] = {1.0f, 1.0f, 1.0f};
-    for (int k = 0; k < kTickCount; ++k) {
-        const double f = static_cast<double>(k) / (kTickCount - 1);
-        const int x = x0 + static_cast<int>(std::lround(f * (x1 - x0)));
-        IBA::fill(canvas, white, ROI(x, x + 1, tick_y, tick_y + kTickLength, 0, 1, 0, 3));
-        if (font != nullptr) {
-            std::string label = tick_label(f * scale);
-            if (k == kTickCount - 1) label = ">=" + label;
-            const IBA::TextAlignX align = k == 0 ? IBA::TextAlignX::Left
-                                           : k == kTickCount - 1 ? IBA::TextAlignX::Right
-                                                                 : IBA::TextAlignX::Center;
-            IBA::render_text(canvas, x, ch - 4, label, kFontSize, font, white, align);
-        }
-    }
+    const char *font = draw_legend(canvas, bar_y, tick_y, colormap, scale);
 
     // Written through the same display transform and atomic path as any PNG:
     // the colour map values are linear, so they become sRGB codes.
