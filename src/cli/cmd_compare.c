@@ -11,6 +11,7 @@
 #include "cli/commands.h"
 #include "image/compare.h"
 #include "image/image_io.h"
+#include "util/fileio.h"
 
 /* Heat-map scale when none is given and the images are identical (max error 0),
  * so the map is all black and the legend still reads 0 .. 1. */
@@ -217,6 +218,20 @@ static glint_status draw_heatmap(struct compare_opts *o, const struct glint_imag
     return GLINT_OK;
 }
 
+/* idiff's defaults for the thresholds the command line did not give. They are
+ * asked for only after parsing: they live in the OpenImageIO bridge, which is
+ * loaded on first use (~0.4 s, seconds on a busy machine), and a refused
+ * command line should not wait for it. */
+static void set_defaults(struct compare_opts *o, const struct glint_opts_result *args)
+{
+    struct glint_compare_thresholds d;
+    glint_compare_thresholds_default(&d);
+    if (!glint_opts_given(&compare_spec, args, "warnthresh")) o->t.warnthresh = d.warnthresh;
+    if (!glint_opts_given(&compare_spec, args, "failthresh")) o->t.failthresh = d.failthresh;
+    if (!glint_opts_given(&compare_spec, args, "failpercent")) o->t.failpercent = d.failpercent;
+    if (!glint_opts_given(&compare_spec, args, "hardfail")) o->t.hardfail = d.hardfail;
+}
+
 glint_status glint_cmd_compare(int argc, char **argv)
 {
     struct compare_opts o = {.map = "inferno"};
@@ -227,11 +242,15 @@ glint_status glint_cmd_compare(int argc, char **argv)
     const char *const *paths = args.operands;
     glint_status st, drawn = GLINT_OK;
 
-    glint_compare_thresholds_default(&o.t);
     st = glint_opts_parse(&compare_spec, argc, argv, &o, &args);
     if (st != GLINT_OK || args.help) return st;
+    set_defaults(&o, &args);
     if ((o.scale > 0.0 || strcmp(o.map, "inferno") != 0) && o.diff == NULL)
         return glint_opts_refuse("compare", "--diff-scale and --diff-map need --diff OUT.png.");
+    /* a heat map that cannot be written is refused before any image is read */
+    glint_error_clear(&err);
+    if (o.diff != NULL && (st = glint_fileio_check_writable(o.diff, &err)) != GLINT_OK)
+        return glint_cli_fail(st, &err);
     if ((st = read_pair(paths, &a, &b)) != GLINT_OK) return st;
 
     /* compare, then draw the heat map if asked */

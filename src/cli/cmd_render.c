@@ -226,10 +226,12 @@ glint_status glint_cmd_render(int argc, char **argv)
     if ((st = check_outputs(&o)) != GLINT_OK) return st;
 
     if ((st = glint_cli_load_scene(args.operands[0], &scene)) != GLINT_OK) return st;
-    /* OpenImageIO's start-up (~0.4 s of dynamic loading) overlaps with the trace */
-    glint_image_preload();
     glint_render_options_init(&opt, scene);
     glint_cli_apply_overrides(scene, &o.ov, &opt.settings);
+    /* OpenImageIO's start-up (~0.4 s of dynamic loading) overlaps with the trace;
+     * an image the renderer refuses as too large is refused without it */
+    if ((long long)opt.settings.width * opt.settings.height <= GLINT_IMAGE_MAX_PIXELS)
+        glint_image_preload();
     opt.threads = o.threads;
     opt.progress = !o.quiet;
     opt.force_all_effects = o.all_effects;
