@@ -2,9 +2,10 @@
  * For every denser-to-lighter pair: theta_c against asin(n2/n1) at 256 bits, and
  * the TIR decision at the double nearest the critical cosine, one ulp below and
  * one ulp above it (and out to CRIT_SWEEP_ULPS ulps), against the exact sign of
- * k. Both entry points are checked: the eta form (snell_cos_t with eta rounded to
- * a double, as the tracer calls it) against the exact k of that eta, and the
- * two-index form (fresnel_exact) against the exact k of the two indices. */
+ * k. Every entry point is checked: the eta form (snell_cos_t with eta rounded to
+ * a double) against the exact k of that eta, and the two-index forms the tracer
+ * calls (fresnel_exact, and snell_cos_t_n behind glint_refract_n) against the
+ * exact k of the two indices. */
 #include <math.h>
 
 #include "checker.h"
@@ -28,18 +29,22 @@ static void classify(const struct glint_optics_impl *impl, struct glint_val_tabl
     double eta = n1 / n2, ct;
     struct glint_ref_fresnel re, rn;
     struct glint_fresnel f;
-    bool tir_eta, tir_n;
+    bool tir_eta, tir_n, tir_refract;
     int row = (off >= -1 && off <= 1) ? r->at : r->sweep;
     glint_ref_fresnel(eta, 1.0, c, &re);
     glint_ref_fresnel(n1, n2, c, &rn);
     tir_eta = !impl->snell_cos_t(eta, c, &ct);
     impl->fresnel_exact(n1, n2, c, &f);
     tir_n = f.tir;
+    tir_refract = !impl->snell_cos_t_n(n1, n2, c, &ct);
     glint_val_row_note(t, row, (tir_eta != (re.k_sign < 0)) ? 1.0 : 0.0,
                        "%s->%s eta form, cos_c %+ld ulp (cos_i=%.17g)",
                        glint_val_media_name[a], glint_val_media_name[b], off, c);
     glint_val_row_note(t, row, (tir_n != (rn.k_sign < 0)) ? 1.0 : 0.0,
                        "%s->%s two-index form, cos_c %+ld ulp (cos_i=%.17g)",
+                       glint_val_media_name[a], glint_val_media_name[b], off, c);
+    glint_val_row_note(t, row, (tir_refract != (rn.k_sign < 0)) ? 1.0 : 0.0,
+                       "%s->%s snell_cos_t_n, cos_c %+ld ulp (cos_i=%.17g)",
                        glint_val_media_name[a], glint_val_media_name[b], off, c);
     {
         double k = impl->snell_k(eta, c);

@@ -3,7 +3,9 @@
  * media: uniform in angle, log-spaced towards grazing incidence (down to 1e-300),
  * towards normal incidence, around Brewster's angle and, for denser-to-lighter
  * pairs, around the critical angle (relative offsets 10^-1..10^-16 and 1..2000
- * ulps). Errors are relative, in ulps of the 256-bit reference. */
+ * ulps). Errors are relative, in ulps of the 256-bit reference. The same samples
+ * check glint_snell_cos_t_n, through which the tracer's glint_refract_n decides
+ * total internal reflection and cos_t, against the same reference. */
 #include <float.h>
 #include <math.h>
 #include <stdlib.h>
@@ -39,7 +41,7 @@
 static const double PI = 3.14159265358979323846;
 
 struct rows {
-    int rs, rp, r, t, ct, tir, normal, r0, brewster, sum, recip, matched, range, nan;
+    int rs, rp, r, t, ct, tir, ct_n, tir_n, normal, r0, brewster, sum, recip, matched, range, nan;
 };
 
 static double *fill_samples(double n1, double n2, long total, long *count)
@@ -104,6 +106,15 @@ static void check_one(const struct glint_optics_impl *impl, struct glint_val_tab
     glint_val_row_note(t, r->t, et, "%s->%s cos_i=%.17g", pa, pb, c);
     glint_val_row_note(t, r->ct, ect, "%s->%s cos_i=%.17g", pa, pb, c);
     glint_val_row_note(t, r->tir, f.tir != (ref.k_sign < 0), "%s->%s cos_i=%.17g", pa, pb, c);
+    /* the refraction the tracer does (glint_refract_n -> snell_cos_t_n) */
+    {
+        double ct_n = 0.0;
+        bool tir_n = !impl->snell_cos_t_n(n1, n2, c, &ct_n);
+        glint_val_row_note(t, r->tir_n, tir_n != (ref.k_sign < 0), "%s->%s cos_i=%.17g", pa,
+                           pb, c);
+        glint_val_row_note(t, r->ct_n, glint_ref_ulps(ct_n, ref.cos_t, 0.0),
+                           "%s->%s cos_i=%.17g", pa, pb, c);
+    }
     glint_val_row_note(t, r->nan,
                        !(isfinite(f.rs) && isfinite(f.rp) && isfinite(f.r) && isfinite(f.t) &&
                          isfinite(f.cos_theta_t)),
@@ -147,6 +158,10 @@ int glint_val_check_fresnel(const struct glint_optics_impl *impl, struct glint_v
     r.ct = glint_val_row_add(t, "cos_t vs MPFR", "ulp", GLINT_VAL_AT_MOST, FRESNEL_ULPS, 0.0);
     r.tir = glint_val_row_add(t, "TIR exactly when the exact k < 0", "mismatches",
                               GLINT_VAL_AT_MOST, 0.0, 0.0);
+    r.ct_n = glint_val_row_add(t, "snell_cos_t_n cos_t vs MPFR", "ulp", GLINT_VAL_AT_MOST,
+                               FRESNEL_ULPS, 0.0);
+    r.tir_n = glint_val_row_add(t, "snell_cos_t_n TIR exactly when the exact k < 0",
+                                "mismatches", GLINT_VAL_AT_MOST, 0.0, 0.0);
     r.normal = glint_val_row_add(t, "normal incidence R vs ((n1-n2)/(n1+n2))^2", "ulp",
                                  GLINT_VAL_AT_MOST, FRESNEL_NORMAL_ULPS, 0.0);
     r.r0 = glint_val_row_add(t, "R0 function vs ((n1-n2)/(n1+n2))^2", "ulp",

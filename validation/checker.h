@@ -13,13 +13,21 @@
 #include "optics/fresnel.h"
 #include "util/vec3.h"
 
+/* Every function the tracer calls is here (glint_refract_n, glint_reflect, the
+ * Fresnel functions with both indices, glint_beer_transmittance3), next to the eta
+ * forms and angle functions the CLI, the curves and the tests use; validation/
+ * README.md lists which checker covers which. */
 struct glint_optics_impl {
     const char *name;
     double (*snell_k)(double eta, double cos_i);
     bool (*snell_cos_t)(double eta, double cos_i, double *cos_t);
+    bool (*snell_cos_t_n)(double n_i, double n_t, double cos_i, double *cos_t);
     bool (*snell_theta_t)(double n_i, double n_t, double theta_i, double *theta_t);
     bool (*critical_angle)(double n_i, double n_t, double *theta_c);
     bool (*refract)(glint_vec3 d, glint_vec3 n, double eta, glint_vec3 *t, double *cos_t);
+    bool (*refract_n)(glint_vec3 d, glint_vec3 n, double n_i, double n_t, glint_vec3 *t,
+                      double *cos_t);
+    glint_vec3 (*reflect)(glint_vec3 d, glint_vec3 n);
     void (*fresnel_exact)(double n_i, double n_t, double cos_i, struct glint_fresnel *out);
     double (*fresnel_r0)(double n_i, double n_t);
     double (*schlick)(double n_i, double n_t, double cos_i);

@@ -58,6 +58,23 @@ static bool naive_refract(glint_vec3 d, glint_vec3 n, double eta, glint_vec3 *t,
     return true;
 }
 
+/* the two-index forms through the rounded eta, as a hasty port would write them */
+static bool naive_cos_t_n(double n_i, double n_t, double c, double *cos_t)
+{
+    return naive_cos_t(n_i / n_t, c, cos_t);
+}
+
+static bool naive_refract_n(glint_vec3 d, glint_vec3 n, double n_i, double n_t, glint_vec3 *t,
+                            double *ct)
+{
+    return naive_refract(d, n, n_i / n_t, t, ct);
+}
+
+static glint_vec3 naive_reflect(glint_vec3 d, glint_vec3 n)
+{
+    return glint_vec3_sub(d, glint_vec3_scale(n, 2.0 * glint_vec3_dot(d, n)));
+}
+
 /* the usual eta formula: sin_t = eta sin_i with sin_i = sqrt(1 - c^2), T = 1 - R */
 static void naive_fresnel(double n_i, double n_t, double c, struct glint_fresnel *out)
 {
@@ -116,8 +133,8 @@ static glint_vec3 naive_beer_t3(glint_vec3 s, double d)
 }
 
 static const struct glint_optics_impl naive = {
-    "naive", naive_k, naive_cos_t, naive_theta_t, naive_critical, naive_refract,
-    naive_fresnel, naive_r0, naive_schlick, naive_schlick2, naive_beer_t, naive_beer_a,
+    "naive", naive_k, naive_cos_t, naive_cos_t_n, naive_theta_t, naive_critical,
+    naive_refract, naive_refract_n, naive_reflect, naive_fresnel, naive_r0, naive_schlick, naive_schlick2, naive_beer_t, naive_beer_a,
     naive_beer_t3,
 };
 
@@ -156,6 +173,8 @@ static void fresnel_checker_fails(void **state)
     expect_fail("index matched");     /* H5: R = 1 at c = 1e-9, NaN at 0 */
     expect_fail("Rp = 0 at Brewster"); /* double difference */
     expect_fail("no NaN");            /* 0/0 at grazing incidence, index matched */
+    expect_fail("snell_cos_t_n cos_t vs MPFR"); /* the rounded eta, the naive k */
+    expect_fail("snell_cos_t_n TIR exactly");
 }
 
 static void critical_checker_fails(void **state)
@@ -171,6 +190,8 @@ static void snell_checker_fails(void **state)
     (void)state;
     run(glint_val_check_snell, "snell (naive)");
     expect_fail("TIR exactly"); /* the rounded eta moves the TIR boundary */
+    /* a refraction through the rounded eta disagrees with Fresnel about TIR */
+    expect_fail("refract_n TIR exactly where fresnel_exact");
 }
 
 static void beer_checker_fails(void **state)
