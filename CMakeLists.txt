@@ -78,7 +78,10 @@ add_library(glintlib STATIC
   ${GLINT_SCENE_SOURCES} ${GLINT_RENDER_SOURCES} ${GLINT_IMAGE_SOURCES}
   ${GLINT_POVRAY_SOURCES} ${GLINT_REPORT_SOURCES} ${GLINT_CLI_LIB_SOURCES})
 set_target_properties(glintlib PROPERTIES OUTPUT_NAME glint)
-target_include_directories(glintlib PUBLIC ${GLINT_SOURCE_DIR})
+# src/ for the library's own (internal) headers, include/ for the public ones
+# (include/glint/*.h, what an installed program sees).
+target_include_directories(glintlib PUBLIC $<BUILD_INTERFACE:${GLINT_SOURCE_DIR}>
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)
 find_package(Threads REQUIRED)
 target_link_libraries(glintlib PUBLIC PkgConfig::CYAML PkgConfig::YAML OpenMP::OpenMP_C
   Threads::Threads ${CMAKE_DL_LIBS} ${MATH_LIBRARY})
@@ -92,7 +95,8 @@ glint_target_flags(glintlib)
 add_library(glint_image SHARED ${GLINT_IMAGE_BRIDGE_SOURCES}
   ${GLINT_SOURCE_DIR}/util/error.c ${GLINT_SOURCE_DIR}/util/fileio.c
   ${GLINT_SOURCE_DIR}/util/image.c)
-target_include_directories(glint_image PRIVATE ${GLINT_SOURCE_DIR})
+target_include_directories(glint_image PRIVATE ${GLINT_SOURCE_DIR}
+  ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(glint_image PRIVATE PkgConfig::OIIO PkgConfig::OCIO ${MATH_LIBRARY})
 target_link_options(glint_image PRIVATE -Wl,-Bsymbolic)
 target_compile_definitions(glint_image PRIVATE GLINT_SOURCE_ROOT="${CMAKE_CURRENT_SOURCE_DIR}")

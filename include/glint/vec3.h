@@ -1,4 +1,4 @@
-/* glint: 3-vectors of doubles.
+/* glint public API: 3-vectors of doubles.
  * Header-only and inline: these are on every ray's path, and inlining keeps the
  * tracer free of call overhead. No function here allocates. */
 #ifndef GLINT_VEC3_H
