@@ -86,7 +86,8 @@ find_package(Threads REQUIRED)
 target_link_libraries(glintlib PUBLIC PkgConfig::CYAML PkgConfig::YAML OpenMP::OpenMP_C
   Threads::Threads ${CMAKE_DL_LIBS} ${MATH_LIBRARY})
 target_compile_definitions(glintlib PUBLIC
-  GLINT_SOURCE_ROOT="${CMAKE_CURRENT_SOURCE_DIR}" GLINT_VERSION="${PROJECT_VERSION}")
+  $<BUILD_INTERFACE:GLINT_SOURCE_ROOT="${CMAKE_CURRENT_SOURCE_DIR}">
+  $<BUILD_INTERFACE:GLINT_VERSION="${PROJECT_VERSION}">)
 glint_target_flags(glintlib)
 
 # libglint_image.so: the OpenImageIO/OpenColorIO bridges, loaded by image_loader.c.
@@ -101,7 +102,11 @@ target_link_libraries(glint_image PRIVATE PkgConfig::OIIO PkgConfig::OCIO ${MATH
 target_link_options(glint_image PRIVATE -Wl,-Bsymbolic)
 target_compile_definitions(glint_image PRIVATE GLINT_SOURCE_ROOT="${CMAKE_CURRENT_SOURCE_DIR}")
 glint_target_flags(glint_image)
-target_compile_definitions(glintlib PRIVATE GLINT_IMAGE_LIB_PATH="$<TARGET_FILE:glint_image>")
+include(GNUInstallDirs)
+# Where the image library is looked for: the build tree's copy, then the installed
+# one (image_loader.c; $GLINT_IMAGE_LIB overrides both, e.g. for a moved install).
+target_compile_definitions(glintlib PRIVATE GLINT_IMAGE_LIB_PATH="$<TARGET_FILE:glint_image>"
+  GLINT_IMAGE_LIB_INSTALLED="${CMAKE_INSTALL_FULL_LIBDIR}/$<TARGET_FILE_NAME:glint_image>")
 add_dependencies(glintlib glint_image)
 if(GLINT_SANITIZE)
   # LeakSanitizer (gcc 12) crashes scanning the dynamic TLS of libraries that were
@@ -113,6 +118,74 @@ endif()
 add_executable(glint ${GLINT_CLI_MAIN_SOURCES})
 target_link_libraries(glint PRIVATE glintlib)
 glint_target_flags(glint)
+
+# ---- install: cmake --install BUILD [--prefix DIR] --------------------------------
+# lib/libglint.a (static: every program gets the tested code, no ABI to keep),
+# lib/libglint_image.so (loaded at run time by the image functions), bin/glint,
+# include/glint/*.h (the public headers, and only those), a pkg-config file and a
+# CMake package: find_package(glint) gives glint::glint. Both are relocatable: they
+# find the prefix from where they were installed. tests/install builds a consumer
+# against an installed tree both ways.
+set_target_properties(glintlib PROPERTIES EXPORT_NAME glint)
+set_target_properties(glint_image PROPERTIES EXPORT_NAME image)
+target_include_directories(glintlib INTERFACE $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+if(GLINT_SANITIZE)
+  # a sanitized libglint.a needs the sanitizer runtimes in whatever links it
+  target_link_options(glintlib INTERFACE -fsanitize=address,undefined)
+  set(GLINT_PC_SANITIZE "-fsanitize=address,undefined")
+endif()
+install(TARGETS glintlib glint_image EXPORT glintTargets
+  ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
+  LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
+install(TARGETS glint RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(DIRECTORY include/glint DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}
+  FILES_MATCHING PATTERN "*.h")
+set(GLINT_CMAKE_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/glint)
+install(EXPORT glintTargets NAMESPACE glint:: DESTINATION ${GLINT_CMAKE_DIR})
+
+# What libglint.a links, for the two package files. Keep in step with
+# target_link_libraries(glintlib): pkg-config modules, then plain flags.
+set(GLINT_PC_REQUIRES "libcyaml yaml-0.1")
+set(GLINT_PC_LIBS "${OpenMP_C_FLAGS} -pthread")
+foreach(lib ${CMAKE_DL_LIBS})
+  string(APPEND GLINT_PC_LIBS " -l${lib}")
+endforeach()
+string(APPEND GLINT_PC_LIBS " -lm ${GLINT_PC_SANITIZE}")
+file(CONFIGURE OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/glint.pc @ONLY CONTENT [=[
+prefix=${pcfiledir}/../..
+libdir=${prefix}/@CMAKE_INSTALL_LIBDIR@
+includedir=${prefix}/@CMAKE_INSTALL_INCLUDEDIR@
+
+Name: glint
+Description: Whitted ray tracer and optics test harness (optics, scene loading, rendering)
+Version: @PROJECT_VERSION@
+Requires: @GLINT_PC_REQUIRES@
+Cflags: -I${includedir}
+Libs: -L${libdir} -lglint @GLINT_PC_LIBS@
+]=])
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/glint.pc DESTINATION ${CMAKE_INSTALL_LIBDIR}/pkgconfig)
+
+file(CONFIGURE OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/glintConfig.cmake @ONLY CONTENT [=[
+# glint's CMake package: find_package(glint) gives the target glint::glint
+# (libglint.a with the public headers of include/glint/).
+include(CMakeFindDependencyMacro)
+find_dependency(PkgConfig)
+# the imported targets libglint.a's interface names, made as glint's build made them
+if(NOT TARGET PkgConfig::CYAML)
+  pkg_check_modules(CYAML REQUIRED IMPORTED_TARGET libcyaml)
+endif()
+if(NOT TARGET PkgConfig::YAML)
+  pkg_check_modules(YAML REQUIRED IMPORTED_TARGET yaml-0.1)
+endif()
+find_dependency(OpenMP COMPONENTS C)
+find_dependency(Threads)
+include("${CMAKE_CURRENT_LIST_DIR}/glintTargets.cmake")
+]=])
+include(CMakePackageConfigHelpers)
+write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/glintConfigVersion.cmake
+  COMPATIBILITY SameMinorVersion)
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/glintConfig.cmake
+  ${CMAKE_CURRENT_BINARY_DIR}/glintConfigVersion.cmake DESTINATION ${GLINT_CMAKE_DIR})
 
 enable_testing()
 # glint_add_test(NAME name LABELS l1 [l2] SOURCES a.c [b.c] [LIBS ...] [ARGS ...])

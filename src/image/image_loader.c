@@ -62,8 +62,8 @@ static pthread_mutex_t load_lock = PTHREAD_MUTEX_INITIALIZER;
 static pthread_t preload_thread;
 static int preload_started = 0;
 
-/* Candidate paths: $GLINT_IMAGE_LIB, the build tree's library, then beside the
- * executable. */
+/* Candidate paths: $GLINT_IMAGE_LIB, the build tree's library, the installed one
+ * (cmake --install to the configured prefix), then beside the executable. */
 static void *open_library(void)
 {
     const char *env = getenv("GLINT_IMAGE_LIB");
@@ -76,6 +76,10 @@ static void *open_library(void)
     }
 #ifdef GLINT_IMAGE_LIB_PATH
     h = dlopen(GLINT_IMAGE_LIB_PATH, RTLD_NOW | RTLD_LOCAL);
+    if (h) return h;
+#endif
+#ifdef GLINT_IMAGE_LIB_INSTALLED
+    h = dlopen(GLINT_IMAGE_LIB_INSTALLED, RTLD_NOW | RTLD_LOCAL);
     if (h) return h;
 #endif
     n = readlink("/proc/self/exe", path, sizeof path - 32);
