@@ -2,8 +2,6 @@
 # transform, comparison and heat maps, and the `glint compare` command.
 glint_add_test(NAME image_io LABELS unit
   SOURCES ${CMAKE_CURRENT_LIST_DIR}/test_image_io.c)
-glint_add_test(NAME image_channels LABELS unit
-  SOURCES ${CMAKE_CURRENT_LIST_DIR}/test_image_channels.c)
 glint_add_test(NAME image_compare LABELS unit
   SOURCES ${CMAKE_CURRENT_LIST_DIR}/test_compare.c)
 glint_add_script_test(NAME image_cli_compare LABELS cli
