@@ -106,21 +106,33 @@ static void draw_progress(int done, int total, double elapsed)
     fflush(stderr);
 }
 
-glint_status glint_render(const struct glint_scene *scene,
-                          const struct glint_render_options *opt,
-                          struct glint_image *img, struct glint_stats *stats,
-                          struct glint_error *err)
+/* Stores one pixel's colour in the float framebuffer, never NaN or Inf: a
+ * non-finite colour becomes black and a finite one beyond FLT_MAX (a colour of
+ * 1e51 in a scene, which would round to Inf as a float) saturates; both are
+ * counted in stats->nonfinite. */
+static void store_pixel(struct glint_image *img, int x, int y, glint_vec3 c,
+                        struct glint_stats *stats)
 {
-    struct glint_tracer tr;
-    struct glint_trace_ctx *ctxs;
-    unsigned effects;
-    int tiles_x, tiles_y, tile_count, threads, done = 0, k;
-    double t0;
-    glint_status st;
-    const struct glint_render_settings *s = &opt->settings;
-    int progress = opt->progress && isatty(STDERR_FILENO);
+    float *px = &img->rgb[((size_t)y * (size_t)img->width + (size_t)x) * 3u];
+    if (!glint_vec3_isfinite(c)) {
+        stats->nonfinite++;
+        c = glint_vec3_make(0.0, 0.0, 0.0);
+    }
+    if (glint_vec3_max_abs(c) > (double)FLT_MAX) {
+        stats->nonfinite++;
+        c = glint_vec3_make(fmax(-(double)FLT_MAX, fmin(c.x, (double)FLT_MAX)),
+                            fmax(-(double)FLT_MAX, fmin(c.y, (double)FLT_MAX)),
+                            fmax(-(double)FLT_MAX, fmin(c.z, (double)FLT_MAX)));
+    }
+    px[0] = (float)c.x;
+    px[1] = (float)c.y;
+    px[2] = (float)c.z;
+}
 
-    memset(img, 0, sizeof *img); /* empty on every failure, so destroying it is safe */
+/* The settings a render needs, checked before anything is allocated. */
+static glint_status check_settings(const struct glint_render_settings *s,
+                                   struct glint_error *err)
+{
     if (s->max_depth < 0)
         return glint_error_set(err, GLINT_EINVALID, "The recursion depth must be >= 0, got %d.",
                                s->max_depth);
@@ -137,6 +149,26 @@ glint_status glint_render(const struct glint_scene *scene,
                                "limit of %lld pixels.",
                                s->width, s->height, (long long)s->width * (long long)s->height,
                                (long long)GLINT_IMAGE_MAX_PIXELS);
+    return GLINT_OK;
+}
+
+glint_status glint_render(const struct glint_scene *scene,
+                          const struct glint_render_options *opt,
+                          struct glint_image *img, struct glint_stats *stats,
+                          struct glint_error *err)
+{
+    struct glint_tracer tr;
+    struct glint_trace_ctx *ctxs;
+    unsigned effects;
+    int tiles_x, tiles_y, tile_count, threads, done = 0, k;
+    double t0;
+    glint_status st;
+    const struct glint_render_settings *s = &opt->settings;
+    int progress = opt->progress && isatty(STDERR_FILENO);
+
+    memset(img, 0, sizeof *img); /* empty on every failure, so destroying it is safe */
+    st = check_settings(s, err);
+    if (st != GLINT_OK) return st;
     effects = opt->force_all_effects ? GLINT_EFFECT_ALL : glint_effects_analyze(scene, s);
     st = glint_tracer_init(&tr, scene, s, effects, err);
     if (st != GLINT_OK) return st;
@@ -168,23 +200,7 @@ glint_status glint_render(const struct glint_scene *scene,
         int x, y, finished;
         for (y = y0; y < y1; y++) {
             for (x = x0; x < x1; x++) {
-                glint_vec3 c = render_pixel(&tr, ctx, x, y);
-                float *px = &img->rgb[((size_t)y * (size_t)s->width + (size_t)x) * 3u];
-                if (!glint_vec3_isfinite(c)) { /* never let NaN/Inf reach a pixel */
-                    ctx->stats.nonfinite++;
-                    c = glint_vec3_make(0.0, 0.0, 0.0);
-                }
-                /* a finite double beyond FLT_MAX (a colour of 1e51 in a scene) would
-                 * round to Inf in the float image: saturate it, and count it */
-                if (glint_vec3_max_abs(c) > (double)FLT_MAX) {
-                    ctx->stats.nonfinite++;
-                    c = glint_vec3_make(fmax(-(double)FLT_MAX, fmin(c.x, (double)FLT_MAX)),
-                                        fmax(-(double)FLT_MAX, fmin(c.y, (double)FLT_MAX)),
-                                        fmax(-(double)FLT_MAX, fmin(c.z, (double)FLT_MAX)));
-                }
-                px[0] = (float)c.x;
-                px[1] = (float)c.y;
-                px[2] = (float)c.z;
+                store_pixel(img, x, y, render_pixel(&tr, ctx, x, y), &ctx->stats);
             }
         }
         if (progress) {
