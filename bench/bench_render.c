@@ -61,10 +61,15 @@ static struct glint_scene *load(const char *path)
     return s;
 }
 
+/* Flags of render(): every effect on (the analysis's cost), or the plain loop
+ * over every object instead of the bounding hierarchy (the hierarchy's gain). */
+#define BENCH_ALL_EFFECTS 1
+#define BENCH_NO_BVH 2
+
 /* One render; returns the wall time of glint_render and fills stats. img is
  * destroyed unless keep is set. */
 static double render(const struct glint_scene *s, int w, int h, int depth, int threads,
-                     int all_effects, struct glint_stats *st, struct glint_image *keep)
+                     int flags, struct glint_stats *st, struct glint_image *keep)
 {
     struct glint_render_options opt;
     struct glint_image img;
@@ -75,7 +80,8 @@ static double render(const struct glint_scene *s, int w, int h, int depth, int t
     opt.settings.height = h;
     if (depth >= 0) opt.settings.max_depth = depth;
     opt.threads = threads;
-    opt.force_all_effects = all_effects;
+    opt.force_all_effects = (flags & BENCH_ALL_EFFECTS) != 0;
+    opt.no_acceleration = (flags & BENCH_NO_BVH) != 0;
     t0 = now();
     if (glint_render(s, &opt, &img, st, &err) != GLINT_OK) {
         fprintf(stderr, "bench_render: %s\n", err.message);
@@ -129,7 +135,7 @@ static int mode_effects(char **a)
            "all_effects_seconds_median,all_over_analysed,analysed_rays,all_effects_rays\n");
     for (r = 0; r < runs; r++) { /* alternately, so load changes hit both alike */
         t_an[r] = render(s, w, h, depth, threads, 0, &st_an, NULL);
-        t_all[r] = render(s, w, h, depth, threads, 1, &st_all, NULL);
+        t_all[r] = render(s, w, h, depth, threads, BENCH_ALL_EFFECTS, &st_all, NULL);
     }
     m_an = median(t_an, runs);
     m_all = median(t_all, runs);
@@ -183,16 +189,17 @@ static struct glint_scene *grid_scene(int n)
     s->materials[1].kd = glint_vec3_make(0.7, 0.3, 0.2);
     s->materials[1].ks = glint_vec3_make(0.4, 0.4, 0.4);
     s->materials[2].reflect = 0.8;
-    s->objects[0].kind = GLINT_SHAPE_PLANE;
-    s->objects[0].normal = glint_vec3_make(0, 1, 0);
-    s->objects[0].offset = 0.0;
+    s->objects[0].shape.kind = GLINT_SHAPE_PLANE;
+    s->objects[0].shape.plane.normal = glint_vec3_make(0, 1, 0);
+    s->objects[0].shape.plane.offset = 0.0;
     s->objects[0].material = 0;
     s->objects[0].fill_material = -1;
     for (i = 0; i < n; i++) {
         struct glint_object *o = &s->objects[i + 1];
-        o->kind = GLINT_SHAPE_SPHERE;
-        o->center = glint_vec3_make(-half + 0.5 + (double)(i % k), 0.4, -half + 0.5 + (double)(i / k));
-        o->radius = 0.4;
+        o->shape.kind = GLINT_SHAPE_SPHERE;
+        o->shape.sphere.center =
+            glint_vec3_make(-half + 0.5 + (double)(i % k), 0.4, -half + 0.5 + (double)(i / k));
+        o->shape.sphere.radius = 0.4;
         o->material = i % 5 == 4 ? 2 : 1;
         o->fill_material = -1;
     }
@@ -224,12 +231,9 @@ static int mode_spheres(char **a)
         /* the plain loop at 10^4 spheres takes ~100 x longer: fewer runs there */
         int n = counts[k] >= 10000 && runs > 3 ? 3 : runs;
         for (r = 0; r < n; r++) {
-            glint_bvh_set_enabled(true);
             tb[r] = render(s, w, h, -1, threads, 0, &st, r == 0 ? &ib : NULL);
-            glint_bvh_set_enabled(false);
-            tl[r] = render(s, w, h, -1, threads, 0, &st, r == 0 ? &il : NULL);
+            tl[r] = render(s, w, h, -1, threads, BENCH_NO_BVH, &st, r == 0 ? &il : NULL);
         }
-        glint_bvh_set_enabled(true);
         same = !memcmp(ib.rgb, il.rgb, (size_t)w * (size_t)h * 3u * sizeof(float));
         mb = median(tb, n);
         ml = median(tl, n);

@@ -1,23 +1,25 @@
-/* glint geometry: a bounding volume hierarchy over a scene's finite objects.
+/* glint geometry: a bounding volume hierarchy over shapes.
  *
- * Built once per render over the spheres and hollow spheres (axis-aligned boxes,
- * median split along the widest axis of the box centres, at most
- * GLINT_BVH_LEAF_MAX objects a leaf), flattened into one array in depth-first
- * order; planes are infinite and are tested on every ray, outside the tree.
- * Traversal uses a fixed stack: no allocation per ray. The result is the one the
- * tracer's linear loop over every object gives, bit for bit: the nearest t with
- * t_min < t < t_max, ties going to the lowest object index, and inside one object
- * the first of (outer t0, outer t1, inner t0, inner t1) -- the order in which the
- * loop considers them with a strict `<`.
+ * Built once per render over the bounded shapes (axis-aligned boxes from
+ * glint_shape_bounds, median split along the widest axis of the box centroids,
+ * at most GLINT_BVH_LEAF_MAX shapes a leaf), flattened into one array in
+ * depth-first order; unbounded shapes (planes) are tested on every ray, outside
+ * the tree. Traversal uses a fixed stack: no allocation per ray. Each visited
+ * shape's own nearest hit is merged by (t, object index) (glint_hit_merge), so
+ * the hierarchy finds the hit of the loop over every shape in index order, bit
+ * for bit, whatever order it visits them in.
  *
- * Ownership: glint_bvh_build fills a caller-owned struct glint_bvh whose arrays
- * are malloc'd; glint_bvh_destroy frees them. */
+ * The build keeps no state outside its arguments (reentrant). Ownership:
+ * glint_bvh_build fills a caller-owned struct glint_bvh whose arrays are
+ * malloc'd; glint_bvh_destroy frees them. The shapes are the caller's and must
+ * outlive the hierarchy (nearest reads them by index). */
 #ifndef GLINT_BVH_H
 #define GLINT_BVH_H
 
 #include <stdbool.h>
 
-#include "scene/scene.h"
+#include "geom/hit.h"
+#include "geom/shape.h"
 #include "util/error.h"
 #include "util/vec3.h"
 
@@ -46,35 +48,25 @@ struct glint_bvh_node {
 struct glint_bvh {
     struct glint_bvh_node *nodes;
     int node_count;
-    int *prims;          /* object indices in leaf order */
+    int *prims;          /* shape indices in leaf order */
     int prim_count;
-    int *planes;         /* infinite objects, tested on every ray, increasing index */
+    int *planes;         /* unbounded shapes, tested on every ray, increasing index */
     int plane_count;
-    int object_count;    /* scene->object_count when built */
+    int object_count;    /* number of shapes when built */
 };
 
-/* Nearest hit found by the tree (same meaning as the tracer's). */
-struct glint_bvh_hit {
-    double t;
-    int object;  /* -1 if none */
-    int surface; /* 0 outer sphere or plane, 1 inner sphere of a hollow shell */
-};
-
-/* Builds the hierarchy over scene's objects. GLINT_EINVALID if memory runs out;
- * on failure bvh is empty (destroying it is still allowed). */
-glint_status glint_bvh_build(struct glint_bvh *bvh, const struct glint_scene *scene,
+/* Builds the hierarchy over shapes[0 .. count-1] (the index of a shape is the
+ * object index hits report). GLINT_ENOMEM if memory runs out; on failure bvh
+ * is empty (destroying it is still allowed). */
+glint_status glint_bvh_build(struct glint_bvh *bvh, const struct glint_shape *shapes, int count,
                              struct glint_error *err);
 
 void glint_bvh_destroy(struct glint_bvh *bvh);
 
-/* Nearest hit with t_min < t < t_max for the unit direction d; false if none. */
-bool glint_bvh_nearest(const struct glint_bvh *bvh, const struct glint_scene *scene,
+/* Nearest hit with t_min < t < t_max for the unit direction d among the shapes
+ * the hierarchy was built over; false (best cleared) if none. */
+bool glint_bvh_nearest(const struct glint_bvh *bvh, const struct glint_shape *shapes,
                        glint_vec3 o, glint_vec3 d, double t_min, double t_max,
-                       struct glint_bvh_hit *best);
-
-/* Switches acceleration on (default) or off for tracers initialised later, process-wide;
- * for the equivalence test and the before/after benchmark. */
-void glint_bvh_set_enabled(bool enabled);
-bool glint_bvh_enabled(void);
+                       struct glint_hit *best);
 
 #endif

@@ -2,8 +2,13 @@
 #ifndef GLINT_OFFSET_H
 #define GLINT_OFFSET_H
 
-#include "scene/scene.h"
 #include "util/vec3.h"
+
+/* How secondary rays leave a surface (self-intersection avoidance). */
+enum glint_offset_mode {
+    GLINT_OFFSET_SCALED = 0, /* offset scales with the hit point's magnitude */
+    GLINT_OFFSET_FIXED       /* the course notes' fixed bias along the normal */
+};
 
 /* The scaled offset moves the origin by this many units of DBL_EPSILON times the
  * magnitude of the coordinates involved. The hit point after reprojection onto a

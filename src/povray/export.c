@@ -11,6 +11,9 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "geom/frame.h"
+#include "geom/shape.h"
+
 /* POV-Ray clamps max_trace_level to 1..256 [8]; glint depth D needs D + 1. */
 #define POV_MAX_TRACE_LEVEL 256
 
@@ -103,18 +106,13 @@ static int fresnel_active(const struct glint_material *m)
     return m->fresnel != GLINT_FRESNEL_NONE && m->refract > 0.0;
 }
 
-void glint_povray_map_material(const struct glint_material *m, double outside_ior,
-                               int object, struct glint_povray_material *pm,
-                               struct glint_povray_deviations *dev)
+/* Reflection and transmission (POV-Ray's reflection block, transmit and
+ * conserve_energy) for a material whose local share is `local`. */
+static void map_transmission(const struct glint_material *m, double outside_ior, double local,
+                             int object, struct glint_povray_material *pm,
+                             struct glint_povray_deviations *dev)
 {
     const double c_r = m->reflect, c_t = m->refract;
-    /* glint scales local shading by (1 - cR - cT) */
-    double local = 1.0 - c_r - c_t;
-    double alpha, factor;
-    int k;
-    if (local < 0.0) local = 0.0;
-    memset(pm, 0, sizeof *pm);
-
     /* reflection and transmission: POV-Ray adds reflec * Lr and
      * transmit * (1 - reflec if conserve_energy) * T [4, 5]. */
     if (!fresnel_active(m)) {
@@ -178,7 +176,14 @@ void glint_povray_map_material(const struct glint_material *m, double outside_io
                    "up to about 0.04 for glass, 0.074 for diamond).",
                    m->name);
     }
+}
 
+/* Pigment, ambient and diffuse for the local share `local`, given pm->transmit. */
+static void map_local(const struct glint_material *m, double local, int object,
+                      struct glint_povray_material *pm, struct glint_povray_deviations *dev)
+{
+    double alpha, factor;
+    int k;
     /* local shading: POV-Ray's ambient is alpha * P (x) Ka and its diffuse
      * kd * alpha * P * N.L [3], glint's (1 - cR - cT) ka C and
      * (1 - cR - cT) kd C N.L. So P = (1 - cR - cT) / alpha * C, times kd when
@@ -207,7 +212,12 @@ void glint_povray_map_material(const struct glint_material *m, double outside_io
             }
         }
     }
+}
 
+/* Phong highlight for the local share `local`. */
+static void map_highlight(const struct glint_material *m, double local, int object,
+                          struct glint_povray_material *pm, struct glint_povray_deviations *dev)
+{
     /* highlights: POV-Ray's phong is not scaled by alpha and is white [3];
      * glint's is (1 - cR - cT) ks (R.L)^h with ks a colour. */
     if (is_grey(m->ks)) {
@@ -233,23 +243,32 @@ void glint_povray_map_material(const struct glint_material *m, double outside_io
                m->name);
 }
 
+void glint_povray_map_material(const struct glint_material *m, double outside_ior,
+                               int object, struct glint_povray_material *pm,
+                               struct glint_povray_deviations *dev)
+{
+    /* glint scales local shading by (1 - cR - cT) */
+    double local = 1.0 - m->reflect - m->refract;
+    if (local < 0.0) local = 0.0;
+    memset(pm, 0, sizeof *pm);
+    map_transmission(m, outside_ior, local, object, pm, dev);
+    map_local(m, local, object, pm, dev);
+    map_highlight(m, local, object, pm, dev);
+}
+
 /* ---- geometry used to predict POV-Ray's interior lists ------------------- */
 
-/* Outer radius of an object's volume (spheres and shells alike). */
-static double outer_radius(const struct glint_object *o)
+/* The surface bounding an object's whole volume (a shell's outer sphere). */
+static struct glint_boundary hull_of(const struct glint_object *o)
 {
-    return o->radius;
+    struct glint_boundary b[GLINT_BOUNDARIES_MAX];
+    (void)glint_shape_boundaries(&o->shape, b);
+    return b[0];
 }
 
 static int point_inside(const struct glint_object *o, glint_vec3 p)
 {
-    if (o->kind == GLINT_SHAPE_PLANE)
-        return glint_vec3_dot(o->normal, p) - o->offset < 0.0;
-    if (o->kind == GLINT_SHAPE_HOLLOW_SPHERE) {
-        double d = glint_vec3_length(glint_vec3_sub(p, o->center));
-        return d < o->radius && d > o->radius - o->thickness;
-    }
-    return glint_vec3_length2(glint_vec3_sub(p, o->center)) < o->radius * o->radius;
+    return glint_shape_region_at(&o->shape, p) == GLINT_REGION_SOLID;
 }
 
 /* Do the volumes of a and b share an open region? (Touching is not sharing: a
@@ -257,20 +276,20 @@ static int point_inside(const struct glint_object *o, glint_vec3 p)
  * only add overlaps, never miss one. */
 static int volumes_overlap(const struct glint_object *a, const struct glint_object *b)
 {
-    if (a->kind == GLINT_SHAPE_PLANE && b->kind == GLINT_SHAPE_PLANE) {
-        double c = glint_vec3_dot(a->normal, b->normal);
+    struct glint_boundary ha = hull_of(a), hb = hull_of(b);
+    if (ha.kind == GLINT_BOUNDARY_PLANE && hb.kind == GLINT_BOUNDARY_PLANE) {
+        double c = glint_vec3_dot(ha.c, hb.c);
         /* half-spaces n.p < o: disjoint only if anti-parallel and apart */
-        if (c < -1.0 + MAP_EQUAL_EPSILON) return -b->offset < a->offset;
+        if (c < -1.0 + MAP_EQUAL_EPSILON) return -hb.r < ha.r;
         return 1;
     }
-    if (a->kind == GLINT_SHAPE_PLANE || b->kind == GLINT_SHAPE_PLANE) {
-        const struct glint_object *p = a->kind == GLINT_SHAPE_PLANE ? a : b;
-        const struct glint_object *s = p == a ? b : a;
-        double d = glint_vec3_dot(p->normal, s->center) - p->offset;
-        return d < outer_radius(s);
+    if (ha.kind == GLINT_BOUNDARY_PLANE || hb.kind == GLINT_BOUNDARY_PLANE) {
+        const struct glint_boundary *p = ha.kind == GLINT_BOUNDARY_PLANE ? &ha : &hb;
+        const struct glint_boundary *s = p == &ha ? &hb : &ha;
+        double d = glint_vec3_dot(p->c, s->c) - p->r;
+        return d < s->r;
     }
-    return glint_vec3_length(glint_vec3_sub(a->center, b->center)) <
-           outer_radius(a) + outer_radius(b);
+    return glint_vec3_length(glint_vec3_sub(ha.c, hb.c)) < ha.r + hb.r;
 }
 
 static int absorbs(const struct glint_material *m)
@@ -330,6 +349,13 @@ static void put_vec(struct writer *w, glint_vec3 v)
     put(w, ", ");
     put_num(w, v.z);
     put(w, ">");
+}
+
+/* key (literal SDL text) followed by a vector. */
+static void put_key_vec(struct writer *w, const char *key, glint_vec3 v)
+{
+    put(w, "%s", key);
+    put_vec(w, v);
 }
 
 static void put_rgbt(struct writer *w, glint_vec3 c, double t)
@@ -397,29 +423,215 @@ static void put_interior(struct writer *w, const struct glint_material *m,
     put(w, " }\n");
 }
 
-/* A filled hollow sphere [5, 6]: a solid sphere of the shell's texture and
- * interior, holding a sphere of the inner radius with the SAME texture (glint
- * shades the cavity wall with the shell's material) and the fill's interior.
- * POV-Ray's interior list then gives n_glass -> n_fill and back at the inner
- * surface, and its fade applies the fill's absorption on segments that end on
- * the fill's surface, i.e. across the cavity. (The "liquid overlapping the
- * wall" variant loses that fade: POV-Ray fades a segment only by the object
- * whose surface ends it.) */
-static void put_fill(struct writer *w, const struct glint_object *o,
-                     const struct glint_material *m, const struct glint_povray_material *pm,
-                     const struct glint_material *fill, double ambient_ior)
+/* The end of every object: its texture, its interior, the closing brace. */
+static void put_body(struct writer *w, const struct glint_material *m,
+                     const struct glint_povray_material *pm, const struct glint_material *interior,
+                     double ambient_ior)
 {
-    put(w, "sphere { ");
-    put_vec(w, o->center);
-    put(w, ", ");
-    put_num(w, o->radius - o->thickness);
-    put(w, "\n");
     put_texture(w, m, pm, "  ");
-    put_interior(w, fill, ambient_ior, "  ");
+    put_interior(w, interior, ambient_ior, "  ");
     put(w, "}\n");
 }
 
+static void put_ball(struct writer *w, glint_vec3 center, double radius)
+{
+    put(w, "sphere { ");
+    put_vec(w, center);
+    put(w, ", ");
+    put_num(w, radius);
+}
+
+/* ---- one writer per shape ------------------------------------------------- */
+
+/* Writes object i of s (its material mapped to pm) as POV-Ray objects. */
+typedef void (*shape_writer)(struct writer *w, const struct glint_scene *s, int i,
+                             const struct glint_povray_material *pm);
+
+static void put_sphere(struct writer *w, const struct glint_scene *s, int i,
+                       const struct glint_povray_material *pm)
+{
+    const struct glint_object *o = &s->objects[i];
+    const struct glint_material *m = &s->materials[o->material];
+    put_ball(w, o->shape.sphere.center, o->shape.sphere.radius);
+    put(w, "\n");
+    put_body(w, m, pm, m, s->ambient_ior);
+}
+
+/* plane { N, d } is N^.p = d with d along the normalised normal [2]; the
+ * loader already normalised glint's normal. */
+static void put_plane(struct writer *w, const struct glint_scene *s, int i,
+                      const struct glint_povray_material *pm)
+{
+    const struct glint_object *o = &s->objects[i];
+    const struct glint_material *m = &s->materials[o->material];
+    put(w, "plane { ");
+    put_vec(w, glint_vec3_normalize(o->shape.plane.normal));
+    put(w, ", ");
+    put_num(w, o->shape.plane.offset);
+    put(w, "\n");
+    put_body(w, m, pm, m, s->ambient_ior);
+}
+
+/* Unfilled: one difference, whose texture and interior both surfaces share [2],
+ * so the inner surface empties the interior list: cavity = outside medium.
+ * Filled [5, 6]: a solid sphere of the shell's texture and interior, holding a
+ * sphere of the inner radius with the SAME texture (glint shades the cavity
+ * wall with the shell's material) and the fill's interior. POV-Ray's interior
+ * list then gives n_glass -> n_fill and back at the inner surface, and its fade
+ * applies the fill's absorption on segments that end on the fill's surface,
+ * i.e. across the cavity. (The "liquid overlapping the wall" variant loses
+ * that fade: POV-Ray fades a segment only by the object whose surface ends it.) */
+static void put_shell(struct writer *w, const struct glint_scene *s, int i,
+                      const struct glint_povray_material *pm)
+{
+    const struct glint_object *o = &s->objects[i];
+    const struct glint_shell *sh = &o->shape.shell;
+    const struct glint_material *m = &s->materials[o->material];
+    if (o->fill_material < 0) {
+        put(w, "difference {\n  ");
+        put_ball(w, sh->center, sh->radius);
+        put(w, " }\n  ");
+        put_ball(w, sh->center, glint_shell_inner_radius(sh));
+        put(w, " }\n");
+        put_body(w, m, pm, m, s->ambient_ior);
+        return;
+    }
+    put_ball(w, sh->center, sh->radius);
+    put(w, "\n");
+    put_body(w, m, pm, m, s->ambient_ior);
+    put(w, "// object %d: fill '%s' (the cavity)\n", i, s->materials[o->fill_material].name);
+    put_ball(w, sh->center, glint_shell_inner_radius(sh));
+    put(w, "\n");
+    put_body(w, m, pm, &s->materials[o->fill_material], s->ambient_ior);
+}
+
+static const shape_writer shape_writers[GLINT_SHAPE_KIND_COUNT] = {
+    [GLINT_SHAPE_SPHERE] = put_sphere,
+    [GLINT_SHAPE_PLANE] = put_plane,
+    [GLINT_SHAPE_HOLLOW_SPHERE] = put_shell,
+};
+
 /* ---- deviations that depend on the whole scene ---------------------------- */
+
+/* What the per-object deviations need to know about object i. */
+struct object_facts {
+    const struct glint_scene *s;
+    int i;
+    const struct glint_object *o;
+    const struct glint_material *m;
+    const struct glint_material *fill; /* a filled cavity's material, or NULL */
+    int overlaps_medium, overlaps_any; /* shares volume with an enterable / any object */
+};
+
+/* Fresnel next to other media [4]. */
+static void nesting_deviations(const struct object_facts *c, struct glint_povray_deviations *dev)
+{
+    const struct glint_scene *s = c->s;
+    const struct glint_object *o = c->o;
+    const struct glint_material *m = c->m;
+    const int i = c->i;
+    const int overlaps_medium = c->overlaps_medium;
+    const struct glint_material *fill = c->fill;
+    /* POV-Ray's Fresnel uses n_innermost / n_obj when the ray is inside
+     * the object and another one [4] */
+    if (fresnel_active(m) && overlaps_medium && enterable(s, i))
+        record(dev, "fresnel_nested", GLINT_POVRAY_APPROX, i,
+               "Object %d (line %d) uses Fresnel and shares volume with another "
+               "object a ray can be inside: POV-Ray computes Fresnel for a ray leaving "
+               "it there with eta = 1 (no reflection), glint with the real indices.",
+               i, o->line);
+    if (m->fresnel == GLINT_FRESNEL_CONSTANT && m->refract > 0.0 &&
+        (overlaps_medium || fill != NULL))
+        record(dev, "fresnel_constant_nested", GLINT_POVRAY_APPROX, i,
+               "Object %d (line %d) uses Fresnel 'constant' next to another medium: "
+               "POV-Ray has no angle-independent Fresnel, so the exported scene uses "
+               "R0 of the object/ambient interface at every interface.",
+               i, o->line);
+}
+
+/* Index-matched interfaces and the weight under total internal reflection [5]. */
+static void index_deviations(const struct object_facts *c, struct glint_povray_deviations *dev)
+{
+    const struct glint_scene *s = c->s;
+    const struct glint_object *o = c->o;
+    const struct glint_material *m = c->m;
+    const int i = c->i;
+    const struct glint_material *fill = c->fill;
+    double n_rel = m->ior / s->ambient_ior;
+    int j;
+    /* index-matched interfaces: POV continues the ray without a level [5] */
+    if (m->refract > 0.0) {
+        int matched = fabs(n_rel - 1.0) < POV_IOR_EPSILON;
+        if (fill != NULL && fabs(fill->ior / m->ior - 1.0) < POV_IOR_EPSILON) matched = 1;
+        for (j = 0; j < s->object_count && !matched; j++)
+            if (j != i && enterable(s, j) && volumes_overlap(o, &s->objects[j]) &&
+                fabs(s->materials[s->objects[j].material].ior / m->ior - 1.0) <
+                    POV_IOR_EPSILON)
+                matched = 1;
+        if (matched)
+            record(dev, "ior_matched", GLINT_POVRAY_APPROX, i,
+                   "Object %d (line %d) has an interface with equal indices on both "
+                   "sides: POV-Ray continues such rays without using a trace level, "
+                   "glint counts the crossing, so depth-limited branches differ.",
+                   i, o->line);
+        else if (1.0 - m->reflect - m->refract > MAP_EQUAL_EPSILON)
+            record(dev, "tir_weight", GLINT_POVRAY_APPROX, i,
+                   "Object %d (line %d) refracts with reflect + refract < 1: under "
+                   "total internal reflection POV-Ray adds the whole reflected ray, "
+                   "glint (reflect + refract) of it.",
+                   i, o->line);
+    }
+}
+
+/* Beer absorption and filled cavities [6]. */
+static void beer_deviations(const struct object_facts *c, struct glint_povray_deviations *dev)
+{
+    const struct glint_scene *s = c->s;
+    const struct glint_object *o = c->o;
+    const struct glint_material *m = c->m;
+    const int i = c->i;
+    const struct glint_material *fill = c->fill;
+    struct glint_bounds bounds;
+    /* Beer: POV fades only the transmitted path, at the medium's own
+     * surfaces, and only between two of them [6] */
+    if (absorbs(m) && enterable(s, i)) {
+        if (m->reflect > 0.0 || fresnel_active(m) ||
+            1.0 - m->reflect - m->refract > MAP_EQUAL_EPSILON)
+            record(dev, "beer_scope", GLINT_POVRAY_APPROX, i,
+                   "Object %d (line %d) absorbs and its surface also reflects or "
+                   "shades: glint attenuates everything arriving along a segment "
+                   "inside it, POV-Ray only the light transmitted out of it.",
+                   i, o->line);
+        if (c->overlaps_any || fill != NULL)
+            record(dev, "beer_nested", GLINT_POVRAY_APPROX, i,
+                   "Object %d (line %d) absorbs and shares volume with another "
+                   "object: POV-Ray applies its fade only on segments that end on its "
+                   "own surface, glint on every segment inside it.",
+                   i, o->line);
+        if (!glint_shape_bounds(&o->shape, &bounds))
+            record(dev, "beer_escape", GLINT_POVRAY_APPROX, i,
+                   "Object %d (line %d) is an absorbing half-space: a ray escaping "
+                   "inside it gets 0 from glint (infinite path) but the background "
+                   "from POV-Ray (no surface, no fade).",
+                   i, o->line);
+    }
+    if (fill != NULL) {
+        if (fresnel_active(m))
+            record(dev, "fresnel_nested", GLINT_POVRAY_APPROX, i,
+                   "Object %d (line %d) is a filled hollow sphere with Fresnel: POV-Ray "
+                   "computes Fresnel for a ray leaving the fill with eta = 1 (no "
+                   "reflection), glint with n_fill / n_shell.",
+                   i, o->line);
+        if (absorbs(fill) &&
+            (m->reflect > 0.0 || fresnel_active(m) ||
+             1.0 - m->reflect - m->refract > MAP_EQUAL_EPSILON))
+            record(dev, "beer_scope", GLINT_POVRAY_APPROX, i,
+                   "Object %d (line %d) holds an absorbing fill and its inner surface "
+                   "reflects or shades: glint attenuates everything arriving along a "
+                   "segment inside the fill, POV-Ray only the transmitted light.",
+                   i, o->line);
+    }
+}
 
 static void scene_deviations(const struct glint_scene *s,
                              const struct glint_render_settings *st,
@@ -427,102 +639,28 @@ static void scene_deviations(const struct glint_scene *s,
 {
     int i, j, any_secondary = 0, any_transmit = 0;
     for (i = 0; i < s->object_count; i++) {
-        const struct glint_object *o = &s->objects[i];
-        const struct glint_material *m = &s->materials[o->material];
-        const struct glint_material *fill =
-            o->kind == GLINT_SHAPE_HOLLOW_SPHERE && o->fill_material >= 0
-                ? &s->materials[o->fill_material] : NULL;
-        double n_rel = m->ior / s->ambient_ior;
-        int overlaps_medium = 0, overlaps_any = 0;
+        struct object_facts c;
         struct glint_povray_material pm;
+        c.s = s;
+        c.i = i;
+        c.o = &s->objects[i];
+        c.m = &s->materials[c.o->material];
+        c.fill = glint_shape_has_cavity(&c.o->shape) && c.o->fill_material >= 0
+                     ? &s->materials[c.o->fill_material]
+                     : NULL;
+        c.overlaps_medium = c.overlaps_any = 0;
         /* the material's own deviations first, so the file header lists them */
-        glint_povray_map_material(m, s->ambient_ior, i, &pm, dev);
-        if (m->reflect > 0.0 || m->refract > 0.0) any_secondary = 1;
-        if (m->refract > 0.0) any_transmit = 1;
+        glint_povray_map_material(c.m, s->ambient_ior, i, &pm, dev);
+        if (c.m->reflect > 0.0 || c.m->refract > 0.0) any_secondary = 1;
+        if (c.m->refract > 0.0) any_transmit = 1;
         for (j = 0; j < s->object_count; j++) {
-            if (j == i || !volumes_overlap(o, &s->objects[j])) continue;
-            overlaps_any = 1;
-            if (enterable(s, j)) overlaps_medium = 1;
+            if (j == i || !volumes_overlap(c.o, &s->objects[j])) continue;
+            c.overlaps_any = 1;
+            if (enterable(s, j)) c.overlaps_medium = 1;
         }
-
-        /* POV-Ray's Fresnel uses n_innermost / n_obj when the ray is inside
-         * the object and another one [4] */
-        if (fresnel_active(m) && overlaps_medium && enterable(s, i))
-            record(dev, "fresnel_nested", GLINT_POVRAY_APPROX, i,
-                   "Object %d (line %d) uses Fresnel and shares volume with another "
-                   "object a ray can be inside: POV-Ray computes Fresnel for a ray leaving "
-                   "it there with eta = 1 (no reflection), glint with the real indices.",
-                   i, o->line);
-        if (m->fresnel == GLINT_FRESNEL_CONSTANT && m->refract > 0.0 &&
-            (overlaps_medium || fill != NULL))
-            record(dev, "fresnel_constant_nested", GLINT_POVRAY_APPROX, i,
-                   "Object %d (line %d) uses Fresnel 'constant' next to another medium: "
-                   "POV-Ray has no angle-independent Fresnel, so the exported scene uses "
-                   "R0 of the object/ambient interface at every interface.",
-                   i, o->line);
-
-        /* index-matched interfaces: POV continues the ray without a level [5] */
-        if (m->refract > 0.0) {
-            int matched = fabs(n_rel - 1.0) < POV_IOR_EPSILON;
-            if (fill != NULL && fabs(fill->ior / m->ior - 1.0) < POV_IOR_EPSILON) matched = 1;
-            for (j = 0; j < s->object_count && !matched; j++)
-                if (j != i && enterable(s, j) && volumes_overlap(o, &s->objects[j]) &&
-                    fabs(s->materials[s->objects[j].material].ior / m->ior - 1.0) <
-                        POV_IOR_EPSILON)
-                    matched = 1;
-            if (matched)
-                record(dev, "ior_matched", GLINT_POVRAY_APPROX, i,
-                       "Object %d (line %d) has an interface with equal indices on both "
-                       "sides: POV-Ray continues such rays without using a trace level, "
-                       "glint counts the crossing, so depth-limited branches differ.",
-                       i, o->line);
-            else if (1.0 - m->reflect - m->refract > MAP_EQUAL_EPSILON)
-                record(dev, "tir_weight", GLINT_POVRAY_APPROX, i,
-                       "Object %d (line %d) refracts with reflect + refract < 1: under "
-                       "total internal reflection POV-Ray adds the whole reflected ray, "
-                       "glint (reflect + refract) of it.",
-                       i, o->line);
-        }
-
-        /* Beer: POV fades only the transmitted path, at the medium's own
-         * surfaces, and only between two of them [6] */
-        if (absorbs(m) && enterable(s, i)) {
-            if (m->reflect > 0.0 || fresnel_active(m) ||
-                1.0 - m->reflect - m->refract > MAP_EQUAL_EPSILON)
-                record(dev, "beer_scope", GLINT_POVRAY_APPROX, i,
-                       "Object %d (line %d) absorbs and its surface also reflects or "
-                       "shades: glint attenuates everything arriving along a segment "
-                       "inside it, POV-Ray only the light transmitted out of it.",
-                       i, o->line);
-            if (overlaps_any || fill != NULL)
-                record(dev, "beer_nested", GLINT_POVRAY_APPROX, i,
-                       "Object %d (line %d) absorbs and shares volume with another "
-                       "object: POV-Ray applies its fade only on segments that end on its "
-                       "own surface, glint on every segment inside it.",
-                       i, o->line);
-            if (o->kind == GLINT_SHAPE_PLANE)
-                record(dev, "beer_escape", GLINT_POVRAY_APPROX, i,
-                       "Object %d (line %d) is an absorbing half-space: a ray escaping "
-                       "inside it gets 0 from glint (infinite path) but the background "
-                       "from POV-Ray (no surface, no fade).",
-                       i, o->line);
-        }
-        if (fill != NULL) {
-            if (fresnel_active(m))
-                record(dev, "fresnel_nested", GLINT_POVRAY_APPROX, i,
-                       "Object %d (line %d) is a filled hollow sphere with Fresnel: POV-Ray "
-                       "computes Fresnel for a ray leaving the fill with eta = 1 (no "
-                       "reflection), glint with n_fill / n_shell.",
-                       i, o->line);
-            if (absorbs(fill) &&
-                (m->reflect > 0.0 || fresnel_active(m) ||
-                 1.0 - m->reflect - m->refract > MAP_EQUAL_EPSILON))
-                record(dev, "beer_scope", GLINT_POVRAY_APPROX, i,
-                       "Object %d (line %d) holds an absorbing fill and its inner surface "
-                       "reflects or shades: glint attenuates everything arriving along a "
-                       "segment inside the fill, POV-Ray only the transmitted light.",
-                       i, o->line);
-        }
+        nesting_deviations(&c, dev);
+        index_deviations(&c, dev);
+        beer_deviations(&c, dev);
     }
 
     if (st->shadows == GLINT_SHADOW_OPAQUE && any_transmit)
@@ -565,8 +703,12 @@ static glint_status check_scene(const struct glint_scene *s,
         return glint_error_set(err, GLINT_EINVALID, "ambient_ior must be positive.");
     for (i = 0; i < s->object_count; i++) {
         const struct glint_object *o = &s->objects[i];
+        if ((unsigned)o->shape.kind >= GLINT_SHAPE_KIND_COUNT)
+            return glint_error_set(err, GLINT_EINVALID,
+                                   "Object %d has a shape kind (%d) the exporter does not know.",
+                                   i, (int)o->shape.kind);
         if (o->material < 0 || o->material >= s->material_count ||
-            (o->kind == GLINT_SHAPE_HOLLOW_SPHERE &&
+            (glint_shape_has_cavity(&o->shape) &&
              (o->fill_material < -1 || o->fill_material >= s->material_count)))
             return glint_error_set(err, GLINT_EINVALID,
                                    "Object %d refers to a material that does not exist.", i);
@@ -584,16 +726,14 @@ glint_status glint_povray_camera_basis(const struct glint_camera *cam, int width
      * h = (up x direction) . right = (y x z) . x = 1 > 0 keeps R^ as is. */
     double r_len = (double)width / (double)height;
     double d_len = r_len / (2.0 * tan(cam->fov_deg * PI / 360.0));
-    glint_vec3 d = glint_vec3_normalize(glint_vec3_sub(cam->look_at, cam->position));
-    glint_vec3 r = glint_vec3_cross(cam->up, d);
-    if (glint_vec3_length(r) == 0.0 || glint_vec3_length(d) == 0.0)
+    struct glint_frame frame;
+    if (!glint_frame_look_at(cam->position, cam->look_at, cam->up, &frame))
         return glint_error_set(err, GLINT_EINVALID,
                                "The camera's up vector is parallel to its viewing direction "
                                "(or look_at equals position).");
-    r = glint_vec3_normalize(r);
-    out->direction = glint_vec3_scale(d, d_len);
-    out->right = glint_vec3_scale(r, r_len);
-    out->up = glint_vec3_cross(d, r);
+    out->direction = glint_vec3_scale(frame.forward, d_len);
+    out->right = glint_vec3_scale(frame.right, r_len);
+    out->up = frame.up;
     return GLINT_OK;
 }
 
@@ -619,6 +759,32 @@ glint_status glint_povray_export(const struct glint_scene *s,
     status = export_with(s, st, out, dev, err);
     free(own);
     return status;
+}
+
+/* The camera [1] (sky = up gives glint's R = normalize(up x D), U = D x R), the
+ * background, and point lights without falloff [3]. */
+static void put_camera_and_lights(struct writer *w, const struct glint_scene *s,
+                                  const struct glint_render_settings *st)
+{
+    int i;
+    put_key_vec(w, "camera {\n  perspective\n  location ", s->camera.position);
+    put(w, "\n  right <");
+    put_num(w, (double)st->width / (double)st->height);
+    put(w, ", 0, 0>\n  up <0, 1, 0>\n  direction <0, 0, 1>\n  angle ");
+    put_num(w, s->camera.fov_deg);
+    put_key_vec(w, "\n  sky ", s->camera.up);
+    put_key_vec(w, "\n  look_at ", s->camera.look_at);
+    put_key_vec(w, "\n}\n\nbackground { color rgb ", s->background);
+    put(w, " }\n\n");
+
+    for (i = 0; i < s->light_count; i++) {
+        put(w, "light_source { ");
+        put_vec(w, s->lights[i].position);
+        put(w, " color rgb ");
+        put_vec(w, s->lights[i].color);
+        put(w, " }\n");
+    }
+    put(w, "\n");
 }
 
 static glint_status export_with(const struct glint_scene *s,
@@ -660,30 +826,7 @@ static glint_status export_with(const struct glint_scene *s,
     put_num(&w, st->threshold);
     put(&w, "\n  ambient_light rgb <1, 1, 1>\n}\n\n");
 
-    /* camera [1]: sky = up gives glint's R = normalize(up x D), U = D x R */
-    put(&w, "camera {\n  perspective\n  location ");
-    put_vec(&w, s->camera.position);
-    put(&w, "\n  right <");
-    put_num(&w, (double)st->width / (double)st->height);
-    put(&w, ", 0, 0>\n  up <0, 1, 0>\n  direction <0, 0, 1>\n  angle ");
-    put_num(&w, s->camera.fov_deg);
-    put(&w, "\n  sky ");
-    put_vec(&w, s->camera.up);
-    put(&w, "\n  look_at ");
-    put_vec(&w, s->camera.look_at);
-    put(&w, "\n}\n\nbackground { color rgb ");
-    put_vec(&w, s->background);
-    put(&w, " }\n\n");
-
-    /* point lights without falloff [3] */
-    for (i = 0; i < s->light_count; i++) {
-        put(&w, "light_source { ");
-        put_vec(&w, s->lights[i].position);
-        put(&w, " color rgb ");
-        put_vec(&w, s->lights[i].color);
-        put(&w, " }\n");
-    }
-    put(&w, "\n");
+    put_camera_and_lights(&w, s, st);
 
     for (i = 0; i < s->object_count; i++) {
         const struct glint_object *o = &s->objects[i];
@@ -693,54 +836,7 @@ static glint_status export_with(const struct glint_scene *s,
         put(&w, "// object %d", i);
         if (o->line > 0) put(&w, " (line %d)", o->line);
         put(&w, ": material '%s'\n", m->name);
-        switch (o->kind) {
-        case GLINT_SHAPE_SPHERE:
-            put(&w, "sphere { ");
-            put_vec(&w, o->center);
-            put(&w, ", ");
-            put_num(&w, o->radius);
-            put(&w, "\n");
-            break;
-        case GLINT_SHAPE_PLANE:
-            /* plane { N, d } is N^.p = d with d along the normalised normal [2];
-             * the loader already normalised glint's normal */
-            put(&w, "plane { ");
-            put_vec(&w, glint_vec3_normalize(o->normal));
-            put(&w, ", ");
-            put_num(&w, o->offset);
-            put(&w, "\n");
-            break;
-        case GLINT_SHAPE_HOLLOW_SPHERE:
-            if (o->fill_material >= 0) {
-                /* filled: a solid sphere holding the fill (put_fill) */
-                put(&w, "sphere { ");
-                put_vec(&w, o->center);
-                put(&w, ", ");
-                put_num(&w, o->radius);
-                put(&w, "\n");
-                break;
-            }
-            /* one texture and one interior shared by both surfaces [2], so the
-             * inner surface empties the interior list: cavity = outside medium */
-            put(&w, "difference {\n  sphere { ");
-            put_vec(&w, o->center);
-            put(&w, ", ");
-            put_num(&w, o->radius);
-            put(&w, " }\n  sphere { ");
-            put_vec(&w, o->center);
-            put(&w, ", ");
-            put_num(&w, o->radius - o->thickness);
-            put(&w, " }\n");
-            break;
-        }
-        put_texture(&w, m, &pm, "  ");
-        put_interior(&w, m, s->ambient_ior, "  ");
-        put(&w, "}\n");
-        if (o->kind == GLINT_SHAPE_HOLLOW_SPHERE && o->fill_material >= 0) {
-            put(&w, "// object %d: fill '%s' (the cavity)\n", i,
-                s->materials[o->fill_material].name);
-            put_fill(&w, o, m, &pm, &s->materials[o->fill_material], s->ambient_ior);
-        }
+        shape_writers[o->shape.kind](&w, s, i, &pm);
         put(&w, "\n");
     }
     if (w.failed || fflush(out) != 0 || ferror(out))

@@ -1,33 +1,27 @@
+/* glint camera: the pinhole camera's primary rays (see camera.h). */
 #include "render/camera.h"
 
 #include <math.h>
 
-/* A view direction and up vector closer to parallel than this (|sin| of the angle
- * between them) give a camera basis with no usable right vector. */
-#define GLINT_CAMERA_PARALLEL_EPS 1e-9
+#include "geom/frame.h"
 
 glint_status glint_camera_setup(const struct glint_camera *cam, int width, int height,
                                 struct glint_camera_basis *basis, struct glint_error *err)
 {
-    glint_vec3 view = glint_vec3_sub(cam->look_at, cam->position);
-    glint_vec3 d, r, u;
-    double s, len_r;
-    if (!(glint_vec3_length(view) > 0.0))
+    struct glint_frame frame;
+    double s;
+    if (!(glint_vec3_length(glint_vec3_sub(cam->look_at, cam->position)) > 0.0))
         return glint_error_set(err, GLINT_EINVALID,
                                "The camera position and look_at are the same point.");
-    d = glint_vec3_normalize(view);
-    r = glint_vec3_cross(cam->up, d);
-    len_r = glint_vec3_length(r);
-    if (!(len_r > GLINT_CAMERA_PARALLEL_EPS * glint_vec3_length(cam->up)))
+    if (!glint_frame_look_at(cam->position, cam->look_at, cam->up, &frame))
         return glint_error_set(err, GLINT_EINVALID,
                                "The camera up vector is parallel to the view direction.");
-    r = glint_vec3_scale(r, 1.0 / len_r);
-    u = glint_vec3_cross(d, r);
+    /* s = 2 tan(fov/2): x0 in [-0.5, 0.5] spans the horizontal field of view */
     s = 2.0 * tan(cam->fov_deg * (GLINT_PI / 360.0));
     basis->origin = cam->position;
-    basis->dir = d;
-    basis->right = glint_vec3_scale(r, s);
-    basis->up = glint_vec3_scale(u, s * (double)height / (double)width);
+    basis->dir = frame.forward;
+    basis->right = glint_vec3_scale(frame.right, s);
+    basis->up = glint_vec3_scale(frame.up, s * (double)height / (double)width);
     basis->width = width;
     basis->height = height;
     return GLINT_OK;

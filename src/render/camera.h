@@ -16,7 +16,8 @@ struct glint_camera_basis {
 
 /* Builds the basis: D = normalize(look_at - position), R = normalize(up x D),
  * U = D x R (left-handed: +x right, +y up, +z into the screen). GLINT_EINVALID if
- * position == look_at or up is parallel to the view direction. */
+ * position == look_at or up is (nearly) parallel to the view direction: the frame
+ * is geom/frame.h's, with its one tolerance, as the loader and the exporter use. */
 glint_status glint_camera_setup(const struct glint_camera *cam, int width, int height,
                                 struct glint_camera_basis *basis, struct glint_error *err);
 

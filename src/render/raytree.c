@@ -15,7 +15,8 @@ glint_status glint_raytree_trace(const struct glint_scene *scene,
         return glint_error_set(err, GLINT_EUSAGE,
                                "The pixel %d,%d is outside the %d x %d image.", x, y,
                                settings->width, settings->height);
-    st = glint_tracer_init(&tr, scene, settings, glint_effects_analyze(scene, settings), err);
+    st = glint_tracer_init(&tr, scene, settings, glint_effects_analyze(scene, settings),
+                           GLINT_TRACER_ACCEL_AUTO, err);
     if (st != GLINT_OK) return st;
     memset(&ctx, 0, sizeof ctx);
     tree->count = 0;
@@ -40,12 +41,7 @@ const char *glint_raytree_kind_name(enum glint_ray_kind kind)
 static const char *object_kind(const struct glint_scene *scene, int object)
 {
     if (object < 0) return "background";
-    switch (scene->objects[object].kind) {
-    case GLINT_SHAPE_SPHERE: return "sphere";
-    case GLINT_SHAPE_PLANE: return "plane";
-    case GLINT_SHAPE_HOLLOW_SPHERE: return "hollow_sphere";
-    }
-    return "object";
+    return glint_shape_name(scene->objects[object].shape.kind);
 }
 
 static void vec_json(FILE *out, const char *name, glint_vec3 v)

@@ -170,7 +170,9 @@ glint_status glint_render(const struct glint_scene *scene,
     st = check_settings(s, err);
     if (st != GLINT_OK) return st;
     effects = opt->force_all_effects ? GLINT_EFFECT_ALL : glint_effects_analyze(scene, s);
-    st = glint_tracer_init(&tr, scene, s, effects, err);
+    st = glint_tracer_init(&tr, scene, s, effects,
+                           opt->no_acceleration ? GLINT_TRACER_ACCEL_NONE : GLINT_TRACER_ACCEL_AUTO,
+                           err);
     if (st != GLINT_OK) return st;
     st = glint_image_create(img, s->width, s->height, err);
     if (st != GLINT_OK) {

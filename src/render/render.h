@@ -36,6 +36,8 @@ struct glint_render_options {
     struct glint_render_settings settings; /* usually scene->settings + overrides */
     int threads;          /* 0 = all online CPUs */
     int force_all_effects;/* trace with every effect enabled (for the equivalence test) */
+    int no_acceleration;  /* test every object on every ray, no bounding hierarchy (the
+                             hierarchy's equivalence test and benchmark) */
     int progress;         /* draw a progress bar on stderr */
 };
 

@@ -11,12 +11,12 @@
 
 #include <float.h>
 #include <math.h>
+#include <stdlib.h>
 #include <string.h>
 
 #include "geom/bvh.h"
 #include "geom/offset.h"
-#include "geom/plane.h"
-#include "geom/sphere.h"
+#include "geom/shape.h"
 #include "optics/beer.h"
 #include "optics/fresnel.h"
 #include "optics/snell.h"
@@ -35,194 +35,36 @@
  * on the plane y = 0 then falls in the same cell as y = 0, as in POV-Ray. */
 #define GLINT_CHECKER_EPS 1e-10
 
-struct hit {
-    double t;
-    int object;
-    int surface; /* 0: outer sphere, plane; 1: inner sphere of a hollow shell */
-};
-
 /* ---- intersection ----------------------------------------------------------- */
 
-static void consider(struct hit *best, double t, double t_min, double t_max, int object,
-                     int surface)
+/* Nearest hit with t_min < t < t_max over every object, in index order; false if
+ * none. The shapes are dispatched by kind inline (geom/shape.h). */
+static bool nearest_hit(const struct glint_tracer *tr, glint_vec3 o, glint_vec3 d, double t_min,
+                        double t_max, struct glint_hit *best)
 {
-    if (t > t_min && t < t_max && t < best->t) {
-        best->t = t;
-        best->object = object;
-        best->surface = surface;
-    }
-}
-
-/* Nearest hit with t_min < t < t_max; false if none. */
-static bool nearest_hit(const struct glint_scene *scene, glint_vec3 o, glint_vec3 d,
-                        double t_min, double t_max, struct hit *best)
-{
-    int k;
-    best->t = INFINITY;
-    best->object = -1;
-    best->surface = 0;
-    for (k = 0; k < scene->object_count; k++) {
-        const struct glint_object *ob = &scene->objects[k];
-        double t0, t1;
-        switch (ob->kind) {
-        case GLINT_SHAPE_SPHERE:
-            if (glint_sphere_intersect(ob->center, ob->radius, o, d, &t0, &t1)) {
-                consider(best, t0, t_min, t_max, k, 0);
-                consider(best, t1, t_min, t_max, k, 0);
-            }
-            break;
-        case GLINT_SHAPE_HOLLOW_SPHERE:
-            if (glint_sphere_intersect(ob->center, ob->radius, o, d, &t0, &t1)) {
-                consider(best, t0, t_min, t_max, k, 0);
-                consider(best, t1, t_min, t_max, k, 0);
-                if (glint_sphere_intersect(ob->center, ob->radius - ob->thickness, o, d,
-                                           &t0, &t1)) {
-                    consider(best, t0, t_min, t_max, k, 1);
-                    consider(best, t1, t_min, t_max, k, 1);
-                }
-            }
-            break;
-        case GLINT_SHAPE_PLANE:
-            if (glint_plane_intersect(ob->normal, ob->offset, o, d, &t0))
-                consider(best, t0, t_min, t_max, k, 0);
-            break;
-        }
-    }
+    int k, n = tr->scene->object_count;
+    const struct glint_shape *shapes = tr->shapes;
+    glint_hit_clear(best);
+    for (k = 0; k < n; k++) glint_shape_nearest(&shapes[k], k, o, d, t_min, t_max, best);
     return best->object >= 0;
 }
 
 /* nearest_hit through the tracer's bounding hierarchy when it has one (same hit,
  * bit for bit: geom/bvh.h), else the loop above. */
 static bool find_hit(const struct glint_tracer *tr, glint_vec3 o, glint_vec3 d, double t_min,
-                     double t_max, struct hit *best)
+                     double t_max, struct glint_hit *best)
 {
-    struct glint_bvh_hit h;
-    if (!tr->use_bvh) return nearest_hit(tr->scene, o, d, t_min, t_max, best);
-    if (!glint_bvh_nearest(&tr->bvh, tr->scene, o, d, t_min, t_max, &h)) {
-        best->t = INFINITY;
-        best->object = -1;
-        best->surface = 0;
-        return false;
-    }
-    best->t = h.t;
-    best->object = h.object;
-    best->surface = h.surface;
-    return true;
+    if (!tr->use_bvh) return nearest_hit(tr, o, d, t_min, t_max, best);
+    return glint_bvh_nearest(&tr->bvh, tr->shapes, o, d, t_min, t_max, best);
 }
 
-/* Hit point (reprojected onto spheres), outward normal of the object's material
- * region, and the coordinate magnitude for the scaled offset. */
-static void surface_at(const struct glint_object *ob, int surface, glint_vec3 o, glint_vec3 d,
-                       double t, glint_vec3 *p, glint_vec3 *n, double *magnitude)
+/* The media on the far side of the crossing of hit h. */
+static void cross(const struct glint_tracer *tr, struct glint_trace_ctx *ctx,
+                  const struct glint_medium_stack *in, const struct glint_hit *h, bool entering,
+                  struct glint_medium_stack *out)
 {
-    if (ob->kind == GLINT_SHAPE_PLANE) {
-        *p = glint_vec3_madd(o, d, t);
-        *n = ob->normal;
-        *magnitude = fabs(ob->offset);
-        return;
-    }
-    {
-        double r = surface == 1 ? ob->radius - ob->thickness : ob->radius;
-        *p = glint_sphere_reproject(ob->center, r, glint_vec3_madd(o, d, t));
-        *n = glint_vec3_scale(glint_vec3_sub(*p, ob->center), 1.0 / r);
-        /* the inner surface bounds the glass from inside: its region normal points in */
-        if (surface == 1) *n = glint_vec3_neg(*n);
-        *magnitude = glint_vec3_max_abs(ob->center) + ob->radius;
-    }
-}
-
-/* ---- media ------------------------------------------------------------------ */
-
-static double medium_ior(const struct glint_scene *scene, const struct glint_medium_stack *m)
-{
-    return m->count > 0 ? scene->materials[m->e[m->count - 1].material].ior
-                        : scene->ambient_ior;
-}
-
-static const glint_vec3 *medium_absorption(const struct glint_scene *scene,
-                                           const struct glint_medium_stack *m)
-{
-    return m->count > 0 ? &scene->materials[m->e[m->count - 1].material].absorption : NULL;
-}
-
-static void medium_push(struct glint_medium_stack *m, int object, int material,
-                        struct glint_stats *stats)
-{
-    if (m->count >= GLINT_MEDIUM_STACK_MAX) {
-        stats->medium_overflow++;
-        return;
-    }
-    m->e[m->count].object = object;
-    m->e[m->count].material = material;
-    m->count++;
-}
-
-/* The media on the far side of a surface crossing. Entering the object's material
- * region replaces whatever region of that object the ray was in (the cavity of a
- * shell) by the material; leaving it removes the object's entry, and leaving a
- * shell's glass through its inner surface enters the cavity's fill if it has one. */
-static void medium_cross(const struct glint_scene *scene, const struct glint_medium_stack *in,
-                         int object, int surface, bool entering, struct glint_medium_stack *out,
-                         struct glint_stats *stats)
-{
-    const struct glint_object *ob = &scene->objects[object];
-    int k;
-    *out = *in;
-    stats->medium_ops++;
-    for (k = out->count - 1; k >= 0; k--) {
-        if (out->e[k].object == object) {
-            memmove(&out->e[k], &out->e[k + 1],
-                    (size_t)(out->count - 1 - k) * sizeof out->e[0]);
-            out->count--;
-            break;
-        }
-    }
-    if (entering)
-        medium_push(out, object, ob->material, stats);
-    else if (surface == 1 && ob->fill_material >= 0)
-        medium_push(out, object, ob->fill_material, stats);
-}
-
-void glint_tracer_media_at(const struct glint_scene *scene, glint_vec3 p,
-                           struct glint_medium_stack *media)
-{
-    /* planes (infinite) enclose everything, then spheres from the largest down */
-    int order[1024];
-    int n = 0, k, a, b;
-    media->count = 0;
-    for (k = 0; k < scene->object_count && n < 1024; k++) order[n++] = k;
-    for (a = 1; a < n; a++) { /* insertion sort by decreasing extent; planes first */
-        int key = order[a];
-        const struct glint_object *ok = &scene->objects[key];
-        double ek = ok->kind == GLINT_SHAPE_PLANE ? HUGE_VAL : ok->radius;
-        for (b = a - 1; b >= 0; b--) {
-            const struct glint_object *ob = &scene->objects[order[b]];
-            double eb = ob->kind == GLINT_SHAPE_PLANE ? HUGE_VAL : ob->radius;
-            if (eb >= ek) break;
-            order[b + 1] = order[b];
-        }
-        order[b + 1] = key;
-    }
-    for (a = 0; a < n; a++) {
-        const struct glint_object *ob = &scene->objects[order[a]];
-        int material = -1;
-        if (ob->kind == GLINT_SHAPE_PLANE) {
-            if (glint_vec3_dot(ob->normal, p) < ob->offset) material = ob->material;
-        } else {
-            double dist = glint_vec3_length(glint_vec3_sub(p, ob->center));
-            if (dist < ob->radius) {
-                if (ob->kind == GLINT_SHAPE_SPHERE || dist > ob->radius - ob->thickness)
-                    material = ob->material;
-                else
-                    material = ob->fill_material;
-            }
-        }
-        if (material >= 0 && media->count < GLINT_MEDIUM_STACK_MAX) {
-            media->e[media->count].object = order[a];
-            media->e[media->count].material = material;
-            media->count++;
-        }
-    }
+    glint_media_cross(tr->scene, in, h->object, h->surface, entering, out, &ctx->stats.medium_ops,
+                      &ctx->stats.medium_overflow);
 }
 
 /* ---- shading ---------------------------------------------------------------- */
@@ -251,7 +93,7 @@ static glint_vec3 shadow_transmission(const struct glint_tracer *tr, struct glin
     struct glint_medium_stack st;
     double t_prev = 0.0;
     int crossings;
-    struct hit h;
+    struct glint_hit h;
     bool track = tr->do_absorption && media != NULL;
     ctx->stats.shadow++;
     if (track) st = *media;
@@ -263,17 +105,15 @@ static glint_vec3 shadow_transmission(const struct glint_tracer *tr, struct glin
             !tr->do_refraction)
             return glint_vec3_make(0.0, 0.0, 0.0);
         if (track) {
-            const glint_vec3 *sigma = medium_absorption(scene, &st);
-            glint_vec3 p, n;
-            double mag;
+            const glint_vec3 *sigma = glint_media_absorption(scene, &st);
+            struct glint_surface_point sp;
             struct glint_medium_stack next;
             if (sigma) {
                 ctx->stats.beer_evals++;
                 trans = glint_vec3_mul(trans, glint_beer_transmittance3(*sigma, h.t - t_prev));
             }
-            surface_at(&scene->objects[h.object], h.surface, o, l, h.t, &p, &n, &mag);
-            medium_cross(scene, &st, h.object, h.surface, glint_vec3_dot(l, n) < 0.0, &next,
-                         &ctx->stats);
+            glint_shape_surface(&tr->shapes[h.object], h.surface, o, l, h.t, &sp);
+            cross(tr, ctx, &st, &h, glint_vec3_dot(l, sp.normal) < 0.0, &next);
             st = next;
         }
         trans = glint_vec3_scale(trans, m->refract);
@@ -281,7 +121,7 @@ static glint_vec3 shadow_transmission(const struct glint_tracer *tr, struct glin
     }
     if (crossings == GLINT_SHADOW_MAX_CROSSINGS) return glint_vec3_make(0.0, 0.0, 0.0);
     if (track) {
-        const glint_vec3 *sigma = medium_absorption(scene, &st);
+        const glint_vec3 *sigma = glint_media_absorption(scene, &st);
         if (sigma) {
             ctx->stats.beer_evals++;
             trans = glint_vec3_mul(trans, glint_beer_transmittance3(*sigma, dist - t_prev));
@@ -403,20 +243,159 @@ static struct glint_raytree_node *tree_node(struct glint_trace_ctx *ctx, int par
     return node;
 }
 
+/* The geometry of a hit as the recursion uses it. */
+struct hit_frame {
+    glint_vec3 p;          /* the hit point (reprojected onto spheres) */
+    glint_vec3 n_region;   /* outward normal of the object's material region */
+    glint_vec3 n;          /* shading normal, facing the incoming ray */
+    double magnitude;      /* coordinate magnitude, for the scaled offset */
+    double cos_i;          /* -d.n clamped to [0, 1] */
+    bool entering;         /* the ray crosses into the region */
+};
+
+static void hit_frame_at(const struct glint_tracer *tr, struct glint_trace_ctx *ctx,
+                         const struct glint_hit *h, glint_vec3 o, glint_vec3 d,
+                         struct hit_frame *f)
+{
+    struct glint_surface_point sp;
+    double d_n;
+    glint_shape_surface(&tr->shapes[h->object], h->surface, o, d, h->t, &sp);
+    f->p = sp.point;
+    f->n_region = sp.normal;
+    f->magnitude = sp.magnitude;
+    /* a NaN point or normal would not propagate to the colour everywhere (a NaN
+     * direction finds no hit and returns the background): count it here */
+    if (!glint_vec3_isfinite(f->p) || !glint_vec3_isfinite(f->n_region)) ctx->stats.nonfinite++;
+
+    /* shading normal faces the incoming ray; entering <=> d against the region normal.
+     * A grazing ray (d.n == 0 exactly: a tangent hit; planes never give one) lies
+     * outside the sphere it touches, so N is that sphere's outward normal: the region
+     * normal on an outer surface, its negation on a shell's inner one. Taking it as
+     * leaving would flip N inwards and start the secondary rays inside the sphere,
+     * where they creep along the surface hit after hit. */
+    d_n = glint_vec3_dot(d, f->n_region);
+    f->entering = d_n < 0.0 || (d_n == 0.0 && h->surface == 0);
+    f->n = f->entering ? f->n_region : glint_vec3_neg(f->n_region);
+    f->cos_i = -glint_vec3_dot(d, f->n);
+    if (f->cos_i <= 0.0) f->cos_i = 0.0; /* also -0 (grazing) to +0 */
+    if (f->cos_i > 1.0) f->cos_i = 1.0;
+}
+
+/* The refracted branch of a hit: indices from the medium stack, Snell, Fresnel. */
+struct refraction {
+    struct glint_medium_stack next; /* media beyond the surface */
+    glint_vec3 t_dir;
+    double cos_t;
+    bool tir, matched;
+};
+
+/* Indices of this interface from the medium stack, then Snell; moves the
+ * Fresnel share of c_t to c_r (cR' = cR + R cT, cT' = cT - R cT). */
+static void refraction_at(const struct glint_tracer *tr, struct glint_trace_ctx *ctx,
+                          const struct glint_material *m, const struct glint_hit *h,
+                          const struct hit_frame *f, glint_vec3 d,
+                          const struct glint_medium_stack *media, double *c_r, double *c_t,
+                          struct refraction *rf, struct glint_raytree_node *node)
+{
+    const struct glint_scene *scene = tr->scene;
+    double n_i = glint_media_ior(scene, media), n_t, fr = 0.0;
+    cross(tr, ctx, media, h, f->entering, &rf->next);
+    n_t = glint_media_ior(scene, &rf->next);
+    rf->tir = !glint_refract_n(d, f->n, n_i, n_t, &rf->t_dir, &rf->cos_t);
+    if (n_i == n_t) { /* index matched: straight through, bit for bit */
+        rf->t_dir = d;
+        rf->cos_t = f->cos_i;
+        rf->tir = false;
+        rf->matched = true;
+    }
+    if (tr->do_fresnel && m->fresnel != GLINT_FRESNEL_NONE) {
+        ctx->stats.fresnel_evals++;
+        fr = fresnel_factor(m->fresnel, n_i, n_t, f->cos_i);
+        *c_r += fr * *c_t;
+        *c_t -= fr * *c_t;
+    }
+    if (node) {
+        node->n_t = n_t;
+        node->cos_theta_t = rf->tir ? 0.0 : rf->cos_t;
+        node->tir = rf->tir;
+        node->fresnel_r = fr;
+    }
+}
+
+/* color + cR' trace(reflected) + cT' trace(refracted), below the depth limit. */
+static glint_vec3 secondary_rays(const struct glint_tracer *tr, struct glint_trace_ctx *ctx,
+                                 const struct glint_material *m, const struct glint_hit *h,
+                                 const struct hit_frame *f, glint_vec3 d,
+                                 const struct glint_medium_stack *media, int depth, double weight,
+                                 double c_r, double c_t, glint_vec3 color,
+                                 struct glint_raytree_node *node)
+{
+    int node_id = node ? node->id : -1;
+    struct refraction rf;
+    rf.t_dir = d;
+    rf.cos_t = 0.0;
+    rf.tir = rf.matched = false;
+    if (c_t > 0.0) refraction_at(tr, ctx, m, h, f, d, media, &c_r, &c_t, &rf, node);
+
+    /* total internal reflection: the refracted share is reflected */
+    if (rf.tir) {
+        ctx->stats.tir++;
+        c_r += c_t;
+        c_t = 0.0;
+    }
+    if (node) {
+        node->c_reflect = c_r;
+        node->c_refract = c_t;
+    }
+    /* a NaN weight would skip its branch silently (NaN > 0 is false): count it */
+    if (!(isfinite(c_r) && isfinite(c_t) && isfinite(rf.cos_t) && glint_vec3_isfinite(rf.t_dir)))
+        ctx->stats.nonfinite++;
+    if (c_r > 0.0) {
+        glint_vec3 r_dir = glint_reflect(d, f->n);
+        glint_vec3 r_o = glint_offset_origin(f->p, f->n, f->magnitude, tr->settings.offset,
+                                             tr->settings.offset_eps);
+        glint_vec3 lr = trace_child(tr, ctx, r_o, r_dir, media, depth + 1, weight * c_r,
+                                    rf.tir ? GLINT_RAY_TIR : GLINT_RAY_REFLECTED, node_id);
+        color = glint_vec3_madd(color, lr, c_r);
+    }
+    if (c_t > 0.0) {
+        /* an index-matched crossing continues the same line (offset along d):
+         * an offset along -n would shift the ray sideways by eps sin(theta_i)
+         * and lengthen its Beer chord by eps sin^2/cos near the rim */
+        glint_vec3 t_o = glint_offset_origin(f->p, rf.matched ? d : glint_vec3_neg(f->n),
+                                             f->magnitude, tr->settings.offset,
+                                             tr->settings.offset_eps);
+        glint_vec3 lt = trace_child(tr, ctx, t_o, rf.t_dir, &rf.next, depth + 1, weight * c_t,
+                                    GLINT_RAY_REFRACTED, node_id);
+        color = glint_vec3_madd(color, lt, c_t);
+    }
+    return color;
+}
+
+static void record_hit(struct glint_raytree_node *node, const struct glint_hit *h,
+                       const struct hit_frame *f, double n_i)
+{
+    node->hit = 1;
+    node->object = h->object;
+    node->point = f->p;
+    node->t = h->t;
+    node->entering = f->entering;
+    node->cos_theta_i = f->cos_i;
+    node->n_i = node->n_t = n_i;
+}
+
 static glint_vec3 trace(const struct glint_tracer *tr, struct glint_trace_ctx *ctx,
                         glint_vec3 o, glint_vec3 d, const struct glint_medium_stack *media,
                         int depth, double weight, enum glint_ray_kind kind, int parent)
 {
     const struct glint_scene *scene = tr->scene;
     struct glint_raytree_node *node = tree_node(ctx, parent, kind, depth, weight, o, d);
-    int node_id = node ? node->id : -1;
-    const glint_vec3 *sigma = tr->do_absorption ? medium_absorption(scene, media) : NULL;
-    const struct glint_object *ob;
+    const glint_vec3 *sigma = tr->do_absorption ? glint_media_absorption(scene, media) : NULL;
     const struct glint_material *m;
-    glint_vec3 p, n_region, n, local, color;
-    double magnitude, cos_i, c_r, c_t, c_local;
-    bool entering;
-    struct hit h;
+    glint_vec3 local, color;
+    double c_r, c_t, c_local;
+    struct hit_frame f;
+    struct glint_hit h;
 
     if (depth > ctx->stats.max_depth_reached) ctx->stats.max_depth_reached = depth;
 
@@ -430,114 +409,23 @@ static glint_vec3 trace(const struct glint_tracer *tr, struct glint_trace_ctx *c
         if (node) node->color = color;
         return color;
     }
-    ob = &scene->objects[h.object];
-    m = &scene->materials[ob->material];
-    surface_at(ob, h.surface, o, d, h.t, &p, &n_region, &magnitude);
-    /* a NaN point or normal would not propagate to the colour everywhere (a NaN
-     * direction finds no hit and returns the background): count it here */
-    if (!glint_vec3_isfinite(p) || !glint_vec3_isfinite(n_region)) ctx->stats.nonfinite++;
+    m = &scene->materials[scene->objects[h.object].material];
+    hit_frame_at(tr, ctx, &h, o, d, &f);
+    if (node) record_hit(node, &h, &f, glint_media_ior(scene, media));
 
-    /* shading normal faces the incoming ray; entering <=> d against the region normal.
-     * A grazing ray (d.n == 0 exactly: a tangent hit; planes never give one) lies
-     * outside the sphere it touches, so N is that sphere's outward normal: the region
-     * normal on an outer surface, its negation on a shell's inner one. Taking it as
-     * leaving would flip N inwards and start the secondary rays inside the sphere,
-     * where they creep along the surface hit after hit. */
-    {
-        double d_n = glint_vec3_dot(d, n_region);
-        entering = d_n < 0.0 || (d_n == 0.0 && h.surface == 0);
-    }
-    n = entering ? n_region : glint_vec3_neg(n_region);
-    cos_i = -glint_vec3_dot(d, n);
-    if (cos_i <= 0.0) cos_i = 0.0; /* also -0 (grazing) to +0 */
-    if (cos_i > 1.0) cos_i = 1.0;
-    if (node) {
-        node->hit = 1;
-        node->object = h.object;
-        node->point = p;
-        node->t = h.t;
-        node->entering = entering;
-        node->cos_theta_i = cos_i;
-        node->n_i = node->n_t = medium_ior(scene, media);
-    }
-
+    /* local shading, then the secondary rays (course notes' combination) */
     c_r = tr->do_reflection ? m->reflect : 0.0;
     c_t = tr->do_refraction ? m->refract : 0.0;
     c_local = 1.0 - m->reflect - m->refract;
-    local = c_local > 0.0 ? local_shading(tr, ctx, m, p, n, d, magnitude, media, node)
+    local = c_local > 0.0 ? local_shading(tr, ctx, m, f.p, f.n, d, f.magnitude, media, node)
                           : glint_vec3_make(0.0, 0.0, 0.0);
     color = glint_vec3_scale(local, c_local > 0.0 ? c_local : 0.0);
-
     if (c_r > 0.0 || c_t > 0.0) {
-        if (depth >= tr->settings.max_depth) {
+        if (depth >= tr->settings.max_depth)
             ctx->stats.depth_limited++;
-        } else {
-            struct glint_medium_stack next;
-            glint_vec3 t_dir = d;
-            double cos_t = 0.0, fr = 0.0;
-            bool tir = false, matched = false;
-
-            /* indices of this interface from the medium stack, then Snell */
-            if (c_t > 0.0) {
-                double n_i = medium_ior(scene, media), n_t;
-                medium_cross(scene, media, h.object, h.surface, entering, &next, &ctx->stats);
-                n_t = medium_ior(scene, &next);
-                tir = !glint_refract_n(d, n, n_i, n_t, &t_dir, &cos_t);
-                if (n_i == n_t) { /* index matched: straight through, bit for bit */
-                    t_dir = d;
-                    cos_t = cos_i;
-                    tir = false;
-                    matched = true;
-                }
-                if (tr->do_fresnel && m->fresnel != GLINT_FRESNEL_NONE) {
-                    ctx->stats.fresnel_evals++;
-                    fr = fresnel_factor(m->fresnel, n_i, n_t, cos_i);
-                    c_r += fr * c_t;
-                    c_t -= fr * c_t;
-                }
-                if (node) {
-                    node->n_t = n_t;
-                    node->cos_theta_t = tir ? 0.0 : cos_t;
-                    node->tir = tir;
-                    node->fresnel_r = fr;
-                }
-            }
-
-            /* total internal reflection: the refracted share is reflected */
-            if (tir) {
-                ctx->stats.tir++;
-                c_r += c_t;
-                c_t = 0.0;
-            }
-            if (node) {
-                node->c_reflect = c_r;
-                node->c_refract = c_t;
-            }
-            /* a NaN weight would skip its branch silently (NaN > 0 is false): count it */
-            if (!(isfinite(c_r) && isfinite(c_t) && isfinite(cos_t) &&
-                  glint_vec3_isfinite(t_dir)))
-                ctx->stats.nonfinite++;
-            if (c_r > 0.0) {
-                glint_vec3 r_dir = glint_reflect(d, n);
-                glint_vec3 r_o = glint_offset_origin(p, n, magnitude, tr->settings.offset,
-                                                     tr->settings.offset_eps);
-                glint_vec3 lr = trace_child(tr, ctx, r_o, r_dir, media, depth + 1,
-                                            weight * c_r,
-                                            tir ? GLINT_RAY_TIR : GLINT_RAY_REFLECTED, node_id);
-                color = glint_vec3_madd(color, lr, c_r);
-            }
-            if (c_t > 0.0) {
-                /* an index-matched crossing continues the same line (offset along d):
-                 * an offset along -n would shift the ray sideways by eps sin(theta_i)
-                 * and lengthen its Beer chord by eps sin^2/cos near the rim */
-                glint_vec3 t_o = glint_offset_origin(p, matched ? d : glint_vec3_neg(n),
-                                                     magnitude, tr->settings.offset,
-                                                     tr->settings.offset_eps);
-                glint_vec3 lt = trace_child(tr, ctx, t_o, t_dir, &next, depth + 1,
-                                            weight * c_t, GLINT_RAY_REFRACTED, node_id);
-                color = glint_vec3_madd(color, lt, c_t);
-            }
-        }
+        else
+            color = secondary_rays(tr, ctx, m, &h, &f, d, media, depth, weight, c_r, c_t, color,
+                                   node);
     }
 
     /* Beer: everything arriving along this segment crossed the medium for h.t */
@@ -551,9 +439,38 @@ static glint_vec3 trace(const struct glint_tracer *tr, struct glint_trace_ctx *c
 
 /* ---- entry points ----------------------------------------------------------- */
 
+/* The objects' shapes, contiguous and by object index, and over them the
+ * bounding hierarchy when asked for and enough shapes are bounded to pay. */
+static glint_status init_shapes(struct glint_tracer *tr, enum glint_tracer_accel accel,
+                                struct glint_error *err)
+{
+    const struct glint_scene *scene = tr->scene;
+    struct glint_bounds b;
+    int k, bounded = 0;
+    tr->shapes = malloc((size_t)(scene->object_count + 1) * sizeof *tr->shapes);
+    if (tr->shapes == NULL)
+        return glint_error_set(err, GLINT_ENOMEM, "Not enough memory for the %d objects' shapes.",
+                               scene->object_count);
+    for (k = 0; k < scene->object_count; k++) {
+        tr->shapes[k] = scene->objects[k].shape;
+        if (glint_shape_bounds(&tr->shapes[k], &b)) bounded++;
+    }
+    if (accel == GLINT_TRACER_ACCEL_AUTO && bounded >= GLINT_BVH_MIN_OBJECTS) {
+        glint_status st = glint_bvh_build(&tr->bvh, tr->shapes, scene->object_count, err);
+        if (st != GLINT_OK) {
+            free(tr->shapes);
+            tr->shapes = NULL;
+            return st;
+        }
+        tr->use_bvh = true;
+    }
+    return GLINT_OK;
+}
+
 glint_status glint_tracer_init(struct glint_tracer *tr, const struct glint_scene *scene,
                                const struct glint_render_settings *settings,
-                               unsigned effects, struct glint_error *err)
+                               unsigned effects, enum glint_tracer_accel accel,
+                               struct glint_error *err)
 {
     glint_status st;
     memset(tr, 0, sizeof *tr);
@@ -569,27 +486,22 @@ glint_status glint_tracer_init(struct glint_tracer *tr, const struct glint_scene
     st = glint_camera_setup(&scene->camera, settings->width, settings->height, &tr->camera, err);
     if (st != GLINT_OK) return st;
     /* the camera's media decide n_i (refraction) and Beer on the primary segment
-     * (absorption: a camera inside an absorbing, even opaque, object) */
-    if (tr->do_refraction || tr->do_absorption)
-        glint_tracer_media_at(scene, scene->camera.position, &tr->camera_media);
-    /* bounding hierarchy over the finite objects, for find_hit */
-    {
-        int k, finite = 0;
-        for (k = 0; k < scene->object_count; k++)
-            if (scene->objects[k].kind != GLINT_SHAPE_PLANE) finite++;
-        if (glint_bvh_enabled() && finite >= GLINT_BVH_MIN_OBJECTS) {
-            st = glint_bvh_build(&tr->bvh, scene, err);
-            if (st != GLINT_OK) return st;
-            tr->use_bvh = true;
-        }
+     * (absorption: a camera inside an absorbing, even opaque, object); refuse
+     * media nested deeper than the stack holds rather than drop entries */
+    if (tr->do_refraction || tr->do_absorption) {
+        if ((st = glint_effects_check_depth(scene, err)) != GLINT_OK) return st;
+        st = glint_media_at(scene, scene->camera.position, &tr->camera_media, err);
+        if (st != GLINT_OK) return st;
     }
-    return GLINT_OK;
+    return init_shapes(tr, accel, err);
 }
 
 void glint_tracer_destroy(struct glint_tracer *tr)
 {
     if (tr->use_bvh) glint_bvh_destroy(&tr->bvh);
     tr->use_bvh = false;
+    free(tr->shapes);
+    tr->shapes = NULL;
 }
 
 glint_vec3 glint_tracer_trace_ray(const struct glint_tracer *tr, struct glint_trace_ctx *ctx,

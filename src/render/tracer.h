@@ -7,24 +7,11 @@
 #include <stdbool.h>
 
 #include "geom/bvh.h"
+#include "geom/shape.h"
 #include "render/camera.h"
+#include "render/media.h"
 #include "render/render.h"
 #include "scene/scene.h"
-
-/* Deepest nesting of media a ray can be in (e.g. air > water > glass > liquid is 3).
- * Sixteen covers any scene a course or test builds; deeper nesting is reported by
- * the stats (medium_overflow) instead of corrupting the stack. */
-#define GLINT_MEDIUM_STACK_MAX 16
-
-struct glint_medium_entry {
-    int object;   /* the object whose region this is */
-    int material; /* the material filling it (ior, absorption) */
-};
-
-struct glint_medium_stack {
-    int count;
-    struct glint_medium_entry e[GLINT_MEDIUM_STACK_MAX];
-};
 
 enum glint_ray_kind {
     GLINT_RAY_PRIMARY = 0,
@@ -67,8 +54,16 @@ struct glint_tracer {
     bool do_shadows, do_reflection, do_refraction, do_fresnel, do_absorption, do_texture;
     struct glint_camera_basis camera;
     struct glint_medium_stack camera_media; /* media containing the camera */
-    struct glint_bvh bvh;      /* over the finite objects, when use_bvh */
+    struct glint_shape *shapes; /* the objects' shapes, by object index, contiguous */
+    struct glint_bvh bvh;      /* over the shapes, when use_bvh */
     bool use_bvh;              /* enough objects for the hierarchy to pay (geom/bvh.h) */
+};
+
+/* How the tracer finds the nearest hit. */
+enum glint_tracer_accel {
+    GLINT_TRACER_ACCEL_AUTO = 0, /* the hierarchy for GLINT_BVH_MIN_OBJECTS bounded
+                                    shapes or more, else the loop over every object */
+    GLINT_TRACER_ACCEL_NONE      /* always the loop: the equivalence test, the benchmark */
 };
 
 /* Per-thread mutable state: statistics (and the ray tree when recording). */
@@ -77,11 +72,15 @@ struct glint_trace_ctx {
     struct glint_raytree *tree; /* NULL when not recording */
 };
 
-/* Configures tr for one render; it owns a bounding hierarchy for scenes of
- * GLINT_BVH_MIN_OBJECTS finite objects or more: free it with glint_tracer_destroy. */
+/* Configures tr for one render: it owns a copy of the objects' shapes and, with
+ * GLINT_TRACER_ACCEL_AUTO, a bounding hierarchy for scenes of GLINT_BVH_MIN_OBJECTS
+ * bounded shapes or more; free them with glint_tracer_destroy. A failed init
+ * leaves nothing to free (destroying is still allowed). GLINT_EINVALID for a degenerate camera or media nested deeper
+ * than the medium stack holds, GLINT_ENOMEM if memory runs out. */
 glint_status glint_tracer_init(struct glint_tracer *tr, const struct glint_scene *scene,
                                const struct glint_render_settings *settings,
-                               unsigned effects, struct glint_error *err);
+                               unsigned effects, enum glint_tracer_accel accel,
+                               struct glint_error *err);
 void glint_tracer_destroy(struct glint_tracer *tr);
 
 /* Colour of one camera ray through (i + sx, j + sy). */
@@ -93,9 +92,5 @@ glint_vec3 glint_tracer_pixel_sample(const struct glint_tracer *tr, struct glint
 glint_vec3 glint_tracer_trace_ray(const struct glint_tracer *tr, struct glint_trace_ctx *ctx,
                                   glint_vec3 origin, glint_vec3 dir,
                                   const struct glint_medium_stack *media);
-
-/* The media containing point p (planes first, then spheres by decreasing size). */
-void glint_tracer_media_at(const struct glint_scene *scene, glint_vec3 p,
-                           struct glint_medium_stack *media);
 
 #endif

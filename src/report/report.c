@@ -270,7 +270,8 @@ static uint64_t *footprints(const struct glint_scene *scene,
     const int w = settings->width, h = settings->height;
     uint64_t *mask;
     int failed = 0;
-    if (glint_tracer_init(&tr, scene, settings, effects, err) != GLINT_OK) return NULL;
+    if (glint_tracer_init(&tr, scene, settings, effects, GLINT_TRACER_ACCEL_AUTO, err) != GLINT_OK)
+        return NULL;
     mask = calloc((size_t)w * (size_t)h, sizeof *mask);
     if (mask == NULL) {
         glint_tracer_destroy(&tr);

@@ -15,10 +15,11 @@
 #include "scene/effects.h"
 
 #include <math.h>
+#include <stdbool.h>
 #include <stddef.h>
 #include <stdio.h>
 
-#include "render/tracer.h"
+#include "geom/shape.h"
 
 static const char *const effect_names[GLINT_EFFECT_COUNT] = {
     "direct",  "shadows",      "reflection", "refraction",   "fresnel",
@@ -51,45 +52,15 @@ static int absorbs(const struct glint_material *m)
     return m->absorption.x > 0.0 || m->absorption.y > 0.0 || m->absorption.z > 0.0;
 }
 
-/* The material whose region contains point p for object ob (its glass, or the fill
- * of a shell's cavity), -1 if p is outside the object or in an unfilled cavity.
- * The same rules as the tracer's camera medium stack (glint_tracer_media_at). */
-static int material_at(const struct glint_object *ob, glint_vec3 p)
-{
-    if (ob->kind == GLINT_SHAPE_PLANE)
-        return glint_vec3_dot(ob->normal, p) < ob->offset ? ob->material : -1;
-    {
-        double dist = glint_vec3_length(glint_vec3_sub(p, ob->center));
-        if (!(dist < ob->radius)) return -1;
-        if (ob->kind == GLINT_SHAPE_SPHERE || dist > ob->radius - ob->thickness)
-            return ob->material;
-        return ob->fill_material;
-    }
-}
-
-/* One bounding surface of a medium: a sphere (centre, radius) or a plane. */
-struct media_surface {
-    int object;
-    int is_plane;
-    glint_vec3 c; /* sphere centre, or plane normal */
-    double r;     /* sphere radius, or plane offset */
+/* The bounding surfaces of a medium: an object's glint_shape_boundaries. */
+struct media_surfaces {
+    int count;
+    struct glint_boundary b[GLINT_BOUNDARIES_MAX];
 };
 
-static int surfaces_of(const struct glint_object *ob, int k, struct media_surface s[2])
+static void surfaces_of(const struct glint_object *ob, struct media_surfaces *s)
 {
-    s[0].object = s[1].object = k;
-    if (ob->kind == GLINT_SHAPE_PLANE) {
-        s[0].is_plane = 1;
-        s[0].c = ob->normal;
-        s[0].r = ob->offset;
-        return 1;
-    }
-    s[0].is_plane = s[1].is_plane = 0;
-    s[0].c = s[1].c = ob->center;
-    s[0].r = ob->radius;
-    if (ob->kind == GLINT_SHAPE_SPHERE) return 1;
-    s[1].r = ob->radius - ob->thickness;
-    return 2;
+    s->count = glint_shape_boundaries(&ob->shape, s->b);
 }
 
 enum surface_relation { SURF_APART = 0, SURF_CROSS, SURF_COINCIDE };
@@ -97,16 +68,17 @@ enum surface_relation { SURF_APART = 0, SURF_CROSS, SURF_COINCIDE };
 /* Whether two surfaces cut each other (so one region is partly inside and partly
  * outside the other), coincide, or stay apart (disjoint, nested, or touching at
  * one point, which no ray of positive measure sees). */
-static enum surface_relation surface_relation(const struct media_surface *a,
-                                              const struct media_surface *b)
+static enum surface_relation surface_relation(const struct glint_boundary *a,
+                                              const struct glint_boundary *b)
 {
-    if (!a->is_plane && !b->is_plane) {
+    bool a_plane = a->kind == GLINT_BOUNDARY_PLANE, b_plane = b->kind == GLINT_BOUNDARY_PLANE;
+    if (!a_plane && !b_plane) {
         double d = glint_vec3_length(glint_vec3_sub(a->c, b->c));
         if (d == 0.0 && a->r == b->r) return SURF_COINCIDE;
         /* two spheres intersect in a circle iff |r1 - r2| < d < r1 + r2 */
         return (fabs(a->r - b->r) < d && d < a->r + b->r) ? SURF_CROSS : SURF_APART;
     }
-    if (a->is_plane && b->is_plane) {
+    if (a_plane && b_plane) {
         double cr = glint_vec3_length(glint_vec3_cross(a->c, b->c));
         double dt = glint_vec3_dot(a->c, b->c);
         if (cr > GLINT_MEDIA_PARALLEL_EPS) return SURF_CROSS; /* tilted planes meet */
@@ -117,7 +89,7 @@ static enum surface_relation surface_relation(const struct media_surface *a,
         return a->r > -b->r ? SURF_CROSS : SURF_APART;
     }
     {
-        const struct media_surface *pl = a->is_plane ? a : b, *sp = a->is_plane ? b : a;
+        const struct glint_boundary *pl = a_plane ? a : b, *sp = a_plane ? b : a;
         double h = glint_vec3_dot(pl->c, sp->c) - pl->r; /* signed centre height */
         return fabs(h) < sp->r ? SURF_CROSS : SURF_APART;
     }
@@ -125,25 +97,13 @@ static enum surface_relation surface_relation(const struct media_surface *a,
 
 /* Whether object inner lies inside a stack-holding region of object outer (the two
  * are known not to cross): 1 if the region holds an entry of outer's on the
- * medium stack (its glass, or a filled cavity), else 0. */
+ * medium stack (its solid, or a filled cavity), else 0. */
 static int stack_entry_around(const struct glint_object *outer, const struct glint_object *inner)
 {
-    if (inner->kind == GLINT_SHAPE_PLANE) {
-        /* only a plane can hold a plane: same orientation, lower offset */
-        return outer->kind == GLINT_SHAPE_PLANE &&
-               glint_vec3_dot(outer->normal, inner->normal) > 0.0 &&
-               inner->offset < outer->offset;
-    }
-    if (outer->kind == GLINT_SHAPE_PLANE)
-        return glint_vec3_dot(outer->normal, inner->center) + inner->radius <= outer->offset;
-    {
-        double d = glint_vec3_length(glint_vec3_sub(inner->center, outer->center));
-        if (d + inner->radius > outer->radius) return 0;
-        if (outer->kind == GLINT_SHAPE_HOLLOW_SPHERE &&
-            d + inner->radius <= outer->radius - outer->thickness)
-            return outer->fill_material >= 0;
-        return 1;
-    }
+    struct glint_boundary hull[GLINT_BOUNDARIES_MAX];
+    (void)glint_shape_boundaries(&inner->shape, hull);
+    return glint_effects_region_material(outer, glint_shape_region_around(&outer->shape, hull)) >=
+           0;
 }
 
 /* ---- effect analysis -------------------------------------------------------- */
@@ -171,10 +131,10 @@ unsigned glint_effects_analyze(const struct glint_scene *scene,
      * and every region containing the camera */
     for (k = 0; k < scene->object_count; k++) {
         const struct glint_object *ob = &scene->objects[k];
-        int media[3], n = 0, cam = material_at(ob, scene->camera.position);
+        int media[3], n = 0, cam = glint_effects_material_at(ob, scene->camera.position);
         if (is_refractive(scene, ob)) {
             media[n++] = ob->material;
-            if (ob->kind == GLINT_SHAPE_HOLLOW_SPHERE && ob->fill_material >= 0)
+            if (glint_shape_has_cavity(&ob->shape) && ob->fill_material >= 0)
                 media[n++] = ob->fill_material;
         }
         if (cam >= 0) media[n++] = cam;
@@ -200,7 +160,7 @@ unsigned glint_effects_analyze(const struct glint_scene *scene,
         for (k = 0; k < scene->object_count && !nested; k++) {
             const struct glint_object *ob = &scene->objects[k];
             if (!is_refractive(scene, ob)) continue;
-            if (ob->kind == GLINT_SHAPE_HOLLOW_SPHERE) nested = 1;
+            if (glint_shape_has_cavity(&ob->shape)) nested = 1;
             for (j = 0; j < scene->object_count && !nested; j++)
                 if (j != k && is_refractive(scene, &scene->objects[j]) &&
                     stack_entry_around(&scene->objects[j], ob))
@@ -219,32 +179,27 @@ unsigned glint_effects_analyze(const struct glint_scene *scene,
 
 static const char *shape_name(const struct glint_object *ob)
 {
-    switch (ob->kind) {
-    case GLINT_SHAPE_SPHERE: return "sphere";
-    case GLINT_SHAPE_PLANE: return "plane";
-    case GLINT_SHAPE_HOLLOW_SPHERE: return "hollow_sphere";
-    }
-    return "object";
+    return glint_shape_name(ob->shape.kind);
 }
 
-glint_status glint_effects_check_media(const struct glint_scene *scene, struct glint_error *err)
+/* The first pair of transparent objects whose surfaces cross or coincide, as an
+ * error; GLINT_OK if there is none. */
+static glint_status check_crossings(const struct glint_scene *scene, struct glint_error *err)
 {
-    int a, b, i, j, deepest = 0, deepest_object = -1;
+    int a, b, i, j;
     for (a = 0; a < scene->object_count; a++) {
         const struct glint_object *oa = &scene->objects[a];
-        struct media_surface sa[2];
-        int na;
+        struct media_surfaces sa;
         if (!is_refractive(scene, oa)) continue;
-        na = surfaces_of(oa, a, sa);
+        surfaces_of(oa, &sa);
         for (b = a + 1; b < scene->object_count; b++) {
             const struct glint_object *ob = &scene->objects[b];
-            struct media_surface sb[2];
-            int nb;
+            struct media_surfaces sb;
             if (!is_refractive(scene, ob)) continue;
-            nb = surfaces_of(ob, b, sb);
-            for (i = 0; i < na; i++) {
-                for (j = 0; j < nb; j++) {
-                    enum surface_relation rel = surface_relation(&sa[i], &sb[j]);
+            surfaces_of(ob, &sb);
+            for (i = 0; i < sa.count; i++) {
+                for (j = 0; j < sb.count; j++) {
+                    enum surface_relation rel = surface_relation(&sa.b[i], &sb.b[j]);
                     if (rel == SURF_APART) continue;
                     return glint_error_set(
                         err, GLINT_EINVALID,
@@ -262,6 +217,18 @@ glint_status glint_effects_check_media(const struct glint_scene *scene, struct g
             }
         }
     }
+    return GLINT_OK;
+}
+
+glint_status glint_effects_check_depth(const struct glint_scene *scene, struct glint_error *err)
+{
+    int a, b, deepest = 0, deepest_object = -1, held = 0;
+    /* opaque objects around the camera: on every stack, never left (a ray stops
+     * at an opaque surface) */
+    for (a = 0; a < scene->object_count; a++)
+        if (!is_refractive(scene, &scene->objects[a]) &&
+            glint_effects_material_at(&scene->objects[a], scene->camera.position) >= 0)
+            held++;
     /* nesting depth: a point inside k nested media holds k stack entries */
     for (a = 0; a < scene->object_count; a++) {
         int depth = 1;
@@ -274,14 +241,29 @@ glint_status glint_effects_check_media(const struct glint_scene *scene, struct g
             deepest_object = a;
         }
     }
-    if (deepest > GLINT_MEDIUM_STACK_MAX) {
+    if (held + deepest <= GLINT_MEDIUM_STACK_MAX) return GLINT_OK;
+    if (deepest_object < 0)
+        return glint_error_set(err, GLINT_EINVALID,
+                               "%s: the camera lies inside %d objects, more than the %d "
+                               "glint's medium stack holds; move the camera or remove some of "
+                               "the objects around it.",
+                               scene->path, held, GLINT_MEDIUM_STACK_MAX);
+    {
         const struct glint_object *ob = &scene->objects[deepest_object];
         return glint_error_set(err, GLINT_EINVALID,
                                "%s:%d:%d: this %s (object %d) lies inside %d nested transparent "
-                               "media, more than the %d glint's medium stack holds; remove some "
-                               "of the enclosing objects.",
+                               "media%s, more than the %d glint's medium stack holds; remove "
+                               "some of the enclosing objects.",
                                scene->path, ob->line, ob->col, shape_name(ob), deepest_object + 1,
-                               deepest, GLINT_MEDIUM_STACK_MAX);
+                               held + deepest,
+                               held > 0 ? " (counting the opaque objects around the camera)" : "",
+                               GLINT_MEDIUM_STACK_MAX);
     }
-    return GLINT_OK;
+}
+
+glint_status glint_effects_check_media(const struct glint_scene *scene, struct glint_error *err)
+{
+    glint_status st = check_crossings(scene, err);
+    if (st != GLINT_OK) return st;
+    return glint_effects_check_depth(scene, err);
 }

@@ -23,6 +23,12 @@ enum glint_effect {
 };
 
 #define GLINT_EFFECT_COUNT 10
+
+/* Deepest nesting of media a ray can be in (e.g. air > water > glass > liquid is 3):
+ * the capacity of the tracer's medium stack (render/media.h). Sixteen covers any
+ * scene a course or test builds; deeper scenes are refused with a message
+ * (glint_effects_check_depth), never traced with a truncated stack. */
+#define GLINT_MEDIUM_STACK_MAX 16
 #define GLINT_EFFECT_ALL ((1u << GLINT_EFFECT_COUNT) - 1u)
 
 /* The effects this scene calls for with the given settings (which may differ from
@@ -37,6 +43,33 @@ unsigned glint_effects_analyze(const struct glint_scene *scene,
  * are never entered by a ray and may overlap anything. GLINT_EINVALID with a
  * "file:line:col: " message naming the object, GLINT_OK otherwise. */
 glint_status glint_effects_check_media(const struct glint_scene *scene, struct glint_error *err);
+
+/* Refuses scenes whose media can nest deeper than the tracer's medium stack
+ * holds (render/media.h): the objects containing the camera that a ray cannot
+ * leave (opaque ones) plus the deepest chain of nested transparent objects.
+ * GLINT_EINVALID with a "file:line:col: " message naming the innermost object
+ * of the deepest chain, GLINT_OK otherwise. glint_effects_check_media includes
+ * this check; glint_tracer_init makes it for every render. */
+glint_status glint_effects_check_depth(const struct glint_scene *scene,
+                                       struct glint_error *err);
+
+/* The material filling region r of object ob: its material for the solid, its
+ * fill for a cavity (-1 when the cavity holds the surrounding medium), -1
+ * outside. */
+static inline int glint_effects_region_material(const struct glint_object *ob,
+                                                enum glint_region r)
+{
+    return r == GLINT_REGION_SOLID ? ob->material
+           : r == GLINT_REGION_CAVITY ? ob->fill_material
+                                      : -1;
+}
+
+/* The material whose region of ob contains p, -1 if none (outside, or an
+ * unfilled cavity). The rule of the medium stack at a point (glint_media_at). */
+static inline int glint_effects_material_at(const struct glint_object *ob, glint_vec3 p)
+{
+    return glint_effects_region_material(ob, glint_shape_region_at(&ob->shape, p));
+}
 
 /* Name of one effect bit as printed by `glint effects` ("direct", ...), or NULL. */
 const char *glint_effect_name(unsigned effect_bit);

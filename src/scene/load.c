@@ -22,6 +22,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "geom/frame.h"
 #include "scene/load_doc.h"
 #include "scene/load_schema.h"
 #include "util/fileio.h"
@@ -77,10 +78,6 @@
 /* The text of a limit in messages, as written above ("1e15"). */
 #define LIMIT_TEXT_(x) #x
 #define LIMIT_TEXT(x) LIMIT_TEXT_(x)
-/* The camera's up vector must make a sine of at least this with the view
- * direction: below it the right vector cross(dir, up) is dominated by rounding
- * of the inputs (relative error ~ 1e-16 / sine grows past 1e-10). */
-#define CAMERA_UP_SIN_MIN 1e-6
 
 struct load_ctx {
     const char *name;
@@ -896,7 +893,8 @@ static glint_status camera_from_raw(struct load_ctx *c, yaml_node_t *root,
 {
     yaml_node_t *cn = glint_scene_doc_map_get(&c->doc, root, "camera");
     glint_status st;
-    glint_vec3 dir, up;
+    struct glint_frame frame;
+    glint_vec3 dir;
     double m;
     if (rc->position && (st = vec(c, cn, "position", rc->position, VEC_POINT, &cam->position)))
         return st;
@@ -918,12 +916,9 @@ static glint_status camera_from_raw(struct load_ctx *c, yaml_node_t *root,
         return fail_path(c, cn, rc->look_at ? "look_at" : "position",
                          "camera look_at must differ from position (and be a finite "
                          "distance from it).");
-    dir = unit_of(dir, m);
-    /* up: not parallel to the view direction; scaled first so tiny or huge
-     * components neither underflow nor overflow in the length */
-    m = glint_vec3_max_abs(cam->up);
-    up = m > 0.0 ? unit_of(cam->up, m) : cam->up;
-    if (!(m > 0.0) || glint_vec3_length(glint_vec3_cross(dir, up)) < CAMERA_UP_SIN_MIN)
+    /* up: nonzero and not parallel to the view direction (geom/frame.h, the
+     * frame the renderer and the exporter use) */
+    if (!glint_frame_look_at(cam->position, cam->look_at, cam->up, &frame))
         return fail_path(c, cn, rc->up ? "up" : "look_at",
                          "camera up must not be zero or parallel to the view direction "
                          "(look_at - position).");
@@ -1186,45 +1181,54 @@ static glint_status object_from_raw(struct load_ctx *c, yaml_node_t *on, unsigne
 
     /* the shape */
     if (ro->sphere) {
-        o->kind = GLINT_SHAPE_SPHERE;
-        if ((st = vec(c, on, "sphere.center", ro->sphere->center, VEC_POINT, &o->center))) return st;
-        if ((st = num(c, on, "sphere.radius", ro->sphere->radius, &o->radius))) return st;
-        if (!(o->radius > 0.0))
+        o->shape.kind = GLINT_SHAPE_SPHERE;
+        if ((st = vec(c, on, "sphere.center", ro->sphere->center, VEC_POINT,
+                      &o->shape.sphere.center)))
+            return st;
+        if ((st = num(c, on, "sphere.radius", ro->sphere->radius, &o->shape.sphere.radius)))
+            return st;
+        if (!(o->shape.sphere.radius > 0.0))
             return fail_path(c, on, "sphere.radius", "radius must be > 0, got %s.",
                              got(c, on, "sphere.radius"));
-        if ((st = length_max(c, on, "sphere.radius", o->radius))) return st;
+        if ((st = length_max(c, on, "sphere.radius", o->shape.sphere.radius))) return st;
     } else if (ro->hollow_sphere) {
         const struct glint_raw_hollow_sphere *h = ro->hollow_sphere;
-        o->kind = GLINT_SHAPE_HOLLOW_SPHERE;
-        if ((st = vec(c, on, "hollow_sphere.center", h->center, VEC_POINT, &o->center))) return st;
-        if ((st = num(c, on, "hollow_sphere.radius", h->radius, &o->radius))) return st;
-        if (!(o->radius > 0.0))
+        o->shape.kind = GLINT_SHAPE_HOLLOW_SPHERE;
+        if ((st = vec(c, on, "hollow_sphere.center", h->center, VEC_POINT,
+                      &o->shape.shell.center)))
+            return st;
+        if ((st = num(c, on, "hollow_sphere.radius", h->radius, &o->shape.shell.radius)))
+            return st;
+        if (!(o->shape.shell.radius > 0.0))
             return fail_path(c, on, "hollow_sphere.radius", "radius must be > 0, got %s.",
                              got(c, on, "hollow_sphere.radius"));
-        if ((st = length_max(c, on, "hollow_sphere.radius", o->radius))) return st;
-        if ((st = num(c, on, "hollow_sphere.thickness", h->thickness, &o->thickness)))
+        if ((st = length_max(c, on, "hollow_sphere.radius", o->shape.shell.radius))) return st;
+        if ((st = num(c, on, "hollow_sphere.thickness", h->thickness,
+                      &o->shape.shell.thickness)))
             return st;
         /* thickness < radius keeps the inner radius radius - thickness > 0 (exact
          * in binary: a > b implies a - b > 0 with gradual underflow); with
          * radius <= COORD_MAX it also keeps thickness within the coordinate limit */
-        if (!(o->thickness > 0.0 && o->thickness < o->radius))
+        if (!(o->shape.shell.thickness > 0.0 &&
+              o->shape.shell.thickness < o->shape.shell.radius))
             return fail_path(c, on, "hollow_sphere.thickness",
                              "thickness must be > 0 and < radius (%.17g), got %s.",
-                             o->radius, got(c, on, "hollow_sphere.thickness"));
+                             o->shape.shell.radius, got(c, on, "hollow_sphere.thickness"));
     } else {
         glint_vec3 nrm;
         double m;
-        o->kind = GLINT_SHAPE_PLANE;
+        o->shape.kind = GLINT_SHAPE_PLANE;
         if ((st = vec(c, on, "plane.normal", ro->plane->normal, VEC_DIRECTION, &nrm))) return st;
         m = glint_vec3_max_abs(nrm);
         if (!(m > 0.0))
             return fail_path(c, on, "plane.normal", "plane normal must be nonzero.");
         /* scale by the largest component first: |n| neither under- nor overflows */
-        o->normal = unit_of(nrm, m);
-        o->offset = 0.0;
+        o->shape.plane.normal = unit_of(nrm, m);
+        o->shape.plane.offset = 0.0;
         if (ro->plane->offset) {
-            if ((st = num(c, on, "plane.offset", *ro->plane->offset, &o->offset))) return st;
-            if (fabs(o->offset) > COORD_MAX)
+            if ((st = num(c, on, "plane.offset", *ro->plane->offset, &o->shape.plane.offset)))
+                return st;
+            if (fabs(o->shape.plane.offset) > COORD_MAX)
                 return fail_path(c, on, "plane.offset",
                                  "offset must be between -" LIMIT_TEXT(COORD_MAX) " and "
                                  LIMIT_TEXT(COORD_MAX) " (glint's coordinate limit), got %s.",

@@ -4,6 +4,8 @@
 #ifndef GLINT_SCENE_H
 #define GLINT_SCENE_H
 
+#include "geom/offset.h"
+#include "geom/shape.h"
 #include "scene/limits.h"
 #include "util/error.h"
 #include "util/vec3.h"
@@ -33,12 +35,6 @@ enum glint_shadow_mode {
     GLINT_SHADOW_OPAQUE        /* every object blocks light fully */
 };
 
-/* How secondary rays leave a surface (self-intersection avoidance). */
-enum glint_offset_mode {
-    GLINT_OFFSET_SCALED = 0, /* offset scales with the hit point's magnitude */
-    GLINT_OFFSET_FIXED       /* the course notes' fixed bias along the normal */
-};
-
 struct glint_checker {
     glint_vec3 a, b; /* a on the cell containing [0,size)^3, as POV-Ray */
     double size;     /* cell edge, > 0 */
@@ -57,21 +53,12 @@ struct glint_material {
     struct glint_checker checker;
 };
 
-enum glint_shape_kind {
-    GLINT_SHAPE_SPHERE = 0,
-    GLINT_SHAPE_PLANE,
-    GLINT_SHAPE_HOLLOW_SPHERE /* a shell between radius and radius - thickness */
-};
-
+/* An object is a shape (geom/shape.h: shape.kind, and shape.sphere.center,
+ * .radius; shape.shell.center, .radius, .thickness; shape.plane.normal,
+ * .offset) and the materials filling its regions. */
 struct glint_object {
-    enum glint_shape_kind kind;
-    glint_vec3 center;   /* sphere, hollow sphere */
-    double radius;       /* sphere; hollow sphere: outer radius */
-    double thickness;    /* hollow sphere: wall thickness, 0 < thickness < radius */
-    glint_vec3 normal;   /* plane: unit normal (normalised by the loader) */
-    double offset;       /* plane: points p with dot(normal, p) == offset; the
-                            inside (the medium) is the side opposite the normal */
-    int material;        /* index into glint_scene.materials */
+    struct glint_shape shape;
+    int material;        /* index into glint_scene.materials: the shape's solid */
     int fill_material;   /* hollow sphere: medium filling the cavity, or -1 for
                             the medium surrounding the shell (air) */
     int line, col;       /* position of the object in the scene file (1-based) */

@@ -8,10 +8,12 @@
 #include <stdio.h>
 #include <cmocka.h>
 #include <math.h>
+#include <stdlib.h>
 #include <string.h>
 
 #include "geom/bvh.h"
 #include "geom/plane.h"
+#include "geom/shape.h"
 #include "geom/sphere.h"
 #include "render/render.h"
 #include "render/tracer.h"
@@ -31,9 +33,22 @@ static double rnd(void)
     return (double)(x >> 11) * (1.0 / 9007199254740992.0);
 }
 
-/* The tracer's loop (render/tracer.c nearest_hit), written out again as the
- * reference: candidates in object order, accepted with a strict `<`. */
-static void consider(struct glint_bvh_hit *b, double t, double t_min, double t_max, int k,
+/* Centre and radius of a sphere or a shell's outer sphere. */
+static glint_vec3 centre_of(const struct glint_object *ob)
+{
+    return ob->shape.kind == GLINT_SHAPE_HOLLOW_SPHERE ? ob->shape.shell.center
+                                                        : ob->shape.sphere.center;
+}
+static double radius_of(const struct glint_object *ob)
+{
+    return ob->shape.kind == GLINT_SHAPE_HOLLOW_SPHERE ? ob->shape.shell.radius
+                                                        : ob->shape.sphere.radius;
+}
+
+/* v0.1's loop (render/tracer.c nearest_hit before the shape interface), written
+ * out again as the reference: candidates in object order, inside an object in
+ * the order (outer t0, outer t1, inner t0, inner t1), accepted with a strict `<`. */
+static void consider(struct glint_hit *b, double t, double t_min, double t_max, int k,
                      int surface)
 {
     if (t > t_min && t < t_max && t < b->t) {
@@ -43,7 +58,7 @@ static void consider(struct glint_bvh_hit *b, double t, double t_min, double t_m
     }
 }
 static bool linear_hit(const struct glint_scene *s, glint_vec3 o, glint_vec3 d, double t_min,
-                       double t_max, struct glint_bvh_hit *b)
+                       double t_max, struct glint_hit *b)
 {
     int k;
     b->t = INFINITY;
@@ -52,16 +67,18 @@ static bool linear_hit(const struct glint_scene *s, glint_vec3 o, glint_vec3 d, 
     for (k = 0; k < s->object_count; k++) {
         const struct glint_object *ob = &s->objects[k];
         double t0, t1;
-        if (ob->kind == GLINT_SHAPE_PLANE) {
-            if (glint_plane_intersect(ob->normal, ob->offset, o, d, &t0))
+        if (ob->shape.kind == GLINT_SHAPE_PLANE) {
+            if (glint_plane_intersect(ob->shape.plane.normal, ob->shape.plane.offset, o, d, &t0))
                 consider(b, t0, t_min, t_max, k, 0);
             continue;
         }
-        if (!glint_sphere_intersect(ob->center, ob->radius, o, d, &t0, &t1)) continue;
+        if (!glint_sphere_intersect(centre_of(ob), radius_of(ob), o, d, &t0, &t1)) continue;
         consider(b, t0, t_min, t_max, k, 0);
         consider(b, t1, t_min, t_max, k, 0);
-        if (ob->kind == GLINT_SHAPE_HOLLOW_SPHERE &&
-            glint_sphere_intersect(ob->center, ob->radius - ob->thickness, o, d, &t0, &t1)) {
+        if (ob->shape.kind == GLINT_SHAPE_HOLLOW_SPHERE &&
+            glint_sphere_intersect(ob->shape.shell.center,
+                                   ob->shape.shell.radius - ob->shape.shell.thickness, o, d, &t0,
+                                   &t1)) {
             consider(b, t0, t_min, t_max, k, 1);
             consider(b, t1, t_min, t_max, k, 1);
         }
@@ -108,8 +125,8 @@ static struct glint_scene *stress_scene(void)
     }
     for (i = 0; i < 30; i++) { /* duplicates: same centre and radius, later index */
         const struct glint_object *ob = &s->objects[1 + (i * 37) % 140];
-        if (ob->kind == GLINT_SHAPE_PLANE) continue;
-        tsb_sphere(s, ob->center, ob->radius, diffuse);
+        if (ob->shape.kind == GLINT_SHAPE_PLANE) continue;
+        tsb_sphere(s, centre_of(ob), radius_of(ob), diffuse);
     }
     for (i = 0; i < 40; i++) /* random overlapping spheres of mixed sizes */
         tsb_sphere(s, v3(-7 + 14 * rnd(), 0.2 + 3 * rnd(), -4 + 14 * rnd()), 0.05 + 0.8 * rnd(),
@@ -119,8 +136,8 @@ static struct glint_scene *stress_scene(void)
     return s;
 }
 
-static void assert_same_hit(bool a_found, const struct glint_bvh_hit *a, bool b_found,
-                            const struct glint_bvh_hit *b)
+static void assert_same_hit(bool a_found, const struct glint_hit *a, bool b_found,
+                            const struct glint_hit *b)
 {
     assert_int_equal(a_found, b_found);
     if (!a_found) return;
@@ -138,15 +155,19 @@ static void test_queries_match_linear_loop(void **state)
     struct glint_bvh bvh;
     struct glint_error err;
     int n, hits = 0, ties = 0;
+    struct glint_shape *shapes = malloc((size_t)s->object_count * sizeof *shapes);
     (void)state;
-    assert_int_equal(glint_bvh_build(&bvh, s, &err), GLINT_OK);
+    assert_non_null(shapes);
+    for (n = 0; n < s->object_count; n++) shapes[n] = s->objects[n].shape;
+    assert_int_equal(glint_bvh_build(&bvh, shapes, s->object_count, &err), GLINT_OK);
     assert_true(bvh.node_count > 1);
     assert_int_equal(bvh.plane_count, 2);
     for (n = 0; n < 200000; n++) {
         glint_vec3 o, d;
         double t_min = 0.0, t_max = INFINITY;
-        struct glint_bvh_hit a, b;
+        struct glint_hit a, b, c;
         bool fa, fb;
+        int k;
         int kind = n % 5;
         if (kind == 0) { /* from anywhere, anywhere */
             o = v3(-10 + 20 * rnd(), -1 + 8 * rnd(), -16 + 30 * rnd());
@@ -154,8 +175,8 @@ static void test_queries_match_linear_loop(void **state)
         } else if (kind == 1) { /* from a sphere's surface point */
             const struct glint_object *ob = &s->objects[1 + n % (s->object_count - 1)];
             glint_vec3 dir = glint_vec3_normalize(v3(rnd() - 0.5, rnd() - 0.5, rnd() - 0.5));
-            if (ob->kind == GLINT_SHAPE_PLANE) ob = &s->objects[2];
-            o = glint_vec3_madd(ob->center, dir, ob->radius);
+            if (ob->shape.kind == GLINT_SHAPE_PLANE) ob = &s->objects[2];
+            o = glint_vec3_madd(centre_of(ob), dir, radius_of(ob));
             d = glint_vec3_normalize(v3(rnd() - 0.5, rnd() - 0.5, rnd() - 0.5));
         } else if (kind == 2) { /* axis-aligned, through grid rows (tangent and on-box) */
             int axis = n % 3;
@@ -173,17 +194,34 @@ static void test_queries_match_linear_loop(void **state)
             d = glint_vec3_scale(d, 1.0 / t_max);
             t_min = 1e-12 * rnd();
         }
-        fa = glint_bvh_nearest(&bvh, s, o, d, t_min, t_max, &a);
+        fa = glint_bvh_nearest(&bvh, shapes, o, d, t_min, t_max, &a);
         fb = linear_hit(s, o, d, t_min, t_max, &b);
         assert_same_hit(fa, &a, fb, &b);
+        /* the shape interface's loop (the tracer's, without the hierarchy), and
+         * the ends of the shapes' hit intervals offered in reverse object order
+         * under the order-free form of the tie rule: the same hit */
+        glint_hit_clear(&c);
+        for (k = 0; k < s->object_count; k++)
+            glint_shape_nearest(&shapes[k], k, o, d, t_min, t_max, &c);
+        assert_same_hit(c.object >= 0, &c, fb, &b);
+        glint_hit_clear(&c);
+        for (k = s->object_count - 1; k >= 0; k--) {
+            struct glint_span sp[GLINT_SPANS_MAX];
+            int m = glint_shape_spans(&shapes[k], o, d, sp);
+            glint_hit_consider_spans(&c, sp, m, t_min, t_max, k);
+        }
+        assert_same_hit(c.object >= 0, &c, fb, &b);
         if (fb) {
-            int k;
             hits++;
             for (k = b.object + 1; k < s->object_count; k++) { /* was it a tie? */
                 const struct glint_object *ob = &s->objects[k];
-                if (ob->kind != GLINT_SHAPE_PLANE &&
-                    !memcmp(&ob->center, &s->objects[b.object].center, sizeof ob->center) &&
-                    ob->radius == s->objects[b.object].radius) {
+                glint_vec3 cb = centre_of(&s->objects[b.object]), ck;
+                if (ob->shape.kind == GLINT_SHAPE_PLANE ||
+                    s->objects[b.object].shape.kind == GLINT_SHAPE_PLANE)
+                    continue;
+                ck = centre_of(ob);
+                if (!memcmp(&ck, &cb, sizeof ck) &&
+                    radius_of(ob) == radius_of(&s->objects[b.object])) {
                     ties++;
                     break;
                 }
@@ -194,6 +232,7 @@ static void test_queries_match_linear_loop(void **state)
     assert_true(hits > 50000);
     assert_true(ties > 100);
     glint_bvh_destroy(&bvh);
+    free(shapes);
     glint_scene_destroy(s);
 }
 
@@ -205,15 +244,12 @@ static void test_tracer_attaches_hierarchy(void **state)
     struct glint_error err;
     struct glint_render_settings st = s->settings;
     (void)state;
-    glint_bvh_set_enabled(true);
-    assert_int_equal(glint_tracer_init(&tr, s, &st, ~0u, &err), GLINT_OK);
+    assert_int_equal(glint_tracer_init(&tr, s, &st, ~0u, GLINT_TRACER_ACCEL_AUTO, &err), GLINT_OK);
     assert_true(tr.use_bvh);
     glint_tracer_destroy(&tr);
-    glint_bvh_set_enabled(false);
-    assert_int_equal(glint_tracer_init(&tr, s, &st, ~0u, &err), GLINT_OK);
+    assert_int_equal(glint_tracer_init(&tr, s, &st, ~0u, GLINT_TRACER_ACCEL_NONE, &err), GLINT_OK);
     assert_false(tr.use_bvh);
     glint_tracer_destroy(&tr);
-    glint_bvh_set_enabled(true);
     glint_scene_destroy(s);
 }
 
@@ -227,9 +263,8 @@ static void render_once(const struct glint_scene *s, bool accelerate, struct gli
     opt.settings.height = 120;
     opt.settings.max_depth = 6;
     opt.threads = 2;
-    glint_bvh_set_enabled(accelerate);
+    opt.no_acceleration = !accelerate;
     assert_int_equal(glint_render(s, &opt, img, stats, &err), GLINT_OK);
-    glint_bvh_set_enabled(true);
 }
 
 /* Whole renders (primary, reflected, refracted and shadow rays): same bytes and

@@ -43,7 +43,7 @@ static inline int fx_tracer(const struct glint_scene *s, const struct glint_rend
 {
     struct glint_error err;
     glint_error_clear(&err);
-    if (glint_tracer_init(tr, s, st, glint_effects_analyze(s, st), &err) != GLINT_OK) {
+    if (glint_tracer_init(tr, s, st, glint_effects_analyze(s, st), GLINT_TRACER_ACCEL_AUTO, &err) != GLINT_OK) {
         fprintf(stderr, "%s\n", err.message);
         return 0;
     }
@@ -67,7 +67,7 @@ static inline glint_vec3 fx_trace(const struct glint_tracer *tr, glint_vec3 o, g
         tree->truncated = 0;
         ctx.tree = tree;
     }
-    glint_tracer_media_at(tr->scene, o, &media);
+    if (glint_media_at(tr->scene, o, &media, NULL) != GLINT_OK) media.count = 0;
     c = glint_tracer_trace_ray(tr, &ctx, o, d, &media);
     if (stats) *stats = ctx.stats;
     return c;

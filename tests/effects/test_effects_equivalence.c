@@ -258,16 +258,16 @@ static void test_nested_media_by_containment(void **state)
     /* apart: not nested */
     assert_false(glint_effects_analyze(s, &s->settings) & GLINT_EFFECT_NESTED_MEDIA);
     /* water ball inside the glass ball */
-    s->objects[0].center = glint_vec3_make(0, 0, 0);
-    s->objects[0].radius = 2.0;
-    s->objects[1].center = glint_vec3_make(0.5, 0, 0);
-    s->objects[1].radius = 0.5;
+    s->objects[0].shape.sphere.center = glint_vec3_make(0, 0, 0);
+    s->objects[0].shape.sphere.radius = 2.0;
+    s->objects[1].shape.sphere.center = glint_vec3_make(0.5, 0, 0);
+    s->objects[1].shape.sphere.radius = 0.5;
     assert_true(glint_effects_analyze(s, &s->settings) & GLINT_EFFECT_NESTED_MEDIA);
     check_equivalent(s);
     /* camera inside a water ball holding nothing: one medium, not nested */
     s->object_count = 1;
     s->objects[0].material = 1;
-    s->objects[0].radius = 10.0;
+    s->objects[0].shape.sphere.radius = 10.0;
     assert_false(glint_effects_analyze(s, &s->settings) & GLINT_EFFECT_NESTED_MEDIA);
     check_equivalent(s);
     glint_scene_destroy(s);

@@ -64,10 +64,10 @@ static double curve(int mode, double n_i, double n_t, double c)
 static double fresnel_tol(double (*curve_fn)(int, double, double, double), int mode,
                           double n_i, double n_t, double c, const struct glint_object *ob)
 {
-    double m = glint_vec3_max_abs(ob->center) + ob->radius;
+    double m = glint_vec3_max_abs(ob->shape.sphere.center) + ob->shape.sphere.radius;
     double delta = GLINT_OFFSET_SCALED_ULPS * DBL_EPSILON * m;
     double sin_c = sqrt(fmax(0.0, 1.0 - c * c));
-    double cos_err = delta / ob->radius * (sin_c / c) + FRESNEL_COS_ULPS * DBL_EPSILON;
+    double cos_err = delta / ob->shape.sphere.radius * (sin_c / c) + FRESNEL_COS_ULPS * DBL_EPSILON;
     double h = 1e-6;
     double slope = fabs(curve_fn(mode, n_i, n_t, fmin(1.0, c + h)) -
                         curve_fn(mode, n_i, n_t, c - h)) / (fmin(1.0, c + h) - (c - h));
@@ -168,7 +168,7 @@ static void test_snells_window_radius(void **state)
     assert_int_equal(glint_camera_setup(&s->camera, w, h, &cam, &err), GLINT_OK);
     /* the camera looks along the surface normal, so angle from the view axis is the
      * angle of incidence on the surface (from below) */
-    glint_assert_near(glint_vec3_dot(cam.dir, s->objects[0].normal), 1.0, 1e-15);
+    glint_assert_near(glint_vec3_dot(cam.dir, s->objects[0].shape.plane.normal), 1.0, 1e-15);
     for (k = 0; k < 4; k++) {
         double in, out, mid, pix;
         window_edge(&img, &cam, s->background, w / 2, h / 2, dirs[k][0], dirs[k][1], &in, &out);
@@ -211,13 +211,13 @@ static void test_absorbing_hollow_central_ray(void **state)
     (void)state;
     assert_non_null(s);
     for (k = 0; k < s->object_count; k++)
-        if (s->objects[k].kind == GLINT_SHAPE_HOLLOW_SPHERE) shell = &s->objects[k];
+        if (s->objects[k].shape.kind == GLINT_SHAPE_HOLLOW_SPHERE) shell = &s->objects[k];
     assert_non_null(shell);
     assert_true(shell->fill_material >= 0);
     glass = &s->materials[shell->material];
     liquid = &s->materials[shell->fill_material];
-    th = shell->thickness;
-    r_in = shell->radius - shell->thickness;
+    th = shell->shape.shell.thickness;
+    r_in = shell->shape.shell.radius - shell->shape.shell.thickness;
     sg = glass->absorption;
     sl = liquid->absorption;
     bg = s->background;
@@ -229,7 +229,7 @@ static void test_absorbing_hollow_central_ray(void **state)
     st.threshold = 0.0;
     assert_true(fx_tracer(s, &st, &tr));
     o = s->camera.position;
-    d = glint_vec3_normalize(glint_vec3_sub(shell->center, o));
+    d = glint_vec3_normalize(glint_vec3_sub(shell->shape.shell.center, o));
     assert_true(d.x == 0.0 && d.y == 0.0 && d.z == 1.0); /* exactly along the axis */
     c = fx_trace(&tr, o, d, &tree, tree_nodes, NULL);
 
@@ -266,7 +266,7 @@ static void test_absorbing_hollow_central_ray(void **state)
      * wall next to the liquid uses n_glass / n_liquid, not n_glass / 1), and the
      * liquid segment's colour alone */
     {
-        double zs[4] = {-shell->radius, -r_in, r_in, shell->radius};
+        double zs[4] = {-shell->shape.shell.radius, -r_in, r_in, shell->shape.shell.radius};
         double ns[4][2] = {{s->ambient_ior, glass->ior}, {glass->ior, liquid->ior},
                            {liquid->ior, glass->ior}, {glass->ior, s->ambient_ior}};
         int n = 0;
@@ -275,7 +275,7 @@ static void test_absorbing_hollow_central_ray(void **state)
             if (!nd->hit || nd->kind != (n == 0 ? GLINT_RAY_PRIMARY : GLINT_RAY_REFRACTED))
                 continue;
             if (n < 4 && nd->depth == n) {
-                glint_assert_near(nd->point.z - shell->center.z, zs[n], 1e-14);
+                glint_assert_near(nd->point.z - shell->shape.shell.center.z, zs[n], 1e-14);
                 glint_assert_near(nd->n_i, ns[n][0], 0.0);
                 glint_assert_near(nd->n_t, ns[n][1], 0.0);
                 glint_assert_near(nd->cos_theta_i, 1.0, 1e-15);
@@ -300,7 +300,7 @@ static void find_spheres(const struct glint_scene *s, enum glint_fresnel_mode mo
     int k;
     *k_out = -1;
     for (k = 0; k < s->object_count; k++)
-        if (s->objects[k].kind == GLINT_SHAPE_SPHERE &&
+        if (s->objects[k].shape.kind == GLINT_SHAPE_SPHERE &&
             s->materials[s->objects[k].material].fresnel == mode)
             *k_out = k;
     assert_true(*k_out >= 0);
@@ -324,18 +324,18 @@ static void test_fresnel_vs_r0(void **state)
     cst = &s->objects[kc];
     n = s->materials[fr->material].ior;
     glint_assert_near(s->materials[cst->material].ior, n, 0.0);
-    glint_assert_near(fr->radius, cst->radius, 0.0);
+    glint_assert_near(fr->shape.sphere.radius, cst->shape.sphere.radius, 0.0);
     r0 = glint_fresnel_r0(s->ambient_ior, n);
     assert_true(fx_tracer(s, &s->settings, &tr));
 
     /* normal incidence: the camera ray through each centre; same colour */
     cf = fx_trace(&tr, s->camera.position,
-                  glint_vec3_normalize(glint_vec3_sub(fr->center, s->camera.position)), &tree,
+                  glint_vec3_normalize(glint_vec3_sub(fr->shape.sphere.center, s->camera.position)), &tree,
                   tree_nodes, NULL);
     glint_assert_near(tree_nodes[0].fresnel_r, r0,
                       fresnel_tol(curve, GLINT_FRESNEL_EXACT, s->ambient_ior, n, 1.0, fr));
     cc = fx_trace(&tr, s->camera.position,
-                  glint_vec3_normalize(glint_vec3_sub(cst->center, s->camera.position)), &tree,
+                  glint_vec3_normalize(glint_vec3_sub(cst->shape.sphere.center, s->camera.position)), &tree,
                   tree_nodes, NULL);
     glint_assert_near(tree_nodes[0].fresnel_r, r0, 0.0);
     assert_color_rel(cf, cc, COLOR_REL_TOL, "normal incidence, Fresnel vs constant R0");
@@ -351,7 +351,7 @@ static void test_fresnel_vs_r0(void **state)
         struct glint_image img_f, img_c;
         struct glint_camera_basis cam;
         struct glint_error err;
-        glint_vec3 pc = glint_vec3_normalize(glint_vec3_sub(fr->center, s->camera.position));
+        glint_vec3 pc = glint_vec3_normalize(glint_vec3_sub(fr->shape.sphere.center, s->camera.position));
         glint_vec3 pa, pb, dir;
         int i, j, best_i = 0, best_j = 0, mf = fr->material;
         double best = -1.0, off, b, th_i, th_t, dr, tol;
@@ -379,13 +379,13 @@ static void test_fresnel_vs_r0(void **state)
          * outside, theta_t at every hit inside (a sphere's chords keep their angle) */
         dir = glint_camera_ray(&cam, best_i, best_j, 0.5, 0.5);
         {
-            glint_vec3 oc = glint_vec3_sub(fr->center, s->camera.position);
+            glint_vec3 oc = glint_vec3_sub(fr->shape.sphere.center, s->camera.position);
             glint_vec3 perp = glint_vec3_sub(oc, glint_vec3_scale(dir, glint_vec3_dot(oc, dir)));
             b = glint_vec3_length(perp);
         }
         off = acos(fmin(best, 1.0));
-        th_i = asin(b / fr->radius);
-        th_t = asin(b / (fr->radius * n));
+        th_i = asin(b / fr->shape.sphere.radius);
+        th_t = asin(b / (fr->shape.sphere.radius * n));
         glint_fresnel_exact(s->ambient_ior, n, cos(th_i), &fi);
         glint_fresnel_exact(n, s->ambient_ior, cos(th_t), &ft);
         dr = fmax(fabs(fi.r - r0), fabs(ft.r - r0));
@@ -413,15 +413,15 @@ static void test_fresnel_vs_r0(void **state)
      * the pair), cos_i = sqrt(1 - (b/R)^2); the Fresnel sphere's reflected share is
      * cR' = R(theta) (cR = 0, cT = 1), the constant one's R0 */
     for (k = 0; k < (int)(sizeof bs / sizeof bs[0]); k++) {
-        double b = bs[k] * fr->radius, cos_i = sqrt(1.0 - bs[k] * bs[k]);
+        double b = bs[k] * fr->shape.sphere.radius, cos_i = sqrt(1.0 - bs[k] * bs[k]);
         struct glint_fresnel want;
-        double rf, rc, crf, crc, tol, sign_f = fr->center.x < 0 ? -1.0 : 1.0;
+        double rf, rc, crf, crc, tol, sign_f = fr->shape.sphere.center.x < 0 ? -1.0 : 1.0;
         glint_fresnel_exact(s->ambient_ior, n, cos_i, &want);
-        fx_trace(&tr, v3(fr->center.x + sign_f * b, fr->center.y, fr->center.z - 5.0),
+        fx_trace(&tr, v3(fr->shape.sphere.center.x + sign_f * b, fr->shape.sphere.center.y, fr->shape.sphere.center.z - 5.0),
                  v3(0, 0, 1), &tree, tree_nodes, NULL);
         rf = tree_nodes[0].fresnel_r;
         crf = tree_nodes[0].c_reflect;
-        fx_trace(&tr, v3(cst->center.x - sign_f * b, cst->center.y, cst->center.z - 5.0),
+        fx_trace(&tr, v3(cst->shape.sphere.center.x - sign_f * b, cst->shape.sphere.center.y, cst->shape.sphere.center.z - 5.0),
                  v3(0, 0, 1), &tree, tree_nodes, NULL);
         rc = tree_nodes[0].fresnel_r;
         crc = tree_nodes[0].c_reflect;
@@ -466,7 +466,7 @@ static void test_schlick_variants(void **state)
         n = s->materials[ob->material].ior;
         cos_i = sqrt(1.0 - b_rel * b_rel);
         cos_t = sqrt(1.0 - (b_rel / n) * (b_rel / n)); /* inside, at both ends of the chord */
-        fx_trace(&tr, v3(ob->center.x + b_rel * ob->radius, ob->center.y, ob->center.z - 5.0),
+        fx_trace(&tr, v3(ob->shape.sphere.center.x + b_rel * ob->shape.sphere.radius, ob->shape.sphere.center.y, ob->shape.sphere.center.z - 5.0),
                  v3(0, 0, 1), &tree, tree_nodes, NULL);
         inner = child(&tree, 0, GLINT_RAY_REFRACTED);
         assert_non_null(inner);
@@ -511,20 +511,20 @@ static void test_beer_chords(void **state)
     for (k = 0; k < s->object_count; k++) {
         const struct glint_object *ob = &s->objects[k];
         const struct glint_material *m = &s->materials[ob->material];
-        if (ob->kind != GLINT_SHAPE_SPHERE) continue;
+        if (ob->shape.kind != GLINT_SHAPE_SPHERE) continue;
         /* index matched to the surrounding: straight rays, no reflection */
         glint_assert_near(m->ior, s->ambient_ior, 0.0);
         assert_true(m->refract == 1.0 && m->reflect == 0.0);
         balls++;
         for (j = 0; j < (int)(sizeof bs / sizeof bs[0]); j++) {
-            double R = ob->radius, b = bs[j] * R;
+            double R = ob->shape.sphere.radius, b = bs[j] * R;
             double x = 2.0 * sqrt((R - b) * (R + b)); /* chord at impact parameter b */
             struct glint_stats st;
             glint_vec3 c, want, t;
             t = glint_vec3_make(exp(-m->absorption.x * x), exp(-m->absorption.y * x),
                                 exp(-m->absorption.z * x));
             want = glint_vec3_mul(s->background, t);
-            c = fx_trace(&tr, v3(ob->center.x + b, ob->center.y, ob->center.z - 10.0),
+            c = fx_trace(&tr, v3(ob->shape.sphere.center.x + b, ob->shape.sphere.center.y, ob->shape.sphere.center.z - 10.0),
                          v3(0, 0, 1), NULL, NULL, &st);
             assert_color_rel(c, want, COLOR_REL_TOL, "Beer through an index-matched ball");
             worst = fmax(worst, fmax(rel_err(c.x, want.x),

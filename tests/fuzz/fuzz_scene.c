@@ -100,18 +100,23 @@ static void check_scene(const struct glint_scene *s)
         if (o->fill_material < -1 || o->fill_material >= s->material_count)
             violation("fill material index out of range", NULL);
         if (o->line < 1 || o->col < 1) violation("object without a position", NULL);
-        switch (o->kind) {
-        case GLINT_SHAPE_HOLLOW_SPHERE:
-            if (!(o->thickness > 0.0 && o->thickness < o->radius))
+        switch (o->shape.kind) {
+        case GLINT_SHAPE_HOLLOW_SPHERE: {
+            const struct glint_shell *sh = &o->shape.shell;
+            if (!(sh->thickness > 0.0 && sh->thickness < sh->radius))
                 violation("thickness out of range", NULL);
-            /* fall through */
+            if (!finite3(sh->center) || !(sh->radius > 0.0) || !isfinite(sh->radius))
+                violation("bad sphere", NULL);
+            break;
+        }
         case GLINT_SHAPE_SPHERE:
-            if (!finite3(o->center) || !(o->radius > 0.0) || !isfinite(o->radius))
+            if (!finite3(o->shape.sphere.center) || !(o->shape.sphere.radius > 0.0) ||
+                !isfinite(o->shape.sphere.radius))
                 violation("bad sphere", NULL);
             break;
         case GLINT_SHAPE_PLANE:
-            if (!finite3(o->normal) || !isfinite(o->offset) ||
-                fabs(glint_vec3_length(o->normal) - 1.0) > 1e-12)
+            if (!finite3(o->shape.plane.normal) || !isfinite(o->shape.plane.offset) ||
+                fabs(glint_vec3_length(o->shape.plane.normal) - 1.0) > 1e-12)
                 violation("bad plane", NULL);
             break;
         default: violation("unknown shape kind", NULL);

@@ -266,7 +266,7 @@ static void h9_tangent_through_tracer(void **state)
         s->camera.position = glint_vec3_make(-5.0, 1.0, 0.0);
         s->camera.look_at = glint_vec3_make(0.0, 1.0, 0.0);
         s->settings.width = s->settings.height = 1;
-        assert_int_equal(glint_tracer_init(&tr, s, &s->settings, GLINT_EFFECT_ALL, &err),
+        assert_int_equal(glint_tracer_init(&tr, s, &s->settings, GLINT_EFFECT_ALL, GLINT_TRACER_ACCEL_AUTO, &err),
                          GLINT_OK);
         memset(&ctx, 0, sizeof ctx);
         tree.nodes = nodes;

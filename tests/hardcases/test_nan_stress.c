@@ -91,17 +91,15 @@ static glint_vec3 random_in_box(uint64_t *s, double half)
  * dot(n, p) == offset up to one rounding). */
 static glint_vec3 point_on(const struct glint_object *ob, uint64_t *s, int inner)
 {
-    if (ob->kind == GLINT_SHAPE_PLANE) {
+    struct glint_boundary b[GLINT_BOUNDARIES_MAX];
+    int n = glint_shape_boundaries(&ob->shape, b);
+    const struct glint_boundary *sf = &b[inner && n > 1 ? 1 : 0];
+    if (sf->kind == GLINT_BOUNDARY_PLANE) {
         glint_vec3 p = random_in_box(s, 10.0);
-        double off = glint_vec3_dot(ob->normal, p) - ob->offset;
-        return glint_vec3_madd(p, ob->normal, -off);
+        double off = glint_vec3_dot(sf->c, p) - sf->r;
+        return glint_vec3_madd(p, sf->c, -off);
     }
-    {
-        double r = inner && ob->kind == GLINT_SHAPE_HOLLOW_SPHERE ? ob->radius - ob->thickness
-                                                                   : ob->radius;
-        return glint_sphere_reproject(ob->center, r,
-                                      glint_vec3_madd(ob->center, random_dir(s), r));
-    }
+    return glint_sphere_reproject(sf->c, sf->r, glint_vec3_madd(sf->c, random_dir(s), sf->r));
 }
 
 struct family_result {
@@ -133,7 +131,7 @@ static double now(void)
  * 0 random origin and direction, 1 random origin aimed at an object's surface,
  * 2 origin exactly on a surface leaving along a random direction, 3 as 2 with an
  * axis direction, 4 aimed along an axis from a random origin. The media of each
- * origin come from glint_tracer_media_at, as for a camera placed there. */
+ * origin come from glint_media_at, as for a camera placed there. */
 static void stress_family(const char *name, const struct glint_scene *scene, long long rays,
                           uint64_t family_seed, struct family_result *res)
 {
@@ -145,7 +143,7 @@ static void stress_family(const char *name, const struct glint_scene *scene, lon
     long long bad_returned = 0;
     double t0 = now();
     assert_non_null(ctxs);
-    assert_int_equal(glint_tracer_init(&tr, scene, &scene->settings, GLINT_EFFECT_ALL, &err),
+    assert_int_equal(glint_tracer_init(&tr, scene, &scene->settings, GLINT_EFFECT_ALL, GLINT_TRACER_ACCEL_AUTO, &err),
                      GLINT_OK);
 #pragma omp parallel for schedule(dynamic, 1) reduction(+ : bad_returned)
     for (c = 0; c < chunks; c++) {
@@ -180,7 +178,11 @@ static void stress_family(const char *name, const struct glint_scene *scene, lon
                 d = special_dir(&s);
                 break;
             }
-            glint_tracer_media_at(scene, o, &media);
+            /* a scene the stress builds never nests deeper than the stack */
+            if (glint_media_at(scene, o, &media, NULL) != GLINT_OK) {
+                bad_returned++;
+                continue;
+            }
             ctx->stats.primary++;
             col = glint_tracer_trace_ray(&tr, ctx, o, d, &media);
             if (!glint_vec3_isfinite(col)) bad_returned++;
@@ -372,7 +374,7 @@ static void nonfinite_is_counted(void **state)
         }
         tsb_sphere(s, glint_vec3_make(0.0, 0.0, 5.0), 1.0, m);
         tsb_light(s, glint_vec3_make(0.0, 5.0, 0.0), glint_vec3_make(1.0, 1.0, 1.0));
-        assert_int_equal(glint_tracer_init(&tr, s, &s->settings, GLINT_EFFECT_ALL, &err),
+        assert_int_equal(glint_tracer_init(&tr, s, &s->settings, GLINT_EFFECT_ALL, GLINT_TRACER_ACCEL_AUTO, &err),
                          GLINT_OK);
         memset(&ctx, 0, sizeof ctx);
         air.count = 0;

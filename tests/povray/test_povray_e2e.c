@@ -128,17 +128,17 @@ static void test_diffuse_spheres(void **state)
             for (k = 0; k < s->object_count; k++) {
                 const struct glint_object *ob = &s->objects[k];
                 const struct glint_material *m = &s->materials[ob->material];
-                glint_vec3 f = glint_vec3_sub(o, ob->center);
+                glint_vec3 f = glint_vec3_sub(o, ob->shape.sphere.center);
                 double b = glint_vec3_dot(f, d);
                 /* distance of the ray from the centre, against the radius */
                 double miss2 = glint_vec3_length2(glint_vec3_madd(f, d, -b));
-                double gap = ob->radius - sqrt(miss2), t;
+                double gap = ob->shape.sphere.radius - sqrt(miss2), t;
                 if (fabs(gap) < margin) margin = fabs(gap);
                 if (gap <= 0.0) continue;
-                t = -b - sqrt(ob->radius * ob->radius - miss2);
+                t = -b - sqrt(ob->shape.sphere.radius * ob->shape.sphere.radius - miss2);
                 if (t > 0.0 && t < best) {
                     glint_vec3 p = glint_vec3_madd(o, d, t);
-                    glint_vec3 n = glint_vec3_normalize(glint_vec3_sub(p, ob->center));
+                    glint_vec3 n = glint_vec3_normalize(glint_vec3_sub(p, ob->shape.sphere.center));
                     glint_vec3 l = glint_vec3_normalize(glint_vec3_sub(s->lights[0].position, p));
                     glint_vec3 c = m->has_checker ? m->checker.a : glint_vec3_make(1, 1, 1);
                     double nl = fmax(0.0, glint_vec3_dot(n, l));

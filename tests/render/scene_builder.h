@@ -29,9 +29,9 @@ static inline int tsb_sphere(struct glint_scene *s, glint_vec3 c, double r, int 
 {
     struct glint_object *o = &s->objects[s->object_count];
     memset(o, 0, sizeof *o);
-    o->kind = GLINT_SHAPE_SPHERE;
-    o->center = c;
-    o->radius = r;
+    o->shape.kind = GLINT_SHAPE_SPHERE;
+    o->shape.sphere.center = c;
+    o->shape.sphere.radius = r;
     o->material = material;
     o->fill_material = -1;
     return s->object_count++;
@@ -41,8 +41,11 @@ static inline int tsb_hollow(struct glint_scene *s, glint_vec3 c, double r, doub
                              int material, int fill)
 {
     int k = tsb_sphere(s, c, r, material);
-    s->objects[k].kind = GLINT_SHAPE_HOLLOW_SPHERE;
-    s->objects[k].thickness = thickness;
+    struct glint_shell *sh = &s->objects[k].shape.shell;
+    s->objects[k].shape.kind = GLINT_SHAPE_HOLLOW_SPHERE;
+    sh->center = c;
+    sh->radius = r;
+    sh->thickness = thickness;
     s->objects[k].fill_material = fill;
     return k;
 }
@@ -51,9 +54,9 @@ static inline int tsb_plane(struct glint_scene *s, glint_vec3 n, double offset, 
 {
     struct glint_object *o = &s->objects[s->object_count];
     memset(o, 0, sizeof *o);
-    o->kind = GLINT_SHAPE_PLANE;
-    o->normal = n;
-    o->offset = offset;
+    o->shape.kind = GLINT_SHAPE_PLANE;
+    o->shape.plane.normal = n;
+    o->shape.plane.offset = offset;
     o->material = material;
     o->fill_material = -1;
     return s->object_count++;

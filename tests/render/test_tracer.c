@@ -58,7 +58,7 @@ static void test_mirror_centre_sees_behind_camera(void **state)
     tsb_sphere(s, v3(0, 0, 5), 1.0, mirror);
     tsb_plane(s, v3(0, 0, 1), -3.0, wall); /* z = -3, behind the camera */
     st = settings_of(s, 101, 101, 3);
-    assert_int_equal(glint_tracer_init(&tr, s, &st, glint_effects_analyze(s, &st), &err), GLINT_OK);
+    assert_int_equal(glint_tracer_init(&tr, s, &st, glint_effects_analyze(s, &st), GLINT_TRACER_ACCEL_AUTO, &err), GLINT_OK);
     memset(&ctx, 0, sizeof ctx);
     c = glint_tracer_pixel_sample(&tr, &ctx, 50, 50, 0.5, 0.5);
     glint_assert_near(c.x, 0.7, COLOR_TOL);
@@ -93,7 +93,7 @@ static void test_solid_sphere_refracts_twice(void **state)
     s->materials[glass].ior = eta;
     tsb_sphere(s, v3(0, 0, 0), 1.0, glass);
     st = settings_of(s, 8, 8, 5);
-    assert_int_equal(glint_tracer_init(&tr, s, &st, glint_effects_analyze(s, &st), &err), GLINT_OK);
+    assert_int_equal(glint_tracer_init(&tr, s, &st, glint_effects_analyze(s, &st), GLINT_TRACER_ACCEL_AUTO, &err), GLINT_OK);
     memset(&ctx, 0, sizeof ctx);
     tree.nodes = nodes;
     tree.capacity = 64;
@@ -143,7 +143,7 @@ static void test_hollow_sphere_four_refractions(void **state)
     s->materials[glass].ior = 1.5;
     tsb_hollow(s, v3(0, 0, 0), 1.0, 0.1, glass, -1);
     st = settings_of(s, 8, 8, 6);
-    assert_int_equal(glint_tracer_init(&tr, s, &st, glint_effects_analyze(s, &st), &err), GLINT_OK);
+    assert_int_equal(glint_tracer_init(&tr, s, &st, glint_effects_analyze(s, &st), GLINT_TRACER_ACCEL_AUTO, &err), GLINT_OK);
     memset(&ctx, 0, sizeof ctx);
     tree.nodes = nodes;
     tree.capacity = 256;
@@ -186,8 +186,8 @@ static void test_total_internal_reflection(void **state)
     s->materials[glass].ior = 1.5;
     tsb_sphere(s, v3(0, 0, 0), 1.0, glass);
     st = settings_of(s, 8, 8, 1);
-    assert_int_equal(glint_tracer_init(&tr, s, &st, glint_effects_analyze(s, &st), &err), GLINT_OK);
-    glint_tracer_media_at(s, v3(0, 0.9, 0), &inside);
+    assert_int_equal(glint_tracer_init(&tr, s, &st, glint_effects_analyze(s, &st), GLINT_TRACER_ACCEL_AUTO, &err), GLINT_OK);
+    assert_int_equal(glint_media_at(s, v3(0, 0.9, 0), &inside, &err), GLINT_OK);
     assert_int_equal(inside.count, 1);
     memset(&ctx, 0, sizeof ctx);
     /* from (0, 0.9, 0) along +x: cos_i at the wall = 0.9 > sin(critical) = 2/3 */
@@ -333,13 +333,13 @@ static void test_depth_limit_returns_local_only(void **state)
     s->materials[mirror].ka = v3(0.4, 0.4, 0.4);
     tsb_sphere(s, v3(0, 0, 0), 1.0, mirror);
     st = settings_of(s, 8, 8, 0);
-    assert_int_equal(glint_tracer_init(&tr, s, &st, glint_effects_analyze(s, &st), &err), GLINT_OK);
+    assert_int_equal(glint_tracer_init(&tr, s, &st, glint_effects_analyze(s, &st), GLINT_TRACER_ACCEL_AUTO, &err), GLINT_OK);
     memset(&ctx, 0, sizeof ctx);
     c = glint_tracer_trace_ray(&tr, &ctx, v3(0, 0, -5), v3(0, 0, 1), &air);
     glint_assert_near(c.x, 0.25 * 0.4, COLOR_TOL);
     assert_int_equal(ctx.stats.depth_limited, 1);
     st.max_depth = 1; /* one reflection: the background, weighted 0.75 */
-    assert_int_equal(glint_tracer_init(&tr, s, &st, glint_effects_analyze(s, &st), &err), GLINT_OK);
+    assert_int_equal(glint_tracer_init(&tr, s, &st, glint_effects_analyze(s, &st), GLINT_TRACER_ACCEL_AUTO, &err), GLINT_OK);
     c = glint_tracer_trace_ray(&tr, &ctx, v3(0, 0, -5), v3(0, 0, 1), &air);
     glint_assert_near(c.x, 0.25 * 0.4 + 0.75, COLOR_TOL);
     glint_scene_destroy(s);

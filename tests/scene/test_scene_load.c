@@ -101,20 +101,20 @@ static void test_full_file_values(void **state)
     assert_vec(floor_m->kd, 0.9, 0.9, 0.9);
 
     assert_int_equal(s->object_count, 3);
-    assert_int_equal(s->objects[0].kind, GLINT_SHAPE_PLANE);
-    assert_vec(s->objects[0].normal, 0, 1, 0); /* [0, 2, 0] normalised */
-    assert_true(s->objects[0].offset == -1.0);
+    assert_int_equal(s->objects[0].shape.kind, GLINT_SHAPE_PLANE);
+    assert_vec(s->objects[0].shape.plane.normal, 0, 1, 0); /* [0, 2, 0] normalised */
+    assert_true(s->objects[0].shape.plane.offset == -1.0);
     assert_int_equal(s->objects[0].material, material_named(s, "floor"));
     assert_int_equal(s->objects[0].fill_material, -1);
     assert_int_equal(s->objects[0].line, 23);
     assert_int_equal(s->objects[0].col, 5);
-    assert_int_equal(s->objects[1].kind, GLINT_SHAPE_SPHERE);
-    assert_vec(s->objects[1].center, -3, 1, 0);
-    assert_true(s->objects[1].radius == 1.0);
+    assert_int_equal(s->objects[1].shape.kind, GLINT_SHAPE_SPHERE);
+    assert_vec(s->objects[1].shape.sphere.center, -3, 1, 0);
+    assert_true(s->objects[1].shape.sphere.radius == 1.0);
     assert_int_equal(s->objects[1].material, material_named(s, "mirror"));
-    assert_int_equal(s->objects[2].kind, GLINT_SHAPE_HOLLOW_SPHERE);
-    assert_true(s->objects[2].radius == 1.0);
-    assert_true(s->objects[2].thickness == 0.1);
+    assert_int_equal(s->objects[2].shape.kind, GLINT_SHAPE_HOLLOW_SPHERE);
+    assert_true(s->objects[2].shape.shell.radius == 1.0);
+    assert_true(s->objects[2].shape.shell.thickness == 0.1);
     assert_int_equal(s->objects[2].material, material_named(s, "glass"));
     assert_int_equal(s->objects[2].fill_material, material_named(s, "liquid"));
     assert_int_equal(s->objects[2].line, 25);
@@ -186,13 +186,13 @@ static void test_block_style_and_late_materials(void **state)
     assert_true(s->camera.fov_deg == 45.0);
     assert_int_equal(s->object_count, 2);
     pl = &s->objects[0];
-    assert_int_equal(pl->kind, GLINT_SHAPE_PLANE);
+    assert_int_equal(pl->shape.kind, GLINT_SHAPE_PLANE);
     /* [3, 4, 0] normalised is (0.6, 0.8, 0) */
-    assert_true(fabs(pl->normal.x - 0.6) <= NORMAL_TOL);
-    assert_true(fabs(pl->normal.y - 0.8) <= NORMAL_TOL);
-    assert_true(pl->normal.z == 0.0);
-    assert_true(fabs(glint_vec3_length(pl->normal) - 1.0) <= NORMAL_TOL);
-    assert_true(pl->offset == 0.0); /* default */
+    assert_true(fabs(pl->shape.plane.normal.x - 0.6) <= NORMAL_TOL);
+    assert_true(fabs(pl->shape.plane.normal.y - 0.8) <= NORMAL_TOL);
+    assert_true(pl->shape.plane.normal.z == 0.0);
+    assert_true(fabs(glint_vec3_length(pl->shape.plane.normal) - 1.0) <= NORMAL_TOL);
+    assert_true(pl->shape.plane.offset == 0.0); /* default */
     assert_int_equal(s->objects[0].material, material_named(s, "floor"));
     chrome = material_named(s, "chrome");
     assert_true(chrome >= 0);
@@ -253,11 +253,11 @@ static void test_tiny_and_huge_normals(void **state)
     struct glint_error err;
     (void)state;
     assert_int_equal(load_text(texts[0], &s, &err), GLINT_OK);
-    assert_vec(s->objects[0].normal, 1, 0, 0);
+    assert_vec(s->objects[0].shape.plane.normal, 1, 0, 0);
     glint_scene_destroy(s);
     assert_int_equal(load_text(texts[1], &s, &err), GLINT_OK);
-    assert_true(fabs(s->objects[0].normal.x - sqrt(0.5)) <= NORMAL_TOL);
-    assert_true(fabs(s->objects[0].normal.z - sqrt(0.5)) <= NORMAL_TOL);
+    assert_true(fabs(s->objects[0].shape.plane.normal.x - sqrt(0.5)) <= NORMAL_TOL);
+    assert_true(fabs(s->objects[0].shape.plane.normal.z - sqrt(0.5)) <= NORMAL_TOL);
     glint_scene_destroy(s);
 }
 
@@ -289,12 +289,12 @@ static void test_values_at_the_limits(void **state)
     assert_vec(m->checker.a, 1e30, 1e30, 1e30);
     assert_true(m->checker.size == 1e15);
     assert_int_equal(s->object_count, 3);
-    assert_vec(s->objects[0].center, 1e15, 0, -1e15);
-    assert_true(s->objects[0].radius == 1e15);
-    assert_vec(s->objects[1].center, 0, -1e15, 0);
-    assert_true(s->objects[1].radius == 1e15);
-    assert_true(s->objects[1].thickness == 9.99e14);
-    assert_true(s->objects[2].offset == -1e15);
+    assert_vec(s->objects[0].shape.sphere.center, 1e15, 0, -1e15);
+    assert_true(s->objects[0].shape.sphere.radius == 1e15);
+    assert_vec(s->objects[1].shape.shell.center, 0, -1e15, 0);
+    assert_true(s->objects[1].shape.shell.radius == 1e15);
+    assert_true(s->objects[1].shape.shell.thickness == 9.99e14);
+    assert_true(s->objects[2].shape.plane.offset == -1e15);
     glint_scene_destroy(s);
 }
 
@@ -375,7 +375,7 @@ static void test_number_forms(void **state)
                  good[i].text);
         if (load_text(text, &s, &err) != GLINT_OK) fprintf(stderr, "%s\n", err.message);
         assert_non_null(s);
-        assert_true(s->objects[0].offset == good[i].value);
+        assert_true(s->objects[0].shape.plane.offset == good[i].value);
         glint_scene_destroy(s);
     }
     for (i = 0; i < sizeof bad / sizeof bad[0]; i++) {

@@ -1,0 +1,151 @@
+/* glint geometry: the one interface to every shape.
+ *
+ * A shape is a kind and that kind's parameters (struct glint_shape); scene
+ * objects embed one (scene/scene.h) and add materials. Per shape the interface
+ * gives:
+ *   spans      every candidate hit of a ray, as the intervals of its line
+ *              inside the solid (entry/exit t with surface ids: geom/hit.h);
+ *   nearest    the same candidates offered to a running best under the one
+ *              tie rule (geom/hit.h), without building the intervals;
+ *   surface    point, region normal and coordinate magnitude at a hit;
+ *   region     which material region (outside, solid, cavity) holds a point,
+ *              and which region lies beyond a surface crossing;
+ *   bounds     a box for the hierarchy (false for unbounded shapes), and the
+ *              bounding surfaces for the pairwise relations of media.
+ * The hot operations dispatch by kind through the inline switches below (no
+ * call through a pointer per object per ray), and each kind's operations are
+ * inline functions of its own header, so a per-kind loop over a flat array of
+ * one kind's parameters (the speed work) calls them directly.
+ *
+ * Adding a shape: its header and .c file (parameters and the operations), a
+ * member of the union and a case in each switch here, a row in the loader's
+ * table, a writer in povray/export.c. */
+#ifndef GLINT_SHAPE_H
+#define GLINT_SHAPE_H
+
+#include <stdbool.h>
+
+#include "geom/hit.h"
+#include "geom/plane.h"
+#include "geom/shell.h"
+#include "geom/sphere.h"
+#include "util/vec3.h"
+
+enum glint_shape_kind {
+    GLINT_SHAPE_SPHERE = 0,
+    GLINT_SHAPE_PLANE,
+    GLINT_SHAPE_HOLLOW_SPHERE /* a shell between radius and radius - thickness */
+};
+
+#define GLINT_SHAPE_KIND_COUNT 3
+
+struct glint_shape {
+    enum glint_shape_kind kind;
+    union {
+        struct glint_sphere sphere;       /* GLINT_SHAPE_SPHERE */
+        struct glint_plane plane;         /* GLINT_SHAPE_PLANE */
+        struct glint_shell shell;         /* GLINT_SHAPE_HOLLOW_SPHERE */
+    };
+};
+
+/* ---- hot: per ray ---------------------------------------------------------- */
+
+static inline int glint_shape_spans(const struct glint_shape *s, glint_vec3 o, glint_vec3 d,
+                                    struct glint_span sp[GLINT_SPANS_MAX])
+{
+    switch (s->kind) {
+    case GLINT_SHAPE_SPHERE: return glint_sphere_spans(&s->sphere, o, d, sp);
+    case GLINT_SHAPE_PLANE: return glint_plane_spans(&s->plane, o, d, sp);
+    case GLINT_SHAPE_HOLLOW_SPHERE: return glint_shell_spans(&s->shell, o, d, sp);
+    }
+    return 0;
+}
+
+/* Offers the shape's candidates (object index `object`), the same ones its
+ * spans end at, to best in increasing surface id (glint_hit_consider): call it
+ * for objects in increasing index, or on a cleared hit and glint_hit_merge the
+ * result (geom/bvh.c). */
+static inline void glint_shape_nearest(const struct glint_shape *s, int object, glint_vec3 o,
+                                       glint_vec3 d, double t_min, double t_max,
+                                       struct glint_hit *best)
+{
+    switch (s->kind) {
+    case GLINT_SHAPE_SPHERE: glint_sphere_nearest(&s->sphere, object, o, d, t_min, t_max, best);
+        return;
+    case GLINT_SHAPE_PLANE: glint_plane_nearest(&s->plane, object, o, d, t_min, t_max, best);
+        return;
+    case GLINT_SHAPE_HOLLOW_SPHERE:
+        glint_shell_nearest(&s->shell, object, o, d, t_min, t_max, best);
+        return;
+    }
+}
+
+static inline void glint_shape_surface(const struct glint_shape *s, int surface, glint_vec3 o,
+                                       glint_vec3 d, double t, struct glint_surface_point *out)
+{
+    switch (s->kind) {
+    case GLINT_SHAPE_SPHERE: glint_sphere_surface(&s->sphere, surface, o, d, t, out); return;
+    case GLINT_SHAPE_PLANE: glint_plane_surface(&s->plane, surface, o, d, t, out); return;
+    case GLINT_SHAPE_HOLLOW_SPHERE: glint_shell_surface(&s->shell, surface, o, d, t, out); return;
+    }
+    /* not a kind: the unmoved point, and a NaN normal the tracer counts */
+    out->point = glint_vec3_madd(o, d, t);
+    out->normal = glint_vec3_make(NAN, NAN, NAN);
+    out->magnitude = 0.0;
+}
+
+/* ---- regions ----------------------------------------------------------------- */
+
+static inline enum glint_region glint_shape_region_at(const struct glint_shape *s, glint_vec3 p)
+{
+    switch (s->kind) {
+    case GLINT_SHAPE_SPHERE: return glint_sphere_region_at(&s->sphere, p);
+    case GLINT_SHAPE_PLANE: return glint_plane_region_at(&s->plane, p);
+    case GLINT_SHAPE_HOLLOW_SPHERE: return glint_shell_region_at(&s->shell, p);
+    }
+    return GLINT_REGION_OUTSIDE;
+}
+
+/* The region on the far side of a crossing of `surface`: entering (against the
+ * region normal) is entering the solid; leaving through a shell's inner wall
+ * is entering its cavity, through any other surface going outside. */
+static inline enum glint_region glint_shape_region_beyond(const struct glint_shape *s,
+                                                          int surface, bool entering)
+{
+    if (entering) return GLINT_REGION_SOLID;
+    switch (s->kind) {
+    case GLINT_SHAPE_SPHERE:
+    case GLINT_SHAPE_PLANE: return GLINT_REGION_OUTSIDE;
+    case GLINT_SHAPE_HOLLOW_SPHERE: return glint_shell_region_leaving(surface);
+    }
+    return GLINT_REGION_OUTSIDE;
+}
+
+/* Whether the shape has a cavity (a region a fill material may occupy). */
+bool glint_shape_has_cavity(const struct glint_shape *s);
+
+/* The region of `outer` that holds all of a shape bounded by `hull` (the first
+ * of its glint_shape_boundaries), for shapes whose surfaces do not cross;
+ * GLINT_REGION_OUTSIDE when no region of outer holds it all. */
+enum glint_region glint_shape_region_around(const struct glint_shape *outer,
+                                            const struct glint_boundary *hull);
+
+/* ---- bounds ------------------------------------------------------------------ */
+
+/* Fills b and returns true for a bounded shape; false (b untouched) for an
+ * unbounded one, which the hierarchy tests on every ray. */
+bool glint_shape_bounds(const struct glint_shape *s, struct glint_bounds *b);
+
+/* The radius of a ball holding the shape (HUGE_VAL when unbounded): orders
+ * nested media from the outside in. */
+double glint_shape_extent(const struct glint_shape *s);
+
+/* The shape's bounding surfaces, outer first; returns how many. */
+int glint_shape_boundaries(const struct glint_shape *s,
+                           struct glint_boundary out[GLINT_BOUNDARIES_MAX]);
+
+/* The scene-file name of a kind ("sphere", "plane", "hollow_sphere"), or
+ * "object" for a value outside the enumeration. */
+const char *glint_shape_name(enum glint_shape_kind kind);
+
+#endif
