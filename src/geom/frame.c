@@ -1,6 +1,7 @@
 /* glint geometry: the camera frame (see frame.h). */
 #include "geom/frame.h"
 
+#include <float.h>
 #include <math.h>
 
 /* v / m, normalised: m = max |component| keeps the length finite and nonzero. */
@@ -25,10 +26,12 @@ bool glint_frame_look_at(glint_vec3 position, glint_vec3 look_at, glint_vec3 up,
 
     /* the basis, in the arithmetic of v0.1's camera (the primary rays depend on
      * every bit of it) */
+    if (!(glint_vec3_length2(view) >= DBL_MIN) || !isfinite(glint_vec3_length2(view)))
+        return false;
     f = glint_vec3_normalize(view);
     r = glint_vec3_cross(up, f);
+    if (!(glint_vec3_length2(r) >= DBL_MIN) || !isfinite(glint_vec3_length2(r))) return false;
     len_r = glint_vec3_length(r);
-    if (!(len_r > 0.0) || !isfinite(len_r)) return false;
     r = glint_vec3_scale(r, 1.0 / len_r);
     out->forward = f;
     out->right = r;

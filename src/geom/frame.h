@@ -25,7 +25,10 @@ struct glint_frame {
  * untouched, when look_at - position or up is zero or not finite, or when the
  * sine of the angle between them (computed on both scaled by their largest
  * component first, so tiny or huge values neither under- nor overflow) is
- * below GLINT_FRAME_SIN_MIN. */
+ * below GLINT_FRAME_SIN_MIN. The basis itself is computed unscaled, in v0.1's
+ * arithmetic (the primary rays depend on every bit of it), so it is also refused
+ * when |look_at - position|^2 or |up x forward|^2 is not a normal finite double
+ * (lengths below about 1e-154 or above 1e154), where it would lose its digits. */
 bool glint_frame_look_at(glint_vec3 position, glint_vec3 look_at, glint_vec3 up,
                          struct glint_frame *out);
 

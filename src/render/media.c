@@ -51,13 +51,12 @@ glint_status glint_media_at(const struct glint_scene *scene, glint_vec3 p,
         if (material < 0) continue;
         if (media->count == GLINT_MEDIUM_STACK_MAX)
             return glint_error_set(err, GLINT_EINVALID,
-                                   "%s: more than %d objects contain the point (%.17g, %.17g, "
-                                   "%.17g) (the %d-th is the %s of line %d), deeper than "
-                                   "glint's medium stack holds; remove some of the enclosing "
-                                   "objects.",
-                                   scene->path, GLINT_MEDIUM_STACK_MAX, p.x, p.y, p.z,
-                                   GLINT_MEDIUM_STACK_MAX + 1, glint_shape_name(ob->shape.kind),
-                                   ob->line);
+                                   "%s:%d:%d: this %s and %d more objects before it contain "
+                                   "the point (%.17g, %.17g, %.17g), more than the %d glint's "
+                                   "medium stack holds; remove some of the enclosing objects.",
+                                   scene->path, ob->line, ob->col,
+                                   glint_shape_name(ob->shape.kind), GLINT_MEDIUM_STACK_MAX, p.x,
+                                   p.y, p.z, GLINT_MEDIUM_STACK_MAX);
         media->e[media->count].object = k;
         media->e[media->count].material = material;
         media->count++;

@@ -227,6 +227,55 @@ static void test_check_media_depth(void **state)
     assert_non_null(strstr(err.message, "nested"));
 }
 
+/* The opaque objects around the camera stay on every medium stack: they count
+ * towards the depth, and more enclosing objects than the stack holds are refused
+ * by glint_media_at and by the tracer, never dropped. */
+static void test_depth_counts_camera_containers(void **state)
+{
+    char yaml[8192];
+    size_t len;
+    int k;
+    struct glint_error err;
+    struct glint_scene *s;
+    struct glint_medium_stack media;
+    struct glint_tracer tr;
+    (void)state;
+    /* 8 opaque spheres around the camera, 8 nested glass spheres elsewhere: 16 */
+    len = (size_t)snprintf(yaml, sizeof yaml, "%s", HEAD);
+    for (k = 0; k < 8; k++)
+        len += (size_t)snprintf(yaml + len, sizeof yaml - len,
+                                "  - {sphere: {center: [0, 0, -9], radius: %d}, material: stone}\n",
+                                k + 1);
+    for (k = 0; k < 8; k++)
+        len += (size_t)snprintf(yaml + len, sizeof yaml - len,
+                                "  - {sphere: {center: [100, 0, 0], radius: %d}, material: %s}\n",
+                                k + 1, k % 2 ? "glass" : "water");
+    assert_int_equal(check(yaml, &err), GLINT_OK);
+    /* one more opaque sphere around the camera: 17 */
+    snprintf(yaml + len, sizeof yaml - len,
+             "  - {sphere: {center: [0, 0, -9], radius: 20}, material: stone}\n");
+    assert_int_equal(check(yaml, &err), GLINT_EINVALID);
+    assert_non_null(strstr(err.message, "around the camera"));
+    s = from_string(yaml);
+    assert_int_equal(glint_tracer_init(&tr, s, &s->settings, GLINT_EFFECT_ALL,
+                                       GLINT_TRACER_ACCEL_AUTO, &err),
+                     GLINT_EINVALID);
+    glint_scene_destroy(s);
+    /* 17 opaque spheres around one point: glint_media_at refuses, naming it */
+    len = (size_t)snprintf(yaml, sizeof yaml, "%s", HEAD);
+    for (k = 0; k <= GLINT_MEDIUM_STACK_MAX; k++)
+        len += (size_t)snprintf(yaml + len, sizeof yaml - len,
+                                "  - {sphere: {center: [0, 0, 0], radius: %d}, material: stone}\n",
+                                k + 1);
+    s = from_string(yaml);
+    assert_int_equal(glint_media_at(s, glint_vec3_make(0, 0, 0), &media, &err), GLINT_EINVALID);
+    assert_non_null(strstr(err.message, "medium stack"));
+    assert_int_equal(glint_media_at(s, glint_vec3_make(0, 0, 16.5), &media, &err), GLINT_OK);
+    assert_int_equal(media.count, 1);
+    assert_int_equal(media.e[0].object, GLINT_MEDIUM_STACK_MAX);
+    glint_scene_destroy(s);
+}
+
 /* Every scene this area ships passes the check (they are meant to render). */
 static void test_check_media_shipped_scenes(void **state)
 {
@@ -253,6 +302,7 @@ int main(void)
         cmocka_unit_test(test_check_media_accepts_nested_and_apart),
         cmocka_unit_test(test_check_media_refuses_overlap),
         cmocka_unit_test(test_check_media_depth),
+        cmocka_unit_test(test_depth_counts_camera_containers),
         cmocka_unit_test(test_check_media_shipped_scenes),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
