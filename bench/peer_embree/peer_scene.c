@@ -4,6 +4,7 @@
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
+#include <string.h>
 
 #include "peer.h"
 #include "render/camera.h"
@@ -42,17 +43,31 @@ static void copy_material(const struct glint_material *m, struct peer_material *
 
 static void copy_object(const struct glint_object *o, struct peer_object *p)
 {
-    p->kind = o->kind == GLINT_SHAPE_PLANE ? PEER_PLANE
-              : o->kind == GLINT_SHAPE_HOLLOW_SPHERE ? PEER_SHELL : PEER_SPHERE;
-    p->center = o->center;
-    p->radius = o->radius;
-    p->radius_in = p->kind == PEER_SHELL ? o->radius - o->thickness : 0.0;
-    p->normal = o->normal;
-    p->offset = o->offset;
+    const struct glint_shape *sh = &o->shape;
+    memset(p, 0, sizeof *p);
     p->material = o->material;
-    p->fill = p->kind == PEER_SHELL ? o->fill_material : -1;
-    p->magnitude = p->kind == PEER_PLANE ? fabs(o->offset)
-                                         : glint_vec3_max_abs(o->center) + o->radius;
+    p->fill = -1;
+    switch (sh->kind) {
+    case GLINT_SHAPE_PLANE:
+        p->kind = PEER_PLANE;
+        p->normal = sh->plane.normal;
+        p->offset = sh->plane.offset;
+        p->magnitude = fabs(sh->plane.offset);
+        return;
+    case GLINT_SHAPE_HOLLOW_SPHERE:
+        p->kind = PEER_SHELL;
+        p->center = sh->shell.center;
+        p->radius = sh->shell.radius;
+        p->radius_in = sh->shell.radius - sh->shell.thickness;
+        p->fill = o->fill_material;
+        break;
+    case GLINT_SHAPE_SPHERE:
+        p->kind = PEER_SPHERE;
+        p->center = sh->sphere.center;
+        p->radius = sh->sphere.radius;
+        break;
+    }
+    p->magnitude = glint_vec3_max_abs(p->center) + p->radius;
 }
 
 /* The material whose region holds point q for object o, -1 if none. */

@@ -8,6 +8,7 @@
 #include <cmocka.h>
 #include <float.h>
 #include <math.h>
+#include <string.h>
 
 #include "../common/glint_test.h"
 #include "geom/frame.h"
@@ -131,6 +132,7 @@ static void test_shell_intervals(void **state)
     struct glint_surface_point at;
     int n;
     (void)state;
+    memset(sp, 0, sizeof sp);
     n = glint_shape_spans(&s, v3(0, 0, 0), v3(0, 0, 1), sp);
     assert_int_equal(n, 2);
     glint_assert_near(sp[0].t_in, -2, 0);
@@ -187,7 +189,7 @@ static void test_regions_and_bounds(void **state)
     assert_true(glint_shape_extent(&p) == HUGE_VAL);
     assert_int_equal(glint_shape_spans(&p, v3(0, 3, 0), v3(0, -1, 0), sp), 1);
     glint_assert_near(sp[0].t_in, 2, 0);
-    assert_true(sp[0].t_out == INFINITY);
+    assert_true(isinf(sp[0].t_out) && sp[0].t_out > 0.0);
     assert_int_equal(sp[0].surface_out, GLINT_SURFACE_NONE);
     assert_int_equal(glint_shape_spans(&p, v3(0, 3, 0), v3(1, 0, 0), sp), 0);
 }
