@@ -127,21 +127,22 @@ static void make_item(struct build_item *it, const struct glint_bounds *b, int o
     }
 }
 
-glint_status glint_bvh_build(struct glint_bvh *bvh, const struct glint_shape *shapes, int count,
-                             struct glint_error *err)
+glint_status glint_bvh_build(struct glint_bvh *bvh, const struct glint_shape *shapes,
+                             size_t stride, int count, struct glint_error *err)
 {
     struct build_ctx bc;
     struct glint_bounds b;
     int k, p = 0, f = 0;
     memset(bvh, 0, sizeof *bvh);
     bvh->object_count = count;
+    bvh->shapes = malloc((size_t)(count + 1) * sizeof *bvh->shapes);
     bvh->planes = malloc((size_t)(count + 1) * sizeof *bvh->planes);
     bvh->prims = malloc((size_t)(count + 1) * sizeof *bvh->prims);
     /* a tree with leaves of >= 1 object has fewer than 2 n nodes */
     bvh->nodes = malloc((size_t)(2 * count + 1) * sizeof *bvh->nodes);
     bc.items = malloc((size_t)(count + 1) * sizeof *bc.items);
     bc.bvh = bvh;
-    if (!bvh->planes || !bvh->prims || !bvh->nodes || !bc.items) {
+    if (!bvh->shapes || !bvh->planes || !bvh->prims || !bvh->nodes || !bc.items) {
         free(bc.items);
         glint_bvh_destroy(bvh);
         return glint_error_set(err, GLINT_ENOMEM,
@@ -149,7 +150,8 @@ glint_status glint_bvh_build(struct glint_bvh *bvh, const struct glint_shape *sh
                                count);
     }
     for (k = 0; k < count; k++) {
-        if (glint_shape_bounds(&shapes[k], &b))
+        bvh->shapes[k] = *(const struct glint_shape *)((const char *)shapes + (size_t)k * stride);
+        if (glint_shape_bounds(&bvh->shapes[k], &b))
             make_item(&bc.items[f++], &b, k);
         else
             bvh->planes[p++] = k;
@@ -163,6 +165,7 @@ glint_status glint_bvh_build(struct glint_bvh *bvh, const struct glint_shape *sh
 void glint_bvh_destroy(struct glint_bvh *bvh)
 {
     if (bvh == NULL) return;
+    free(bvh->shapes);
     free(bvh->nodes);
     free(bvh->prims);
     free(bvh->planes);
@@ -171,10 +174,10 @@ void glint_bvh_destroy(struct glint_bvh *bvh)
 
 /* ---- traversal --------------------------------------------------------------- */
 
-bool glint_bvh_nearest(const struct glint_bvh *bvh, const struct glint_shape *shapes,
-                       glint_vec3 o, glint_vec3 d, double t_min, double t_max,
-                       struct glint_hit *best)
+bool glint_bvh_nearest(const struct glint_bvh *bvh, glint_vec3 o, glint_vec3 d, double t_min,
+                       double t_max, struct glint_hit *best)
 {
+    const struct glint_shape *shapes = bvh->shapes;
     const double org[3] = {o.x, o.y, o.z}, dir[3] = {d.x, d.y, d.z};
     double inv[3];
     int stack[GLINT_BVH_STACK_MAX];

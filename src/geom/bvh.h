@@ -10,13 +10,13 @@
  * for bit, whatever order it visits them in.
  *
  * The build keeps no state outside its arguments (reentrant). Ownership:
- * glint_bvh_build fills a caller-owned struct glint_bvh whose arrays are
- * malloc'd; glint_bvh_destroy frees them. The shapes are the caller's and must
- * outlive the hierarchy (nearest reads them by index). */
+ * glint_bvh_build fills a caller-owned struct glint_bvh whose arrays (a copy of
+ * the shapes included) are malloc'd; glint_bvh_destroy frees them. */
 #ifndef GLINT_BVH_H
 #define GLINT_BVH_H
 
 #include <stdbool.h>
+#include <stddef.h>
 
 #include "geom/hit.h"
 #include "geom/shape.h"
@@ -46,6 +46,7 @@ struct glint_bvh_node {
 };
 
 struct glint_bvh {
+    struct glint_shape *shapes; /* copy of the shapes, by object index */
     struct glint_bvh_node *nodes;
     int node_count;
     int *prims;          /* shape indices in leaf order */
@@ -55,18 +56,18 @@ struct glint_bvh {
     int object_count;    /* number of shapes when built */
 };
 
-/* Builds the hierarchy over shapes[0 .. count-1] (the index of a shape is the
- * object index hits report). GLINT_ENOMEM if memory runs out; on failure bvh
- * is empty (destroying it is still allowed). */
-glint_status glint_bvh_build(struct glint_bvh *bvh, const struct glint_shape *shapes, int count,
-                             struct glint_error *err);
+/* Builds the hierarchy over count shapes, shape k at (const char *)shapes +
+ * k * stride (so a scene's objects, which embed their shapes, can be passed
+ * directly); k is the object index hits report. GLINT_ENOMEM if memory runs
+ * out; on failure bvh is empty (destroying it is still allowed). */
+glint_status glint_bvh_build(struct glint_bvh *bvh, const struct glint_shape *shapes,
+                             size_t stride, int count, struct glint_error *err);
 
 void glint_bvh_destroy(struct glint_bvh *bvh);
 
 /* Nearest hit with t_min < t < t_max for the unit direction d among the shapes
  * the hierarchy was built over; false (best cleared) if none. */
-bool glint_bvh_nearest(const struct glint_bvh *bvh, const struct glint_shape *shapes,
-                       glint_vec3 o, glint_vec3 d, double t_min, double t_max,
-                       struct glint_hit *best);
+bool glint_bvh_nearest(const struct glint_bvh *bvh, glint_vec3 o, glint_vec3 d, double t_min,
+                       double t_max, struct glint_hit *best);
 
 #endif

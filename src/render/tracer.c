@@ -11,7 +11,6 @@
 
 #include <float.h>
 #include <math.h>
-#include <stdlib.h>
 #include <string.h>
 
 #include "geom/bvh.h"
@@ -43,9 +42,9 @@ static bool nearest_hit(const struct glint_tracer *tr, glint_vec3 o, glint_vec3 
                         double t_max, struct glint_hit *best)
 {
     int k, n = tr->scene->object_count;
-    const struct glint_shape *shapes = tr->shapes;
+    const struct glint_object *objects = tr->scene->objects;
     glint_hit_clear(best);
-    for (k = 0; k < n; k++) glint_shape_nearest(&shapes[k], k, o, d, t_min, t_max, best);
+    for (k = 0; k < n; k++) glint_shape_nearest(&objects[k].shape, k, o, d, t_min, t_max, best);
     return best->object >= 0;
 }
 
@@ -55,7 +54,7 @@ static bool find_hit(const struct glint_tracer *tr, glint_vec3 o, glint_vec3 d, 
                      double t_max, struct glint_hit *best)
 {
     if (!tr->use_bvh) return nearest_hit(tr, o, d, t_min, t_max, best);
-    return glint_bvh_nearest(&tr->bvh, tr->shapes, o, d, t_min, t_max, best);
+    return glint_bvh_nearest(&tr->bvh, o, d, t_min, t_max, best);
 }
 
 /* The media on the far side of the crossing of hit h. */
@@ -112,7 +111,7 @@ static glint_vec3 shadow_transmission(const struct glint_tracer *tr, struct glin
                 ctx->stats.beer_evals++;
                 trans = glint_vec3_mul(trans, glint_beer_transmittance3(*sigma, h.t - t_prev));
             }
-            glint_shape_surface(&tr->shapes[h.object], h.surface, o, l, h.t, &sp);
+            glint_shape_surface(&scene->objects[h.object].shape, h.surface, o, l, h.t, &sp);
             cross(tr, ctx, &st, &h, glint_vec3_dot(l, sp.normal) < 0.0, &next);
             st = next;
         }
@@ -259,7 +258,7 @@ static void hit_frame_at(const struct glint_tracer *tr, struct glint_trace_ctx *
 {
     struct glint_surface_point sp;
     double d_n;
-    glint_shape_surface(&tr->shapes[h->object], h->surface, o, d, h->t, &sp);
+    glint_shape_surface(&tr->scene->objects[h->object].shape, h->surface, o, d, h->t, &sp);
     f->p = sp.point;
     f->n_region = sp.normal;
     f->magnitude = sp.magnitude;
@@ -439,31 +438,21 @@ static glint_vec3 trace(const struct glint_tracer *tr, struct glint_trace_ctx *c
 
 /* ---- entry points ----------------------------------------------------------- */
 
-/* The objects' shapes, contiguous and by object index, and over them the
- * bounding hierarchy when asked for and enough shapes are bounded to pay. */
-static glint_status init_shapes(struct glint_tracer *tr, enum glint_tracer_accel accel,
-                                struct glint_error *err)
+/* The bounding hierarchy, when asked for and enough shapes are bounded to pay. */
+static glint_status init_hierarchy(struct glint_tracer *tr, enum glint_tracer_accel accel,
+                                   struct glint_error *err)
 {
     const struct glint_scene *scene = tr->scene;
     struct glint_bounds b;
     int k, bounded = 0;
-    tr->shapes = malloc((size_t)(scene->object_count + 1) * sizeof *tr->shapes);
-    if (tr->shapes == NULL)
-        return glint_error_set(err, GLINT_ENOMEM, "Not enough memory for the %d objects' shapes.",
-                               scene->object_count);
-    for (k = 0; k < scene->object_count; k++) {
-        tr->shapes[k] = scene->objects[k].shape;
-        if (glint_shape_bounds(&tr->shapes[k], &b)) bounded++;
-    }
-    if (accel == GLINT_TRACER_ACCEL_AUTO && bounded >= GLINT_BVH_MIN_OBJECTS) {
-        glint_status st = glint_bvh_build(&tr->bvh, tr->shapes, scene->object_count, err);
-        if (st != GLINT_OK) {
-            free(tr->shapes);
-            tr->shapes = NULL;
-            return st;
-        }
-        tr->use_bvh = true;
-    }
+    glint_status st;
+    for (k = 0; k < scene->object_count; k++)
+        if (glint_shape_bounds(&scene->objects[k].shape, &b)) bounded++;
+    if (accel != GLINT_TRACER_ACCEL_AUTO || bounded < GLINT_BVH_MIN_OBJECTS) return GLINT_OK;
+    st = glint_bvh_build(&tr->bvh, &scene->objects[0].shape, sizeof scene->objects[0],
+                         scene->object_count, err);
+    if (st != GLINT_OK) return st;
+    tr->use_bvh = true;
     return GLINT_OK;
 }
 
@@ -493,15 +482,13 @@ glint_status glint_tracer_init(struct glint_tracer *tr, const struct glint_scene
         st = glint_media_at(scene, scene->camera.position, &tr->camera_media, err);
         if (st != GLINT_OK) return st;
     }
-    return init_shapes(tr, accel, err);
+    return init_hierarchy(tr, accel, err);
 }
 
 void glint_tracer_destroy(struct glint_tracer *tr)
 {
     if (tr->use_bvh) glint_bvh_destroy(&tr->bvh);
     tr->use_bvh = false;
-    free(tr->shapes);
-    tr->shapes = NULL;
 }
 
 glint_vec3 glint_tracer_trace_ray(const struct glint_tracer *tr, struct glint_trace_ctx *ctx,

@@ -159,7 +159,8 @@ static void test_queries_match_linear_loop(void **state)
     (void)state;
     assert_non_null(shapes);
     for (n = 0; n < s->object_count; n++) shapes[n] = s->objects[n].shape;
-    assert_int_equal(glint_bvh_build(&bvh, shapes, s->object_count, &err), GLINT_OK);
+    assert_int_equal(glint_bvh_build(&bvh, shapes, sizeof *shapes, s->object_count, &err),
+                     GLINT_OK);
     assert_true(bvh.node_count > 1);
     assert_int_equal(bvh.plane_count, 2);
     for (n = 0; n < 200000; n++) {
@@ -194,7 +195,7 @@ static void test_queries_match_linear_loop(void **state)
             d = glint_vec3_scale(d, 1.0 / t_max);
             t_min = 1e-12 * rnd();
         }
-        fa = glint_bvh_nearest(&bvh, shapes, o, d, t_min, t_max, &a);
+        fa = glint_bvh_nearest(&bvh, o, d, t_min, t_max, &a);
         fb = linear_hit(s, o, d, t_min, t_max, &b);
         assert_same_hit(fa, &a, fb, &b);
         /* the shape interface's loop (the tracer's, without the hierarchy), and
