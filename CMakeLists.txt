@@ -35,7 +35,6 @@ endif()
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(OIIO REQUIRED IMPORTED_TARGET OpenImageIO)
 pkg_check_modules(OCIO REQUIRED IMPORTED_TARGET OpenColorIO)
-pkg_check_modules(CYAML REQUIRED IMPORTED_TARGET libcyaml)
 pkg_check_modules(YAML REQUIRED IMPORTED_TARGET yaml-0.1)
 pkg_check_modules(CMOCKA REQUIRED IMPORTED_TARGET cmocka)
 find_package(OpenMP REQUIRED COMPONENTS C)
@@ -83,7 +82,7 @@ set_target_properties(glintlib PROPERTIES OUTPUT_NAME glint)
 target_include_directories(glintlib PUBLIC $<BUILD_INTERFACE:${GLINT_SOURCE_DIR}>
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)
 find_package(Threads REQUIRED)
-target_link_libraries(glintlib PUBLIC PkgConfig::CYAML PkgConfig::YAML OpenMP::OpenMP_C
+target_link_libraries(glintlib PUBLIC PkgConfig::YAML OpenMP::OpenMP_C
   Threads::Threads ${CMAKE_DL_LIBS} ${MATH_LIBRARY})
 target_compile_definitions(glintlib PUBLIC
   $<BUILD_INTERFACE:GLINT_SOURCE_ROOT="${CMAKE_CURRENT_SOURCE_DIR}">

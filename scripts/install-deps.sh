@@ -10,7 +10,7 @@ packages=(
   cmake make gcc g++ pkg-config
   libopenimageio-dev openimageio-tools   # image I/O, compare, heat maps, idiff
   libopencolorio-dev                     # display transform for PNG output
-  libcyaml-dev libyaml-dev               # scene files
+  libyaml-dev                            # scene files
   libcmocka-dev                          # unit tests
   libmpfr-dev libgmp-dev                 # high-precision Fresnel references
   gnuplot-nox                            # plots

@@ -48,8 +48,8 @@ static const struct bad_case cases[] = {
     {"unknown_key_object.yaml", GLINT_EINVALID, 5, 34,
      "unknown key 'radus' in sphere (expected center, radius)"},
     {"unknown_key_object_level.yaml", GLINT_EINVALID, 7, 5,
-     "unknown key 'colour' in objects[0] (expected sphere, plane, hollow_sphere, material, "
-     "fill)"},
+     "unknown key 'colour' in objects[0] (expected sphere, plane, hollow_sphere, "
+     "sphere_field, material, fill)"},
     {"missing_camera.yaml", GLINT_EINVALID, 1, 1, "missing required key 'camera'"},
     {"missing_objects.yaml", GLINT_EINVALID, 1, 1, "missing required key 'objects'"},
     {"missing_radius.yaml", GLINT_EINVALID, 5, 14,
@@ -77,7 +77,7 @@ static const struct bad_case cases[] = {
      "thickness must be > 0 and < radius (1), got 1."},
     {"radius_in_block_material.yaml", GLINT_EINVALID, 8, 13, "size must be > 0, got -2."},
     {"negative_colour.yaml", GLINT_EINVALID, 5, 39, "color[1] must be >= 0, got -1."},
-    /* a number is a whole plain scalar: libcyaml alone reads '1 2' as 1 */
+    /* a number is a whole plain scalar: strtod alone reads '1 2' as 1 */
     {"number_trailing_text.yaml", GLINT_EINVALID, 5, 42, "radius must be a number, got '1 2'."},
     {"number_hex_float.yaml", GLINT_EINVALID, 5, 42, "radius must be a number, got 0x1p0."},
     {"number_unit_suffix.yaml", GLINT_EINVALID, 1, 16, "width must be an integer, got '640px'."},
@@ -116,8 +116,9 @@ static const struct bad_case cases[] = {
      "width must be between 1 and 100000000, got 3000000000."},
     /* objects and references */
     {"empty_objects.yaml", GLINT_EINVALID, 4, 10, "objects is empty; a scene needs at least one object"},
-    {"two_shapes.yaml", GLINT_EINVALID, 5, 46, "objects[0] has two shapes (sphere and plane)"},
-    {"no_shape.yaml", GLINT_EINVALID, 5, 5, "objects[0] has no shape; give exactly one of sphere, plane, hollow_sphere"},
+    {"two_shapes.yaml", GLINT_EINVALID, 5, 46, "objects[0] has two shapes (sphere and plane); give exactly one of sphere, plane, "
+     "hollow_sphere, sphere_field."},
+    {"no_shape.yaml", GLINT_EINVALID, 5, 5, "objects[0] has no shape; give exactly one of sphere, plane, hollow_sphere, sphere_field."},
     {"unknown_material.yaml", GLINT_EINVALID, 5, 56, "unknown material 'blue' (defined: red)"},
     {"unknown_fill.yaml", GLINT_EINVALID, 5, 92, "unknown fill material 'water' (defined: glass)"},
     {"fill_on_sphere.yaml", GLINT_EINVALID, 5, 69, "fill is only allowed on hollow_sphere objects"},
