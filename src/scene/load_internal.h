@@ -12,6 +12,7 @@
 
 #include <stddef.h>
 #include <stdint.h>
+#include <stdio.h>
 
 #include "scene/scene.h"
 
@@ -126,7 +127,7 @@ struct glint_field {
     int size;                  /* VEC: number of components */
     long long imin, imax;      /* INT */
     const char *const *names;  /* ENUM: NULL-terminated, value = index */
-    const struct glint_section *sub; /* SECTION, SHAPE */
+    const struct glint_section *sub; /* SECTION, SHAPE; CUSTOM: each entry's (docs) */
     int kind;                  /* SHAPE: enum glint_shape_kind (or GLINT_SHAPE_FIELD) */
     const char *label;         /* the name in range messages, if not key */
     const char *doc;           /* one line for docs/scene-format.md */
@@ -191,5 +192,9 @@ glint_status glint_load_objects(struct glint_load *ld, uint32_t node, void *base
 
 /* Camera check shared by the camera table (load_table.c). */
 glint_status glint_load_check_camera(struct glint_load *ld, uint32_t node, void *base);
+
+/* Writes docs/scene-format.md, generated from the tables (load_markdown.c).
+ * GLINT_EIO if the stream reports an error. */
+glint_status glint_scene_format_write(FILE *out);
 
 #endif

@@ -46,7 +46,7 @@
 const struct glint_range glint_load_ranges[] = {
     [GLINT_RANGE_COORD] = {"coordinates", GLINT_SIGN_ANY, -COORD_MAX, COORD_MAX,
                  "between -1e15 and 1e15 (glint's coordinate limit)", "point",
-                 "below 2^53 (ulp(1e15) = 0.125), and squares and products such as |f|^2 "
+                 "below 2^53 (ulp(1e15) = 0.125), and squares and products such as \\|f\\|^2 "
                  "stay far below the double range; the scaled ray offset stays small next "
                  "to any object at that scale. The hard-case scenes go to about 1e13"},
     [GLINT_RANGE_DIRECTION] = {NULL, GLINT_SIGN_ANY, -DBL_MAX, DBL_MAX, NULL, "direction", NULL},
@@ -334,8 +334,9 @@ const struct glint_section glint_load_object = {
 
 /* ---- the top level ----------------------------------------------------------------------------- */
 
-#define CUSTOM(k, req, fn, text) \
-    {.key = k, .type = GLINT_FIELD_CUSTOM, .required = req, .read = fn, .doc = text}
+/* sub: the section of each entry, for the docs (the reader is fn) */
+#define CUSTOM(k, req, fn, entry, text) \
+    {.key = k, .type = GLINT_FIELD_CUSTOM, .required = req, .read = fn, .sub = entry, .doc = text}
 
 static const struct glint_field top_fields[] = {
     SECTION("image", 0, &image_section, "the image size"),
@@ -345,9 +346,9 @@ static const struct glint_field top_fields[] = {
          "what a ray that hits nothing returns"),
     NUM("ambient_ior", struct glint_scene, ambient_ior, 1, GLINT_RANGE_IOR,
         "the index of refraction of the medium that surrounds every object"),
-    CUSTOM("lights", 0, glint_load_lights, "point lights"),
-    CUSTOM("materials", 0, glint_load_materials, "named materials"),
-    CUSTOM("objects", 1, glint_load_objects, "the objects, at least one"),
+    CUSTOM("lights", 0, glint_load_lights, &glint_load_light, "point lights"),
+    CUSTOM("materials", 0, glint_load_materials, &glint_load_material, "named materials"),
+    CUSTOM("objects", 1, glint_load_objects, &glint_load_object, "the objects, at least one"),
 };
 const struct glint_section glint_load_top = {"the top-level mapping", top_fields,
                                              COUNT(top_fields), NULL, NULL};

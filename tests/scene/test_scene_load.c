@@ -481,6 +481,67 @@ static void test_prefixes_and_mutations(void **state)
     free(text);
 }
 
+/* The documented generator (docs/scene-format.md), written out again here so the
+ * test checks the loader against the text, not against itself. */
+static uint64_t doc_splitmix64(uint64_t *state)
+{
+    uint64_t z = (*state += 0x9E3779B97F4A7C15u);
+    z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9u;
+    z = (z ^ (z >> 27)) * 0x94D049BB133111EBu;
+    return z ^ (z >> 31);
+}
+
+static double doc_draw(double lo, double hi, uint64_t *state)
+{
+    double u = (double)(doc_splitmix64(state) >> 11) * 0x1.0p-53;
+    double v = lo + (hi - lo) * u;
+    return v > hi ? hi : v;
+}
+
+static void test_sphere_field(void **state)
+{
+    static const char text[] =
+        "camera: {}\nmaterials: {m: {}, glass: {refract: 1, ior: 1.5}}\n"
+        "objects:\n"
+        "  - {plane: {normal: [0, 1, 0]}, material: glass}\n"
+        "  - {sphere_field: {count: 5, seed: 7, min: [-1, 0, 2], max: [1, 2, 3], "
+        "radius: [0.1, 0.2]}, material: m}\n";
+    static const char *const bad[][2] = {
+        {"{count: 0, min: [0, 0, 0], max: [1, 1, 1], radius: [1, 1]}", "count must be between 1 and 10000000"},
+        {"{count: 2, min: [0, 0, 0], max: [1, -1, 1], radius: [1, 1]}", "sphere_field max[1] must be >= min[1] (y)"},
+        {"{count: 2, min: [0, 0, 0], max: [1, 1, 1], radius: [2, 1]}", "sphere_field radius must be [smallest, largest]"},
+        {"{count: 2, min: [0, 0, 0], max: [1, 1, 1], radius: [0, 1]}", "radius[0] must be > 0, got 0."},
+        {"{count: 2, min: [0, 0, 0], max: [1, 1, 1]}", "missing required key 'radius' in sphere_field"},
+    };
+    struct glint_scene *s = NULL;
+    struct glint_error err;
+    uint64_t st = 7;
+    char t[512];
+    size_t i;
+    (void)state;
+    assert_int_equal(load_text(text, &s, &err), GLINT_OK);
+    assert_int_equal(s->object_count, 6);
+    for (i = 1; i < 6; i++) {
+        const struct glint_object *o = &s->objects[i];
+        double x = doc_draw(-1, 1, &st), y = doc_draw(0, 2, &st), z = doc_draw(2, 3, &st);
+        double r = doc_draw(0.1, 0.2, &st);
+        assert_int_equal(o->kind, GLINT_SHAPE_SPHERE);
+        assert_true(o->center.x == x && o->center.y == y && o->center.z == z && o->radius == r);
+        assert_int_equal(o->material, 0);
+        assert_int_equal(o->fill_material, -1);
+        assert_int_equal(o->line, 5);
+        assert_int_equal(o->col, 5);
+    }
+    glint_scene_destroy(s);
+    for (i = 0; i < sizeof bad / sizeof bad[0]; i++) {
+        snprintf(t, sizeof t, "camera: {}\nmaterials: {m: {}}\nobjects: [{sphere_field: %s, material: m}]\n",
+                 bad[i][0]);
+        assert_int_equal(load_text(t, &s, &err), GLINT_EINVALID);
+        if (strstr(err.message, bad[i][1]) == NULL) fprintf(stderr, "%s\n", err.message);
+        assert_non_null(strstr(err.message, bad[i][1]));
+    }
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -496,6 +557,7 @@ int main(void)
         cmocka_unit_test(test_string_matches_file),
         cmocka_unit_test(test_length_bounds_the_text),
         cmocka_unit_test(test_prefixes_and_mutations),
+        cmocka_unit_test(test_sphere_field),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }
