@@ -17,8 +17,10 @@
 #include <math.h>
 #include <stddef.h>
 #include <stdio.h>
+#include <stdlib.h>
 
 #include "render/tracer.h"
+#include "scene/pairs.h"
 
 static const char *const effect_names[GLINT_EFFECT_COUNT] = {
     "direct",  "shadows",      "reflection", "refraction",   "fresnel",
@@ -148,6 +150,31 @@ static int stack_entry_around(const struct glint_object *outer, const struct gli
 
 /* ---- effect analysis -------------------------------------------------------- */
 
+static int select_refractive(const struct glint_scene *scene, int k, void *ctx)
+{
+    (void)ctx;
+    return is_refractive(scene, &scene->objects[k]);
+}
+
+static int visit_nested(const struct glint_scene *scene, int a, int b, void *ctx)
+{
+    const struct glint_object *oa = &scene->objects[a], *ob = &scene->objects[b];
+    if (!stack_entry_around(oa, ob) && !stack_entry_around(ob, oa)) return 0;
+    *(int *)ctx = 1;
+    return 1;
+}
+
+/* Whether a medium region holds another medium object, over the candidate pairs.
+ * Without memory for the sweep the answer is yes: the mask may then switch on an
+ * effect the scene lacks, which costs time, never a wrong pixel. */
+static int any_nested(const struct glint_scene *scene)
+{
+    int nested = 0;
+    const struct glint_pairs_visitor v = {select_refractive, visit_nested, &nested};
+    if (glint_scene_pairs(scene, &v, NULL) != GLINT_OK) return 1;
+    return nested;
+}
+
 unsigned glint_effects_analyze(const struct glint_scene *scene,
                                const struct glint_render_settings *settings)
 {
@@ -197,15 +224,11 @@ unsigned glint_effects_analyze(const struct glint_scene *scene,
          * medium enclosed by the glass: the DESIGN's "glass shell, the air in its
          * cavity, and a liquid filling it"), or a medium region holding another
          * medium object */
-        for (k = 0; k < scene->object_count && !nested; k++) {
-            const struct glint_object *ob = &scene->objects[k];
-            if (!is_refractive(scene, ob)) continue;
-            if (ob->kind == GLINT_SHAPE_HOLLOW_SPHERE) nested = 1;
-            for (j = 0; j < scene->object_count && !nested; j++)
-                if (j != k && is_refractive(scene, &scene->objects[j]) &&
-                    stack_entry_around(&scene->objects[j], ob))
-                    nested = 1;
-        }
+        for (k = 0; k < scene->object_count && !nested; k++)
+            if (is_refractive(scene, &scene->objects[k]) &&
+                scene->objects[k].kind == GLINT_SHAPE_HOLLOW_SPHERE)
+                nested = 1;
+        if (!nested) nested = any_nested(scene);
         if (nested) e |= GLINT_EFFECT_NESTED_MEDIA;
     }
     if (scene->light_count > 0 && (e & GLINT_EFFECT_DIRECT)) e |= GLINT_EFFECT_SHADOWS;
@@ -227,53 +250,82 @@ static const char *shape_name(const struct glint_object *ob)
     return "object";
 }
 
+/* What the media check gathers over the candidate pairs (scene/pairs.h): the
+ * first offending pair in object order (the one an all-pairs loop would report),
+ * and for each object the media around it. */
+struct media_check {
+    int a, b;
+    enum surface_relation rel;
+    int *depth;
+};
+
+/* The first relation that is not apart over the surfaces of a and b. */
+static enum surface_relation pair_relation(const struct glint_scene *scene, int a, int b)
+{
+    struct media_surface sa[2], sb[2];
+    int na = surfaces_of(&scene->objects[a], a, sa), nb = surfaces_of(&scene->objects[b], b, sb);
+    int i, j;
+    for (i = 0; i < na; i++)
+        for (j = 0; j < nb; j++) {
+            enum surface_relation rel = surface_relation(&sa[i], &sb[j]);
+            if (rel != SURF_APART) return rel;
+        }
+    return SURF_APART;
+}
+
+static int visit_media(const struct glint_scene *scene, int a, int b, void *ctx)
+{
+    struct media_check *m = ctx;
+    enum surface_relation rel = pair_relation(scene, a, b);
+    if (rel != SURF_APART) {
+        if (m->a < 0 || a < m->a || (a == m->a && b < m->b)) {
+            m->a = a;
+            m->b = b;
+            m->rel = rel;
+        }
+        return 0;
+    }
+    m->depth[a] += stack_entry_around(&scene->objects[b], &scene->objects[a]);
+    m->depth[b] += stack_entry_around(&scene->objects[a], &scene->objects[b]);
+    return 0;
+}
+
 glint_status glint_effects_check_media(const struct glint_scene *scene, struct glint_error *err)
 {
-    int a, b, i, j, deepest = 0, deepest_object = -1;
-    for (a = 0; a < scene->object_count; a++) {
-        const struct glint_object *oa = &scene->objects[a];
-        struct media_surface sa[2];
-        int na;
-        if (!is_refractive(scene, oa)) continue;
-        na = surfaces_of(oa, a, sa);
-        for (b = a + 1; b < scene->object_count; b++) {
-            const struct glint_object *ob = &scene->objects[b];
-            struct media_surface sb[2];
-            int nb;
-            if (!is_refractive(scene, ob)) continue;
-            nb = surfaces_of(ob, b, sb);
-            for (i = 0; i < na; i++) {
-                for (j = 0; j < nb; j++) {
-                    enum surface_relation rel = surface_relation(&sa[i], &sb[j]);
-                    if (rel == SURF_APART) continue;
-                    return glint_error_set(
-                        err, GLINT_EINVALID,
-                        "%s:%d:%d: this transparent %s (object %d) and the %s of line %d "
-                        "(object %d) %s; glint's medium stack needs transparent objects that "
-                        "are nested or apart, so move or resize one of them (a liquid in a "
-                        "glass is a hollow_sphere with fill:).",
-                        scene->path, ob->line, ob->col, shape_name(ob), b + 1, shape_name(oa),
-                        oa->line, a + 1,
-                        rel == SURF_COINCIDE
-                            ? "share a surface, so no ray can tell which medium it enters"
-                            : "partly overlap, so the medium between their surfaces depends on "
-                              "the order a ray crosses them");
-                }
-            }
-        }
+    struct media_check m = {-1, -1, SURF_APART, NULL};
+    const struct glint_pairs_visitor v = {select_refractive, visit_media, &m};
+    int a, deepest = 0, deepest_object = -1;
+    glint_status st;
+    m.depth = calloc((size_t)scene->object_count + 1, sizeof *m.depth);
+    if (m.depth == NULL)
+        return glint_error_set(err, GLINT_ENOMEM, "%s:1:1: out of memory checking the media.",
+                               scene->path);
+    st = glint_scene_pairs(scene, &v, err);
+    if (st == GLINT_OK && m.a >= 0) {
+        const struct glint_object *oa = &scene->objects[m.a], *ob = &scene->objects[m.b];
+        st = glint_error_set(
+            err, GLINT_EINVALID,
+            "%s:%d:%d: this transparent %s (object %d) and the %s of line %d "
+            "(object %d) %s; glint's medium stack needs transparent objects that "
+            "are nested or apart, so move or resize one of them (a liquid in a "
+            "glass is a hollow_sphere with fill:).",
+            scene->path, ob->line, ob->col, shape_name(ob), m.b + 1, shape_name(oa), oa->line,
+            m.a + 1,
+            m.rel == SURF_COINCIDE
+                ? "share a surface, so no ray can tell which medium it enters"
+                : "partly overlap, so the medium between their surfaces depends on "
+                  "the order a ray crosses them");
     }
     /* nesting depth: a point inside k nested media holds k stack entries */
-    for (a = 0; a < scene->object_count; a++) {
-        int depth = 1;
+    for (a = 0; a < scene->object_count && st == GLINT_OK; a++) {
         if (!is_refractive(scene, &scene->objects[a])) continue;
-        for (b = 0; b < scene->object_count; b++)
-            if (b != a && is_refractive(scene, &scene->objects[b]))
-                depth += stack_entry_around(&scene->objects[b], &scene->objects[a]);
-        if (depth > deepest) {
-            deepest = depth;
+        if (1 + m.depth[a] > deepest) {
+            deepest = 1 + m.depth[a];
             deepest_object = a;
         }
     }
+    free(m.depth);
+    if (st != GLINT_OK) return st;
     if (deepest > GLINT_MEDIUM_STACK_MAX) {
         const struct glint_object *ob = &scene->objects[deepest_object];
         return glint_error_set(err, GLINT_EINVALID,

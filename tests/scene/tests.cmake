@@ -16,3 +16,5 @@ add_custom_target(scene-format-doc
 add_test(NAME scene_format_doc_current
   COMMAND scene_format_doc --check ${CMAKE_SOURCE_DIR}/docs/scene-format.md)
 set_tests_properties(scene_format_doc_current PROPERTIES LABELS "unit;scene")
+glint_add_test(NAME scene_pairs LABELS unit scene
+  SOURCES ${CMAKE_CURRENT_LIST_DIR}/test_pairs.c)
