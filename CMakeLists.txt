@@ -144,7 +144,7 @@ install(EXPORT glintTargets NAMESPACE glint:: DESTINATION ${GLINT_CMAKE_DIR})
 
 # What libglint.a links, for the two package files. Keep in step with
 # target_link_libraries(glintlib): pkg-config modules, then plain flags.
-set(GLINT_PC_REQUIRES "libcyaml yaml-0.1")
+set(GLINT_PC_REQUIRES "yaml-0.1")
 set(GLINT_PC_LIBS "${OpenMP_C_FLAGS} -pthread")
 foreach(lib ${CMAKE_DL_LIBS})
   string(APPEND GLINT_PC_LIBS " -l${lib}")
@@ -170,9 +170,6 @@ file(CONFIGURE OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/glintConfig.cmake @ONLY CONTEN
 include(CMakeFindDependencyMacro)
 find_dependency(PkgConfig)
 # the imported targets libglint.a's interface names, made as glint's build made them
-if(NOT TARGET PkgConfig::CYAML)
-  pkg_check_modules(CYAML REQUIRED IMPORTED_TARGET libcyaml)
-endif()
 if(NOT TARGET PkgConfig::YAML)
   pkg_check_modules(YAML REQUIRED IMPORTED_TARGET yaml-0.1)
 endif()
