@@ -221,3 +221,12 @@ glint_status glint_render(const struct glint_scene *scene,
     glint_tracer_destroy(&tr);
     return GLINT_OK;
 }
+
+glint_status glint_render_scene(const struct glint_scene *scene, int threads,
+                                struct glint_image *img, struct glint_error *err)
+{
+    struct glint_render_options opt;
+    glint_render_options_init(&opt, scene);
+    opt.threads = threads;
+    return glint_render(scene, &opt, img, NULL, err);
+}

@@ -8,6 +8,7 @@
 
 #include "scene/scene.h"
 #include "util/image.h"
+#include "glint/render.h"
 
 #ifdef __cplusplus
 extern "C" {

@@ -7,6 +7,7 @@
 #include "scene/limits.h"
 #include "util/error.h"
 #include "util/vec3.h"
+#include "glint/scene.h"
 
 #ifdef __cplusplus
 extern "C" {
@@ -118,20 +119,8 @@ struct glint_scene {
 void glint_scene_defaults(struct glint_scene *scene);
 void glint_material_defaults(struct glint_material *mat);
 
-/* Loads and validates a YAML scene file. On success *out owns a new scene (free
- * with glint_scene_destroy). On failure *out is NULL and err holds a message that
- * starts with "file:line:col: ". Status GLINT_EIO if the file cannot be read,
- * GLINT_EINVALID for anything wrong inside it. */
-glint_status glint_scene_load(const char *path, struct glint_scene **out,
-                              struct glint_error *err);
-
-/* Same, from a string in memory; name is used in messages in place of a path. */
-glint_status glint_scene_load_string(const char *text, size_t length,
-                                     const char *name, struct glint_scene **out,
-                                     struct glint_error *err);
-
-/* Frees a scene from glint_scene_load*; NULL is allowed. */
-void glint_scene_destroy(struct glint_scene *scene);
+/* Loading and freeing (glint_scene_load, glint_scene_load_string,
+ * glint_scene_destroy) are public: include/glint/scene.h. */
 
 #ifdef __cplusplus
 }

@@ -1,8 +1,8 @@
 #!/usr/bin/env bash
 # Installs the build into a temporary prefix (cmake --install) and builds a small
 # consumer program (tests/install/consumer) against it twice: with CMake's
-# find_package(glint) and with pkg-config. Both must run and print what the glint
-# command prints for the same optics inputs. Nothing of the source or build tree
+# find_package(glint) and with pkg-config. Both must run, print what the glint
+# command prints for the same optics inputs, and load and render a tiny scene. Nothing of the source or build tree
 # is on the consumer's include or library path: only the installed prefix.
 set -euo pipefail
 : "${GLINT_BUILD_DIR:?}" "${GLINT_SOURCE_ROOT:?}" "${GLINT_EXE:?}"
@@ -17,7 +17,7 @@ cmake --install "$GLINT_BUILD_DIR" --prefix "$prefix" >"$tmp/install.log" ||
   { cat "$tmp/install.log"; fail "cmake --install failed"; }
 libdir="$(dirname "$(find "$prefix" -name libglint.a | head -n 1)")"
 [ -f "$libdir/libglint.a" ] || fail "libglint.a was not installed"
-for f in optics.h vec3.h; do
+for f in glint.h error.h vec3.h optics.h image.h scene.h render.h; do
   [ -f "$prefix/include/glint/$f" ] || fail "include/glint/$f was not installed"
 done
 [ -f "$libdir/pkgconfig/glint.pc" ] || fail "glint.pc was not installed"
@@ -47,6 +47,11 @@ check_output() { # name binary
   # 60 degrees out of glass 1.5 is past the critical angle (41.8): TIR, mirror direction
   echo "$out" | awk '$1 == "refract_n" { exit !($5 == 1 && $3 > 0) }' ||
     fail "$1: glint_refract_n did not report total internal reflection"
+  # the 4 x 3 render: the corner sees the background exactly, the centre the
+  # red sphere (lit: red above the ambient 0.1, green and blue at it)
+  echo "$out" | awk '$1 == "render" { exit !($2 == 4 && $3 == 3 && $4 == 0.25 && $5 == 0.5 &&
+                                           $6 == 0.75 && $7 > 0.2 && $8 < $7 && $9 < $7) }' ||
+    fail "$1: the tiny render is not 4 x 3 with the background in the corner and the sphere in the centre"
 }
 
 # ---- find_package(glint) ---------------------------------------------------------
