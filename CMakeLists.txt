@@ -35,7 +35,6 @@ endif()
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(OIIO REQUIRED IMPORTED_TARGET OpenImageIO)
 pkg_check_modules(OCIO REQUIRED IMPORTED_TARGET OpenColorIO)
-pkg_check_modules(CYAML REQUIRED IMPORTED_TARGET libcyaml)
 pkg_check_modules(YAML REQUIRED IMPORTED_TARGET yaml-0.1)
 pkg_check_modules(CMOCKA REQUIRED IMPORTED_TARGET cmocka)
 find_package(OpenMP REQUIRED COMPONENTS C)
@@ -83,7 +82,7 @@ set_target_properties(glintlib PROPERTIES OUTPUT_NAME glint)
 target_include_directories(glintlib PUBLIC $<BUILD_INTERFACE:${GLINT_SOURCE_DIR}>
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)
 find_package(Threads REQUIRED)
-target_link_libraries(glintlib PUBLIC PkgConfig::CYAML PkgConfig::YAML OpenMP::OpenMP_C
+target_link_libraries(glintlib PUBLIC PkgConfig::YAML OpenMP::OpenMP_C
   Threads::Threads ${CMAKE_DL_LIBS} ${MATH_LIBRARY})
 target_compile_definitions(glintlib PUBLIC
   $<BUILD_INTERFACE:GLINT_SOURCE_ROOT="${CMAKE_CURRENT_SOURCE_DIR}">
@@ -145,7 +144,7 @@ install(EXPORT glintTargets NAMESPACE glint:: DESTINATION ${GLINT_CMAKE_DIR})
 
 # What libglint.a links, for the two package files. Keep in step with
 # target_link_libraries(glintlib): pkg-config modules, then plain flags.
-set(GLINT_PC_REQUIRES "libcyaml yaml-0.1")
+set(GLINT_PC_REQUIRES "yaml-0.1")
 set(GLINT_PC_LIBS "${OpenMP_C_FLAGS} -pthread")
 foreach(lib ${CMAKE_DL_LIBS})
   string(APPEND GLINT_PC_LIBS " -l${lib}")
@@ -171,9 +170,6 @@ file(CONFIGURE OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/glintConfig.cmake @ONLY CONTEN
 include(CMakeFindDependencyMacro)
 find_dependency(PkgConfig)
 # the imported targets libglint.a's interface names, made as glint's build made them
-if(NOT TARGET PkgConfig::CYAML)
-  pkg_check_modules(CYAML REQUIRED IMPORTED_TARGET libcyaml)
-endif()
 if(NOT TARGET PkgConfig::YAML)
   pkg_check_modules(YAML REQUIRED IMPORTED_TARGET yaml-0.1)
 endif()

@@ -18,8 +18,10 @@
 #include <stdbool.h>
 #include <stddef.h>
 #include <stdio.h>
+#include <stdlib.h>
 
 #include "geom/shape.h"
+#include "scene/pairs.h"
 
 static const char *const effect_names[GLINT_EFFECT_COUNT] = {
     "direct",  "shadows",      "reflection", "refraction",   "fresnel",
@@ -108,6 +110,31 @@ static int stack_entry_around(const struct glint_object *outer, const struct gli
 
 /* ---- effect analysis -------------------------------------------------------- */
 
+static int select_refractive(const struct glint_scene *scene, int k, void *ctx)
+{
+    (void)ctx;
+    return is_refractive(scene, &scene->objects[k]);
+}
+
+static int visit_nested(const struct glint_scene *scene, int a, int b, void *ctx)
+{
+    const struct glint_object *oa = &scene->objects[a], *ob = &scene->objects[b];
+    if (!stack_entry_around(oa, ob) && !stack_entry_around(ob, oa)) return 0;
+    *(int *)ctx = 1;
+    return 1;
+}
+
+/* Whether a medium region holds another medium object, over the candidate pairs
+ * (scene/pairs.h). Without memory for the sweep the answer is yes: the mask may
+ * then switch on an effect the scene lacks, which costs time, never a wrong pixel. */
+static int any_nested(const struct glint_scene *scene)
+{
+    int nested = 0;
+    const struct glint_pairs_visitor v = {select_refractive, visit_nested, &nested};
+    if (glint_scene_pairs(scene, &v, NULL) != GLINT_OK) return 1;
+    return nested;
+}
+
 unsigned glint_effects_analyze(const struct glint_scene *scene,
                                const struct glint_render_settings *settings)
 {
@@ -157,15 +184,11 @@ unsigned glint_effects_analyze(const struct glint_scene *scene,
          * medium enclosed by the glass: the DESIGN's "glass shell, the air in its
          * cavity, and a liquid filling it"), or a medium region holding another
          * medium object */
-        for (k = 0; k < scene->object_count && !nested; k++) {
-            const struct glint_object *ob = &scene->objects[k];
-            if (!is_refractive(scene, ob)) continue;
-            if (glint_shape_has_cavity(&ob->shape)) nested = 1;
-            for (j = 0; j < scene->object_count && !nested; j++)
-                if (j != k && is_refractive(scene, &scene->objects[j]) &&
-                    stack_entry_around(&scene->objects[j], ob))
-                    nested = 1;
-        }
+        for (k = 0; k < scene->object_count && !nested; k++)
+            if (is_refractive(scene, &scene->objects[k]) &&
+                glint_shape_has_cavity(&scene->objects[k].shape))
+                nested = 1;
+        if (!nested) nested = any_nested(scene);
         if (nested) e |= GLINT_EFFECT_NESTED_MEDIA;
     }
     if (scene->light_count > 0 && (e & GLINT_EFFECT_DIRECT)) e |= GLINT_EFFECT_SHADOWS;
@@ -182,65 +205,100 @@ static const char *shape_name(const struct glint_object *ob)
     return glint_shape_name(ob->shape.kind);
 }
 
-/* The first pair of transparent objects whose surfaces cross or coincide, as an
- * error; GLINT_OK if there is none. */
-static glint_status check_crossings(const struct glint_scene *scene, struct glint_error *err)
+/* What the media sweep gathers over the candidate pairs (scene/pairs.h): the
+ * first offending pair in object order (the one an all-pairs loop would report),
+ * and for each object how many stack-holding regions of other media hold it. */
+struct media_check {
+    int a, b;
+    enum surface_relation rel;
+    int *depth;
+};
+
+/* The first relation that is not apart over the surfaces of a and b. */
+static enum surface_relation pair_relation(const struct glint_scene *scene, int a, int b)
 {
-    int a, b, i, j;
-    for (a = 0; a < scene->object_count; a++) {
-        const struct glint_object *oa = &scene->objects[a];
-        struct media_surfaces sa;
-        if (!is_refractive(scene, oa)) continue;
-        surfaces_of(oa, &sa);
-        for (b = a + 1; b < scene->object_count; b++) {
-            const struct glint_object *ob = &scene->objects[b];
-            struct media_surfaces sb;
-            if (!is_refractive(scene, ob)) continue;
-            surfaces_of(ob, &sb);
-            for (i = 0; i < sa.count; i++) {
-                for (j = 0; j < sb.count; j++) {
-                    enum surface_relation rel = surface_relation(&sa.b[i], &sb.b[j]);
-                    if (rel == SURF_APART) continue;
-                    return glint_error_set(
-                        err, GLINT_EINVALID,
-                        "%s:%d:%d: this transparent %s (object %d) and the %s of line %d "
-                        "(object %d) %s; glint's medium stack needs transparent objects that "
-                        "are nested or apart, so move or resize one of them (a liquid in a "
-                        "glass is a hollow_sphere with fill:).",
-                        scene->path, ob->line, ob->col, shape_name(ob), b + 1, shape_name(oa),
-                        oa->line, a + 1,
-                        rel == SURF_COINCIDE
-                            ? "share a surface, so no ray can tell which medium it enters"
-                            : "partly overlap, so the medium between their surfaces depends on "
-                              "the order a ray crosses them");
-                }
-            }
+    struct media_surfaces sa, sb;
+    int i, j;
+    surfaces_of(&scene->objects[a], &sa);
+    surfaces_of(&scene->objects[b], &sb);
+    for (i = 0; i < sa.count; i++)
+        for (j = 0; j < sb.count; j++) {
+            enum surface_relation rel = surface_relation(&sa.b[i], &sb.b[j]);
+            if (rel != SURF_APART) return rel;
         }
-    }
-    return GLINT_OK;
+    return SURF_APART;
 }
 
-glint_status glint_effects_check_depth(const struct glint_scene *scene, struct glint_error *err)
+static int visit_media(const struct glint_scene *scene, int a, int b, void *ctx)
 {
-    int a, b, deepest = 0, deepest_object = -1, held = 0;
-    /* opaque objects around the camera: on every stack, never left (a ray stops
-     * at an opaque surface) */
+    struct media_check *m = ctx;
+    enum surface_relation rel = pair_relation(scene, a, b);
+    if (rel != SURF_APART) {
+        if (m->a < 0 || a < m->a || (a == m->a && b < m->b)) {
+            m->a = a;
+            m->b = b;
+            m->rel = rel;
+        }
+        return 0;
+    }
+    m->depth[a] += stack_entry_around(&scene->objects[b], &scene->objects[a]);
+    m->depth[b] += stack_entry_around(&scene->objects[a], &scene->objects[b]);
+    return 0;
+}
+
+/* Runs the sweep over the transparent objects; on success m->depth is allocated
+ * (the caller frees it). */
+static glint_status sweep_media(const struct glint_scene *scene, struct media_check *m,
+                                struct glint_error *err)
+{
+    const struct glint_pairs_visitor v = {select_refractive, visit_media, m};
+    glint_status st;
+    m->a = m->b = -1;
+    m->rel = SURF_APART;
+    m->depth = calloc((size_t)scene->object_count + 1, sizeof *m->depth);
+    if (m->depth == NULL)
+        return glint_error_set(err, GLINT_ENOMEM, "%s:1:1: out of memory checking the media.",
+                               scene->path);
+    st = glint_scene_pairs(scene, &v, err);
+    if (st != GLINT_OK) {
+        free(m->depth);
+        m->depth = NULL;
+    }
+    return st;
+}
+
+static glint_status crossing_error(const struct glint_scene *scene, const struct media_check *m,
+                                   struct glint_error *err)
+{
+    const struct glint_object *oa = &scene->objects[m->a], *ob = &scene->objects[m->b];
+    return glint_error_set(
+        err, GLINT_EINVALID,
+        "%s:%d:%d: this transparent %s (object %d) and the %s of line %d "
+        "(object %d) %s; glint's medium stack needs transparent objects that "
+        "are nested or apart, so move or resize one of them (a liquid in a "
+        "glass is a hollow_sphere with fill:).",
+        scene->path, ob->line, ob->col, shape_name(ob), m->b + 1, shape_name(oa), oa->line,
+        m->a + 1,
+        m->rel == SURF_COINCIDE ? "share a surface, so no ray can tell which medium it enters"
+                                : "partly overlap, so the medium between their surfaces depends "
+                                  "on the order a ray crosses them");
+}
+
+/* Whether the deepest nesting (depth[a] media around transparent object a, plus
+ * the opaque objects around the camera, which stay on every stack) fits. */
+static glint_status check_nesting(const struct glint_scene *scene, const int *depth,
+                                  struct glint_error *err)
+{
+    int a, deepest = 0, deepest_object = -1, held = 0;
     for (a = 0; a < scene->object_count; a++)
         if (!is_refractive(scene, &scene->objects[a]) &&
             glint_effects_material_at(&scene->objects[a], scene->camera.position) >= 0)
             held++;
-    /* nesting depth: a point inside k nested media holds k stack entries */
-    for (a = 0; a < scene->object_count; a++) {
-        int depth = 1;
-        if (!is_refractive(scene, &scene->objects[a])) continue;
-        for (b = 0; b < scene->object_count; b++)
-            if (b != a && is_refractive(scene, &scene->objects[b]))
-                depth += stack_entry_around(&scene->objects[b], &scene->objects[a]);
-        if (depth > deepest) {
-            deepest = depth;
+    for (a = 0; a < scene->object_count; a++)
+        if (is_refractive(scene, &scene->objects[a]) && 1 + depth[a] > deepest) {
+            deepest = 1 + depth[a];
             deepest_object = a;
         }
-    }
     if (held + deepest <= GLINT_MEDIUM_STACK_MAX) return GLINT_OK;
     if (deepest_object < 0)
         return glint_error_set(err, GLINT_EINVALID,
@@ -248,22 +306,34 @@ glint_status glint_effects_check_depth(const struct glint_scene *scene, struct g
                                "glint's medium stack holds; move the camera or remove some of "
                                "the objects around it.",
                                scene->path, held, GLINT_MEDIUM_STACK_MAX);
-    {
-        const struct glint_object *ob = &scene->objects[deepest_object];
-        return glint_error_set(err, GLINT_EINVALID,
-                               "%s:%d:%d: this %s (object %d) lies inside %d nested transparent "
-                               "media%s, more than the %d glint's medium stack holds; remove "
-                               "some of the enclosing objects.",
-                               scene->path, ob->line, ob->col, shape_name(ob), deepest_object + 1,
-                               held + deepest,
-                               held > 0 ? " (counting the opaque objects around the camera)" : "",
-                               GLINT_MEDIUM_STACK_MAX);
-    }
+    return glint_error_set(err, GLINT_EINVALID,
+                           "%s:%d:%d: this %s (object %d) lies inside %d nested transparent "
+                           "media%s, more than the %d glint's medium stack holds; remove "
+                           "some of the enclosing objects.",
+                           scene->path, scene->objects[deepest_object].line,
+                           scene->objects[deepest_object].col,
+                           shape_name(&scene->objects[deepest_object]), deepest_object + 1,
+                           held + deepest,
+                           held > 0 ? " (counting the opaque objects around the camera)" : "",
+                           GLINT_MEDIUM_STACK_MAX);
+}
+
+glint_status glint_effects_check_depth(const struct glint_scene *scene, struct glint_error *err)
+{
+    struct media_check m;
+    glint_status st = sweep_media(scene, &m, err);
+    if (st != GLINT_OK) return st;
+    st = check_nesting(scene, m.depth, err);
+    free(m.depth);
+    return st;
 }
 
 glint_status glint_effects_check_media(const struct glint_scene *scene, struct glint_error *err)
 {
-    glint_status st = check_crossings(scene, err);
+    struct media_check m;
+    glint_status st = sweep_media(scene, &m, err);
     if (st != GLINT_OK) return st;
-    return glint_effects_check_depth(scene, err);
+    st = m.a >= 0 ? crossing_error(scene, &m, err) : check_nesting(scene, m.depth, err);
+    free(m.depth);
+    return st;
 }
