@@ -37,6 +37,7 @@ pkg_check_modules(OIIO REQUIRED IMPORTED_TARGET OpenImageIO)
 pkg_check_modules(OCIO REQUIRED IMPORTED_TARGET OpenColorIO)
 pkg_check_modules(YAML REQUIRED IMPORTED_TARGET yaml-0.1)
 pkg_check_modules(CMOCKA REQUIRED IMPORTED_TARGET cmocka)
+pkg_check_modules(JANSSON REQUIRED IMPORTED_TARGET jansson)
 find_package(OpenMP REQUIRED COMPONENTS C)
 find_library(MPFR_LIBRARY mpfr REQUIRED)
 find_library(GMP_LIBRARY gmp REQUIRED)
@@ -68,6 +69,7 @@ include(src/scene/sources.cmake)
 include(src/render/sources.cmake)
 include(src/image/sources.cmake)
 include(src/povray/sources.cmake)
+include(src/study/sources.cmake)
 include(src/report/sources.cmake)
 include(src/cli/sources.cmake)
 
@@ -75,14 +77,14 @@ include(src/cli/sources.cmake)
 add_library(glintlib STATIC
   ${GLINT_UTIL_SOURCES} ${GLINT_OPTICS_SOURCES} ${GLINT_GEOM_SOURCES}
   ${GLINT_SCENE_SOURCES} ${GLINT_RENDER_SOURCES} ${GLINT_IMAGE_SOURCES}
-  ${GLINT_POVRAY_SOURCES} ${GLINT_REPORT_SOURCES} ${GLINT_CLI_LIB_SOURCES})
+  ${GLINT_POVRAY_SOURCES} ${GLINT_STUDY_SOURCES} ${GLINT_REPORT_SOURCES} ${GLINT_CLI_LIB_SOURCES})
 set_target_properties(glintlib PROPERTIES OUTPUT_NAME glint)
 # src/ for the library's own (internal) headers, include/ for the public ones
 # (include/glint/*.h, what an installed program sees).
 target_include_directories(glintlib PUBLIC $<BUILD_INTERFACE:${GLINT_SOURCE_DIR}>
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)
 find_package(Threads REQUIRED)
-target_link_libraries(glintlib PUBLIC PkgConfig::YAML OpenMP::OpenMP_C
+target_link_libraries(glintlib PUBLIC PkgConfig::YAML PkgConfig::JANSSON OpenMP::OpenMP_C
   Threads::Threads ${CMAKE_DL_LIBS} ${MATH_LIBRARY})
 target_compile_definitions(glintlib PUBLIC
   $<BUILD_INTERFACE:GLINT_SOURCE_ROOT="${CMAKE_CURRENT_SOURCE_DIR}">

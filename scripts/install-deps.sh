@@ -12,6 +12,7 @@ packages=(
   libopencolorio-dev                     # display transform for PNG output
   libyaml-dev                            # scene files
   libcmocka-dev                          # unit tests
+  libjansson-dev                         # every JSON file glint writes and reads
   libmpfr-dev libgmp-dev                 # high-precision Fresnel references
   gnuplot-nox                            # plots
   povray                                 # POV-Ray 3.7 reference renders

@@ -11,6 +11,7 @@
 #include "cli/commands.h"
 #include "image/compare.h"
 #include "image/image_io.h"
+#include "util/json.h"
 #include "util/fileio.h"
 
 /* Heat-map scale when none is given and the images are identical (max error 0),
@@ -91,35 +92,6 @@ static const struct glint_cmd_spec compare_spec = {
     .operands = "two images A and B", .min_operands = 2, .max_operands = 2,
 };
 
-/* JSON has no infinity: non-finite numbers become null. */
-static void json_number(const char *key, double v, int last)
-{
-    if (isfinite(v))
-        printf("  \"%s\": %.17g%s\n", key, v, last ? "" : ",");
-    else
-        printf("  \"%s\": null%s\n", key, last ? "" : ",");
-}
-
-static void json_string(const char *key, const char *s)
-{
-    const unsigned char *p;
-    printf("  \"%s\": ", key);
-    if (s == NULL) {
-        printf("null,\n");
-        return;
-    }
-    putchar('"');
-    for (p = (const unsigned char *)s; *p; ++p) {
-        if (*p == '"' || *p == '\\')
-            printf("\\%c", *p);
-        else if (*p < 0x20)
-            printf("\\u%04x", *p);
-        else
-            putchar(*p);
-    }
-    printf("\",\n");
-}
-
 /* The shortest decimal that reads back as the same float (as idiff prints
  * pixel values), into buf. */
 static const char *short_float(float v, char *buf, size_t size)
@@ -160,30 +132,33 @@ static void print_text(const char *a_path, const char *b_path, const struct glin
     printf("%s\n", r->pass ? "PASS" : "FAIL");
 }
 
-static void print_json(const char *a_path, const char *b_path, const struct glint_image *a,
-                       const struct glint_compare_thresholds *t,
-                       const struct glint_compare_result *r, const char *diff, double scale)
+/* The metrics as one JSON object on stdout (util/json.h: non-finite numbers are
+ * null, doubles round-trip). GLINT_ENOMEM or GLINT_EIO when it cannot be written. */
+static glint_status print_json(const char *a_path, const char *b_path,
+                               const struct glint_image *a,
+                               const struct glint_compare_thresholds *t,
+                               const struct glint_compare_result *r, const char *diff,
+                               double scale)
 {
-    printf("{\n");
-    json_string("a", a_path);
-    json_string("b", b_path);
-    printf("  \"width\": %d,\n  \"height\": %d,\n", a->width, a->height);
-    json_number("warnthresh", t->warnthresh, 0);
-    json_number("failthresh", t->failthresh, 0);
-    json_number("failpercent", t->failpercent, 0);
-    json_number("hardfail", t->hardfail, 0);
-    json_number("mean_error", r->mean_error, 0);
-    json_number("rms_error", r->rms_error, 0);
-    json_number("psnr_db", r->psnr_db, 0);
-    json_number("max_error", r->max_error, 0);
-    printf("  \"max_x\": %d,\n  \"max_y\": %d,\n  \"max_channel\": \"%c\",\n", r->max_x,
-           r->max_y, (r->max_c >= 0 && r->max_c < 3) ? "RGB"[r->max_c] : '?');
-    printf("  \"nwarn\": %lld,\n  \"nfail\": %lld,\n", r->nwarn, r->nfail);
-    json_number("warn_percent", r->warn_percent, 0);
-    json_number("fail_percent", r->fail_percent, 0);
-    json_string("diff", diff);
-    json_number("diff_scale", diff ? scale : (double)NAN, 0);
-    printf("  \"pass\": %s\n}\n", r->pass ? "true" : "false");
+    char channel[2] = {(r->max_c >= 0 && r->max_c < 3) ? "RGB"[r->max_c] : '?', '\0'};
+    struct glint_error err;
+    json_t *o = json_pack(
+        "{s:s, s:s, s:i, s:i, s:o, s:o, s:o, s:o, s:o, s:o, s:o, s:o, s:i, s:i, s:s, s:I, s:I,"
+        " s:o, s:o, s:s?, s:o, s:b}",
+        "a", a_path, "b", b_path, "width", a->width, "height", a->height, "warnthresh",
+        glint_json_number(t->warnthresh), "failthresh", glint_json_number(t->failthresh),
+        "failpercent", glint_json_number(t->failpercent), "hardfail",
+        glint_json_number(t->hardfail), "mean_error", glint_json_number(r->mean_error),
+        "rms_error", glint_json_number(r->rms_error), "psnr_db", glint_json_number(r->psnr_db),
+        "max_error", glint_json_number(r->max_error), "max_x", r->max_x, "max_y", r->max_y,
+        "max_channel", channel, "nwarn", (json_int_t)r->nwarn, "nfail", (json_int_t)r->nfail,
+        "warn_percent", glint_json_number(r->warn_percent), "fail_percent",
+        glint_json_number(r->fail_percent), "diff", diff, "diff_scale",
+        glint_json_number(diff ? scale : (double)NAN), "pass", r->pass);
+    glint_status st = glint_json_write_stream(stdout, o, "glint compare --json", &err);
+    json_decref(o);
+    if (st != GLINT_OK) fprintf(stderr, "glint: %s\n", err.message);
+    return st;
 }
 
 /* Reads A and B; on failure neither is left allocated. */
@@ -260,8 +235,9 @@ glint_status glint_cmd_compare(int argc, char **argv)
     } else {
         if (o.diff != NULL) drawn = draw_heatmap(&o, &a, &b, &r);
         if (o.json) {
-            print_json(paths[0], paths[1], &a, &o.t, &r, drawn == GLINT_OK ? o.diff : NULL,
-                       o.scale);
+            glint_status js = print_json(paths[0], paths[1], &a, &o.t, &r,
+                                         drawn == GLINT_OK ? o.diff : NULL, o.scale);
+            if (js != GLINT_OK && drawn == GLINT_OK) drawn = js;
         } else {
             print_text(paths[0], paths[1], &a, &b, &o.t, &r);
             if (o.diff != NULL && drawn == GLINT_OK)

@@ -5,7 +5,7 @@
 
 #include "cli/commands.h"
 #include "cli/common.h"
-#include "report/cost.h"
+#include "study/cost.h"
 
 /* Timed renders per setting: the median of 64 runs is stable to well under a
  * percent; more only lengthens a study that already renders ~40 settings. */
@@ -54,7 +54,9 @@ static const struct glint_cmd_spec cost_spec = {
              "  spp        1, 4, 16, 64 samples per pixel against 256\n"
              "  bias       fixed offsets 1e-2..1e-8 against the scaled offset (acne pixels)\n"
              "Writes DIR/cost.csv, DIR/cost_<knob>.svg (gnuplot; script cost_<knob>.gp),\n"
-             "DIR/conclusions.txt and DIR/conclusions.json.\n",
+             "DIR/conclusions.txt and DIR/conclusions.json. In cost.csv, pixels_over_1_255\n"
+             "is a percentage (0..100) of the pixels, not a count; the plots leave each\n"
+             "knob's reference off the curve and name it in the title (docs/cost.md).\n",
     GLINT_OPTS_TABLE(cost_opts),
     .operands = "a SCENE file", .min_operands = 1, .max_operands = 1,
 };

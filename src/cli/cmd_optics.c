@@ -1,6 +1,6 @@
 /* glint CLI: `glint fresnel` (one CSV row) and `glint curves fresnel|snell|beer`
  * (a sweep as CSV, optionally plotted with gnuplot as SVG). The rows and their
- * %.17g formatting are optics/curves.h, the plots report/plot.h; this file parses
+ * %.17g formatting are optics/curves.h, the plots report/figures.h (the report's figures); this file parses
  * and checks the arguments and chooses where the output goes. */
 #define _POSIX_C_SOURCE 200809L
 #include <math.h>
@@ -13,7 +13,8 @@
 #include "cli/commands.h"
 #include "optics/curves.h"
 #include "optics/snell.h"
-#include "report/plot.h"
+#include "report/figures.h"
+#include "util/plot.h"
 #include "util/fileio.h"
 
 /* Default sweep step of the angle curves: 0.5 degrees, 181 rows. */
@@ -307,54 +308,16 @@ static glint_status angle_sweep_args(const struct curves_opts *o, double *n1, do
     return GLINT_OK;
 }
 
-/* ---- plots (report/plot.h, gnuplot) */
+/* ---- plots (report/figures.h: the same figures as the report's) */
 
-/* nseries + 1 arrays of n doubles (x first) in one allocation; NULL (and a
- * message) if out of memory. */
-static double *plot_arrays(long n, int nseries, double **cols)
+/* Draws a built figure (st: how building it went) into path and frees it. */
+static glint_status draw(const char *path, struct glint_figure *fig, glint_status st,
+                         struct glint_error *err)
 {
-    double *all = malloc((size_t)n * (size_t)(nseries + 1) * sizeof *all);
-    int k;
-    if (all == NULL) {
-        fprintf(stderr, "glint: curves: out of memory for the plot.\n");
-        return NULL;
-    }
-    for (k = 0; k <= nseries; k++) cols[k] = all + (size_t)k * (size_t)n;
-    return all;
-}
-
-static glint_status draw(const char *path, const struct glint_plot *p)
-{
-    struct glint_error err;
-    glint_status st = glint_plot_write_svg(path, p, &err);
-    if (st != GLINT_OK) fprintf(stderr, "glint: curves: %s\n", err.message);
+    if (st == GLINT_OK) st = glint_plot_write_svg(path, &fig->plot, err);
+    glint_figure_destroy(fig);
+    if (st != GLINT_OK) fprintf(stderr, "glint: curves: %s\n", err->message);
     return st;
-}
-
-static void add_marker(struct glint_plot *p, double x_deg, const char *name, char *text,
-                       size_t size)
-{
-    snprintf(text, size, "%s %.2f°", name, x_deg);
-    p->markers[p->nmarkers].x = x_deg;
-    p->markers[p->nmarkers].label = text;
-    p->nmarkers++;
-}
-
-static void angle_plot(struct glint_plot *p, char *title, size_t size, const char *what,
-                       double n1, double n2, const char *ylabel, double ymax, double ytick)
-{
-    memset(p, 0, sizeof *p);
-    snprintf(title, size, "%s, n_1 = %g to n_2 = %g", what, n1, n2);
-    p->title = title;
-    p->xlabel = "angle of incidence θ_i (degrees)";
-    p->ylabel = ylabel;
-    p->xmax = 90;
-    p->ymax = ymax;
-    p->xtick = 10;
-    p->ytick = ytick;
-    p->enhanced = 1;
-    p->width = 900;
-    p->height = 560;
 }
 
 struct angle_args {
@@ -376,73 +339,37 @@ static glint_status snell_csv(FILE *f, const void *a, struct glint_error *err)
 static glint_status curves_fresnel(const struct curves_opts *o)
 {
     struct angle_args a;
-    double theta_c = 0.0, *col[6], *all;
-    char title[160], mark[2][64];
-    struct glint_plot p;
-    long i, rows;
+    long rows;
     glint_status rc = angle_sweep_args(o, &a.n1, &a.n2, &a.step, &rows);
     if (rc != GLINT_OK || (rc = check_output(o)) != GLINT_OK) return rc;
     rc = emit(o, fresnel_csv, &a);
     if (rc != GLINT_OK || o->plot == NULL) return rc;
 
-    if ((all = plot_arrays(rows, 5, col)) == NULL) return GLINT_ENOMEM;
-    for (i = 0; i < rows; i++) {
-        struct glint_curves_fresnel_row r;
-        double d = glint_curves_sweep_angle(i, rows, a.step);
-        glint_curves_fresnel_eval(a.n1, a.n2, d, glint_curves_cos_deg(d),
-                                  glint_curves_sin_deg(d), &r);
-        col[0][i] = d;
-        col[1][i] = r.rs;
-        col[2][i] = r.rp;
-        col[3][i] = r.r;
-        col[4][i] = r.schlick;
-        col[5][i] = r.schlick2;
+    {
+        struct glint_figure fig;
+        struct glint_error err;
+        glint_error_clear(&err);
+        return draw(o->plot, &fig, glint_figure_fresnel(&fig, a.n1, a.n2, a.step, NULL, &err),
+                    &err);
     }
-    angle_plot(&p, title, sizeof title, "Fresnel reflectance", a.n1, a.n2, "reflectance", 1.02,
-               0.1);
-    if (glint_critical_angle(a.n1, a.n2, &theta_c))
-        add_marker(&p, theta_c * 180.0 / GLINT_PI, "critical angle", mark[0], sizeof mark[0]);
-    if (a.n1 != a.n2)
-        add_marker(&p, atan2(a.n2, a.n1) * 180.0 / GLINT_PI, "Brewster", mark[1], sizeof mark[1]);
-    glint_plot_add_series(&p, "R_s", col[0], col[1], (int)rows, "#1f77b4", 0);
-    glint_plot_add_series(&p, "R_p", col[0], col[2], (int)rows, "#2ca02c", 0);
-    glint_plot_add_series(&p, "R exact", col[0], col[3], (int)rows, "#d62728", 0);
-    glint_plot_add_series(&p, "Schlick", col[0], col[4], (int)rows, "#9467bd", 1);
-    glint_plot_add_series(&p, "Schlick2", col[0], col[5], (int)rows, "#ff7f0e", 2);
-    rc = draw(o->plot, &p);
-    free(all);
-    return rc;
 }
 
 static glint_status curves_snell(const struct curves_opts *o)
 {
     struct angle_args a;
-    double theta_c = 0.0, *col[3], *all;
-    char title[160], mark[64];
-    struct glint_plot p;
-    long i, rows;
+    long rows;
     glint_status rc = angle_sweep_args(o, &a.n1, &a.n2, &a.step, &rows);
     if (rc != GLINT_OK || (rc = check_output(o)) != GLINT_OK) return rc;
     rc = emit(o, snell_csv, &a);
     if (rc != GLINT_OK || o->plot == NULL) return rc;
 
-    if ((all = plot_arrays(rows, 2, col)) == NULL) return GLINT_ENOMEM;
-    for (i = 0; i < rows; i++) {
-        struct glint_curves_snell_row r;
-        glint_curves_snell_eval(a.n1, a.n2, glint_curves_sweep_angle(i, rows, a.step), &r);
-        col[0][i] = r.theta_i_deg;
-        col[1][i] = r.theta_t_deg; /* NaN under TIR: the line ends there */
-        col[2][i] = r.theta_i_deg;
+    {
+        struct glint_figure fig;
+        struct glint_error err;
+        glint_error_clear(&err);
+        return draw(o->plot, &fig, glint_figure_snell(&fig, a.n1, a.n2, a.step, NULL, &err),
+                    &err);
     }
-    angle_plot(&p, title, sizeof title, "Snell refraction", a.n1, a.n2,
-               "angle of refraction θ_t (degrees)", 90, 10);
-    if (glint_critical_angle(a.n1, a.n2, &theta_c))
-        add_marker(&p, theta_c * 180.0 / GLINT_PI, "critical angle", mark, sizeof mark);
-    glint_plot_add_series(&p, "θ_t", col[0], col[1], (int)rows, "#1f77b4", 0);
-    glint_plot_add_series(&p, "no refraction", col[0], col[2], (int)rows, "gray50", 1);
-    rc = draw(o->plot, &p);
-    free(all);
-    return rc;
 }
 
 struct beer_args {
@@ -460,10 +387,8 @@ static glint_status beer_csv(FILE *f, const void *a, struct glint_error *err)
 static glint_status curves_beer(const struct curves_opts *o)
 {
     const double *sigma = o->sigma;
-    double dmax = o->dmax, steps_d = o->steps, *col[4], *all;
+    double dmax = o->dmax, steps_d = o->steps;
     struct beer_args a;
-    struct glint_plot p;
-    char title[200];
     long i, steps;
     glint_status rc;
     if (!given(o, "absorption") || !given(o, "max-distance"))
@@ -497,34 +422,12 @@ static glint_status curves_beer(const struct curves_opts *o)
     rc = emit(o, beer_csv, &a);
     if (rc != GLINT_OK || o->plot == NULL) return rc;
 
-    if ((all = plot_arrays(steps + 1, 3, col)) == NULL) return GLINT_ENOMEM;
-    for (i = 0; i <= steps; i++) {
-        struct glint_curves_beer_row r;
-        glint_curves_beer_eval(a.sigma, glint_curves_beer_distance(i, steps, dmax), &r);
-        col[0][i] = r.distance;
-        col[1][i] = r.t_r;
-        col[2][i] = r.t_g;
-        col[3][i] = r.t_b;
+    {
+        struct glint_figure fig;
+        struct glint_error err;
+        glint_error_clear(&err);
+        return draw(o->plot, &fig, glint_figure_beer(&fig, a.sigma, dmax, steps, &err), &err);
     }
-    memset(&p, 0, sizeof p);
-    snprintf(title, sizeof title, "Beer-Lambert transmittance, c = (%g, %g, %g) per unit",
-             sigma[0], sigma[1], sigma[2]);
-    p.title = title;
-    p.xlabel = "distance x";
-    p.ylabel = "transmittance e^{-c x}";
-    p.xmax = dmax;
-    p.ymax = 1.02;
-    p.ytick = 0.1;
-    p.enhanced = 1;
-    p.key = GLINT_PLOT_KEY_TOP_RIGHT;
-    p.width = 900;
-    p.height = 560;
-    glint_plot_add_series(&p, "red", col[0], col[1], (int)(steps + 1), "#d62728", 0);
-    glint_plot_add_series(&p, "green", col[0], col[2], (int)(steps + 1), "#2ca02c", 0);
-    glint_plot_add_series(&p, "blue", col[0], col[3], (int)(steps + 1), "#1f77b4", 0);
-    rc = draw(o->plot, &p);
-    free(all);
-    return rc;
 }
 
 glint_status glint_cmd_curves(int argc, char **argv)

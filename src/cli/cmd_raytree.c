@@ -79,8 +79,8 @@ static glint_status write_tree(const struct raytree_opts *o, const struct glint_
     }
     if (!strcmp(o->format, "dot"))
         glint_raytree_write_dot(mem, scene, tree, o->px, o->py);
-    else
-        glint_raytree_write_json(mem, scene, tree, o->px, o->py);
+    else if ((st = glint_raytree_write_json(mem, scene, tree, o->px, o->py, &err)) != GLINT_OK)
+        glint_cli_fail(st, &err);
     if (o->out_path) {
         if (ferror(mem) | fclose(mem)) {
             fprintf(stderr, "glint: raytree: out of memory for the ray tree's text.\n");

@@ -105,7 +105,6 @@ glint_status glint_cmd_report(int argc, char **argv)
         snprintf(exe_dir, sizeof exe_dir, "%s", exe);
         slash = strrchr(exe_dir, '/');
         if (slash != NULL) *slash = '\0';
-        o.run.glint_exe = exe;
     }
     if (!o.no_validation && o.run.validation_dir == NULL && have_exe)
         o.run.validation_dir = exe_dir;

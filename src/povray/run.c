@@ -1,5 +1,5 @@
-/* glint: running POV-Ray 3.7 (see run.h). fork + execvp with an explicit argv:
- * no shell ever sees a path. */
+/* glint: running POV-Ray 3.7 (see run.h), through util/process.h: an explicit
+ * argv, no shell ever sees a path. */
 #define _POSIX_C_SOURCE 200809L
 #include "povray/run.h"
 
@@ -12,13 +12,10 @@
 #include <string.h>
 #include <sys/stat.h>
 #include <sys/types.h>
-#include <sys/wait.h>
-#include <time.h>
 #include <unistd.h>
 
-/* POV-Ray's banner, option listing and statistics are about 6 kB; keep the
- * whole stderr up to this size (more is read and dropped). */
-#define STDERR_KEEP_MAX (256 * 1024)
+#include "util/process.h"
+
 /* How many bytes of POV-Ray's messages an error report quotes. */
 #define ERROR_TAIL_CHARS 600
 
@@ -104,13 +101,6 @@ void glint_povray_parse_stats(const char *text, struct glint_povray_stats *s, ch
     }
 }
 
-static double now_seconds(void)
-{
-    struct timespec ts;
-    clock_gettime(CLOCK_MONOTONIC, &ts);
-    return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
-}
-
 static glint_status write_file(const char *path, const char *data, size_t len,
                                struct glint_error *err)
 {
@@ -133,11 +123,10 @@ glint_status glint_povray_run_sdl(const char *sdl, size_t length,
     char *argv[GLINT_POVRAY_ARG_MAX];
     const char *exe = opt->executable;
     const char *tmp = getenv("TMPDIR");
-    char *text = NULL;
-    size_t text_len = 0, text_cap = 0;
-    int pipefd[2], status = 0, argc = 0, i;
-    pid_t pid;
-    double t0;
+    const char *text;
+    struct glint_process_options po;
+    struct glint_process_result pr;
+    int argc = 0, i;
     glint_status st;
 
     memset(run, 0, sizeof *run);
@@ -187,78 +176,35 @@ glint_status glint_povray_run_sdl(const char *sdl, size_t length,
                  i == 0 ? "povray" : argv[i]);
     }
 
-    if (pipe(pipefd) != 0) {
-        st = glint_error_set(err, GLINT_EIO, "Cannot create a pipe: %s.", strerror(errno));
-        glint_povray_run_cleanup(run);
-        return st;
-    }
-    t0 = now_seconds();
-    pid = fork();
-    if (pid < 0) {
-        st = glint_error_set(err, GLINT_EIO, "Cannot start POV-Ray: fork failed: %s.",
-                             strerror(errno));
-        close(pipefd[0]);
-        close(pipefd[1]);
-        glint_povray_run_cleanup(run);
-        return st;
-    }
-    if (pid == 0) {
-        /* child: cwd = the work directory, stdout silenced, stderr to the pipe;
-         * only async-signal-safe calls until exec */
-        int devnull = open("/dev/null", O_WRONLY);
-        if (devnull >= 0) dup2(devnull, STDOUT_FILENO);
-        dup2(pipefd[1], STDERR_FILENO);
-        close(pipefd[0]);
-        close(pipefd[1]);
-        if (chdir(run->dir) != 0) _exit(126);
-        execvp(exe, argv);
-        _exit(127);
-    }
-    close(pipefd[1]);
-    for (;;) {
-        char buf[4096];
-        ssize_t n = read(pipefd[0], buf, sizeof buf);
-        if (n < 0 && errno == EINTR) continue;
-        if (n <= 0) break;
-        if (text_len + (size_t)n + 1 > text_cap && text_len + (size_t)n < STDERR_KEEP_MAX) {
-            size_t cap = text_cap ? text_cap * 2 : 8192;
-            char *bigger;
-            while (cap < text_len + (size_t)n + 1) cap *= 2;
-            bigger = realloc(text, cap);
-            if (bigger == NULL) continue;
-            text = bigger;
-            text_cap = cap;
-        }
-        if (text_len + (size_t)n + 1 <= text_cap) {
-            memcpy(text + text_len, buf, (size_t)n);
-            text_len += (size_t)n;
-            text[text_len] = '\0';
-        }
-    }
-    close(pipefd[0]);
-    while (waitpid(pid, &status, 0) < 0 && errno == EINTR) {
-    }
-    run->stats.wall_seconds = now_seconds() - t0;
-
-    if (!WIFEXITED(status) || WEXITSTATUS(status) != 0 || access(run->image_path, R_OK) != 0) {
-        const char *tail = text ? text : "";
-        size_t tl = strlen(tail);
-        if (tl > ERROR_TAIL_CHARS) tail += tl - ERROR_TAIL_CHARS;
-        if (WIFEXITED(status) && WEXITSTATUS(status) == 127)
+    /* POV-Ray runs in the work directory, its statistics read from stderr */
+    glint_process_options_init(&po, (const char *const *)argv);
+    po.cwd = run->dir;
+    po.capture_stderr = 1;
+    if ((st = glint_process_run(&po, &pr, err)) != GLINT_OK) {
+        if (pr.start_errno == ENOENT)
             st = glint_error_set(err, GLINT_EIO,
                                  "Cannot run '%s': is POV-Ray 3.7 installed (or $GLINT_POVRAY "
                                  "set)?",
                                  exe);
-        else
-            st = glint_error_set(err, GLINT_EIO,
-                                 "POV-Ray failed on the exported scene (status %d); its last "
-                                 "messages:\n%s",
-                                 WIFEXITED(status) ? WEXITSTATUS(status) : -1, tail);
-        free(text);
+        glint_process_result_free(&pr);
+        glint_povray_run_cleanup(run);
+        return st;
+    }
+    run->stats.wall_seconds = pr.seconds;
+    text = pr.output;
+    if (pr.exit_code != 0 || access(run->image_path, R_OK) != 0) {
+        const char *tail = text ? text : "";
+        size_t tl = strlen(tail);
+        if (tl > ERROR_TAIL_CHARS) tail += tl - ERROR_TAIL_CHARS;
+        st = glint_error_set(err, GLINT_EIO,
+                             "POV-Ray failed on the exported scene (status %d); its last "
+                             "messages:\n%s",
+                             pr.exit_code, tail);
+        glint_process_result_free(&pr);
         glint_povray_run_cleanup(run);
         return st;
     }
     glint_povray_parse_stats(text ? text : "", &run->stats, run->version, sizeof run->version);
-    free(text);
+    glint_process_result_free(&pr);
     return GLINT_OK;
 }

@@ -50,7 +50,7 @@ void glint_povray_run_options_init(struct glint_povray_run_options *opt, int wid
 /* Writes sdl (length bytes) as dir/scene.pov in a new temporary directory and
  * renders it:
  *   povray +Iscene.pov +Oscene.png +W<w> +H<h> -D -A +FN16 File_Gamma=1.0 +WT<n>
- * (fork + execvp, no shell; stdout to /dev/null, stderr captured and parsed).
+ * (util/process.h: no shell; stdout to /dev/null, stderr captured and parsed).
  * On success run->image_path exists. On failure (POV-Ray missing: GLINT_EIO;
  * POV-Ray failed: GLINT_EIO with the tail of its messages) the directory is
  * already removed. Always call glint_povray_run_cleanup after success. */

@@ -1,8 +1,11 @@
 #include "render/raytree.h"
 
+#include <omp.h>
+#include <stdlib.h>
 #include <string.h>
 
 #include "scene/effects.h"
+#include "util/json.h"
 
 glint_status glint_raytree_trace(const struct glint_scene *scene,
                                  const struct glint_render_settings *settings, int x, int y,
@@ -48,50 +51,72 @@ static const char *object_kind(const struct glint_scene *scene, int object)
     return "object";
 }
 
-static void vec_json(FILE *out, const char *name, glint_vec3 v)
+static json_t *vec_json(glint_vec3 v)
 {
-    fprintf(out, "\"%s\": [%.17g, %.17g, %.17g]", name, v.x, v.y, v.z);
+    return json_pack("[o, o, o]", glint_json_number(v.x), glint_json_number(v.y),
+                     glint_json_number(v.z));
 }
 
-void glint_raytree_write_json(FILE *out, const struct glint_scene *scene,
-                              const struct glint_raytree *tree, int x, int y)
+/* What a node that hit something adds: the surface, the indices and the Fresnel
+ * split, and the shadow rays with their transmission. 0 on success. */
+static int hit_json(json_t *o, const struct glint_scene *scene,
+                    const struct glint_raytree_node *nd)
 {
-    int k, l;
-    fprintf(out, "{\n  \"pixel\": [%d, %d],\n  \"truncated\": %s,\n  \"nodes\": [\n", x, y,
-            tree->truncated ? "true" : "false");
-    for (k = 0; k < tree->count; k++) {
-        const struct glint_raytree_node *nd = &tree->nodes[k];
-        fprintf(out, "    {\"id\": %d, \"parent\": %d, \"ray\": \"%s\", \"depth\": %d, "
-                     "\"weight\": %.17g, \"hit\": %s, \"object\": %d, \"shape\": \"%s\", ",
-                nd->id, nd->parent, glint_raytree_kind_name(nd->kind), nd->depth, nd->weight,
-                nd->hit ? "true" : "false", nd->object, object_kind(scene, nd->object));
-        if (nd->hit) {
-            const struct glint_material *m =
-                &scene->materials[scene->objects[nd->object].material];
-            fprintf(out, "\"material\": \"%s\", \"t\": %.17g, ", m->name, nd->t);
-            vec_json(out, "point", nd->point);
-            fprintf(out, ", \"entering\": %s, \"n_i\": %.17g, \"n_t\": %.17g, "
-                         "\"cos_theta_i\": %.17g, \"cos_theta_t\": %.17g, \"tir\": %s, "
-                         "\"fresnel_r\": %.17g, \"c_reflect\": %.17g, \"c_refract\": %.17g, ",
-                    nd->entering ? "true" : "false", nd->n_i, nd->n_t, nd->cos_theta_i,
-                    nd->cos_theta_t, nd->tir ? "true" : "false", nd->fresnel_r, nd->c_reflect,
-                    nd->c_refract);
-            fprintf(out, "\"shadow_rays\": [");
-            for (l = 0; l < nd->shadow_rays && l < 8; l++) {
-                fprintf(out, "%s{\"light\": %d, ", l ? ", " : "", l);
-                vec_json(out, "transmission", nd->light_transmission[l]);
-                fprintf(out, "}");
-            }
-            fprintf(out, "], ");
-        }
-        vec_json(out, "origin", nd->origin);
-        fprintf(out, ", ");
-        vec_json(out, "direction", nd->dir);
-        fprintf(out, ", ");
-        vec_json(out, "color", nd->color);
-        fprintf(out, "}%s\n", k + 1 < tree->count ? "," : "");
+    const struct glint_material *m = &scene->materials[scene->objects[nd->object].material];
+    json_t *shadows = json_array();
+    int l, bad = shadows == NULL;
+    for (l = 0; l < nd->shadow_rays && l < 8 && !bad; l++)
+        bad = json_array_append_new(shadows, json_pack("{s:i, s:o}", "light", l, "transmission",
+                                                       vec_json(nd->light_transmission[l])));
+    if (bad) {
+        json_decref(shadows);
+        return -1;
     }
-    fprintf(out, "  ]\n}\n");
+    return json_object_update_new(
+        o, json_pack("{s:s, s:o, s:o, s:b, s:o, s:o, s:o, s:o, s:b, s:o, s:o, s:o, s:o}",
+                     "material", m->name, "t", glint_json_number(nd->t), "point",
+                     vec_json(nd->point), "entering", nd->entering, "n_i",
+                     glint_json_number(nd->n_i), "n_t", glint_json_number(nd->n_t),
+                     "cos_theta_i", glint_json_number(nd->cos_theta_i), "cos_theta_t",
+                     glint_json_number(nd->cos_theta_t), "tir", nd->tir, "fresnel_r",
+                     glint_json_number(nd->fresnel_r), "c_reflect",
+                     glint_json_number(nd->c_reflect), "c_refract",
+                     glint_json_number(nd->c_refract), "shadow_rays", shadows));
+}
+
+static json_t *node_json(const struct glint_scene *scene, const struct glint_raytree_node *nd)
+{
+    json_t *o = json_pack("{s:i, s:i, s:s, s:i, s:o, s:b, s:i, s:s}", "id", nd->id, "parent",
+                          nd->parent, "ray", glint_raytree_kind_name(nd->kind), "depth",
+                          nd->depth, "weight", glint_json_number(nd->weight), "hit", nd->hit,
+                          "object", nd->object, "shape", object_kind(scene, nd->object));
+    if (o != NULL && ((nd->hit && hit_json(o, scene, nd) != 0) ||
+                      json_object_update_new(o, json_pack("{s:o, s:o, s:o}", "origin",
+                                                          vec_json(nd->origin), "direction",
+                                                          vec_json(nd->dir), "color",
+                                                          vec_json(nd->color))) != 0)) {
+        json_decref(o);
+        o = NULL;
+    }
+    return o;
+}
+
+glint_status glint_raytree_write_json(FILE *out, const struct glint_scene *scene,
+                                      const struct glint_raytree *tree, int x, int y,
+                                      struct glint_error *err)
+{
+    json_t *nodes = json_array(), *root = NULL;
+    glint_status st;
+    int k, bad = nodes == NULL;
+    for (k = 0; k < tree->count && !bad; k++)
+        bad = json_array_append_new(nodes, node_json(scene, &tree->nodes[k])) != 0;
+    if (!bad)
+        root = json_pack("{s:[i, i], s:b, s:O}", "pixel", x, y, "truncated", tree->truncated,
+                         "nodes", nodes);
+    st = glint_json_write_stream(out, root, "the ray tree", err);
+    json_decref(root);
+    json_decref(nodes);
+    return st;
 }
 
 void glint_raytree_write_dot(FILE *out, const struct glint_scene *scene,
@@ -130,4 +155,75 @@ void glint_raytree_write_dot(FILE *out, const struct glint_scene *scene,
         }
     }
     fprintf(out, "}\n");
+}
+
+/* Ray-tree nodes per pixel for the footprints: a full binary tree of depth 12
+ * (reflection + refraction at every hit); deeper trees are cut, which only shrinks
+ * a footprint (the tree says truncated). */
+#define RAYTREE_FOOTPRINT_NODES 8192
+
+/* One thread's share of glint_raytree_footprints: rows by dynamic schedule. */
+static int footprint_rows(const struct glint_tracer *tr, int w, int h, uint64_t *mask)
+{
+    struct glint_raytree tree;
+    struct glint_trace_ctx ctx;
+    int j, ok;
+    memset(&ctx, 0, sizeof ctx);
+    tree.capacity = RAYTREE_FOOTPRINT_NODES;
+    tree.nodes = malloc((size_t)tree.capacity * sizeof *tree.nodes);
+    ok = tree.nodes != NULL;
+    ctx.tree = &tree;
+    /* every thread must reach the worksharing loop, so one without its tree still
+     * takes part, doing nothing, and reports failure after it */
+#pragma omp for schedule(dynamic, 1)
+    for (j = 0; j < h; j++) {
+        int i, k;
+        for (i = 0; i < w && ok; i++) {
+            uint64_t m = 0;
+            tree.count = 0;
+            tree.truncated = 0;
+            (void)glint_tracer_pixel_sample(tr, &ctx, i, j, 0.5, 0.5);
+            for (k = 0; k < tree.count; k++) {
+                int o = tree.nodes[k].object;
+                if (tree.nodes[k].hit && o >= 0 && o < GLINT_RAYTREE_FOOTPRINT_OBJECTS)
+                    m |= (uint64_t)1 << o;
+            }
+            mask[(size_t)j * (size_t)w + (size_t)i] = m;
+        }
+    }
+    free(tree.nodes);
+    return ok ? 0 : -1;
+}
+
+glint_status glint_raytree_footprints(const struct glint_scene *scene,
+                                      const struct glint_render_settings *settings,
+                                      int threads, uint64_t **mask, struct glint_error *err)
+{
+    struct glint_tracer tr;
+    const int w = settings->width, h = settings->height;
+    int failed = 0;
+    glint_status st;
+    *mask = NULL;
+    st = glint_tracer_init(&tr, scene, settings, glint_effects_analyze(scene, settings), err);
+    if (st != GLINT_OK) return st;
+    *mask = calloc((size_t)w * (size_t)h, sizeof **mask);
+    if (*mask == NULL) {
+        glint_tracer_destroy(&tr);
+        return glint_error_set(err, GLINT_ENOMEM, "Out of memory for the ray-tree footprints.");
+    }
+    if (threads <= 0) threads = omp_get_num_procs();
+#pragma omp parallel num_threads(threads)
+    {
+        if (footprint_rows(&tr, w, h, *mask) != 0) {
+#pragma omp atomic write
+            failed = 1;
+        }
+    }
+    glint_tracer_destroy(&tr);
+    if (failed) {
+        free(*mask);
+        *mask = NULL;
+        return glint_error_set(err, GLINT_ENOMEM, "Out of memory for the ray trees of the footprints.");
+    }
+    return GLINT_OK;
 }

@@ -3,6 +3,7 @@
 #ifndef GLINT_RAYTREE_H
 #define GLINT_RAYTREE_H
 
+#include <stdint.h>
 #include <stdio.h>
 
 #include "render/tracer.h"
@@ -16,8 +17,23 @@ glint_status glint_raytree_trace(const struct glint_scene *scene,
 /* Name of a ray kind: "primary", "reflected", "refracted", "tir". */
 const char *glint_raytree_kind_name(enum glint_ray_kind kind);
 
-void glint_raytree_write_json(FILE *out, const struct glint_scene *scene,
-                              const struct glint_raytree *tree, int x, int y);
+/* Objects a footprint can tell apart: bit o of a pixel's 64-bit mask is object o. */
+#define GLINT_RAYTREE_FOOTPRINT_OBJECTS 64
+
+/* For every pixel, the set of objects its ray tree (pixel centre) reaches: bit o
+ * of (*mask)[y * width + x] for each object o < GLINT_RAYTREE_FOOTPRINT_OBJECTS
+ * hit anywhere in the tree. *mask is malloc'd (the caller frees). The report uses
+ * it to measure each exporter deviation on the pixels it can touch. threads 0:
+ * all CPUs. */
+glint_status glint_raytree_footprints(const struct glint_scene *scene,
+                                      const struct glint_render_settings *settings,
+                                      int threads, uint64_t **mask, struct glint_error *err);
+
+/* The tree as JSON (util/json.h: numbers round-trip, keys in a fixed order).
+ * GLINT_ENOMEM, or GLINT_EIO when writing to out fails. */
+glint_status glint_raytree_write_json(FILE *out, const struct glint_scene *scene,
+                                      const struct glint_raytree *tree, int x, int y,
+                                      struct glint_error *err);
 void glint_raytree_write_dot(FILE *out, const struct glint_scene *scene,
                              const struct glint_raytree *tree, int x, int y);
 

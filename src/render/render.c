@@ -11,11 +11,11 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
-#include <time.h>
-#include <unistd.h>
 
 #include "render/tracer.h"
 #include "scene/effects.h"
+#include "util/clock.h"
+#include "util/progress.h"
 
 /* Square tiles like POV-Ray's render blocks: 32 x 32 keeps ~1000 primary rays per
  * task, enough to amortise scheduling, small enough to balance 2 threads. */
@@ -86,26 +86,6 @@ static void stats_add(struct glint_stats *a, const struct glint_stats *b)
     if (b->max_depth_reached > a->max_depth_reached) a->max_depth_reached = b->max_depth_reached;
 }
 
-static double now_seconds(void)
-{
-    struct timespec ts;
-    clock_gettime(CLOCK_MONOTONIC, &ts);
-    return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
-}
-
-static void draw_progress(int done, int total, double elapsed)
-{
-    int width = 40, filled = total > 0 ? (int)((long long)done * width / total) : width;
-    char bar[64];
-    int k;
-    for (k = 0; k < width; k++) bar[k] = k < filled ? '#' : '.';
-    bar[width] = '\0';
-    fprintf(stderr, "\rglint: [%s] %3d%%  %.1f s", bar, total ? done * 100 / total : 100,
-            elapsed);
-    if (done == total) fputc('\n', stderr);
-    fflush(stderr);
-}
-
 /* Stores one pixel's colour in the float framebuffer, never NaN or Inf: a
  * non-finite colour becomes black and a finite one beyond FLT_MAX (a colour of
  * 1e51 in a scene, which would round to Inf as a float) saturates; both are
@@ -160,11 +140,11 @@ glint_status glint_render(const struct glint_scene *scene,
     struct glint_tracer tr;
     struct glint_trace_ctx *ctxs;
     unsigned effects;
-    int tiles_x, tiles_y, tile_count, threads, done = 0, k;
+    int tiles_x, tiles_y, tile_count, threads, k;
     double t0;
     glint_status st;
     const struct glint_render_settings *s = &opt->settings;
-    int progress = opt->progress && isatty(STDERR_FILENO);
+    struct glint_progress progress;
 
     memset(img, 0, sizeof *img); /* empty on every failure, so destroying it is safe */
     st = check_settings(s, err);
@@ -189,7 +169,8 @@ glint_status glint_render(const struct glint_scene *scene,
     tiles_x = (s->width + GLINT_TILE_SIZE - 1) / GLINT_TILE_SIZE;
     tiles_y = (s->height + GLINT_TILE_SIZE - 1) / GLINT_TILE_SIZE;
     tile_count = tiles_x * tiles_y;
-    t0 = now_seconds();
+    t0 = glint_clock_now();
+    glint_progress_init(&progress, "render", tile_count, opt->progress);
 
 #pragma omp parallel for num_threads(threads) schedule(dynamic, 1)
     for (k = 0; k < tile_count; k++) {
@@ -197,24 +178,20 @@ glint_status glint_render(const struct glint_scene *scene,
         int x0 = (k % tiles_x) * GLINT_TILE_SIZE, y0 = (k / tiles_x) * GLINT_TILE_SIZE;
         int x1 = x0 + GLINT_TILE_SIZE < s->width ? x0 + GLINT_TILE_SIZE : s->width;
         int y1 = y0 + GLINT_TILE_SIZE < s->height ? y0 + GLINT_TILE_SIZE : s->height;
-        int x, y, finished;
+        int x, y;
         for (y = y0; y < y1; y++) {
             for (x = x0; x < x1; x++) {
                 store_pixel(img, x, y, render_pixel(&tr, ctx, x, y), &ctx->stats);
             }
         }
-        if (progress) {
-#pragma omp atomic capture
-            finished = ++done;
-#pragma omp critical(glint_progress)
-            draw_progress(finished, tile_count, now_seconds() - t0);
-        }
+        glint_progress_add(&progress, 1);
     }
+    glint_progress_finish(&progress);
 
     if (stats) {
         memset(stats, 0, sizeof *stats);
         for (k = 0; k < threads; k++) stats_add(stats, &ctxs[k].stats);
-        stats->seconds = now_seconds() - t0;
+        stats->seconds = glint_clock_now() - t0;
         stats->effects = effects;
     }
     free(ctxs);

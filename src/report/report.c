@@ -7,17 +7,12 @@
 #define _POSIX_C_SOURCE 200809L
 #include "report/report.h"
 
-#include <errno.h>
-#include <fcntl.h>
 #include <glob.h>
 #include <math.h>
-#include <omp.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 #include <sys/stat.h>
-#include <sys/types.h>
-#include <sys/wait.h>
 #include <time.h>
 #include <unistd.h>
 
@@ -26,11 +21,15 @@
 #include "povray/export.h"
 #include "povray/run.h"
 #include "render/render.h"
-#include "render/tracer.h"
+#include "render/raytree.h"
 #include "report/report_internal.h"
 #include "scene/effects.h"
 #include "scene/scene.h"
+#include "study/cost.h"
+#include "util/clock.h"
 #include "util/fileio.h"
+#include "util/json.h"
+#include "util/progress.h"
 
 /* Default pass criteria (also povray_refs/thresholds.txt's `default` line):
  * 1/255 is one step of an 8-bit display, so a pixel within it looks the same;
@@ -46,19 +45,6 @@
  * hold exactly (99.9); a measured percentage this close to the limit counts as
  * on it. 1e-9 percent is far below one pixel of any image glint can allocate. */
 #define REPORT_PERCENT_SLACK 1e-9
-/* Ray-tree nodes per pixel for the deviation footprints: a full binary tree of
- * depth 12 (reflection + refraction at every hit); deeper trees are cut, which
- * only shrinks a footprint. */
-#define REPORT_TREE_NODES 8192
-/* Objects a footprint can tell apart (bits of a 64-bit mask per pixel). */
-#define REPORT_FOOTPRINT_OBJECTS 64
-
-static double now_seconds(void)
-{
-    struct timespec ts;
-    clock_gettime(CLOCK_MONOTONIC, &ts);
-    return (double)ts.tv_sec + (double)ts.tv_nsec * 1e-9;
-}
 
 void glint_report_thresholds_default(struct glint_report_thresholds *t)
 {
@@ -144,31 +130,6 @@ int glint_report_exit_code(const struct glint_report_outcome *o)
     return 0;
 }
 
-glint_status glint_report_mkdirs(const char *path, struct glint_error *err)
-{
-    char buf[GLINT_REPORT_PATH_MAX + 64];
-    size_t i, n;
-    int w = snprintf(buf, sizeof buf, "%s", path);
-    if (w < 0 || (size_t)w >= sizeof buf)
-        return glint_error_set(err, GLINT_EIO, "%s: the path is too long.", path);
-    n = strlen(buf);
-    for (i = 1; i <= n; i++) {
-        if (buf[i] == '/' || buf[i] == '\0') {
-            char c = buf[i];
-            struct stat st;
-            buf[i] = '\0';
-            if (mkdir(buf, 0755) != 0 && errno != EEXIST)
-                return glint_error_set(err, GLINT_EIO, "%s: cannot create the directory (%s).",
-                                       buf, strerror(errno));
-            if (stat(buf, &st) != 0 || !S_ISDIR(st.st_mode))
-                return glint_error_set(err, GLINT_EIO, "%s: exists and is not a directory.",
-                                       buf);
-            buf[i] = c;
-        }
-    }
-    return GLINT_OK;
-}
-
 static int is_dir(const char *path)
 {
     struct stat st;
@@ -187,57 +148,56 @@ static glint_status copy_file(const char *from, const char *to, struct glint_err
 
 /* ---- the committed reference's statistics (povray_refs/manifest.json) ---- */
 
-/* The value after "key": in [from, to), as a number; 0 if absent. */
-static double json_number_in(const char *from, const char *to, const char *key)
+/* The manifest's entry whose "pov" ends in /NAME.pov, or NULL. */
+static const json_t *manifest_entry(const json_t *root, const char *name)
 {
-    char pat[64];
-    const char *p;
-    snprintf(pat, sizeof pat, "\"%s\":", key);
-    p = strstr(from, pat);
-    if (p == NULL || (to != NULL && p >= to)) return 0.0;
-    return strtod(p + strlen(pat), NULL);
+    const json_t *scenes = json_object_get(root, "scenes"), *e;
+    size_t k, n = strlen(name);
+    json_array_foreach(scenes, k, e) {
+        const char *pov = json_string_value(json_object_get(e, "pov"));
+        size_t len = pov ? strlen(pov) : 0;
+        if (len >= n + 5 && strcmp(pov + len - 4, ".pov") == 0 &&
+            strncmp(pov + len - 4 - n, name, n) == 0 &&
+            (len == n + 4 || pov[len - 5 - n] == '/'))
+            return e;
+    }
+    return NULL;
 }
 
 /* Fills the statistics of scene `name` from the manifest the reference
- * generator wrote next to the renders; 0 if the entry was found. */
+ * generator wrote next to the renders; 0 if the entry was found. A number the
+ * entry lacks stays 0. */
 static int manifest_stats(const char *refs_dir, const char *name, struct glint_povray_stats *ps,
                           char *version, size_t version_size)
 {
-    char path[GLINT_REPORT_PATH_MAX + 96], pat[GLINT_REPORT_NAME_MAX + 16];
-    char *text = NULL;
-    size_t len = 0;
-    const char *p, *end, *v;
+    char path[GLINT_REPORT_PATH_MAX + 96];
+    json_t *root = NULL;
+    const json_t *e, *st;
+    const char *v;
     struct glint_error err;
     snprintf(path, sizeof path, "%s/manifest.json", refs_dir);
-    if (glint_fileio_read_all(path, &text, &len, &err) != GLINT_OK) return -1;
-    snprintf(pat, sizeof pat, "/%s.pov\"", name);
-    p = strstr(text, pat);
-    if (p == NULL) {
-        free(text);
+    if (glint_json_read_file(path, &root, &err) != GLINT_OK) return -1;
+    if ((e = manifest_entry(root, name)) == NULL) {
+        json_decref(root);
         return -1;
     }
-    end = strstr(p, "\"scene\":");
-    ps->parse_seconds = json_number_in(p, end, "parse_seconds");
-    ps->trace_seconds = json_number_in(p, end, "render_seconds");
-    ps->wall_seconds = json_number_in(p, end, "wall_seconds");
-    ps->pixels = (uint64_t)json_number_in(p, end, "pixels");
-    ps->rays = (uint64_t)json_number_in(p, end, "rays");
-    ps->saved = (uint64_t)json_number_in(p, end, "saved");
-    ps->max_level = (int)json_number_in(p, end, "max_level");
-    ps->max_level_limit = (int)json_number_in(p, end, "max_level_limit");
-    ps->shadow_tests = (uint64_t)json_number_in(p, end, "shadow_tests");
-    ps->shadow_succeeded = (uint64_t)json_number_in(p, end, "shadow_succeeded");
-    ps->reflected = (uint64_t)json_number_in(p, end, "reflected");
-    ps->refracted = (uint64_t)json_number_in(p, end, "refracted");
-    ps->transmitted = (uint64_t)json_number_in(p, end, "transmitted");
-    v = strstr(p, "\"povray_version\": \"");
-    if (v != NULL && (end == NULL || v < end)) {
-        const char *q;
-        v += strlen("\"povray_version\": \"");
-        q = strchr(v, '"');
-        if (q) snprintf(version, version_size, "%.*s", (int)(q - v), v);
-    }
-    free(text);
+    st = json_object_get(e, "stats");
+    ps->parse_seconds = glint_json_get_number(e, "parse_seconds", 0.0);
+    ps->trace_seconds = glint_json_get_number(e, "render_seconds", 0.0);
+    ps->wall_seconds = glint_json_get_number(e, "wall_seconds", 0.0);
+    ps->pixels = (uint64_t)glint_json_get_number(st, "pixels", 0.0);
+    ps->rays = (uint64_t)glint_json_get_number(st, "rays", 0.0);
+    ps->saved = (uint64_t)glint_json_get_number(st, "saved", 0.0);
+    ps->max_level = (int)glint_json_get_number(st, "max_level", 0.0);
+    ps->max_level_limit = (int)glint_json_get_number(st, "max_level_limit", 0.0);
+    ps->shadow_tests = (uint64_t)glint_json_get_number(st, "shadow_tests", 0.0);
+    ps->shadow_succeeded = (uint64_t)glint_json_get_number(st, "shadow_succeeded", 0.0);
+    ps->reflected = (uint64_t)glint_json_get_number(st, "reflected", 0.0);
+    ps->refracted = (uint64_t)glint_json_get_number(st, "refracted", 0.0);
+    ps->transmitted = (uint64_t)glint_json_get_number(st, "transmitted", 0.0);
+    if ((v = json_string_value(json_object_get(e, "povray_version"))) != NULL)
+        snprintf(version, version_size, "%s", v);
+    json_decref(root);
     return 0;
 }
 
@@ -261,64 +221,6 @@ static float *pixel_errors(const struct glint_image *a, const struct glint_image
     return e;
 }
 
-/* For every pixel, the set of objects its ray tree (pixel centre) reaches. */
-static uint64_t *footprints(const struct glint_scene *scene,
-                            const struct glint_render_settings *settings, unsigned effects,
-                            int threads, struct glint_error *err)
-{
-    struct glint_tracer tr;
-    const int w = settings->width, h = settings->height;
-    uint64_t *mask;
-    int failed = 0;
-    if (glint_tracer_init(&tr, scene, settings, effects, err) != GLINT_OK) return NULL;
-    mask = calloc((size_t)w * (size_t)h, sizeof *mask);
-    if (mask == NULL) {
-        glint_tracer_destroy(&tr);
-        glint_error_set(err, GLINT_EIO, "Out of memory for the deviation footprints.");
-        return NULL;
-    }
-    if (threads <= 0) threads = omp_get_num_procs();
-#pragma omp parallel num_threads(threads)
-    {
-        struct glint_raytree tree;
-        struct glint_trace_ctx ctx;
-        int j;
-        memset(&ctx, 0, sizeof ctx);
-        tree.capacity = REPORT_TREE_NODES;
-        tree.nodes = malloc((size_t)tree.capacity * sizeof *tree.nodes);
-        if (tree.nodes == NULL) {
-#pragma omp atomic write
-            failed = 1;
-        } else {
-            ctx.tree = &tree;
-#pragma omp for schedule(dynamic, 1)
-            for (j = 0; j < h; j++) {
-                int i, k;
-                for (i = 0; i < w; i++) {
-                    uint64_t m = 0;
-                    tree.count = 0;
-                    tree.truncated = 0;
-                    (void)glint_tracer_pixel_sample(&tr, &ctx, i, j, 0.5, 0.5);
-                    for (k = 0; k < tree.count; k++) {
-                        int o = tree.nodes[k].object;
-                        if (tree.nodes[k].hit && o >= 0 && o < REPORT_FOOTPRINT_OBJECTS)
-                            m |= (uint64_t)1 << o;
-                    }
-                    mask[(size_t)j * (size_t)w + (size_t)i] = m;
-                }
-            }
-            free(tree.nodes);
-        }
-    }
-    glint_tracer_destroy(&tr);
-    if (failed) {
-        free(mask);
-        glint_error_set(err, GLINT_EIO, "Out of memory for the ray trees of the footprints.");
-        return NULL;
-    }
-    return mask;
-}
-
 static void measure_deviations(struct glint_report_scene *s, const struct glint_scene *scene,
                                const struct glint_render_settings *settings, const float *e,
                                int threads)
@@ -329,13 +231,14 @@ static void measure_deviations(struct glint_report_scene *s, const struct glint_
     struct glint_error err;
     for (k = 0; k < s->dev_count; k++)
         if (s->devs[k].dev.object >= 0) need_mask = 1;
-    if (need_mask) mask = footprints(scene, settings, s->effects, threads, &err);
+    if (need_mask && glint_raytree_footprints(scene, settings, threads, &mask, &err) != GLINT_OK)
+        mask = NULL; /* the deviations are then reported as not measured */
     for (k = 0; k < s->dev_count; k++) {
         struct glint_report_deviation *d = &s->devs[k];
         int o = d->dev.object;
         long long count = 0, over = 0;
         double sum = 0.0, mx = 0.0;
-        if (o >= REPORT_FOOTPRINT_OBJECTS || (o >= 0 && mask == NULL)) {
+        if (o >= GLINT_RAYTREE_FOOTPRINT_OBJECTS || (o >= 0 && mask == NULL)) {
             d->pixels = -1; /* not measured */
             continue;
         }
@@ -356,71 +259,48 @@ static void measure_deviations(struct glint_report_scene *s, const struct glint_
     free(mask);
 }
 
-/* Runs `glint cost SCENE --out DIR [--width W --height H] [--threads N] --quiet`
- * (its output stays in DIR, its messages in DIR/cost.log). */
-static void run_cost(struct glint_report_scene *s, const struct glint_report_options *opt,
-                     const char *dir)
+/* The cost study of the scene (study/cost.h) into dir, at the report's size and
+ * threads; what happened goes to s->cost_note (a failed study does not fail the
+ * scene: the comparison with POV-Ray stands on its own). */
+static void run_cost(struct glint_report_scene *s, const struct glint_scene *scene,
+                     const struct glint_report_options *opt, const char *dir)
 {
-    const char *exe = opt->glint_exe;
-    char w[32], h[32], t[32];
-    const char *argv[16];
-    int n = 0;
-    char log[GLINT_REPORT_PATH_MAX + 400];
-    pid_t pid;
-    int status = 0;
+    struct glint_cost_options co;
+    struct glint_cost_results *res = malloc(sizeof *res);
     struct glint_error err;
-    if (exe == NULL) {
-        snprintf(s->cost_note, sizeof s->cost_note, "The glint executable is unknown.");
+    glint_error_clear(&err);
+    if (res == NULL) {
+        snprintf(s->cost_note, sizeof s->cost_note, "Out of memory for the cost study.");
         return;
     }
-    if (glint_report_mkdirs(dir, &err) != GLINT_OK) {
-        snprintf(s->cost_note, sizeof s->cost_note, "%s", err.message);
-        return;
+    glint_cost_options_init(&co);
+    if (opt->width > 0 && opt->height > 0) {
+        co.width = opt->width;
+        co.height = opt->height;
     }
-    snprintf(log, sizeof log, "%s/cost.log", dir);
-    fflush(NULL);
-    pid = fork();
-    if (pid == 0) {
-        int fd = open(log, O_WRONLY | O_CREAT | O_TRUNC, 0644);
-        int fi = open("/dev/null", O_RDONLY);
-        if (fd >= 0) {
-            dup2(fd, 1);
-            dup2(fd, 2);
-        }
-        if (fi >= 0) dup2(fi, 0);
-        argv[n++] = exe;
-        argv[n++] = "cost";
-        argv[n++] = s->path;
-        argv[n++] = "--out";
-        argv[n++] = dir;
-        argv[n++] = "--quiet";
-        if (opt->width > 0 && opt->height > 0) {
-            snprintf(w, sizeof w, "%d", opt->width);
-            snprintf(h, sizeof h, "%d", opt->height);
-            argv[n++] = "--width";
-            argv[n++] = w;
-            argv[n++] = "--height";
-            argv[n++] = h;
-        }
-        if (opt->threads > 0) {
-            snprintf(t, sizeof t, "%d", opt->threads);
-            argv[n++] = "--threads";
-            argv[n++] = t;
-        }
-        argv[n] = NULL;
-        execv(exe, (char *const *)argv);
-        _exit(127);
-    }
-    if (pid < 0 || waitpid(pid, &status, 0) < 0) {
-        snprintf(s->cost_note, sizeof s->cost_note, "`glint cost` could not be started.");
-        return;
-    }
-    if (WIFEXITED(status) && WEXITSTATUS(status) == 0)
-        snprintf(s->cost_note, sizeof s->cost_note, "`glint cost` finished.");
+    co.threads = opt->threads;
+    if (glint_cost_study(scene, &co, dir, res, &err) != GLINT_OK)
+        snprintf(s->cost_note, sizeof s->cost_note, "The cost study failed: %.1900s", err.message);
     else
         snprintf(s->cost_note, sizeof s->cost_note,
-                 "`glint cost` exited with status %d; see cost/cost.log.",
-                 WIFEXITED(status) ? WEXITSTATUS(status) : -1);
+                 "The cost study ran now: %d settings at %d x %d, median of %d runs.%s%.1500s",
+                 res->count, res->width, res->height, res->runs, res->warning[0] ? " " : "",
+                 res->warning);
+    free(res);
+}
+
+/* A cost study already in dir (an earlier `glint report --cost`, or `glint cost
+ * SCENE --out` pointed there): the report links it and says so. */
+static void find_cost(struct glint_report_scene *s, const char *dir)
+{
+    char path[GLINT_REPORT_PATH_MAX + 400];
+    struct stat st;
+    snprintf(path, sizeof path, "%s/cost.csv", dir);
+    s->cost_files = stat(path, &st) == 0;
+    if (s->cost_files && s->cost_note[0] == '\0')
+        snprintf(s->cost_note, sizeof s->cost_note,
+                 "From an earlier run of the cost study (not rerun: glint report --cost "
+                 "reruns it).");
 }
 
 /* The POV-Ray image of the scene into pov_png: the committed reference when
@@ -535,7 +415,7 @@ static glint_status process_scene(struct glint_report *r, struct glint_report_sc
     s->spp = ro.settings.spp;
     s->effects = glint_effects_analyze(scene, &ro.settings);
     snprintf(dir, sizeof dir, "%s/scenes/%s", out_dir, s->name);
-    if ((st = glint_report_mkdirs(dir, err)) != GLINT_OK) goto done;
+    if ((st = glint_fileio_mkdirs(dir, err)) != GLINT_OK) goto done;
     snprintf(path, sizeof path, "%s/scene.yaml", dir);
     if ((st = copy_file(s->path, path, err)) != GLINT_OK) goto done;
 
@@ -612,10 +492,9 @@ static glint_status process_scene(struct glint_report *r, struct glint_report_sc
     e = pixel_errors(&clamped, &pov);
     if (e != NULL) measure_deviations(s, scene, &ro.settings, e, r->opt->threads);
 
-    if (r->opt->cost) {
-        snprintf(path, sizeof path, "%s/cost", dir);
-        run_cost(s, r->opt, path);
-    }
+    snprintf(path, sizeof path, "%s/cost", dir);
+    if (r->opt->cost) run_cost(s, scene, r->opt, path);
+    find_cost(s, path);
     s->done = 1;
     st = GLINT_OK;
 done:
@@ -712,9 +591,10 @@ glint_status glint_report_run(const struct glint_report_options *opt,
                               struct glint_report_outcome *outcome, struct glint_error *err)
 {
     struct glint_report r;
+    struct glint_progress progress;
     glint_status st;
     char path[GLINT_REPORT_PATH_MAX + 32];
-    double t0 = now_seconds();
+    double t0 = glint_clock_now();
     int i;
     time_t now = time(NULL);
     struct tm tmv;
@@ -724,37 +604,34 @@ glint_status glint_report_run(const struct glint_report_options *opt,
     r.opt = opt;
     if (localtime_r(&now, &tmv) != NULL) strftime(r.started, sizeof r.started, "%Y-%m-%d %H:%M:%S", &tmv);
     resolve_dirs(&r, opt);
-    if ((st = glint_report_mkdirs(opt->out_dir, err)) != GLINT_OK) return st;
+    if ((st = glint_fileio_mkdirs(opt->out_dir, err)) != GLINT_OK) return st;
     snprintf(path, sizeof path, "%s/scenes", opt->out_dir);
-    if ((st = glint_report_mkdirs(path, err)) != GLINT_OK) return st;
+    if ((st = glint_fileio_mkdirs(path, err)) != GLINT_OK) return st;
     if ((st = list_scenes(&r, err)) != GLINT_OK) return st;
 
     /* scenes */
+    glint_progress_init(&progress, "report", r.nscenes, opt->progress);
     for (i = 0; i < r.nscenes; i++) {
         struct glint_report_scene *s = &r.scenes[i];
         struct glint_error se;
         glint_error_clear(&se);
-        if (opt->progress)
-            fprintf(stderr, "glint report: [%d/%d] %s ...\n", i + 1, r.nscenes, s->name);
-        s->seconds = now_seconds();
+        glint_progress_note(&progress, "%s", s->name);
+        s->seconds = glint_clock_now();
         s->status = process_scene(&r, s, opt->out_dir, &se);
-        s->seconds = now_seconds() - s->seconds;
+        s->seconds = glint_clock_now() - s->seconds;
+        glint_progress_add(&progress, 1);
         if (s->status != GLINT_OK) {
             snprintf(s->error, sizeof s->error, "%s", se.message);
             outcome->scenes_error++;
             outcome->worst_error = worse(outcome->worst_error,
                                          s->status == GLINT_EINVALID ? GLINT_EINVALID : GLINT_EIO);
-            if (opt->progress) fprintf(stderr, "glint report: %s: %s\n", s->name, se.message);
         } else if (s->pass) {
             outcome->scenes_passed++;
         } else {
             outcome->scenes_failed++;
         }
-        if (opt->progress && s->done)
-            fprintf(stderr, "glint report: %s: %s (%.3g%% within %.3g, max error %.3g)\n",
-                    s->name, s->pass ? "PASS" : "FAIL", s->within_percent,
-                    s->thr.within_error, s->within.max_error);
     }
+    glint_progress_finish(&progress);
     outcome->scenes = r.nscenes;
 
     /* validation suites */
@@ -780,7 +657,7 @@ glint_status glint_report_run(const struct glint_report_options *opt,
     }
 
     /* documents */
-    r.seconds = now_seconds() - t0;
+    r.seconds = glint_clock_now() - t0;
     outcome->seconds = r.seconds;
     st = glint_report_write_json(&r, err);
     if (st == GLINT_OK) st = glint_report_write_csv(&r, err);

@@ -51,9 +51,8 @@ struct glint_report_options {
     int width, height;          /* 0: each scene's own size */
     int threads;                /* glint and POV-Ray worker threads; 0 = all CPUs */
     const char *validation_dir; /* where the validation_* executables are; NULL: skip */
-    int cost;                   /* also run `glint cost` on every scene */
-    const char *glint_exe;      /* the glint executable (for `glint cost`) */
-    int progress;               /* progress lines on stderr */
+    int cost;                   /* also run the cost study (study/cost.h) on every scene */
+    int progress;               /* a progress line on stderr (only on a terminal) */
 };
 
 void glint_report_options_init(struct glint_report_options *opt);

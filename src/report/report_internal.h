@@ -11,7 +11,7 @@
 #include "povray/run.h"
 #include "render/render.h"
 #include "report/report.h"
-#include "report/textbuf.h"
+#include "util/textbuf.h"
 
 /* A missing number (JSON null, empty CSV field); NAN itself is a float. */
 #define GLINT_REPORT_NO_NUMBER ((double)NAN)
@@ -52,8 +52,8 @@ struct glint_report_scene {
     int dev_count, dev_dropped, dev_approx;
     struct glint_report_deviation devs[GLINT_POVRAY_DEVIATION_MAX];
     double seconds;                         /* wall time of this scene's whole work */
-    char cost_note[GLINT_ERROR_MESSAGE_MAX];                    /* --cost: what happened */
-    int cost_files;                         /* files found in scenes/NAME/cost */
+    char cost_note[GLINT_ERROR_MESSAGE_MAX]; /* the cost study: run now, found, or why not */
+    int cost_files;                          /* 1: OUT/scenes/NAME/cost holds a study */
 };
 
 #define GLINT_REPORT_CHECKS_MAX 64
@@ -107,10 +107,21 @@ struct glint_report {
     char started[64]; /* local time the report started, for the page header */
 };
 
-/* report_write.c: the three documents. */
+/* report_write.c: index.html and summary.csv; report_json.c: summary.json. */
 glint_status glint_report_write_html(const struct glint_report *r, struct glint_error *err);
 glint_status glint_report_write_json(const struct glint_report *r, struct glint_error *err);
 glint_status glint_report_write_csv(const struct glint_report *r, struct glint_error *err);
+
+/* report_write.c: what the documents share. A relative URL path segment
+ * (unreserved characters kept, the rest %XX); the link "scenes/NAME/FILE"; the
+ * name of a deviation's severity; the rays POV-Ray's "Rays:" counts (camera,
+ * reflected, refracted); the verdicts of a suite and of the whole report. */
+void glint_report_url_segment(struct glint_textbuf *b, const char *s);
+void glint_report_scene_url(struct glint_textbuf *b, const char *name, const char *file);
+const char *glint_report_severity_name(enum glint_povray_severity s);
+unsigned long long glint_report_glint_rays(const struct glint_stats *st);
+int glint_report_suite_passed(const struct glint_report_suite *s);
+int glint_report_all_passed(const struct glint_report *r);
 
 /* validation.c: runs every validation_* executable of dir with its output in
  * out_dir/validation; fills r->suites. Never fails the report: a suite that
@@ -124,8 +135,5 @@ void glint_report_parse_suite_table(const char *text, struct glint_report_suite 
  * curves, computed by the same optics functions as the renderer. */
 glint_status glint_report_write_curves(struct glint_report *r, const char *out_dir,
                                        struct glint_error *err);
-
-/* report.c: mkdir -p (GLINT_EIO on failure). */
-glint_status glint_report_mkdirs(const char *path, struct glint_error *err);
 
 #endif

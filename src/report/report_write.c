@@ -17,7 +17,7 @@
 /* ---- small helpers ---- */
 
 /* A relative URL path segment: unreserved characters kept, the rest %XX. */
-static void url_segment(struct glint_textbuf *b, const char *s)
+void glint_report_url_segment(struct glint_textbuf *b, const char *s)
 {
     const unsigned char *p;
     for (p = (const unsigned char *)s; *p; p++) {
@@ -30,20 +30,20 @@ static void url_segment(struct glint_textbuf *b, const char *s)
 }
 
 /* href/src value "scenes/NAME/FILE" (already HTML-safe: only unreserved and %XX). */
-static void scene_url(struct glint_textbuf *b, const char *name, const char *file)
+void glint_report_scene_url(struct glint_textbuf *b, const char *name, const char *file)
 {
     glint_textbuf_puts(b, "scenes/");
-    url_segment(b, name);
+    glint_report_url_segment(b, name);
     glint_textbuf_puts(b, "/");
-    url_segment(b, file);
+    glint_report_url_segment(b, file);
 }
 
-static const char *severity_name(enum glint_povray_severity s)
+const char *glint_report_severity_name(enum glint_povray_severity s)
 {
     return s == GLINT_POVRAY_APPROX ? "approx" : "note";
 }
 
-static unsigned long long glint_rays(const struct glint_stats *st)
+unsigned long long glint_report_glint_rays(const struct glint_stats *st)
 {
     /* the rays POV-Ray's "Rays:" counts: camera, reflected and refracted */
     return (unsigned long long)(st->primary + st->reflected + st->refracted);
@@ -60,19 +60,17 @@ static void effects_list(struct glint_textbuf *b, unsigned effects, const char *
     }
 }
 
-static int suite_passed(const struct glint_report_suite *s);
-
-static int all_passed(const struct glint_report *r)
+int glint_report_all_passed(const struct glint_report *r)
 {
     int i;
     for (i = 0; i < r->nscenes; i++)
         if (!r->scenes[i].done || !r->scenes[i].pass) return 0;
     for (i = 0; i < r->nsuites; i++)
-        if (!suite_passed(&r->suites[i])) return 0;
+        if (!glint_report_suite_passed(&r->suites[i])) return 0;
     return r->curves_error[0] == '\0';
 }
 
-static int suite_passed(const struct glint_report_suite *s)
+int glint_report_suite_passed(const struct glint_report_suite *s)
 {
     return s->exit_code == 0 && (!s->is_suite || s->failed == 0);
 }
@@ -86,214 +84,6 @@ static glint_status write_doc(struct glint_textbuf *b, const struct glint_report
     st = glint_textbuf_write(b, path, err);
     glint_textbuf_free(b);
     return st;
-}
-
-/* ---- summary.json ---- */
-
-static void json_key(struct glint_textbuf *b, const char *indent, const char *key)
-{
-    glint_textbuf_printf(b, "%s\"%s\": ", indent, key);
-}
-
-static void json_num_field(struct glint_textbuf *b, const char *indent, const char *key,
-                           double v, int comma)
-{
-    json_key(b, indent, key);
-    glint_textbuf_json_number(b, v);
-    glint_textbuf_puts(b, comma ? ",\n" : "\n");
-}
-
-static void json_str_field(struct glint_textbuf *b, const char *indent, const char *key,
-                           const char *v, int comma)
-{
-    json_key(b, indent, key);
-    glint_textbuf_json_string(b, v);
-    glint_textbuf_puts(b, comma ? ",\n" : "\n");
-}
-
-static void json_scene(struct glint_textbuf *b, const struct glint_report_scene *s)
-{
-    const char *in = "      ";
-    int k;
-    glint_textbuf_puts(b, "    {\n");
-    json_str_field(b, in, "scene", s->name, 1);
-    json_str_field(b, in, "file", s->path, 1);
-    json_str_field(b, in, "status", s->done ? "ok" : "error", 1);
-    if (!s->done) json_str_field(b, in, "error", s->error, 1);
-    glint_textbuf_printf(b, "%s\"pass\": %s,\n", in, s->done && s->pass ? "true" : "false");
-    glint_textbuf_printf(b, "%s\"width\": %d,\n%s\"height\": %d,\n%s\"max_depth\": %d,\n", in,
-                         s->width, in, s->height, in, s->max_depth);
-    glint_textbuf_printf(b, "%s\"effects\": [", in);
-    {
-        int kk, first = 1;
-        for (kk = 0; kk < GLINT_EFFECT_COUNT; kk++) {
-            const char *n;
-            if (!(s->effects & (1u << kk)) || (n = glint_effect_name(1u << kk)) == NULL) continue;
-            glint_textbuf_puts(b, first ? "" : ", ");
-            glint_textbuf_json_string(b, n);
-            first = 0;
-        }
-    }
-    glint_textbuf_puts(b, "],\n");
-    json_num_field(b, in, "mean_error", s->done ? s->within.mean_error : GLINT_REPORT_NO_NUMBER, 1);
-    json_num_field(b, in, "rms_error", s->done ? s->within.rms_error : GLINT_REPORT_NO_NUMBER, 1);
-    json_num_field(b, in, "psnr_db", s->done ? s->within.psnr_db : GLINT_REPORT_NO_NUMBER, 1);
-    json_num_field(b, in, "max_error", s->done ? s->within.max_error : GLINT_REPORT_NO_NUMBER, 1);
-    if (s->done)
-        glint_textbuf_printf(b, "%s\"max_error_at\": {\"x\": %d, \"y\": %d, \"channel\": \"%c\"},\n",
-                             in, s->within.max_x, s->within.max_y,
-                             (s->within.max_c >= 0 && s->within.max_c < 3) ? "RGB"[s->within.max_c]
-                                                                           : '?');
-    /* fail_percent: pixels over the within error (idiff's "over failthresh") */
-    json_num_field(b, in, "fail_percent", s->done ? 100.0 - s->within_percent : GLINT_REPORT_NO_NUMBER, 1);
-    json_num_field(b, in, "within_percent", s->done ? s->within_percent : GLINT_REPORT_NO_NUMBER, 1);
-    json_num_field(b, in, "over_percent", s->done ? s->over_percent : GLINT_REPORT_NO_NUMBER, 1);
-    glint_textbuf_printf(b, "%s\"thresholds\": {\"within_error\": ", in);
-    glint_textbuf_json_number(b, s->thr.within_error);
-    glint_textbuf_puts(b, ", \"min_within_percent\": ");
-    glint_textbuf_json_number(b, s->thr.min_within);
-    glint_textbuf_puts(b, ", \"over_error\": ");
-    glint_textbuf_json_number(b, s->thr.over_error);
-    glint_textbuf_puts(b, ", \"max_over_percent\": ");
-    glint_textbuf_json_number(b, s->thr.max_over);
-    glint_textbuf_puts(b, ", \"source\": ");
-    glint_textbuf_json_string(b, s->thr.source);
-    glint_textbuf_puts(b, ", \"reason\": ");
-    glint_textbuf_json_string(b, s->thr.reason);
-    glint_textbuf_puts(b, "},\n");
-    json_num_field(b, in, "glint_seconds", s->done ? s->glint.seconds : GLINT_REPORT_NO_NUMBER, 1);
-    json_num_field(b, in, "povray_seconds",
-                   s->done && s->pov.trace_seconds >= 0 ? s->pov.trace_seconds : GLINT_REPORT_NO_NUMBER, 1);
-    json_num_field(b, in, "povray_wall_seconds",
-                   s->done && s->pov.wall_seconds >= 0 ? s->pov.wall_seconds : GLINT_REPORT_NO_NUMBER, 1);
-    json_num_field(b, in, "report_seconds", s->seconds, 1);
-    json_str_field(b, in, "povray_source", s->pov_from_refs ? "committed" : "rendered", 1);
-    json_str_field(b, in, "povray_note", s->pov_note, 1);
-    json_str_field(b, in, "povray_version", s->pov_version, 1);
-    glint_textbuf_printf(b,
-                         "%s\"glint_rays\": {\"rays\": %llu, \"primary\": %llu, \"reflected\": %llu, "
-                         "\"refracted\": %llu, \"shadow\": %llu, \"tir\": %llu, \"saved\": %llu, "
-                         "\"max_depth_reached\": %d},\n",
-                         in, glint_rays(&s->glint), (unsigned long long)s->glint.primary,
-                         (unsigned long long)s->glint.reflected,
-                         (unsigned long long)s->glint.refracted,
-                         (unsigned long long)s->glint.shadow, (unsigned long long)s->glint.tir,
-                         (unsigned long long)s->glint.saved, s->glint.max_depth_reached);
-    glint_textbuf_printf(b,
-                         "%s\"povray_rays\": {\"rays\": %llu, \"reflected\": %llu, \"refracted\": "
-                         "%llu, \"shadow_tests\": %llu, \"saved\": %llu, \"max_level\": %d, "
-                         "\"max_level_limit\": %d},\n",
-                         in, (unsigned long long)s->pov.rays,
-                         (unsigned long long)s->pov.reflected,
-                         (unsigned long long)s->pov.refracted,
-                         (unsigned long long)s->pov.shadow_tests,
-                         (unsigned long long)s->pov.saved, s->pov.max_level,
-                         s->pov.max_level_limit);
-    glint_textbuf_printf(b, "%s\"deviations\": [", in);
-    for (k = 0; k < s->dev_count; k++) {
-        const struct glint_report_deviation *d = &s->devs[k];
-        glint_textbuf_printf(b, "%s\n%s  {\"id\": ", k ? "," : "", in);
-        glint_textbuf_json_string(b, d->dev.id);
-        glint_textbuf_printf(b, ", \"severity\": \"%s\", \"object\": %d, \"text\": ",
-                             severity_name(d->dev.severity), d->dev.object);
-        glint_textbuf_json_string(b, d->dev.text);
-        glint_textbuf_printf(b, ", \"footprint_pixels\": %lld, \"max_error\": ", d->pixels);
-        glint_textbuf_json_number(b, d->pixels >= 0 ? d->max_error : GLINT_REPORT_NO_NUMBER);
-        glint_textbuf_puts(b, ", \"mean_error\": ");
-        glint_textbuf_json_number(b, d->pixels >= 0 ? d->mean_error : GLINT_REPORT_NO_NUMBER);
-        glint_textbuf_puts(b, ", \"over_within_percent\": ");
-        glint_textbuf_json_number(b, d->pixels >= 0 ? d->over_percent : GLINT_REPORT_NO_NUMBER);
-        glint_textbuf_puts(b, "}");
-    }
-    glint_textbuf_printf(b, "%s],\n", s->dev_count ? "\n      " : "");
-    glint_textbuf_printf(b, "%s\"deviations_dropped\": %d,\n", in, s->dev_dropped);
-    glint_textbuf_printf(b, "%s\"images\": {\"glint_png\": \"", in);
-    scene_url(b, s->name, "glint.png");
-    glint_textbuf_puts(b, "\", \"glint_exr\": \"");
-    scene_url(b, s->name, "glint.exr");
-    glint_textbuf_puts(b, "\", \"povray_png\": \"");
-    scene_url(b, s->name, "povray.png");
-    glint_textbuf_puts(b, "\", \"povray_linear16\": \"");
-    scene_url(b, s->name, "povray-linear16.png");
-    glint_textbuf_puts(b, "\", \"heatmap\": \"");
-    scene_url(b, s->name, "heatmap.png");
-    glint_textbuf_puts(b, "\"}\n    }");
-}
-
-glint_status glint_report_write_json(const struct glint_report *r, struct glint_error *err)
-{
-    struct glint_textbuf b;
-    int i, k;
-    glint_textbuf_init(&b);
-    glint_textbuf_puts(&b, "{\n");
-    json_str_field(&b, "  ", "generator", "glint report", 1);
-    json_str_field(&b, "  ", "glint_version", GLINT_VERSION, 1);
-    json_str_field(&b, "  ", "started", r->started, 1);
-    json_num_field(&b, "  ", "seconds", r->seconds, 1);
-    json_str_field(&b, "  ", "scenes_dir", r->scenes_dir, 1);
-    json_str_field(&b, "  ", "refs_dir", r->refs_dir, 1);
-    json_str_field(&b, "  ", "thresholds_file", r->thresholds, 1);
-    glint_textbuf_printf(&b, "  \"use_refs\": %s,\n", r->opt->use_refs ? "true" : "false");
-    glint_textbuf_printf(&b, "  \"all_passed\": %s,\n", all_passed(r) ? "true" : "false");
-    glint_textbuf_puts(&b, "  \"scenes\": [\n");
-    for (i = 0; i < r->nscenes; i++) {
-        json_scene(&b, &r->scenes[i]);
-        glint_textbuf_puts(&b, i + 1 < r->nscenes ? ",\n" : "\n");
-    }
-    glint_textbuf_puts(&b, "  ],\n  \"validation\": {\n");
-    json_str_field(&b, "    ", "note", r->validation_note, 1);
-    glint_textbuf_puts(&b, "    \"suites\": [");
-    for (i = 0; i < r->nsuites; i++) {
-        const struct glint_report_suite *s = &r->suites[i];
-        glint_textbuf_printf(&b, "%s\n      {\"suite\": ", i ? "," : "");
-        glint_textbuf_json_string(&b, s->name);
-        glint_textbuf_printf(&b, ", \"kind\": \"%s\", \"passed\": %s, \"exit_code\": %d, "
-                                 "\"seconds\": ",
-                             s->is_suite ? "suite" : "checker_test",
-                             suite_passed(s) ? "true" : "false", s->exit_code);
-        glint_textbuf_json_number(&b, s->seconds);
-        glint_textbuf_printf(&b, ", \"checks\": %d, \"failed\": %d, \"summary\": ", s->checks,
-                             s->failed);
-        glint_textbuf_json_string(&b, s->summary);
-        glint_textbuf_puts(&b, ", \"table\": \"validation/");
-        url_segment(&b, s->name);
-        glint_textbuf_puts(&b, ".txt\", \"results\": [");
-        for (k = 0; k < s->checks; k++) {
-            const struct glint_report_check *c = &s->check[k];
-            glint_textbuf_printf(&b, "%s\n        {\"check\": ", k ? "," : "");
-            glint_textbuf_json_string(&b, c->name);
-            glint_textbuf_printf(&b, ", \"ok\": %s, \"worst\": ", c->ok ? "true" : "false");
-            glint_textbuf_json_number(&b, c->worst);
-            glint_textbuf_puts(&b, ", \"tolerance\": ");
-            glint_textbuf_json_number(&b, c->tolerance);
-            glint_textbuf_puts(&b, ", \"unit\": ");
-            glint_textbuf_json_string(&b, c->unit);
-            glint_textbuf_printf(&b, ", \"samples\": %lld, \"where\": ", c->samples);
-            glint_textbuf_json_string(&b, c->where);
-            glint_textbuf_puts(&b, "}");
-        }
-        glint_textbuf_printf(&b, "%s]}", s->checks ? "\n      " : "");
-    }
-    glint_textbuf_printf(&b, "%s]\n  },\n  \"curves\": [", r->nsuites ? "\n    " : "");
-    for (i = 0; i < r->ncurves; i++) {
-        const struct glint_report_curve *c = &r->curves[i];
-        glint_textbuf_printf(&b, "%s\n    {\"id\": ", i ? "," : "");
-        glint_textbuf_json_string(&b, c->id);
-        glint_textbuf_puts(&b, ", \"title\": ");
-        glint_textbuf_json_string(&b, c->title);
-        glint_textbuf_printf(&b, ", \"csv\": \"curves/%s.csv\", \"svg\": \"curves/%s.svg\", "
-                                 "\"note\": ",
-                             c->id, c->id);
-        glint_textbuf_json_string(&b, c->note);
-        glint_textbuf_puts(&b, "}");
-    }
-    glint_textbuf_printf(&b, "%s]", r->ncurves ? "\n  " : "");
-    if (r->curves_error[0]) {
-        glint_textbuf_puts(&b, ",\n  \"curves_error\": ");
-        glint_textbuf_json_string(&b, r->curves_error);
-    }
-    glint_textbuf_puts(&b, "\n}\n");
-    return write_doc(&b, r, "summary.json", err);
 }
 
 /* ---- summary.csv ---- */
@@ -337,7 +127,7 @@ glint_status glint_report_write_csv(const struct glint_report *r, struct glint_e
         csv_num(&b, s->thr.max_over);
         csv_num(&b, d ? s->glint.seconds : GLINT_REPORT_NO_NUMBER);
         csv_num(&b, d && s->pov.trace_seconds >= 0 ? s->pov.trace_seconds : GLINT_REPORT_NO_NUMBER);
-        glint_textbuf_printf(&b, ",%llu,%llu,%llu,%llu,%s,", glint_rays(&s->glint),
+        glint_textbuf_printf(&b, ",%llu,%llu,%llu,%llu,%s,", glint_report_glint_rays(&s->glint),
                              (unsigned long long)s->glint.shadow, (unsigned long long)s->pov.rays,
                              (unsigned long long)s->pov.shadow_tests,
                              s->pov_from_refs ? "committed" : "rendered");
@@ -448,7 +238,7 @@ static void seconds_cell(struct glint_textbuf *b, double s)
 static void scene_anchor(struct glint_textbuf *b, const char *name)
 {
     glint_textbuf_puts(b, "scene-");
-    url_segment(b, name);
+    glint_report_url_segment(b, name);
 }
 
 static void html_overview(struct glint_textbuf *b, const struct glint_report *r)
@@ -493,9 +283,9 @@ static void figure(struct glint_textbuf *b, const struct glint_report_scene *s, 
                    const char *alt, const char *caption)
 {
     glint_textbuf_puts(b, "<figure><a href=\"");
-    scene_url(b, s->name, file);
+    glint_report_scene_url(b, s->name, file);
     glint_textbuf_puts(b, "\"><img src=\"");
-    scene_url(b, s->name, file);
+    glint_report_scene_url(b, s->name, file);
     glint_textbuf_puts(b, "\" alt=\"");
     glint_textbuf_html(b, alt);
     glint_textbuf_puts(b, "\"></a><figcaption>");
@@ -507,7 +297,7 @@ static void link(struct glint_textbuf *b, const struct glint_report_scene *s, co
                  const char *label)
 {
     glint_textbuf_puts(b, "<a href=\"");
-    scene_url(b, s->name, file);
+    glint_report_scene_url(b, s->name, file);
     glint_textbuf_puts(b, "\">");
     glint_textbuf_html(b, label);
     glint_textbuf_puts(b, "</a>");
@@ -591,7 +381,7 @@ static void html_scene(struct glint_textbuf *b, const struct glint_report_scene 
     seconds_cell(b, s->pov.wall_seconds);
     glint_textbuf_printf(b, "</tr>\n<tr><td>rays (camera + reflected + refracted)</td>"
                             "<td class=\"num\">%llu</td><td class=\"num\">%llu</td></tr>\n",
-                         glint_rays(&s->glint), (unsigned long long)s->pov.rays);
+                         glint_report_glint_rays(&s->glint), (unsigned long long)s->pov.rays);
     glint_textbuf_printf(b, "<tr><td>reflected / refracted</td><td class=\"num\">%llu / %llu</td>"
                             "<td class=\"num\">%llu / %llu</td></tr>\n",
                          (unsigned long long)s->glint.reflected, (unsigned long long)s->glint.refracted,
@@ -637,7 +427,7 @@ static void html_scene(struct glint_textbuf *b, const struct glint_report_scene 
         const struct glint_report_deviation *d = &s->devs[k];
         glint_textbuf_puts(b, "<tr>");
         td_text(b, d->dev.id);
-        td_text(b, severity_name(d->dev.severity));
+        td_text(b, glint_report_severity_name(d->dev.severity));
         if (d->dev.object >= 0)
             glint_textbuf_printf(b, "<td class=\"num\">%d</td>", d->dev.object);
         else
@@ -672,10 +462,24 @@ static void html_scene(struct glint_textbuf *b, const struct glint_report_scene 
     glint_textbuf_puts(b, "</p>\n");
 }
 
+/* The cost section is there when the study ran now or an earlier run is found. */
+static int have_cost(const struct glint_report *r)
+{
+    int i;
+    for (i = 0; i < r->nscenes; i++)
+        if (r->scenes[i].cost_files) return 1;
+    return r->opt->cost;
+}
+
 static void html_cost(struct glint_textbuf *b, const struct glint_report *r)
 {
     int i;
-    glint_textbuf_puts(b, "<h2 id=\"cost\">Accuracy against time (glint cost)</h2>\n");
+    glint_textbuf_puts(b, "<h2 id=\"cost\">Accuracy against time (the cost study)</h2>\n"
+                          "<p class=\"note\">Each accuracy knob (recursion depth, adaptive "
+                          "threshold, Fresnel model, samples per pixel, offset bias) rendered at "
+                          "every setting, timed, and compared with the knob's reference setting, "
+                          "which is named in each plot's title and not drawn on its curve. "
+                          "pixels_over_1_255 in cost.csv is a percentage of the pixels.</p>\n");
     for (i = 0; i < r->nscenes; i++) {
         const struct glint_report_scene *s = &r->scenes[i];
         char pattern[GLINT_REPORT_PATH_MAX * 2];
@@ -694,9 +498,9 @@ static void html_cost(struct glint_textbuf *b, const struct glint_report *r)
             const char *dot = strrchr(base, '.');
             if (dot == NULL || (strcmp(dot, ".svg") && strcmp(dot, ".png"))) continue;
             glint_textbuf_puts(b, "<figure><img src=\"");
-            scene_url(b, s->name, "cost");
+            glint_report_scene_url(b, s->name, "cost");
             glint_textbuf_puts(b, "/");
-            url_segment(b, base);
+            glint_report_url_segment(b, base);
             glint_textbuf_puts(b, "\" alt=\"");
             glint_textbuf_html(b, base);
             glint_textbuf_puts(b, "\"><figcaption>");
@@ -711,9 +515,9 @@ static void html_cost(struct glint_textbuf *b, const struct glint_report *r)
                                 strcmp(dot, ".json")))
                 continue;
             glint_textbuf_puts(b, "<a href=\"");
-            scene_url(b, s->name, "cost");
+            glint_report_scene_url(b, s->name, "cost");
             glint_textbuf_puts(b, "/");
-            url_segment(b, base);
+            glint_report_url_segment(b, base);
             glint_textbuf_puts(b, "\">");
             glint_textbuf_html(b, base);
             glint_textbuf_puts(b, "</a> ");
@@ -757,12 +561,12 @@ static void html_validation(struct glint_textbuf *b, const struct glint_report *
     for (i = 0; i < r->nsuites; i++) {
         const struct glint_report_suite *s = &r->suites[i];
         glint_textbuf_puts(b, "<tr><td><a href=\"#suite-");
-        url_segment(b, s->name);
+        glint_report_url_segment(b, s->name);
         glint_textbuf_puts(b, "\">");
         glint_textbuf_html(b, s->name);
         glint_textbuf_puts(b, s->is_suite ? "</a></td><td>suite</td><td>"
                                           : "</a></td><td>test of the checkers</td><td>");
-        badge(b, s->exit_code >= 0, suite_passed(s));
+        badge(b, s->exit_code >= 0, glint_report_suite_passed(s));
         if (!s->is_suite)
             glint_textbuf_printf(b, "</td><td>exit status %d (its FAIL lines are expected: it "
                                     "checks that the checkers reject wrong code)</td>",
@@ -776,11 +580,11 @@ static void html_validation(struct glint_textbuf *b, const struct glint_report *
                                  s->exit_code > 0 ? " (non-zero exit)" : "");
         td_num(b, "%.2f s", s->seconds);
         glint_textbuf_puts(b, "<td><a href=\"validation/");
-        url_segment(b, s->name);
+        glint_report_url_segment(b, s->name);
         glint_textbuf_puts(b, ".txt\">table</a>");
         for (k = 0; k < s->ncsv; k++) {
             glint_textbuf_puts(b, " &middot; <a href=\"validation/");
-            url_segment(b, s->csv[k]);
+            glint_report_url_segment(b, s->csv[k]);
             glint_textbuf_puts(b, "\">");
             glint_textbuf_html(b, s->csv[k]);
             glint_textbuf_puts(b, "</a>");
@@ -796,11 +600,11 @@ static void html_validation(struct glint_textbuf *b, const struct glint_report *
         size_t len = 0;
         struct glint_error err;
         glint_textbuf_puts(b, "<h3 id=\"suite-");
-        url_segment(b, s->name);
+        glint_report_url_segment(b, s->name);
         glint_textbuf_puts(b, "\">");
         glint_textbuf_html(b, s->name);
         glint_textbuf_puts(b, " ");
-        badge(b, s->exit_code >= 0, suite_passed(s));
+        badge(b, s->exit_code >= 0, glint_report_suite_passed(s));
         glint_textbuf_puts(b, "</h3>\n");
         if (s->checks > 0) {
             glint_textbuf_printf(b, "<table id=\"suite-table-%d\"><thead><tr><th>check</th><th></th>"
@@ -849,15 +653,15 @@ static void html_curves(struct glint_textbuf *b, const struct glint_report *r)
     for (i = 0; i < r->ncurves; i++) {
         const struct glint_report_curve *c = &r->curves[i];
         glint_textbuf_puts(b, "<figure><img src=\"curves/");
-        url_segment(b, c->id);
+        glint_report_url_segment(b, c->id);
         glint_textbuf_puts(b, ".svg\" alt=\"");
         glint_textbuf_html(b, c->title);
         glint_textbuf_puts(b, "\"><figcaption>");
         glint_textbuf_html(b, c->note);
         glint_textbuf_puts(b, " <a href=\"curves/");
-        url_segment(b, c->id);
+        glint_report_url_segment(b, c->id);
         glint_textbuf_puts(b, ".csv\">CSV</a> &middot; <a href=\"curves/");
-        url_segment(b, c->id);
+        glint_report_url_segment(b, c->id);
         glint_textbuf_puts(b, ".svg\">SVG</a></figcaption></figure>\n");
     }
     glint_textbuf_puts(b, "</div>\n");
@@ -875,7 +679,7 @@ glint_status glint_report_write_html(const struct glint_report *r, struct glint_
         else
             failed++;
     }
-    for (i = 0; i < r->nsuites; i++) spassed += suite_passed(&r->suites[i]);
+    for (i = 0; i < r->nsuites; i++) spassed += glint_report_suite_passed(&r->suites[i]);
 
     glint_textbuf_init(&b);
     glint_textbuf_puts(&b, "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n"
@@ -883,7 +687,7 @@ glint_status glint_report_write_html(const struct glint_report *r, struct glint_
                            "<title>glint reference report</title>\n<style>");
     glint_textbuf_puts(&b, STYLE);
     glint_textbuf_puts(&b, "</style>\n</head>\n<body>\n<h1>glint reference report ");
-    badge(&b, 1, all_passed(r));
+    badge(&b, 1, glint_report_all_passed(r));
     glint_textbuf_puts(&b, "</h1>\n<p class=\"note\">");
     glint_textbuf_printf(&b, "glint %s &middot; started %s &middot; took %.1f s &middot; scenes from ",
                          GLINT_VERSION, r->started, r->seconds);
@@ -908,14 +712,18 @@ glint_status glint_report_write_html(const struct glint_report *r, struct glint_
                            "that object. See docs/report.md.</p>\n");
     glint_textbuf_puts(&b, "<p><a href=\"#overview\">Scenes</a> &middot; <a href=\"#validation\">"
                            "Validation</a> &middot; <a href=\"#curves\">Curves</a>");
-    if (r->opt->cost) glint_textbuf_puts(&b, " &middot; <a href=\"#cost\">Cost</a>");
+    if (have_cost(r))
+        glint_textbuf_puts(&b, " &middot; <a href=\"#cost\">Cost</a>");
+    else
+        glint_textbuf_puts(&b, " &middot; cost study not run (<code>glint report --cost</code> "
+                               "adds it)");
     glint_textbuf_puts(&b, "</p>\n");
 
     html_overview(&b, r);
     for (i = 0; i < r->nscenes; i++) html_scene(&b, &r->scenes[i], i);
     html_validation(&b, r);
     html_curves(&b, r);
-    if (r->opt->cost) html_cost(&b, r);
+    if (have_cost(r)) html_cost(&b, r);
     glint_textbuf_puts(&b, "<div id=\"selfcheck\" data-ok=\"pending\">Page self-check has not run "
                            "(scripts disabled?).</div>\n");
     glint_textbuf_puts(&b, SELFCHECK_SCRIPT);

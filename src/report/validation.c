@@ -3,38 +3,27 @@
  *   NAME   ok|FAIL   WORST [UNIT] <= TOLERANCE   SAMPLES   WHERE
  * (the unit of WORST either after it or on the indented line below), then
  * "NAME: k of n checks failed". The table is kept verbatim for the page and parsed for summary.json. */
-#define _XOPEN_SOURCE 700 /* realpath */
+#define _POSIX_C_SOURCE 200809L
 #include <errno.h>
-#include <fcntl.h>
-#include <limits.h>
 #include <glob.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 #include <sys/stat.h>
-#include <sys/types.h>
-#include <sys/wait.h>
-#include <time.h>
 #include <unistd.h>
 
 #include "report/report_internal.h"
+#include "util/clock.h"
 #include "util/fileio.h"
+#include "util/process.h"
+#include "util/progress.h"
 
 /* A unit line of the table is indented by this many spaces or more: the check
  * names start in column 0, so any deeper indentation continues the line above. */
 #define SUITE_UNIT_INDENT 8
-/* A suite still running after this long is stopped (SIGALRM): ctest gives each
- * suite 120 s, so only a hung suite reaches 2.5 times that. */
-#define SUITE_TIMEOUT_SECONDS 300u
-/* Suites found in one directory; the build has a handful. */
-#define SUITES_MAX 32
-
-static double now_seconds(void)
-{
-    struct timespec ts;
-    clock_gettime(CLOCK_MONOTONIC, &ts);
-    return (double)ts.tv_sec + (double)ts.tv_nsec * 1e-9;
-}
+/* A suite still running after this long is stopped: ctest gives each suite
+ * 120 s, so only a hung suite reaches 2.5 times that. */
+#define SUITE_TIMEOUT_SECONDS 300.0
 
 static void trim(char *s)
 {
@@ -162,39 +151,29 @@ void glint_report_parse_suite_table(const char *text, struct glint_report_suite 
 }
 
 /* Runs exe with stdout and stderr into the given files, in directory cwd, with
- * GLINT_VALIDATION_OUT=. (the suite's CSV lands in cwd). Returns the exit status (128 + signal if it was
- * killed, e.g. by the timeout), or -1 if it could not run. */
+ * GLINT_VALIDATION_OUT=. (the suite's CSV lands in cwd). Returns the exit status
+ * (128 + signal if it was killed, as a shell reports it; the timeout kills with
+ * SIGKILL), or -1 if it could not run. */
 static int run_suite(const char *exe, const char *cwd, const char *out_path,
                      const char *err_path)
 {
-    pid_t pid;
-    int status;
-    char exe_abs[PATH_MAX];
-    /* the child changes directory first: a relative exe would no longer resolve */
-    if (realpath(exe, exe_abs) == NULL) return -1;
-    exe = exe_abs;
-    fflush(NULL);
-    pid = fork();
-    if (pid < 0) return -1;
-    if (pid == 0) {
-        int fo = open(out_path, O_WRONLY | O_CREAT | O_TRUNC, 0644);
-        int fe = open(err_path, O_WRONLY | O_CREAT | O_TRUNC, 0644);
-        int fi = open("/dev/null", O_RDONLY);
-        if (fo < 0 || fe < 0 || fi < 0 || chdir(cwd) != 0) _exit(127);
-        dup2(fi, 0);
-        dup2(fo, 1);
-        dup2(fe, 2);
-        setenv("GLINT_VALIDATION_OUT", ".", 1); /* relative to cwd, where it now is */
-        alarm(SUITE_TIMEOUT_SECONDS); /* kept across exec */
-        execl(exe, exe, (char *)NULL);
-        _exit(127);
-    }
-    while (waitpid(pid, &status, 0) < 0) {
-        if (errno != EINTR) return -1;
-    }
-    if (WIFEXITED(status)) return WEXITSTATUS(status) == 127 ? -1 : WEXITSTATUS(status);
-    if (WIFSIGNALED(status)) return 128 + WTERMSIG(status); /* as a shell reports it */
-    return -1;
+    static const char *const env[] = {"GLINT_VALIDATION_OUT=.", NULL};
+    const char *argv[2];
+    struct glint_process_options po;
+    struct glint_process_result pr;
+    struct glint_error err;
+    argv[0] = exe;
+    argv[1] = NULL;
+    glint_process_options_init(&po, argv);
+    po.cwd = cwd;
+    po.stdout_path = out_path;
+    po.stderr_path = err_path;
+    po.env = env;
+    po.timeout_seconds = SUITE_TIMEOUT_SECONDS;
+    if (glint_process_run(&po, &pr, &err) != GLINT_OK) return -1;
+    glint_process_result_free(&pr);
+    if (pr.signal != 0) return 128 + pr.signal;
+    return pr.exit_code;
 }
 
 /* validation_NAME is a suite when the source tree has validation/suite_NAME.c
@@ -228,10 +207,11 @@ void glint_report_run_validation(struct glint_report *r, const char *dir, const 
     glob_t g;
     size_t i;
     struct glint_error err;
+    struct glint_progress progress;
 
     r->nsuites = 0;
     snprintf(vdir, sizeof vdir, "%s/validation", out_dir);
-    if (glint_report_mkdirs(vdir, &err) != GLINT_OK) {
+    if (glint_fileio_mkdirs(vdir, &err) != GLINT_OK) {
         snprintf(r->validation_note, sizeof r->validation_note, "%s", err.message);
         return;
     }
@@ -243,14 +223,15 @@ void glint_report_run_validation(struct glint_report *r, const char *dir, const 
                  dir);
         return;
     }
-    r->suites = calloc(SUITES_MAX, sizeof *r->suites);
+    r->suites = calloc(g.gl_pathc, sizeof *r->suites);
     if (r->suites == NULL) {
         snprintf(r->validation_note, sizeof r->validation_note,
                  "Out of memory for the validation results.");
         globfree(&g);
         return;
     }
-    for (i = 0; i < g.gl_pathc && r->nsuites < SUITES_MAX; i++) {
+    glint_progress_init(&progress, "validation", (long long)g.gl_pathc, r->opt->progress);
+    for (i = 0; i < g.gl_pathc; i++) {
         struct glint_report_suite *s;
         char out_path[GLINT_REPORT_PATH_MAX + 200], err_path[GLINT_REPORT_PATH_MAX + 200];
         char tmp[GLINT_REPORT_PATH_MAX + 300], csvpat[GLINT_REPORT_PATH_MAX + 200];
@@ -259,12 +240,13 @@ void glint_report_run_validation(struct glint_report *r, const char *dir, const 
         size_t len = 0;
         double t0;
         glob_t gc;
+        glint_progress_add(&progress, 1);
         if (!is_suite(g.gl_pathv[i])) continue;
         s = &r->suites[r->nsuites++];
         base = strrchr(g.gl_pathv[i], '/') + 1;
         snprintf(s->name, sizeof s->name, "%s", base + strlen("validation_"));
         s->is_suite = built_as_suite(s->name);
-        if (r->opt->progress) fprintf(stderr, "glint report: validation suite %s\n", s->name);
+        glint_progress_note(&progress, "%s", s->name);
         snprintf(out_path, sizeof out_path, "%s/%s.txt", vdir, s->name);
         snprintf(err_path, sizeof err_path, "%s/%s.stderr.txt", vdir, s->name);
         /* stdout goes to a temporary name first, renamed when the suite is done */
@@ -272,9 +254,9 @@ void glint_report_run_validation(struct glint_report *r, const char *dir, const 
             s->exit_code = -1;
             continue;
         }
-        t0 = now_seconds();
+        t0 = glint_clock_now();
         s->exit_code = run_suite(g.gl_pathv[i], vdir, tmp, err_path);
-        s->seconds = now_seconds() - t0;
+        s->seconds = glint_clock_now() - t0;
         if (glint_fileio_commit(tmp, out_path, &err) != GLINT_OK) continue;
         if (glint_fileio_read_all(out_path, &text, &len, &err) == GLINT_OK) {
             if (s->is_suite) glint_report_parse_suite_table(text, s);
@@ -290,6 +272,7 @@ void glint_report_run_validation(struct glint_report *r, const char *dir, const 
             globfree(&gc);
         }
     }
+    glint_progress_finish(&progress);
     globfree(&g);
     if (r->nsuites == 0)
         snprintf(r->validation_note, sizeof r->validation_note,

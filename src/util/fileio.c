@@ -178,3 +178,28 @@ void glint_fileio_extension(const char *path, char *ext, size_t ext_size)
         ext[i] = (char)tolower((unsigned char)dot[1 + i]);
     ext[i] = '\0';
 }
+
+glint_status glint_fileio_mkdirs(const char *path, struct glint_error *err)
+{
+    size_t n = strlen(path), i;
+    char *buf = malloc(n + 1);
+    glint_status st = GLINT_OK;
+    if (buf == NULL)
+        return glint_error_set(err, GLINT_ENOMEM, "%s: out of memory creating it.", path);
+    memcpy(buf, path, n + 1);
+    /* each prefix ending before a '/' (and the whole path) in turn */
+    for (i = 1; i <= n && st == GLINT_OK; i++) {
+        struct stat sb;
+        char c = buf[i];
+        if (c != '/' && c != '\0') continue;
+        buf[i] = '\0';
+        if (mkdir(buf, 0755) != 0 && errno != EEXIST)
+            st = glint_error_set(err, GLINT_EIO, "%s: cannot create the directory (%s).", buf,
+                                 strerror(errno));
+        else if (stat(buf, &sb) != 0 || !S_ISDIR(sb.st_mode))
+            st = glint_error_set(err, GLINT_EIO, "%s: exists and is not a directory.", buf);
+        buf[i] = c;
+    }
+    free(buf);
+    return st;
+}

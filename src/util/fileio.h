@@ -34,6 +34,10 @@ glint_status glint_fileio_write_atomic(const char *path, const void *data,
 glint_status glint_fileio_read_all(const char *path, char **data, size_t *len,
                                    struct glint_error *err);
 
+/* mkdir -p: creates path and every missing parent (mode 0755). GLINT_EIO when a
+ * part cannot be created or exists and is not a directory. */
+glint_status glint_fileio_mkdirs(const char *path, struct glint_error *err);
+
 /* Returns the extension of path in lower case ("exr", "png"), or "" if none.
  * The result is written into ext (at least 16 bytes). */
 void glint_fileio_extension(const char *path, char *ext, size_t ext_size);

@@ -22,7 +22,7 @@
 #include <string.h>
 #include <unistd.h>
 
-#include "report/cost.h"
+#include "study/cost.h"
 #include "scene/scene.h"
 
 static struct glint_scene *load_course_scene(void)

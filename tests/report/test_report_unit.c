@@ -1,5 +1,5 @@
 /* Unit tests of the report's pieces: the thresholds file, the parser of the
- * validation suites' tables, the escaping of HTML / JSON / CSV text, and the
+ * validation suites' tables, the escaping of HTML and CSV text, and the
  * plots (argument checks, the gnuplot script, the SVG gnuplot draws, and the
  * message when gnuplot is missing). */
 #define _POSIX_C_SOURCE 200809L
@@ -16,10 +16,10 @@
 #include <unistd.h>
 
 #include "../common/glint_test.h"
-#include "report/plot.h"
+#include "util/plot.h"
 #include "report/report.h"
 #include "report/report_internal.h"
-#include "report/textbuf.h"
+#include "util/textbuf.h"
 #include "util/fileio.h"
 
 static char tmpdir[256];
@@ -137,14 +137,7 @@ static void test_escaping(void **state)
     glint_textbuf_html(&b, "a<b & \"c\" 'd'>");
     assert_string_equal(b.data, "a&lt;b &amp; &quot;c&quot; &#39;d&#39;&gt;");
     glint_textbuf_free(&b);
-    glint_textbuf_json_string(&b, "q\"\\\n\x01");
-    assert_string_equal(b.data, "\"q\\\"\\\\\\n\\u0001\"");
-    glint_textbuf_free(&b);
-    glint_textbuf_json_number(&b, 0.1);
-    glint_textbuf_puts(&b, " ");
-    glint_textbuf_json_number(&b, (double)INFINITY);
-    assert_string_equal(b.data, "0.10000000000000001 null");
-    glint_textbuf_free(&b);
+    /* JSON escaping and numbers: util/json.h, tests/util/test_names_json.c */
     glint_textbuf_csv_field(&b, "plain");
     glint_textbuf_puts(&b, "|");
     glint_textbuf_csv_field(&b, "a,\"b\"");

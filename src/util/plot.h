@@ -9,7 +9,7 @@
 #ifndef GLINT_PLOT_H
 #define GLINT_PLOT_H
 
-#include "report/textbuf.h"
+#include "util/textbuf.h"
 #include "util/error.h"
 
 #define GLINT_PLOT_SERIES_MAX 8

@@ -1,21 +1,18 @@
 /* glint plots (plot.h): a gnuplot script with the data inline, run by gnuplot. */
 #define _POSIX_C_SOURCE 200809L
-#include "report/plot.h"
+#include "util/plot.h"
 
 #include <errno.h>
 #include <fcntl.h>
 #include <math.h>
-#include <spawn.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 #include <sys/stat.h>
-#include <sys/wait.h>
 #include <unistd.h>
 
 #include "util/fileio.h"
-
-extern char **environ;
+#include "util/process.h"
 
 /* At most this many ticks per axis; finer spacings are doubled until they fit,
  * so tick labels never overlap. */
@@ -220,11 +217,10 @@ glint_status glint_plot_write_svg(const char *path, const struct glint_plot *p,
 {
     char base[4200], script_path[4200], svg_tmp[4200], err_path[4200], why[PLOT_ERROR_QUOTE_MAX + 8];
     struct glint_textbuf script;
-    posix_spawn_file_actions_t fa;
+    struct glint_process_options po;
+    struct glint_process_result pr;
     struct stat sb;
-    char *args[3];
-    pid_t pid;
-    int status = 0, rc;
+    const char *args[3];
     glint_status st;
 
     if ((st = check(p, path, err)) != GLINT_OK) return st;
@@ -241,38 +237,23 @@ glint_status glint_plot_write_svg(const char *path, const struct glint_plot *p,
     if (st == GLINT_OK) st = glint_textbuf_write(&script, script_path, err);
     glint_textbuf_free(&script);
     if (st != GLINT_OK) return st;
-
-    /* gnuplot SCRIPT, stdout to /dev/null, stderr kept for the message; no shell */
-    args[0] = (char *)"gnuplot";
+    args[0] = "gnuplot";
     args[1] = script_path;
     args[2] = NULL;
-    if (posix_spawn_file_actions_init(&fa) != 0) {
-        remove(script_path);
-        return glint_error_set(err, GLINT_EIO, "%s: cannot prepare to run gnuplot.", path);
-    }
-    posix_spawn_file_actions_addopen(&fa, STDIN_FILENO, "/dev/null", O_RDONLY, 0);
-    posix_spawn_file_actions_addopen(&fa, STDOUT_FILENO, "/dev/null", O_WRONLY, 0);
-    posix_spawn_file_actions_addopen(&fa, STDERR_FILENO, err_path,
-                                     O_WRONLY | O_CREAT | O_TRUNC, 0600);
-    rc = posix_spawnp(&pid, "gnuplot", &fa, NULL, args, environ);
-    posix_spawn_file_actions_destroy(&fa);
-    if (rc != 0) {
-        st = glint_error_set(err, GLINT_EIO,
-                             "Cannot draw %s: gnuplot %s (scripts/install-deps.sh installs "
-                             "gnuplot-nox).",
-                             path, rc == ENOENT ? "is not installed or not on PATH"
-                                                : "could not be started");
-    } else if (waitpid(pid, &status, 0) < 0 || !WIFEXITED(status) ||
-               WEXITSTATUS(status) != 0) {
-        first_error_line(err_path, why, sizeof why);
-        if (WIFEXITED(status) && WEXITSTATUS(status) == 127)
+
+    /* gnuplot SCRIPT, stdout to /dev/null, stderr kept for the message; no shell */
+    glint_process_options_init(&po, args);
+    po.stderr_path = err_path;
+    if ((st = glint_process_run(&po, &pr, err)) != GLINT_OK) {
+        if (pr.start_errno == ENOENT)
             st = glint_error_set(err, GLINT_EIO,
                                  "Cannot draw %s: gnuplot is not installed or not on PATH "
                                  "(scripts/install-deps.sh installs gnuplot-nox).",
                                  path);
-        else
-            st = glint_error_set(err, GLINT_EIO, "gnuplot failed drawing %s%s%s", path,
-                                 why[0] ? ": " : ".", why);
+    } else if (pr.exit_code != 0) {
+        first_error_line(err_path, why, sizeof why);
+        st = glint_error_set(err, GLINT_EIO, "gnuplot failed drawing %s%s%s", path,
+                             why[0] ? ": " : ".", why);
     } else if (stat(svg_tmp, &sb) != 0 || sb.st_size == 0) {
         st = glint_error_set(err, GLINT_EIO, "gnuplot wrote no SVG for %s.", path);
     } else {

@@ -1,5 +1,5 @@
-/* glint report: a growable text buffer for the HTML, JSON, CSV and SVG the report
- * writes. Each document is built in memory and written with
+/* glint text buffer: a growable buffer for the HTML, CSV and scripts glint
+ * writes (JSON goes through util/json.h). Each document is built in memory and written with
  * glint_fileio_write_atomic, so a reader never sees a half-written file.
  * glint_textbuf_free releases the memory; a failed allocation is remembered
  * (failed = 1) and later appends are ignored, so callers check once at the end. */
@@ -29,10 +29,6 @@ void glint_textbuf_puts(struct glint_textbuf *b, const char *s);
 
 /* s with & < > " ' escaped for HTML text and attribute values. */
 void glint_textbuf_html(struct glint_textbuf *b, const char *s);
-/* s as a JSON string literal, quotes included. */
-void glint_textbuf_json_string(struct glint_textbuf *b, const char *s);
-/* A JSON number with %.17g, or null when not finite (JSON has no infinity). */
-void glint_textbuf_json_number(struct glint_textbuf *b, double v);
 /* s as one CSV field (quoted when it holds a comma, quote or newline). */
 void glint_textbuf_csv_field(struct glint_textbuf *b, const char *s);
 

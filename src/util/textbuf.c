@@ -1,6 +1,5 @@
-#include "report/textbuf.h"
+#include "util/textbuf.h"
 
-#include <math.h>
 #include <stdarg.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -95,33 +94,6 @@ void glint_textbuf_html(struct glint_textbuf *b, const char *s)
         }
     }
     glint_textbuf_append(b, run, (size_t)(s - run));
-}
-
-void glint_textbuf_json_string(struct glint_textbuf *b, const char *s)
-{
-    const unsigned char *p;
-    glint_textbuf_puts(b, "\"");
-    for (p = (const unsigned char *)s; *p; p++) {
-        if (*p == '"' || *p == '\\')
-            glint_textbuf_printf(b, "\\%c", *p);
-        else if (*p == '\n')
-            glint_textbuf_puts(b, "\\n");
-        else if (*p == '\t')
-            glint_textbuf_puts(b, "\\t");
-        else if (*p < 0x20)
-            glint_textbuf_printf(b, "\\u%04x", *p);
-        else
-            glint_textbuf_append(b, (const char *)p, 1);
-    }
-    glint_textbuf_puts(b, "\"");
-}
-
-void glint_textbuf_json_number(struct glint_textbuf *b, double v)
-{
-    if (isfinite(v))
-        glint_textbuf_printf(b, "%.17g", v);
-    else
-        glint_textbuf_puts(b, "null");
 }
 
 void glint_textbuf_csv_field(struct glint_textbuf *b, const char *s)

@@ -1,0 +1,321 @@
+/* glint cost study (cost.h): render every setting of every knob, time it and
+ * compare it with the knob's reference; cost_conclude.c draws the conclusions,
+ * cost_files.c writes the CSV, JSON and plots. */
+#define _POSIX_C_SOURCE 200809L
+#include "study/cost.h"
+
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "render/render.h"
+#include "study/cost_internal.h"
+#include "util/clock.h"
+#include "util/fileio.h"
+#include "util/names.h"
+#include "util/progress.h"
+
+/* The knobs in cost.csv's order, as cost.csv and --knobs name them. */
+static const struct glint_name knob_table[] = {
+    {GLINT_COST_DEPTH, "depth"}, {GLINT_COST_THRESHOLD, "threshold"},
+    {GLINT_COST_FRESNEL, "fresnel"}, {GLINT_COST_SPP, "spp"}, {GLINT_COST_BIAS, "bias"}};
+
+/* The Fresnel modes the fresnel knob sweeps, as cost.csv names them. */
+static const struct glint_name fresnel_table[] = {
+    {GLINT_FRESNEL_NONE, "none"},         {GLINT_FRESNEL_CONSTANT, "constant"},
+    {GLINT_FRESNEL_SCHLICK, "schlick"},   {GLINT_FRESNEL_SCHLICK2, "schlick2"},
+    {GLINT_FRESNEL_EXACT, "exact"}};
+
+const char *glint_cost_knob_name(enum glint_cost_knob knob)
+{
+    return glint_names_name(knob_table, GLINT_NAMES_COUNT(knob_table), (int)knob, "unknown");
+}
+
+
+void glint_cost_options_init(struct glint_cost_options *opt)
+{
+    memset(opt, 0, sizeof *opt);
+    opt->width = GLINT_COST_DEFAULT_WIDTH;
+    opt->height = GLINT_COST_DEFAULT_HEIGHT;
+    opt->runs = GLINT_COST_DEFAULT_RUNS;
+    opt->knobs = GLINT_COST_ALL_KNOBS;
+}
+
+/* ---- one setting ------------------------------------------------------------- */
+
+/* What a setting changes: render settings, and the Fresnel mode of every
+ * refractive material (fresnel < 0: the scene's own). */
+struct cost_case {
+    char value[GLINT_COST_VALUE_MAX];
+    double numeric;
+    struct glint_render_settings settings;
+    int fresnel;
+    int is_reference;
+};
+
+struct cost_run {
+    const struct glint_scene *scene;
+    const struct glint_cost_options *opt;
+    struct glint_progress progress; /* one unit per timed render */
+};
+
+static int compare_doubles(const void *pa, const void *pb)
+{
+    double a = *(const double *)pa, b = *(const double *)pb;
+    return (a > b) - (a < b);
+}
+
+/* A copy of the scene whose refractive materials use Fresnel mode `mode`; the
+ * copy shares everything but the material array (freed by free_fresnel_copy). */
+static glint_status fresnel_copy(const struct glint_scene *scene, int mode,
+                                 struct glint_scene *copy, struct glint_error *err)
+{
+    int k;
+    *copy = *scene;
+    copy->materials = malloc((size_t)(scene->material_count > 0 ? scene->material_count : 1) *
+                             sizeof *copy->materials);
+    if (copy->materials == NULL)
+        return glint_error_set(err, GLINT_ENOMEM, "Not enough memory for a scene copy.");
+    for (k = 0; k < scene->material_count; k++) {
+        copy->materials[k] = scene->materials[k];
+        if (copy->materials[k].refract > 0.0)
+            copy->materials[k].fresnel = (enum glint_fresnel_mode)mode;
+    }
+    return GLINT_OK;
+}
+
+/* Renders one setting opt->runs times; keeps the last image in *img (caller
+ * destroys) and fills the timing and ray fields of row. */
+static glint_status run_case(struct cost_run *cr, const struct cost_case *c,
+                             struct glint_image *img, struct glint_cost_row *row,
+                             struct glint_error *err)
+{
+    struct glint_scene copy;
+    const struct glint_scene *scene = cr->scene;
+    struct glint_render_options ro;
+    struct glint_stats stats;
+    double times[64];
+    int runs = cr->opt->runs < 64 ? cr->opt->runs : 64, r;
+    glint_status st = GLINT_OK;
+
+    if (c->fresnel >= 0) {
+        st = fresnel_copy(cr->scene, c->fresnel, &copy, err);
+        if (st != GLINT_OK) return st;
+        scene = &copy;
+    }
+    glint_progress_note(&cr->progress, "%s %s", glint_cost_knob_name(row->knob), c->value);
+    glint_render_options_init(&ro, scene);
+    ro.settings = c->settings;
+    ro.threads = cr->opt->threads;
+    img->rgb = NULL;
+    for (r = 0; r < runs && st == GLINT_OK; r++) {
+        double t0;
+        glint_image_destroy(img);
+        t0 = glint_clock_now();
+        st = glint_render(scene, &ro, img, &stats, err);
+        times[r] = glint_clock_now() - t0;
+        glint_progress_add(&cr->progress, 1);
+    }
+    if (c->fresnel >= 0) free(copy.materials);
+    if (st != GLINT_OK) return st;
+    qsort(times, (size_t)runs, sizeof times[0], compare_doubles);
+    row->seconds_min = times[0];
+    row->seconds_max = times[runs - 1];
+    row->seconds_median =
+        runs % 2 ? times[runs / 2] : 0.5 * (times[runs / 2 - 1] + times[runs / 2]);
+    row->rays = stats.primary + stats.shadow + stats.reflected + stats.refracted;
+    row->rays_saved = stats.saved;
+    snprintf(row->value, sizeof row->value, "%s", c->value);
+    row->numeric = c->numeric;
+    row->is_reference = c->is_reference;
+    return GLINT_OK;
+}
+
+/* idiff's measures (cost.h) of img against ref. */
+static void image_error(const struct glint_image *ref, const struct glint_image *img,
+                        struct glint_cost_row *row)
+{
+    size_t n = (size_t)ref->width * (size_t)ref->height, p;
+    double sum2 = 0.0, maxd = 0.0;
+    long long over = 0;
+    for (p = 0; p < n; p++) {
+        int ch, off = 0;
+        for (ch = 0; ch < 3; ch++) {
+            double d = fabs((double)ref->rgb[3 * p + (size_t)ch] - (double)img->rgb[3 * p + (size_t)ch]);
+            sum2 += d * d;
+            if (d > maxd) maxd = d;
+            if (d > GLINT_COST_LEVEL) off = 1;
+        }
+        over += off;
+    }
+    row->rms_error = sqrt(sum2 / (3.0 * (double)n));
+    row->max_error = maxd;
+    row->psnr_db = row->rms_error > 0.0 ? 20.0 * log10(1.0 / row->rms_error) : HUGE_VAL;
+    row->pixels_over = over;
+    row->pixels_over_percent = 100.0 * (double)over / (double)n;
+}
+
+/* ---- the knobs --------------------------------------------------------------- */
+
+static void add_case(struct cost_case *cases, int *n, const char *value, double numeric,
+                     const struct glint_render_settings *s, int fresnel, int is_reference)
+{
+    struct cost_case *c = &cases[(*n)++];
+    snprintf(c->value, sizeof c->value, "%s", value);
+    c->numeric = numeric;
+    c->settings = *s;
+    c->fresnel = fresnel;
+    c->is_reference = is_reference;
+}
+
+/* The settings of one knob, reference last. Returns the count. */
+static int knob_cases(enum glint_cost_knob knob, const struct glint_render_settings *base,
+                      struct cost_case *cases)
+{
+    struct glint_render_settings s = *base;
+    char v[GLINT_COST_VALUE_MAX];
+    int n = 0, k;
+    switch (knob) {
+    case GLINT_COST_DEPTH:
+        s.threshold = 0.0;
+        for (k = 0; k <= GLINT_COST_DEPTH_MAX; k++) {
+            s.max_depth = k;
+            snprintf(v, sizeof v, "%d", k);
+            add_case(cases, &n, v, k, &s, -1, 0);
+        }
+        s.max_depth = GLINT_COST_DEPTH_REFERENCE;
+        snprintf(v, sizeof v, "%d", GLINT_COST_DEPTH_REFERENCE);
+        add_case(cases, &n, v, GLINT_COST_DEPTH_REFERENCE, &s, -1, 1);
+        break;
+    case GLINT_COST_THRESHOLD:
+        s.max_depth = GLINT_COST_DEPTH_REFERENCE;
+        for (k = 1; k <= 6; k++) {
+            s.threshold = pow(10.0, -(double)k);
+            snprintf(v, sizeof v, "%.17g", s.threshold);
+            add_case(cases, &n, v, s.threshold, &s, -1, 0);
+        }
+        s.threshold = 0.0;
+        add_case(cases, &n, "0", 0.0, &s, -1, 1);
+        break;
+    case GLINT_COST_FRESNEL:
+        for (k = GLINT_FRESNEL_NONE; k <= GLINT_FRESNEL_EXACT; k++)
+            add_case(cases, &n,
+                     glint_names_name(fresnel_table, GLINT_NAMES_COUNT(fresnel_table), k, "?"),
+                     NAN, &s, k, k == GLINT_FRESNEL_EXACT);
+        break;
+    case GLINT_COST_SPP:
+        for (k = 1; k <= GLINT_COST_SPP_REFERENCE; k *= 4) {
+            s.spp = k;
+            snprintf(v, sizeof v, "%d", k);
+            add_case(cases, &n, v, k, &s, -1, k == GLINT_COST_SPP_REFERENCE);
+        }
+        break;
+    case GLINT_COST_BIAS:
+        s.offset = GLINT_OFFSET_FIXED;
+        for (k = 2; k <= 8; k++) {
+            s.offset_eps = pow(10.0, -(double)k);
+            snprintf(v, sizeof v, "%.17g", s.offset_eps);
+            add_case(cases, &n, v, s.offset_eps, &s, -1, 0);
+        }
+        s.offset = GLINT_OFFSET_SCALED;
+        add_case(cases, &n, "scaled", NAN, &s, -1, 1);
+        break;
+    case GLINT_COST_KNOB_COUNT: break;
+    }
+    return n;
+}
+
+/* Renders a knob's settings (reference first, so each is compared on the fly)
+ * and appends their rows. */
+static glint_status study_knob(struct cost_run *cr, enum glint_cost_knob knob,
+                               const struct glint_render_settings *base,
+                               struct glint_cost_results *res, struct glint_error *err)
+{
+    struct cost_case cases[24];
+    struct glint_image ref = {0}, img = {0};
+    struct glint_cost_row ref_row;
+    int n = knob_cases(knob, base, cases), k, first;
+    glint_status st;
+    if (res->count + n > GLINT_COST_ROWS_MAX)
+        return glint_error_set(err, GLINT_EINVALID, "Too many settings in one cost study.");
+    memset(&ref_row, 0, sizeof ref_row);
+    ref_row.knob = knob;
+    st = run_case(cr, &cases[n - 1], &ref, &ref_row, err);
+    if (st != GLINT_OK) return st;
+    image_error(&ref, &ref, &ref_row);
+    first = res->count;
+    for (k = 0; k < n - 1; k++) {
+        struct glint_cost_row *row = &res->rows[res->count];
+        memset(row, 0, sizeof *row);
+        row->knob = knob;
+        st = run_case(cr, &cases[k], &img, row, err);
+        if (st != GLINT_OK) break;
+        image_error(&ref, &img, row);
+        glint_image_destroy(&img);
+        res->count++;
+    }
+    glint_image_destroy(&img);
+    glint_image_destroy(&ref);
+    if (st != GLINT_OK) {
+        res->count = first;
+        return st;
+    }
+    res->rows[res->count++] = ref_row;
+    return GLINT_OK;
+}
+
+/* ---- the study ----------------------------------------------------------------- */
+
+glint_status glint_cost_study(const struct glint_scene *scene,
+                              const struct glint_cost_options *opt, const char *out_dir,
+                              struct glint_cost_results *res, struct glint_error *err)
+{
+    struct glint_render_settings base = scene->settings;
+    struct glint_cost_options o = *opt;
+    struct cost_run cr;
+    struct cost_case scratch[24];
+    glint_status st;
+    int k, total;
+
+    memset(res, 0, sizeof *res);
+    if (o.width == 0) o.width = GLINT_COST_DEFAULT_WIDTH;
+    if (o.height == 0) o.height = GLINT_COST_DEFAULT_HEIGHT;
+    if (o.runs == 0) o.runs = GLINT_COST_DEFAULT_RUNS;
+    if (o.knobs == 0) o.knobs = GLINT_COST_ALL_KNOBS;
+    if (o.width < 1 || o.height < 1 || o.runs < 1 || o.runs > 64 || o.threads < 0 ||
+        (o.knobs & ~GLINT_COST_ALL_KNOBS))
+        return glint_error_set(err, GLINT_EINVALID,
+                               "Invalid cost study options: size %d x %d, %d runs (1 to 64), "
+                               "%d threads.",
+                               o.width, o.height, o.runs, o.threads);
+    if (out_dir) {
+        st = glint_fileio_mkdirs(out_dir, err);
+        if (st != GLINT_OK) return st;
+    }
+    base.width = o.width;
+    base.height = o.height;
+    base.spp = 1;
+    res->width = o.width;
+    res->height = o.height;
+    res->runs = o.runs;
+
+    cr.scene = scene;
+    cr.opt = &o;
+    for (k = 0, total = 0; k < GLINT_COST_KNOB_COUNT; k++)
+        if (o.knobs & (1u << k)) total += knob_cases((enum glint_cost_knob)k, &base, scratch);
+    glint_progress_init(&cr.progress, "cost", (long long)total * o.runs, o.progress);
+
+    for (k = 0; k < GLINT_COST_KNOB_COUNT; k++) {
+        if (!(o.knobs & (1u << k))) continue;
+        st = study_knob(&cr, (enum glint_cost_knob)k, &base, res, err);
+        if (st != GLINT_OK) {
+            glint_progress_finish(&cr.progress);
+            return st;
+        }
+    }
+    glint_progress_finish(&cr.progress);
+    glint_cost_conclude(res);
+    if (out_dir == NULL) return GLINT_OK;
+    return glint_cost_write_files(out_dir, scene, o.knobs, res, err);
+}

@@ -1,0 +1,269 @@
+/* glint processes (process.h). Between fork and execve the child only calls
+ * async-signal-safe functions (dup2, chdir, execve, write, _exit): glint runs
+ * OpenMP threads, and a forked child of a threaded process may do nothing else.
+ * Everything that allocates (the environment, the executable's path, the output
+ * files) is prepared in the parent. */
+#define _GNU_SOURCE /* pipe2, O_CLOEXEC */
+#include "util/process.h"
+
+#include <errno.h>
+#include <fcntl.h>
+#include <poll.h>
+#include <signal.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <sys/stat.h>
+#include <sys/types.h>
+#include <sys/wait.h>
+#include <time.h>
+#include <unistd.h>
+
+#include "util/clock.h"
+
+extern char **environ;
+
+/* How often a child with a timeout but no captured output is checked: 10 ms is
+ * invisible next to the programs glint runs (a suite, a plot) and costs nothing. */
+#define PROCESS_POLL_MS 10
+
+void glint_process_options_init(struct glint_process_options *opt, const char *const *argv)
+{
+    memset(opt, 0, sizeof *opt);
+    opt->argv = argv;
+}
+
+void glint_process_result_free(struct glint_process_result *res)
+{
+    if (res == NULL) return;
+    free(res->output);
+    res->output = NULL;
+    res->output_len = 0;
+}
+
+/* The executable's path: argv[0] itself when it has a '/', else the first
+ * executable file of that name in PATH. malloc'd; NULL (errno set) if none. */
+static char *find_executable(const char *name)
+{
+    const char *path = getenv("PATH"), *p;
+    if (strchr(name, '/') != NULL) {
+        char *copy = strdup(name);
+        if (copy != NULL && access(copy, X_OK) != 0) {
+            free(copy);
+            return NULL;
+        }
+        return copy;
+    }
+    if (path == NULL || path[0] == '\0') path = "/usr/local/bin:/usr/bin:/bin";
+    for (p = path; *p;) {
+        size_t len = strcspn(p, ":");
+        char *full = malloc(len + strlen(name) + 2);
+        struct stat sb;
+        if (full == NULL) return NULL;
+        sprintf(full, "%.*s/%s", (int)(len ? len : 1), len ? p : ".", name);
+        if (stat(full, &sb) == 0 && S_ISREG(sb.st_mode) && access(full, X_OK) == 0)
+            return full;
+        free(full);
+        p += len;
+        if (*p == ':') p++;
+    }
+    errno = ENOENT;
+    return NULL;
+}
+
+/* The caller's environment with opt->env's entries set (replacing same names). */
+static char **child_environment(const char *const *extra)
+{
+    size_t n = 0, m = 0, k, j, out = 0;
+    char **envp;
+    while (environ[n]) n++;
+    while (extra && extra[m]) m++;
+    envp = malloc((n + m + 1) * sizeof *envp);
+    if (envp == NULL) return NULL;
+    for (k = 0; k < n; k++) {
+        int replaced = 0;
+        for (j = 0; j < m && !replaced; j++) {
+            size_t nl = strcspn(extra[j], "=");
+            replaced = strncmp(environ[k], extra[j], nl) == 0 && environ[k][nl] == '=';
+        }
+        if (!replaced) envp[out++] = environ[k];
+    }
+    for (j = 0; j < m; j++) envp[out++] = (char *)extra[j];
+    envp[out] = NULL;
+    return envp;
+}
+
+/* Opens an output of the child (O_CLOEXEC: only the dup2'ed copy survives exec). */
+static int open_output(const char *path)
+{
+    return open(path ? path : "/dev/null", O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
+}
+
+/* Appends n bytes to the capture, keeping at most max. */
+static void keep(struct glint_process_result *res, size_t *cap, size_t max, const char *buf,
+                 size_t n)
+{
+    size_t room = max > res->output_len ? max - res->output_len : 0, take = n < room ? n : room;
+    res->output_dropped += n - take;
+    if (take == 0) return;
+    if (res->output_len + take + 1 > *cap) {
+        size_t ncap = *cap ? *cap : 8192;
+        char *bigger;
+        while (ncap < res->output_len + take + 1) ncap *= 2;
+        bigger = realloc(res->output, ncap);
+        if (bigger == NULL) {
+            res->output_dropped += take;
+            return;
+        }
+        res->output = bigger;
+        *cap = ncap;
+    }
+    memcpy(res->output + res->output_len, buf, take);
+    res->output_len += take;
+    res->output[res->output_len] = '\0';
+}
+
+/* Reads the capture pipe (fd >= 0) and reaps the child, killing it at the
+ * deadline (deadline <= 0: none). Returns the wait status. */
+static int wait_child(pid_t pid, int fd, double deadline, size_t max,
+                      struct glint_process_result *res)
+{
+    size_t cap = 0;
+    int status = 0;
+    for (;;) {
+        double left = deadline > 0.0 ? deadline - glint_clock_now() : 0.0;
+        int ms = deadline > 0.0 ? (left > 0.0 ? (int)(left * 1000.0) + 1 : 0) : -1;
+        if (deadline > 0.0 && left <= 0.0 && !res->timed_out) {
+            kill(pid, SIGKILL);
+            res->timed_out = 1;
+        }
+        if (fd >= 0) {
+            struct pollfd pfd = {fd, POLLIN, 0};
+            char buf[4096];
+            int rc = poll(&pfd, 1, res->timed_out ? -1 : ms);
+            if (rc < 0 && errno == EINTR) continue;
+            if (rc > 0) {
+                ssize_t n = read(fd, buf, sizeof buf);
+                if (n < 0 && errno == EINTR) continue;
+                if (n > 0) {
+                    keep(res, &cap, max, buf, (size_t)n);
+                    continue;
+                }
+                fd = -1; /* end of file: the child closed its stderr */
+            }
+            continue;
+        }
+        if (deadline <= 0.0 || res->timed_out) {
+            if (waitpid(pid, &status, 0) >= 0 || errno != EINTR) return status;
+            continue;
+        }
+        {
+            pid_t w = waitpid(pid, &status, WNOHANG);
+            struct timespec ts = {0, PROCESS_POLL_MS * 1000000L};
+            if (w == pid || (w < 0 && errno != EINTR)) return status;
+            nanosleep(&ts, NULL);
+        }
+    }
+}
+
+/* The child: outputs in place, then exec; on failure its errno goes to report. */
+static void child(int out, int errfd, int report, const char *cwd, const char *exe,
+                  char *const *argv, char *const *envp)
+{
+    int in = open("/dev/null", O_RDONLY), e;
+    if (in >= 0) dup2(in, STDIN_FILENO);
+    dup2(out, STDOUT_FILENO);
+    dup2(errfd, STDERR_FILENO);
+    if (cwd == NULL || chdir(cwd) == 0) execve(exe, argv, envp);
+    e = errno;
+    if (write(report, &e, sizeof e) < 0) _exit(126);
+    _exit(127);
+}
+
+static void set_status(struct glint_process_result *res, int status)
+{
+    res->exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+    res->signal = WIFSIGNALED(status) ? WTERMSIG(status) : 0;
+}
+
+glint_status glint_process_run(const struct glint_process_options *opt,
+                               struct glint_process_result *res, struct glint_error *err)
+{
+    int out = -1, errfd = -1, cap[2] = {-1, -1}, report[2] = {-1, -1}, e = 0;
+    char *exe = NULL, **envp = NULL;
+    glint_status st = GLINT_OK;
+    double t0;
+    pid_t pid;
+    ssize_t got;
+
+    memset(res, 0, sizeof *res);
+    res->exit_code = -1;
+    /* prepare everything the child needs */
+    if ((exe = find_executable(opt->argv[0])) == NULL) {
+        res->start_errno = errno ? errno : ENOENT;
+        return glint_error_set(err, GLINT_EIO, "Cannot run '%s': %s.", opt->argv[0],
+                               res->start_errno == ENOENT ? "it is not installed or not on PATH"
+                                                          : strerror(res->start_errno));
+    }
+    if (opt->cwd != NULL && exe[0] != '/') {
+        /* the child changes directory first: a relative path would no longer resolve */
+        char *abs = realpath(exe, NULL);
+        free(exe);
+        if ((exe = abs) == NULL)
+            return glint_error_set(err, GLINT_EIO, "Cannot run '%s': %s.", opt->argv[0],
+                                   strerror(errno));
+    }
+    if ((envp = child_environment(opt->env)) == NULL) {
+        free(exe);
+        return glint_error_set(err, GLINT_ENOMEM, "Out of memory starting '%s'.", opt->argv[0]);
+    }
+    out = open_output(opt->stdout_path);
+    if (opt->capture_stderr) {
+        if (pipe2(cap, O_CLOEXEC) == 0) errfd = cap[1];
+    } else {
+        errfd = open_output(opt->stderr_path);
+    }
+    if (out < 0 || errfd < 0 || pipe2(report, O_CLOEXEC) != 0) {
+        st = glint_error_set(err, GLINT_EIO, "Cannot start '%s': %s (%s).", opt->argv[0],
+                             "its output files cannot be opened", strerror(errno));
+        goto done;
+    }
+
+    fflush(NULL); /* the child must not write out the parent's buffered output */
+    t0 = glint_clock_now();
+    pid = fork();
+    if (pid < 0) {
+        st = glint_error_set(err, GLINT_EIO, "Cannot start '%s': fork failed (%s).",
+                             opt->argv[0], strerror(errno));
+        goto done;
+    }
+    if (pid == 0) child(out, errfd, report[1], opt->cwd, exe, (char *const *)opt->argv, envp);
+
+    /* the parent: the child's ends closed, so end of file means it is done */
+    close(report[1]);
+    report[1] = -1;
+    if (opt->capture_stderr) {
+        close(cap[1]);
+        cap[1] = errfd = -1;
+    }
+    set_status(res, wait_child(pid, opt->capture_stderr ? cap[0] : -1,
+                               opt->timeout_seconds > 0.0 ? t0 + opt->timeout_seconds : 0.0,
+                               opt->capture_max ? opt->capture_max : GLINT_PROCESS_CAPTURE_DEFAULT,
+                               res));
+    res->seconds = glint_clock_now() - t0;
+    while ((got = read(report[0], &e, sizeof e)) < 0 && errno == EINTR) {
+    }
+    if (got == (ssize_t)sizeof e) {
+        res->start_errno = e;
+        st = glint_error_set(err, GLINT_EIO, "Cannot run '%s': %s.", exe, strerror(e));
+    }
+done:
+    if (out >= 0) close(out);
+    if (errfd >= 0) close(errfd);
+    if (cap[0] >= 0) close(cap[0]);
+    if (report[0] >= 0) close(report[0]);
+    if (report[1] >= 0) close(report[1]);
+    free(envp);
+    free(exe);
+    return st;
+}
