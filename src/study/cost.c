@@ -32,7 +32,6 @@ const char *glint_cost_knob_name(enum glint_cost_knob knob)
     return glint_names_name(knob_table, GLINT_NAMES_COUNT(knob_table), (int)knob, "unknown");
 }
 
-
 void glint_cost_options_init(struct glint_cost_options *opt)
 {
     memset(opt, 0, sizeof *opt);
@@ -169,6 +168,19 @@ static void add_case(struct cost_case *cases, int *n, const char *value, double 
     c->is_reference = is_reference;
 }
 
+/* Settings 10^-from .. 10^-to of the field of s (a member of s), named with %.17g. */
+static void add_powers(struct cost_case *cases, int *n, struct glint_render_settings *s,
+                       double *field, int from, int to)
+{
+    char v[GLINT_COST_VALUE_MAX];
+    int k;
+    for (k = from; k <= to; k++) {
+        *field = pow(10.0, -(double)k);
+        snprintf(v, sizeof v, "%.17g", *field);
+        add_case(cases, n, v, *field, s, -1, 0);
+    }
+}
+
 /* The settings of one knob, reference last. Returns the count. */
 static int knob_cases(enum glint_cost_knob knob, const struct glint_render_settings *base,
                       struct cost_case *cases)
@@ -190,11 +202,7 @@ static int knob_cases(enum glint_cost_knob knob, const struct glint_render_setti
         break;
     case GLINT_COST_THRESHOLD:
         s.max_depth = GLINT_COST_DEPTH_REFERENCE;
-        for (k = 1; k <= 6; k++) {
-            s.threshold = pow(10.0, -(double)k);
-            snprintf(v, sizeof v, "%.17g", s.threshold);
-            add_case(cases, &n, v, s.threshold, &s, -1, 0);
-        }
+        add_powers(cases, &n, &s, &s.threshold, 1, 6);
         s.threshold = 0.0;
         add_case(cases, &n, "0", 0.0, &s, -1, 1);
         break;
@@ -213,11 +221,7 @@ static int knob_cases(enum glint_cost_knob knob, const struct glint_render_setti
         break;
     case GLINT_COST_BIAS:
         s.offset = GLINT_OFFSET_FIXED;
-        for (k = 2; k <= 8; k++) {
-            s.offset_eps = pow(10.0, -(double)k);
-            snprintf(v, sizeof v, "%.17g", s.offset_eps);
-            add_case(cases, &n, v, s.offset_eps, &s, -1, 0);
-        }
+        add_powers(cases, &n, &s, &s.offset_eps, 2, 8);
         s.offset = GLINT_OFFSET_SCALED;
         add_case(cases, &n, "scaled", NAN, &s, -1, 1);
         break;
