@@ -14,6 +14,7 @@
 #include <sys/types.h>
 #include <unistd.h>
 
+#include "util/fileio.h"
 #include "util/process.h"
 
 /* How many bytes of POV-Ray's messages an error report quotes. */
@@ -101,32 +102,52 @@ void glint_povray_parse_stats(const char *text, struct glint_povray_stats *s, ch
     }
 }
 
-static glint_status write_file(const char *path, const char *data, size_t len,
-                               struct glint_error *err)
+/* POV-Ray's command line (POVRAY_FACTS 9, the statistics stream left on for
+ * parsing) and the buffers its arguments live in. */
+struct povray_argv {
+    char w[32], h[32], wt[32];
+    const char *argv[GLINT_POVRAY_ARG_MAX];
+};
+
+static void make_argv(const struct glint_povray_run_options *opt, const char *exe,
+                      struct povray_argv *a, struct glint_povray_run *run)
 {
-    FILE *f = fopen(path, "wb");
-    if (f == NULL)
-        return glint_error_set(err, GLINT_EIO, "%s: cannot create the file: %s.", path,
-                               strerror(errno));
-    if (fwrite(data, 1, len, f) != len || fclose(f) != 0) {
-        if (f != NULL) fclose(f);
-        return glint_error_set(err, GLINT_EIO, "%s: writing failed.", path);
+    int argc = 0, i;
+    snprintf(a->w, sizeof a->w, "+W%d", opt->width);
+    snprintf(a->h, sizeof a->h, "+H%d", opt->height);
+    a->argv[argc++] = exe;
+    a->argv[argc++] = "+Iscene.pov";
+    a->argv[argc++] = "+Oscene.png";
+    a->argv[argc++] = a->w;
+    a->argv[argc++] = a->h;
+    a->argv[argc++] = "-D";
+    a->argv[argc++] = "-A";
+    a->argv[argc++] = "+FN16";
+    a->argv[argc++] = "File_Gamma=1.0";
+    if (opt->threads > 0) {
+        snprintf(a->wt, sizeof a->wt, "+WT%d", opt->threads);
+        a->argv[argc++] = a->wt;
     }
-    return GLINT_OK;
+    a->argv[argc] = NULL;
+    /* the command as manifests record it: "povray", whatever the executable's path */
+    run->command[0] = '\0';
+    for (i = 0; i < argc; i++) {
+        size_t used = strlen(run->command);
+        snprintf(run->command + used, sizeof run->command - used, "%s%s", i ? " " : "",
+                 i == 0 ? "povray" : a->argv[i]);
+    }
 }
 
 glint_status glint_povray_run_sdl(const char *sdl, size_t length,
                                   const struct glint_povray_run_options *opt,
                                   struct glint_povray_run *run, struct glint_error *err)
 {
-    char a_w[32], a_h[32], a_wt[32];
-    char *argv[GLINT_POVRAY_ARG_MAX];
+    struct povray_argv a;
     const char *exe = opt->executable;
     const char *tmp = getenv("TMPDIR");
     const char *text;
     struct glint_process_options po;
     struct glint_process_result pr;
-    int argc = 0, i;
     glint_status st;
 
     memset(run, 0, sizeof *run);
@@ -147,37 +168,15 @@ glint_status glint_povray_run_sdl(const char *sdl, size_t length,
     }
     snprintf(run->scene_path, sizeof run->scene_path, "%s/scene.pov", run->dir);
     snprintf(run->image_path, sizeof run->image_path, "%s/scene.png", run->dir);
-    if ((st = write_file(run->scene_path, sdl, length, err)) != GLINT_OK) {
+    if ((st = glint_fileio_write_atomic(run->scene_path, sdl, length, err)) != GLINT_OK) {
         glint_povray_run_cleanup(run);
         return st;
     }
 
-    /* the command line of POVRAY_FACTS 9, stats stream left on for parsing */
-    snprintf(a_w, sizeof a_w, "+W%d", opt->width);
-    snprintf(a_h, sizeof a_h, "+H%d", opt->height);
-    argv[argc++] = (char *)exe;
-    argv[argc++] = (char *)"+Iscene.pov";
-    argv[argc++] = (char *)"+Oscene.png";
-    argv[argc++] = a_w;
-    argv[argc++] = a_h;
-    argv[argc++] = (char *)"-D";
-    argv[argc++] = (char *)"-A";
-    argv[argc++] = (char *)"+FN16";
-    argv[argc++] = (char *)"File_Gamma=1.0";
-    if (opt->threads > 0) {
-        snprintf(a_wt, sizeof a_wt, "+WT%d", opt->threads);
-        argv[argc++] = a_wt;
-    }
-    argv[argc] = NULL;
-    run->command[0] = '\0';
-    for (i = 0; i < argc; i++) {
-        size_t used = strlen(run->command);
-        snprintf(run->command + used, sizeof run->command - used, "%s%s", i ? " " : "",
-                 i == 0 ? "povray" : argv[i]);
-    }
+    make_argv(opt, exe, &a, run);
 
     /* POV-Ray runs in the work directory, its statistics read from stderr */
-    glint_process_options_init(&po, (const char *const *)argv);
+    glint_process_options_init(&po, a.argv);
     po.cwd = run->dir;
     po.capture_stderr = 1;
     if ((st = glint_process_run(&po, &pr, err)) != GLINT_OK) {

@@ -378,132 +378,159 @@ static void clamp01(struct glint_image *img)
     }
 }
 
-static glint_status process_scene(struct glint_report *r, struct glint_report_scene *s,
-                                  const char *out_dir, struct glint_error *err)
-{
-    struct glint_scene *scene = NULL;
+/* What one scene's work holds while it runs (scene_work_free releases it). */
+struct scene_work {
+    struct glint_scene *scene;
     struct glint_render_options ro;
-    struct glint_image img = {0}, clamped = {0}, pov = {0};
-    struct glint_povray_deviations dev;
-    struct glint_compare_thresholds ct;
-    char dir[GLINT_REPORT_PATH_MAX + 200], path[GLINT_REPORT_PATH_MAX + 300];
-    char pov_png[GLINT_REPORT_PATH_MAX + 300];
-    char *sdl = NULL;
-    size_t sdl_len = 0, npix;
-    float *e = NULL;
-    glint_status st;
-    int k;
+    struct glint_image img, clamped, pov; /* glint, glint clamped to [0, 1], POV-Ray */
+    char dir[GLINT_REPORT_PATH_MAX + 200]; /* OUT/scenes/NAME */
+    char path[GLINT_REPORT_PATH_MAX + 300];
+};
 
-    /* load and configure */
-    st = glint_scene_load(s->path, &scene, err);
+static void scene_work_free(struct scene_work *w)
+{
+    glint_image_destroy(&w->img);
+    glint_image_destroy(&w->clamped);
+    glint_image_destroy(&w->pov);
+    glint_scene_destroy(w->scene);
+}
+
+/* dir/file into w->path. */
+static const char *work_path(struct scene_work *w, const char *file)
+{
+    snprintf(w->path, sizeof w->path, "%s/%s", w->dir, file);
+    return w->path;
+}
+
+/* Loads the scene, sets the render options (the report's size and threads) and
+ * makes OUT/scenes/NAME with a copy of the scene file. */
+static glint_status load_scene(struct glint_report *r, struct glint_report_scene *s,
+                               const char *out_dir, struct scene_work *w,
+                               struct glint_error *err)
+{
+    glint_status st = glint_scene_load(s->path, &w->scene, err);
+    if (st == GLINT_OK) st = glint_effects_check_media(w->scene, err);
     if (st != GLINT_OK) return st;
-    st = glint_effects_check_media(scene, err);
-    if (st != GLINT_OK) {
-        glint_scene_destroy(scene);
-        return st;
-    }
-    glint_render_options_init(&ro, scene);
+    glint_render_options_init(&w->ro, w->scene);
     if (r->opt->width > 0 && r->opt->height > 0) {
-        ro.settings.width = r->opt->width;
-        ro.settings.height = r->opt->height;
+        w->ro.settings.width = r->opt->width;
+        w->ro.settings.height = r->opt->height;
     }
-    ro.threads = r->opt->threads;
-    ro.progress = 0;
-    s->width = ro.settings.width;
-    s->height = ro.settings.height;
-    s->max_depth = ro.settings.max_depth;
-    s->spp = ro.settings.spp;
-    s->effects = glint_effects_analyze(scene, &ro.settings);
-    snprintf(dir, sizeof dir, "%s/scenes/%s", out_dir, s->name);
-    if ((st = glint_fileio_mkdirs(dir, err)) != GLINT_OK) goto done;
-    snprintf(path, sizeof path, "%s/scene.yaml", dir);
-    if ((st = copy_file(s->path, path, err)) != GLINT_OK) goto done;
+    w->ro.threads = r->opt->threads;
+    w->ro.progress = 0;
+    s->width = w->ro.settings.width;
+    s->height = w->ro.settings.height;
+    s->max_depth = w->ro.settings.max_depth;
+    s->spp = w->ro.settings.spp;
+    s->effects = glint_effects_analyze(w->scene, &w->ro.settings);
+    snprintf(w->dir, sizeof w->dir, "%s/scenes/%s", out_dir, s->name);
+    if ((st = glint_fileio_mkdirs(w->dir, err)) != GLINT_OK) return st;
+    return copy_file(s->path, work_path(w, "scene.yaml"), err);
+}
 
-    /* glint: EXR (linear), PNG (display) and the linear 16-bit PNG */
-    if ((st = glint_render(scene, &ro, &img, &s->glint, err)) != GLINT_OK) goto done;
-    {
-        struct glint_image_attr attrs[2] = {{"glint:scene", s->path},
-                                            {"glint:version", GLINT_VERSION}};
-        snprintf(path, sizeof path, "%s/glint.exr", dir);
-        if ((st = glint_image_write(path, &img, attrs, 2, err)) != GLINT_OK) goto done;
-    }
-    snprintf(path, sizeof path, "%s/glint.png", dir);
-    if ((st = glint_image_write(path, &img, NULL, 0, err)) != GLINT_OK) goto done;
-    snprintf(path, sizeof path, "%s/glint-linear16.png", dir);
-    if ((st = glint_image_write_linear16(path, &img, err)) != GLINT_OK) goto done;
+/* glint: EXR (linear), PNG (display) and the linear 16-bit PNG. */
+static glint_status glint_images(struct glint_report_scene *s, struct scene_work *w,
+                                 struct glint_error *err)
+{
+    struct glint_image_attr attrs[2] = {{"glint:scene", s->path},
+                                        {"glint:version", GLINT_VERSION}};
+    glint_status st = glint_render(w->scene, &w->ro, &w->img, &s->glint, err);
+    if (st == GLINT_OK) st = glint_image_write(work_path(w, "glint.exr"), &w->img, attrs, 2, err);
+    if (st == GLINT_OK) st = glint_image_write(work_path(w, "glint.png"), &w->img, NULL, 0, err);
+    if (st == GLINT_OK)
+        st = glint_image_write_linear16(work_path(w, "glint-linear16.png"), &w->img, err);
+    return st;
+}
 
-    /* POV-Ray: export, then render or take the committed reference */
-    st = glint_povray_export_string(scene, &ro.settings, &sdl, &sdl_len, &dev, err);
-    if (st != GLINT_OK) goto done;
+/* POV-Ray: export (with the deviations), then render or take the committed
+ * reference, and show it through the same display transform as glint.png. */
+static glint_status povray_images(struct glint_report *r, struct glint_report_scene *s,
+                                  struct scene_work *w, struct glint_error *err)
+{
+    struct glint_povray_deviations dev;
+    char pov_png[GLINT_REPORT_PATH_MAX + 300], *sdl = NULL;
+    size_t sdl_len = 0;
+    int k;
+    glint_status st = glint_povray_export_string(w->scene, &w->ro.settings, &sdl, &sdl_len, &dev,
+                                                 err);
+    if (st != GLINT_OK) return st;
     s->dev_count = dev.count;
     s->dev_dropped = dev.dropped;
     s->dev_approx = glint_povray_deviations_approx_count(&dev);
     for (k = 0; k < dev.count; k++) s->devs[k].dev = dev.items[k];
-    snprintf(path, sizeof path, "%s/scene.pov", dir);
-    if ((st = glint_fileio_write_atomic(path, sdl, sdl_len, err)) != GLINT_OK) goto done;
-    snprintf(pov_png, sizeof pov_png, "%s/povray-linear16.png", dir);
-    if ((st = povray_image(r, s, sdl, sdl_len, &ro.settings, pov_png, err)) != GLINT_OK)
-        goto done;
-    if ((st = glint_image_read(pov_png, &pov, err)) != GLINT_OK) goto done;
-    if (pov.width != img.width || pov.height != img.height) {
-        st = glint_error_set(err, GLINT_EINVALID,
-                             "%s is %d x %d but glint rendered %d x %d.", pov_png, pov.width,
-                             pov.height, img.width, img.height);
-        goto done;
-    }
-    /* POV-Ray's linear values through the same display transform as glint.png */
-    snprintf(path, sizeof path, "%s/povray.png", dir);
-    if ((st = glint_image_write(path, &pov, NULL, 0, err)) != GLINT_OK) goto done;
+    st = glint_fileio_write_atomic(work_path(w, "scene.pov"), sdl, sdl_len, err);
+    snprintf(pov_png, sizeof pov_png, "%s", work_path(w, "povray-linear16.png"));
+    if (st == GLINT_OK) st = povray_image(r, s, sdl, sdl_len, &w->ro.settings, pov_png, err);
+    free(sdl);
+    if (st == GLINT_OK) st = glint_image_read(pov_png, &w->pov, err);
+    if (st == GLINT_OK && (w->pov.width != w->img.width || w->pov.height != w->img.height))
+        st = glint_error_set(err, GLINT_EINVALID, "%s is %d x %d but glint rendered %d x %d.",
+                             pov_png, w->pov.width, w->pov.height, w->img.width, w->img.height);
+    if (st == GLINT_OK) st = glint_image_write(work_path(w, "povray.png"), &w->pov, NULL, 0, err);
+    return st;
+}
 
-    /* compare: glint clamped to [0, 1] as POV-Ray's 16-bit PNG is */
-    if ((st = glint_image_create(&clamped, img.width, img.height, err)) != GLINT_OK) goto done;
-    npix = (size_t)img.width * (size_t)img.height;
-    memcpy(clamped.rgb, img.rgb, npix * 3u * sizeof *img.rgb);
-    clamp01(&clamped);
-    st = glint_report_thresholds_load(r->thresholds, s->name, &s->thr, NULL, err);
-    if (st != GLINT_OK) goto done;
+/* Compares glint, clamped to [0, 1] as POV-Ray's 16-bit PNG is, with POV-Ray at
+ * both thresholds, decides the verdict and writes the heat maps: one on the fixed
+ * scale of the over threshold (comparable between scenes: saturated = visibly
+ * different), one scaled to this scene's max. */
+static glint_status compare_scene(struct glint_report *r, struct glint_report_scene *s,
+                                  struct scene_work *w, struct glint_error *err)
+{
+    struct glint_compare_thresholds ct;
+    size_t npix = (size_t)w->img.width * (size_t)w->img.height;
+    double scale;
+    glint_status st = glint_image_create(&w->clamped, w->img.width, w->img.height, err);
+    if (st != GLINT_OK) return st;
+    memcpy(w->clamped.rgb, w->img.rgb, npix * 3u * sizeof *w->img.rgb);
+    clamp01(&w->clamped);
+    if ((st = glint_report_thresholds_load(r->thresholds, s->name, &s->thr, NULL, err)) != GLINT_OK)
+        return st;
     ct.warnthresh = ct.failthresh = s->thr.within_error;
     ct.failpercent = 100.0 - s->thr.min_within;
     ct.hardfail = INFINITY;
-    if ((st = glint_compare_images(&clamped, &pov, &ct, &s->within, err)) != GLINT_OK) goto done;
+    if ((st = glint_compare_images(&w->clamped, &w->pov, &ct, &s->within, err)) != GLINT_OK)
+        return st;
     ct.warnthresh = ct.failthresh = s->thr.over_error;
     ct.failpercent = s->thr.max_over;
-    if ((st = glint_compare_images(&clamped, &pov, &ct, &s->over, err)) != GLINT_OK) goto done;
+    if ((st = glint_compare_images(&w->clamped, &w->pov, &ct, &s->over, err)) != GLINT_OK)
+        return st;
     s->within_percent = 100.0 * (double)((long long)npix - s->within.nfail) / (double)npix;
     s->over_percent = 100.0 * (double)s->over.nfail / (double)npix;
     s->pass = s->within_percent >= s->thr.min_within - REPORT_PERCENT_SLACK &&
               s->over_percent <= s->thr.max_over + REPORT_PERCENT_SLACK &&
               isfinite(s->within.max_error);
+    st = glint_compare_heatmap(&w->clamped, &w->pov, s->thr.over_error,
+                               work_path(w, "heatmap.png"), err);
+    scale = s->within.max_error;
+    if (!(scale > 0.0) || !isfinite(scale)) scale = s->thr.within_error;
+    if (st == GLINT_OK)
+        st = glint_compare_heatmap(&w->clamped, &w->pov, scale, work_path(w, "heatmap-auto.png"),
+                                   err);
+    return st;
+}
 
-    /* heat maps: one on the fixed scale of the over threshold (comparable between
-     * scenes: saturated = visibly different), one scaled to this scene's max */
-    snprintf(path, sizeof path, "%s/heatmap.png", dir);
-    if ((st = glint_compare_heatmap(&clamped, &pov, s->thr.over_error, path, err)) != GLINT_OK)
-        goto done;
-    snprintf(path, sizeof path, "%s/heatmap-auto.png", dir);
-    {
-        double scale = s->within.max_error;
-        if (!(scale > 0.0) || !isfinite(scale)) scale = s->thr.within_error;
-        if ((st = glint_compare_heatmap(&clamped, &pov, scale, path, err)) != GLINT_OK)
-            goto done;
+static glint_status process_scene(struct glint_report *r, struct glint_report_scene *s,
+                                  const char *out_dir, struct glint_error *err)
+{
+    struct scene_work w;
+    float *e;
+    glint_status st;
+    memset(&w, 0, sizeof w);
+    if ((st = load_scene(r, s, out_dir, &w, err)) == GLINT_OK &&
+        (st = glint_images(s, &w, err)) == GLINT_OK &&
+        (st = povray_images(r, s, &w, err)) == GLINT_OK &&
+        (st = compare_scene(r, s, &w, err)) == GLINT_OK) {
+        /* the size of each named deviation, on the pixels it can affect */
+        e = pixel_errors(&w.clamped, &w.pov);
+        if (e != NULL) measure_deviations(s, w.scene, &w.ro.settings, e, r->opt->threads);
+        free(e);
+        work_path(&w, "cost");
+        if (r->opt->cost) run_cost(s, w.scene, r->opt, w.path);
+        find_cost(s, w.path);
+        s->done = 1;
     }
-
-    /* the size of each named deviation, on the pixels it can affect */
-    e = pixel_errors(&clamped, &pov);
-    if (e != NULL) measure_deviations(s, scene, &ro.settings, e, r->opt->threads);
-
-    snprintf(path, sizeof path, "%s/cost", dir);
-    if (r->opt->cost) run_cost(s, scene, r->opt, path);
-    find_cost(s, path);
-    s->done = 1;
-    st = GLINT_OK;
-done:
-    free(e);
-    free(sdl);
-    glint_image_destroy(&img);
-    glint_image_destroy(&clamped);
-    free(pov.rgb);
-    glint_scene_destroy(scene);
+    scene_work_free(&w);
     return st;
 }
 

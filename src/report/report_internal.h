@@ -74,12 +74,16 @@ struct glint_report_suite {
                                           test of the checkers themselves, whose verdict
                                           is its exit status (its FAIL lines are expected) */
     int exit_code;                     /* the suite's exit status; -1 if it could not run */
+    int timed_out;                     /* 1: stopped after the suite timeout */
     double seconds;
     int checks, failed;
+    int checks_dropped;                /* lines past GLINT_REPORT_CHECKS_MAX: counted, and
+                                          named on the page, not kept */
     struct glint_report_check check[GLINT_REPORT_CHECKS_MAX];
     char summary[1024];                /* its last line ("snell: 0 of 6 checks failed") */
     char csv[8][GLINT_REPORT_NAME_MAX]; /* CSVs it wrote into OUT/validation */
-    int ncsv;
+    int ncsv, csv_dropped;             /* csv_dropped: more CSVs than csv holds (named
+                                          as a count on the page) */
 };
 
 #define GLINT_REPORT_CURVES_MAX 8

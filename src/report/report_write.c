@@ -5,7 +5,6 @@
 #define _POSIX_C_SOURCE 200809L
 #include <glob.h>
 #include <math.h>
-#include <signal.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -303,30 +302,10 @@ static void link(struct glint_textbuf *b, const struct glint_report_scene *s, co
     glint_textbuf_puts(b, "</a>");
 }
 
-static void html_scene(struct glint_textbuf *b, const struct glint_report_scene *s, int index)
+/* One scene's section: the glint and POV-Ray renders and the two heat maps. */
+static void scene_images(struct glint_textbuf *b, const struct glint_report_scene *s)
 {
     char cap[512];
-    int k;
-    glint_textbuf_puts(b, "<h2 id=\"");
-    scene_anchor(b, s->name);
-    glint_textbuf_puts(b, "\">");
-    glint_textbuf_html(b, s->name);
-    glint_textbuf_puts(b, " ");
-    badge(b, s->done, s->pass);
-    glint_textbuf_puts(b, "</h2>\n<p class=\"note\">");
-    glint_textbuf_html(b, s->path);
-    if (s->width > 0)
-        glint_textbuf_printf(b, " &middot; %d &times; %d, max_depth %d (POV-Ray max_trace_level %d), %d spp",
-                             s->width, s->height, s->max_depth, s->max_depth + 1, s->spp);
-    glint_textbuf_puts(b, "</p>\n");
-    if (!s->done) {
-        glint_textbuf_puts(b, "<p><b>This scene could not be compared:</b> ");
-        glint_textbuf_html(b, s->error);
-        glint_textbuf_puts(b, "</p>\n");
-        return;
-    }
-
-    /* the images */
     glint_textbuf_puts(b, "<div class=\"row\">\n");
     figure(b, s, "glint.png", "glint render", "glint (sRGB display transform of the linear render)");
     figure(b, s, "povray.png", "POV-Ray render",
@@ -340,8 +319,11 @@ static void html_scene(struct glint_textbuf *b, const struct glint_report_scene 
              s->within.max_error > 0 ? s->within.max_error : s->thr.within_error);
     figure(b, s, "heatmap-auto.png", "difference heat map, scaled to the max error", cap);
     glint_textbuf_puts(b, "</div>\n");
+}
 
-    /* metrics */
+/* One scene's section: the comparison against the thresholds. */
+static void scene_metrics(struct glint_textbuf *b, const struct glint_report_scene *s, int index)
+{
     glint_textbuf_printf(b, "<table id=\"metrics-%d\"><thead><tr><th>metric (linear values, glint "
                             "clamped to [0,1])</th><th>value</th><th>threshold</th></tr></thead><tbody>\n",
                          index);
@@ -370,8 +352,11 @@ static void html_scene(struct glint_textbuf *b, const struct glint_report_scene 
         glint_textbuf_html(b, s->thr.reason);
     }
     glint_textbuf_puts(b, "</td></tr>\n</tbody></table>\n");
+}
 
-    /* renders side by side */
+/* One scene's section: glint and POV-Ray side by side: times and ray counts. */
+static void scene_renders(struct glint_textbuf *b, const struct glint_report_scene *s, int index)
+{
     glint_textbuf_printf(b, "<table id=\"renders-%d\"><thead><tr><th></th><th>glint</th><th>POV-Ray</th>"
                             "</tr></thead><tbody>\n", index);
     glint_textbuf_puts(b, "<tr><td>trace time</td>");
@@ -404,8 +389,12 @@ static void html_scene(struct glint_textbuf *b, const struct glint_report_scene 
     }
     glint_textbuf_html(b, s->pov_note);
     glint_textbuf_puts(b, "</td></tr>\n</tbody></table>\n");
+}
 
-    /* effects */
+/* One scene's section: the effects the scene calls for. */
+static void scene_effects(struct glint_textbuf *b, const struct glint_report_scene *s)
+{
+    int k;
     glint_textbuf_puts(b, "<p>Effects simulated: ");
     for (k = 0; k < GLINT_EFFECT_COUNT; k++) {
         const char *n;
@@ -415,8 +404,12 @@ static void html_scene(struct glint_textbuf *b, const struct glint_report_scene 
         glint_textbuf_puts(b, "</span>");
     }
     glint_textbuf_puts(b, "</p>\n");
+}
 
-    /* deviations */
+/* One scene's section: the exporter's deviations with their measured size. */
+static void scene_deviations(struct glint_textbuf *b, const struct glint_report_scene *s, int index)
+{
+    int k;
     glint_textbuf_printf(b, "<table id=\"deviations-%d\"><thead><tr><th>deviation</th><th>severity</th>"
                             "<th>object</th><th>what differs</th><th>footprint (pixels)</th>"
                             "<th>max error there</th><th>mean error there</th>"
@@ -447,8 +440,11 @@ static void html_scene(struct glint_textbuf *b, const struct glint_report_scene 
         glint_textbuf_printf(b, "<tr><td colspan=\"8\">%d more deviations were not recorded.</td></tr>\n",
                              s->dev_dropped);
     glint_textbuf_puts(b, "</tbody></table>\n");
+}
 
-    /* files */
+/* One scene's section: links to the files. */
+static void scene_files(struct glint_textbuf *b, const struct glint_report_scene *s)
+{
     glint_textbuf_puts(b, "<p class=\"note\">Files: ");
     link(b, s, "glint.exr", "glint.exr");
     glint_textbuf_puts(b, " (linear float) &middot; ");
@@ -460,6 +456,34 @@ static void html_scene(struct glint_textbuf *b, const struct glint_report_scene 
     glint_textbuf_puts(b, " &middot; ");
     link(b, s, "scene.yaml", "scene.yaml");
     glint_textbuf_puts(b, "</p>\n");
+}
+
+static void html_scene(struct glint_textbuf *b, const struct glint_report_scene *s, int index)
+{
+    glint_textbuf_puts(b, "<h2 id=\"");
+    scene_anchor(b, s->name);
+    glint_textbuf_puts(b, "\">");
+    glint_textbuf_html(b, s->name);
+    glint_textbuf_puts(b, " ");
+    badge(b, s->done, s->pass);
+    glint_textbuf_puts(b, "</h2>\n<p class=\"note\">");
+    glint_textbuf_html(b, s->path);
+    if (s->width > 0)
+        glint_textbuf_printf(b, " &middot; %d &times; %d, max_depth %d (POV-Ray max_trace_level %d), %d spp",
+                             s->width, s->height, s->max_depth, s->max_depth + 1, s->spp);
+    glint_textbuf_puts(b, "</p>\n");
+    if (!s->done) {
+        glint_textbuf_puts(b, "<p><b>This scene could not be compared:</b> ");
+        glint_textbuf_html(b, s->error);
+        glint_textbuf_puts(b, "</p>\n");
+        return;
+    }
+    scene_images(b, s);
+    scene_metrics(b, s, index);
+    scene_renders(b, s, index);
+    scene_effects(b, s);
+    scene_deviations(b, s, index);
+    scene_files(b, s);
 }
 
 /* The cost section is there when the study ran now or an earlier run is found. */
@@ -542,6 +566,56 @@ static void html_cost(struct glint_textbuf *b, const struct glint_report *r)
     }
 }
 
+/* One suite's section: its checks as a table and its printed table verbatim. */
+static void html_suite(struct glint_textbuf *b, const struct glint_report *r,
+                       const struct glint_report_suite *s, int i)
+{
+    int k;
+    char path[GLINT_REPORT_PATH_MAX + 200];
+    char *text = NULL;
+    size_t len = 0;
+    struct glint_error err;
+    glint_textbuf_puts(b, "<h3 id=\"suite-");
+    glint_report_url_segment(b, s->name);
+    glint_textbuf_puts(b, "\">");
+    glint_textbuf_html(b, s->name);
+    glint_textbuf_puts(b, " ");
+    badge(b, s->exit_code >= 0, glint_report_suite_passed(s));
+    glint_textbuf_puts(b, "</h3>\n");
+    if (s->checks > 0) {
+        glint_textbuf_printf(b, "<table id=\"suite-table-%d\"><thead><tr><th>check</th><th></th>"
+                                "<th>worst</th><th>tolerance</th><th>unit</th><th>samples</th>"
+                                "<th>where</th></tr></thead><tbody>\n", i);
+        for (k = 0; k < s->checks; k++) {
+            const struct glint_report_check *c = &s->check[k];
+            glint_textbuf_puts(b, "<tr>");
+            td_text(b, c->name);
+            glint_textbuf_puts(b, c->ok ? "<td><span class=\"pass\">ok</span></td>"
+                                        : "<td><span class=\"fail\">FAIL</span></td>");
+            td_num(b, "%.5g", c->worst);
+            td_num(b, "%.5g", c->tolerance);
+            td_text(b, c->unit);
+            glint_textbuf_printf(b, "<td class=\"num\">%lld</td>", c->samples);
+            td_text(b, c->where);
+            glint_textbuf_puts(b, "</tr>\n");
+        }
+        glint_textbuf_puts(b, "</tbody></table>\n");
+    }
+    if (s->checks_dropped > 0)
+        glint_textbuf_printf(b, "<p>%d more checks are in the printed table below (the page's "
+                                "table holds %d).</p>\n",
+                             s->checks_dropped, GLINT_REPORT_CHECKS_MAX);
+    snprintf(path, sizeof path, "%s/validation/%s.txt", r->opt->out_dir, s->name);
+    if (glint_fileio_read_all(path, &text, &len, &err) == GLINT_OK) {
+        glint_textbuf_puts(b, "<details><summary>printed table</summary><pre>");
+        glint_textbuf_html(b, text);
+        glint_textbuf_puts(b, "</pre></details>\n");
+        free(text);
+    }
+    if (s->exit_code < 0)
+        glint_textbuf_puts(b, "<p>The suite could not be run.</p>\n");
+}
+
 static void html_validation(struct glint_textbuf *b, const struct glint_report *r)
 {
     int i, k;
@@ -574,7 +648,7 @@ static void html_validation(struct glint_textbuf *b, const struct glint_report *
         else if (s->exit_code > 128)
             glint_textbuf_printf(b, "</td><td class=\"num\">%d of %d (killed by signal %d%s)</td>",
                                  s->failed, s->checks, s->exit_code - 128,
-                                 s->exit_code - 128 == SIGALRM ? ": timed out" : "");
+                                 s->timed_out ? ": timed out" : "");
         else
             glint_textbuf_printf(b, "</td><td class=\"num\">%d of %d%s</td>", s->failed, s->checks,
                                  s->exit_code > 0 ? " (non-zero exit)" : "");
@@ -589,52 +663,13 @@ static void html_validation(struct glint_textbuf *b, const struct glint_report *
             glint_textbuf_html(b, s->csv[k]);
             glint_textbuf_puts(b, "</a>");
         }
+        if (s->csv_dropped > 0)
+            glint_textbuf_printf(b, " &middot; %d more CSVs in validation/", s->csv_dropped);
         glint_textbuf_puts(b, "</td></tr>\n");
     }
     glint_textbuf_puts(b, "</tbody></table>\n");
 
-    for (i = 0; i < r->nsuites; i++) {
-        const struct glint_report_suite *s = &r->suites[i];
-        char path[GLINT_REPORT_PATH_MAX + 200];
-        char *text = NULL;
-        size_t len = 0;
-        struct glint_error err;
-        glint_textbuf_puts(b, "<h3 id=\"suite-");
-        glint_report_url_segment(b, s->name);
-        glint_textbuf_puts(b, "\">");
-        glint_textbuf_html(b, s->name);
-        glint_textbuf_puts(b, " ");
-        badge(b, s->exit_code >= 0, glint_report_suite_passed(s));
-        glint_textbuf_puts(b, "</h3>\n");
-        if (s->checks > 0) {
-            glint_textbuf_printf(b, "<table id=\"suite-table-%d\"><thead><tr><th>check</th><th></th>"
-                                    "<th>worst</th><th>tolerance</th><th>unit</th><th>samples</th>"
-                                    "<th>where</th></tr></thead><tbody>\n", i);
-            for (k = 0; k < s->checks; k++) {
-                const struct glint_report_check *c = &s->check[k];
-                glint_textbuf_puts(b, "<tr>");
-                td_text(b, c->name);
-                glint_textbuf_puts(b, c->ok ? "<td><span class=\"pass\">ok</span></td>"
-                                            : "<td><span class=\"fail\">FAIL</span></td>");
-                td_num(b, "%.5g", c->worst);
-                td_num(b, "%.5g", c->tolerance);
-                td_text(b, c->unit);
-                glint_textbuf_printf(b, "<td class=\"num\">%lld</td>", c->samples);
-                td_text(b, c->where);
-                glint_textbuf_puts(b, "</tr>\n");
-            }
-            glint_textbuf_puts(b, "</tbody></table>\n");
-        }
-        snprintf(path, sizeof path, "%s/validation/%s.txt", r->opt->out_dir, s->name);
-        if (glint_fileio_read_all(path, &text, &len, &err) == GLINT_OK) {
-            glint_textbuf_puts(b, "<details><summary>printed table</summary><pre>");
-            glint_textbuf_html(b, text);
-            glint_textbuf_puts(b, "</pre></details>\n");
-            free(text);
-        }
-        if (s->exit_code < 0)
-            glint_textbuf_puts(b, "<p>The suite could not be run.</p>\n");
-    }
+    for (i = 0; i < r->nsuites; i++) html_suite(b, r, &r->suites[i], i);
 }
 
 static void html_curves(struct glint_textbuf *b, const struct glint_report *r)

@@ -117,7 +117,8 @@ void glint_report_parse_suite_table(const char *text, struct glint_report_suite 
     const char *p = text;
     char line[1024];
     int last_was_check = 0;
-    s->checks = s->failed = 0;
+    struct glint_report_check scratch;
+    s->checks = s->failed = s->checks_dropped = 0;
     s->summary[0] = '\0';
     while (*p) {
         const char *nl = strchr(p, '\n');
@@ -138,7 +139,11 @@ void glint_report_parse_suite_table(const char *text, struct glint_report_suite 
             continue;
         }
         last_was_check = 0;
-        if (indent == 0 && s->checks < GLINT_REPORT_CHECKS_MAX &&
+        if (indent == 0 && s->checks >= GLINT_REPORT_CHECKS_MAX &&
+            parse_check_line(line, &scratch)) {
+            s->checks_dropped++; /* past the table's size: counted, and said on the page */
+            if (!scratch.ok) s->failed++;
+        } else if (indent == 0 && s->checks < GLINT_REPORT_CHECKS_MAX &&
             parse_check_line(line, &s->check[s->checks])) {
             if (!s->check[s->checks].ok) s->failed++;
             s->checks++;
@@ -155,7 +160,7 @@ void glint_report_parse_suite_table(const char *text, struct glint_report_suite 
  * (128 + signal if it was killed, as a shell reports it; the timeout kills with
  * SIGKILL), or -1 if it could not run. */
 static int run_suite(const char *exe, const char *cwd, const char *out_path,
-                     const char *err_path)
+                     const char *err_path, int *timed_out)
 {
     static const char *const env[] = {"GLINT_VALIDATION_OUT=.", NULL};
     const char *argv[2];
@@ -172,6 +177,7 @@ static int run_suite(const char *exe, const char *cwd, const char *out_path,
     po.timeout_seconds = SUITE_TIMEOUT_SECONDS;
     if (glint_process_run(&po, &pr, &err) != GLINT_OK) return -1;
     glint_process_result_free(&pr);
+    *timed_out = pr.timed_out;
     if (pr.signal != 0) return 128 + pr.signal;
     return pr.exit_code;
 }
@@ -255,7 +261,7 @@ void glint_report_run_validation(struct glint_report *r, const char *dir, const 
             continue;
         }
         t0 = glint_clock_now();
-        s->exit_code = run_suite(g.gl_pathv[i], vdir, tmp, err_path);
+        s->exit_code = run_suite(g.gl_pathv[i], vdir, tmp, err_path, &s->timed_out);
         s->seconds = glint_clock_now() - t0;
         if (glint_fileio_commit(tmp, out_path, &err) != GLINT_OK) continue;
         if (glint_fileio_read_all(out_path, &text, &len, &err) == GLINT_OK) {
@@ -266,9 +272,14 @@ void glint_report_run_validation(struct glint_report *r, const char *dir, const 
         snprintf(csvpat, sizeof csvpat, "%s/*%s*.csv", vdir, s->name);
         if (glob(csvpat, 0, NULL, &gc) == 0) {
             size_t k;
-            for (k = 0; k < gc.gl_pathc && s->ncsv < 8; k++)
+            for (k = 0; k < gc.gl_pathc; k++) {
+                if (s->ncsv >= (int)(sizeof s->csv / sizeof s->csv[0])) {
+                    s->csv_dropped++;
+                    continue;
+                }
                 snprintf(s->csv[s->ncsv++], sizeof s->csv[0], "%s",
                          strrchr(gc.gl_pathv[k], '/') + 1);
+            }
             globfree(&gc);
         }
     }

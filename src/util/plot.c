@@ -91,17 +91,10 @@ struct glint_plot_series *glint_plot_add_series(struct glint_plot *p, const char
     return s;
 }
 
-glint_status glint_plot_script(struct glint_textbuf *b, const struct glint_plot *p,
-                               const char *svg_path, struct glint_error *err)
+/* The data: one datablock per series, a blank line where the curve breaks. */
+static void script_data(struct glint_textbuf *b, const struct glint_plot *p)
 {
-    static const char *const keys[] = {"set key top left box opaque\n",
-                                       "set key bottom left box opaque\n",
-                                       "set key top right box opaque\n", "set key off\n"};
-    int k, i, first = 1;
-    glint_status st = check(p, svg_path, err);
-    if (st != GLINT_OK) return st;
-
-    /* the data: one datablock per series, a blank line where the curve breaks */
+    int k, i;
     for (k = 0; k < p->nseries; k++) {
         const struct glint_plot_series *s = &p->series[k];
         glint_textbuf_printf(b, "$d%d << EOD\n", k);
@@ -119,7 +112,14 @@ glint_status glint_plot_script(struct glint_textbuf *b, const struct glint_plot 
         }
         glint_textbuf_puts(b, "EOD\n");
     }
+}
 
+/* The terminal, texts, legend and axes. */
+static void script_axes(struct glint_textbuf *b, const struct glint_plot *p, const char *svg_path)
+{
+    static const char *const keys[] = {"set key top left box opaque\n",
+                                       "set key bottom left box opaque\n",
+                                       "set key top right box opaque\n", "set key off\n"};
     glint_textbuf_printf(b,
                          "set terminal svg size %d,%d fixed %s font 'sans,12' "
                          "background rgb 'white'\nset encoding utf8\nset output ",
@@ -153,8 +153,12 @@ glint_status glint_plot_script(struct glint_textbuf *b, const struct glint_plot 
     if (p->ytick > 0.0 && !p->logy)
         glint_textbuf_printf(b, "set ytics %.17g\n",
                              p->yauto ? p->ytick : thin_ticks(p->ytick, p->ymax - p->ymin));
+}
 
-    /* markers: dashed vertical lines, the label along the line from the top */
+/* Markers: dashed vertical lines, the label along the line from the top. */
+static void script_markers(struct glint_textbuf *b, const struct glint_plot *p)
+{
+    int k;
     for (k = 0; k < p->nmarkers; k++) {
         double x = p->markers[k].x;
         if (!isfinite(x) || (!p->xauto && !(x >= p->xmin && x <= p->xmax))) continue;
@@ -168,7 +172,12 @@ glint_status glint_plot_script(struct glint_textbuf *b, const struct glint_plot 
                              "tc rgb '#404040' front\n",
                              x);
     }
+}
 
+/* The plot command: one line (and its point labels) per series. */
+static void script_plot(struct glint_textbuf *b, const struct glint_plot *p)
+{
+    int k, first = 1;
     for (k = 0; k < p->nseries; k++) {
         const struct glint_plot_series *s = &p->series[k];
         /* gnuplot dash types: 1 solid, 2 dashed, 4 dash-dot */
@@ -187,7 +196,18 @@ glint_status glint_plot_script(struct glint_textbuf *b, const struct glint_plot 
     /* a plot without series still draws its axes */
     if (first) glint_textbuf_puts(b, "plot NaN notitle");
     glint_textbuf_puts(b, "\nset output\n");
-    return b->failed ? glint_error_set(err, GLINT_EIO, "%s: out of memory for the plot.",
+}
+
+glint_status glint_plot_script(struct glint_textbuf *b, const struct glint_plot *p,
+                               const char *svg_path, struct glint_error *err)
+{
+    glint_status st = check(p, svg_path, err);
+    if (st != GLINT_OK) return st;
+    script_data(b, p);
+    script_axes(b, p, svg_path);
+    script_markers(b, p);
+    script_plot(b, p);
+    return b->failed ? glint_error_set(err, GLINT_ENOMEM, "%s: out of memory for the plot.",
                                        svg_path)
                      : GLINT_OK;
 }

@@ -180,6 +180,30 @@ static void child(int out, int errfd, int report, const char *cwd, const char *e
     _exit(127);
 }
 
+/* The executable's absolute or PATH-found path into *exe (malloc'd). */
+static glint_status resolve(const struct glint_process_options *opt,
+                            struct glint_process_result *res, char **exe,
+                            struct glint_error *err)
+{
+    if ((*exe = find_executable(opt->argv[0])) == NULL) {
+        res->start_errno = errno ? errno : ENOENT;
+        return glint_error_set(err, GLINT_EIO, "Cannot run '%s': %s.", opt->argv[0],
+                               res->start_errno == ENOENT ? "it is not installed or not on PATH"
+                                                          : strerror(res->start_errno));
+    }
+    if (opt->cwd != NULL && (*exe)[0] != '/') {
+        /* the child changes directory first: a relative path would no longer resolve */
+        char *abs = realpath(*exe, NULL);
+        free(*exe);
+        if ((*exe = abs) == NULL) {
+            res->start_errno = errno;
+            return glint_error_set(err, GLINT_EIO, "Cannot run '%s': %s.", opt->argv[0],
+                                   strerror(errno));
+        }
+    }
+    return GLINT_OK;
+}
+
 static void set_status(struct glint_process_result *res, int status)
 {
     res->exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
@@ -199,20 +223,7 @@ glint_status glint_process_run(const struct glint_process_options *opt,
     memset(res, 0, sizeof *res);
     res->exit_code = -1;
     /* prepare everything the child needs */
-    if ((exe = find_executable(opt->argv[0])) == NULL) {
-        res->start_errno = errno ? errno : ENOENT;
-        return glint_error_set(err, GLINT_EIO, "Cannot run '%s': %s.", opt->argv[0],
-                               res->start_errno == ENOENT ? "it is not installed or not on PATH"
-                                                          : strerror(res->start_errno));
-    }
-    if (opt->cwd != NULL && exe[0] != '/') {
-        /* the child changes directory first: a relative path would no longer resolve */
-        char *abs = realpath(exe, NULL);
-        free(exe);
-        if ((exe = abs) == NULL)
-            return glint_error_set(err, GLINT_EIO, "Cannot run '%s': %s.", opt->argv[0],
-                                   strerror(errno));
-    }
+    if ((st = resolve(opt, res, &exe, err)) != GLINT_OK) return st;
     if ((envp = child_environment(opt->env)) == NULL) {
         free(exe);
         return glint_error_set(err, GLINT_ENOMEM, "Out of memory starting '%s'.", opt->argv[0]);

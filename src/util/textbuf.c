@@ -115,7 +115,7 @@ glint_status glint_textbuf_write(const struct glint_textbuf *b, const char *path
                                  struct glint_error *err)
 {
     if (b->failed)
-        return glint_error_set(err, GLINT_EIO, "%s: out of memory while building the file.",
+        return glint_error_set(err, GLINT_ENOMEM, "%s: out of memory while building the file.",
                                path);
     return glint_fileio_write_atomic(path, b->data ? b->data : "", b->len, err);
 }

@@ -10,7 +10,8 @@
  *    time is spent on (they must not decrease with depth and must grow with spp).
  *    The only wall-clock check compares 64 spp with 1 spp: 64 times the rays, a
  *    ratio no scheduling noise on a 64 x 48 render comes close to.
- *  - the files the study promises exist, with the documented CSV header. */
+ *  - the files the study promises exist, with the documented CSV header, and the
+ *    plots leave each knob's reference off the curve and name it in the title. */
 #define _POSIX_C_SOURCE 200809L
 #include <setjmp.h>
 #include <stdarg.h>
@@ -44,6 +45,32 @@ static const struct glint_cost_row *row_of(const struct glint_cost_results *res,
         if (res->rows[k].knob == knob && !strcmp(res->rows[k].value, value)) return &res->rows[k];
     fail_msg("no row %s=%s", glint_cost_knob_name(knob), value);
     return NULL;
+}
+
+/* The plot tells no fiction: the reference is not a point of the curve (its
+ * error against itself is 0, which a log axis cannot show), no made-up "exact"
+ * floor stands in for it, and the title says what the reference is. */
+static void check_plot_script(const char *dir, const char *knob, const char *ref_label,
+                              const char *title_part)
+{
+    char path[256], *text;
+    long n;
+    FILE *f;
+    snprintf(path, sizeof path, "%s/cost_%s.gp", dir, knob);
+    f = fopen(path, "r");
+    assert_non_null(f);
+    fseek(f, 0, SEEK_END);
+    n = ftell(f);
+    rewind(f);
+    text = calloc((size_t)n + 1, 1);
+    assert_non_null(text);
+    assert_int_equal(fread(text, 1, (size_t)n, f), (size_t)n);
+    fclose(f);
+    if (strstr(text, ref_label) != NULL) fail_msg("%s: the reference %s is on the curve", path, ref_label);
+    if (strstr(text, "1e-09") != NULL || strstr(text, "exact =") != NULL)
+        fail_msg("%s: a made-up error stands in for the reference", path);
+    if (strstr(text, title_part) == NULL) fail_msg("%s: the title does not name the reference", path);
+    free(text);
 }
 
 static void test_depth_and_spp_curves(void **state)
@@ -120,6 +147,8 @@ static void test_depth_and_spp_curves(void **state)
     assert_int_equal(access(path, R_OK), 0);
     snprintf(path, sizeof path, "%s/conclusions.json", dir);
     assert_int_equal(access(path, R_OK), 0);
+    check_plot_script(dir, "depth", "\"32\"", "reference depth 32 (not drawn)");
+    check_plot_script(dir, "spp", "\"256\"", "reference 256 spp (not drawn)");
     snprintf(path, sizeof path, "rm -rf '%s'", dir);
     assert_int_equal(system(path), 0);
     glint_scene_destroy(scene);
