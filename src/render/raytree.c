@@ -6,6 +6,7 @@
 
 #include "scene/effects.h"
 #include "util/json.h"
+#include "util/names.h"
 
 glint_status glint_raytree_trace(const struct glint_scene *scene,
                                  const struct glint_render_settings *settings, int x, int y,
@@ -29,15 +30,15 @@ glint_status glint_raytree_trace(const struct glint_scene *scene,
     return GLINT_OK;
 }
 
+/* The ray kinds as the JSON and DOT trees name them. */
+static const struct glint_name ray_kinds[] = {{GLINT_RAY_PRIMARY, "primary"},
+                                              {GLINT_RAY_REFLECTED, "reflected"},
+                                              {GLINT_RAY_REFRACTED, "refracted"},
+                                              {GLINT_RAY_TIR, "tir"}};
+
 const char *glint_raytree_kind_name(enum glint_ray_kind kind)
 {
-    switch (kind) {
-    case GLINT_RAY_PRIMARY: return "primary";
-    case GLINT_RAY_REFLECTED: return "reflected";
-    case GLINT_RAY_REFRACTED: return "refracted";
-    case GLINT_RAY_TIR: return "tir";
-    }
-    return "unknown";
+    return glint_names_name(ray_kinds, GLINT_NAMES_COUNT(ray_kinds), (int)kind, "unknown");
 }
 
 static const char *object_kind(const struct glint_scene *scene, int object)

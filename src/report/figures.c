@@ -113,6 +113,9 @@ glint_status glint_figure_fresnel(struct glint_figure *f, double n1, double n2, 
     f->plot.ylabel = "reflectance";
     f->plot.ymax = FIGURE_YMAX;
     f->plot.ytick = 0.1;
+    /* the markers' labels hang from the top and every curve starts near R0 at the
+     * bottom left: the legend goes between them */
+    f->plot.key = GLINT_PLOT_KEY_CENTER_LEFT;
     series(f, "R_s (s-polarised)", col[0], col[1], rows, COLOR_RS, 0);
     series(f, "R_p (p-polarised)", col[0], col[2], rows, COLOR_RP, 0);
     series(f, "R exact (R_s + R_p)/2", col[0], col[3], rows, COLOR_R, 0);

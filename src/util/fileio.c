@@ -4,6 +4,7 @@
 #include <ctype.h>
 #include <errno.h>
 #include <fcntl.h>
+#include <stdatomic.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -63,7 +64,9 @@ glint_status glint_fileio_check_writable(const char *path, struct glint_error *e
 glint_status glint_fileio_temp_path(const char *path, char *tmp, size_t tmp_size,
                                     struct glint_error *err)
 {
-    static unsigned counter = 0; /* distinguishes several outputs of one process */
+    /* distinguishes several outputs of one process, from any thread (the one piece
+     * of process-wide state here: a name must differ from every other one made) */
+    static atomic_uint counter;
     char dir[4096];
     const char *base = strrchr(path, '/');
     const char *dot;
@@ -73,7 +76,7 @@ glint_status glint_fileio_temp_path(const char *path, char *tmp, size_t tmp_size
     dir_of(path, dir, sizeof dir);
     n = snprintf(tmp, tmp_size, "%s/.%.*s.tmp-%ld-%u%s", dir,
                  (int)(dot ? (size_t)(dot - base) : strlen(base)), base,
-                 (long)getpid(), counter++, dot ? dot : "");
+                 (long)getpid(), atomic_fetch_add(&counter, 1u), dot ? dot : "");
     if (n < 0 || (size_t)n >= tmp_size)
         return glint_error_set(err, GLINT_EIO, "%s: the path is too long.", path);
     return GLINT_OK;

@@ -119,7 +119,8 @@ static void script_axes(struct glint_textbuf *b, const struct glint_plot *p, con
 {
     static const char *const keys[] = {"set key top left box opaque\n",
                                        "set key bottom left box opaque\n",
-                                       "set key top right box opaque\n", "set key off\n"};
+                                       "set key top right box opaque\n",
+                                       "set key left center box opaque\n", "set key off\n"};
     glint_textbuf_printf(b,
                          "set terminal svg size %d,%d fixed %s font 'sans,12' "
                          "background rgb 'white'\nset encoding utf8\nset output ",
