@@ -338,7 +338,7 @@ static glint_status snell_csv(FILE *f, const void *a, struct glint_error *err)
 
 static glint_status curves_fresnel(const struct curves_opts *o)
 {
-    struct angle_args a;
+    struct angle_args a = {0.0, 0.0, 0.0};
     long rows;
     glint_status rc = angle_sweep_args(o, &a.n1, &a.n2, &a.step, &rows);
     if (rc != GLINT_OK || (rc = check_output(o)) != GLINT_OK) return rc;
@@ -356,7 +356,7 @@ static glint_status curves_fresnel(const struct curves_opts *o)
 
 static glint_status curves_snell(const struct curves_opts *o)
 {
-    struct angle_args a;
+    struct angle_args a = {0.0, 0.0, 0.0};
     long rows;
     glint_status rc = angle_sweep_args(o, &a.n1, &a.n2, &a.step, &rows);
     if (rc != GLINT_OK || (rc = check_output(o)) != GLINT_OK) return rc;
