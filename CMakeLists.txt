@@ -146,7 +146,7 @@ install(EXPORT glintTargets NAMESPACE glint:: DESTINATION ${GLINT_CMAKE_DIR})
 
 # What libglint.a links, for the two package files. Keep in step with
 # target_link_libraries(glintlib): pkg-config modules, then plain flags.
-set(GLINT_PC_REQUIRES "yaml-0.1")
+set(GLINT_PC_REQUIRES "yaml-0.1 jansson")
 set(GLINT_PC_LIBS "${OpenMP_C_FLAGS} -pthread")
 foreach(lib ${CMAKE_DL_LIBS})
   string(APPEND GLINT_PC_LIBS " -l${lib}")
@@ -174,6 +174,9 @@ find_dependency(PkgConfig)
 # the imported targets libglint.a's interface names, made as glint's build made them
 if(NOT TARGET PkgConfig::YAML)
   pkg_check_modules(YAML REQUIRED IMPORTED_TARGET yaml-0.1)
+endif()
+if(NOT TARGET PkgConfig::JANSSON)
+  pkg_check_modules(JANSSON REQUIRED IMPORTED_TARGET jansson)
 endif()
 find_dependency(OpenMP COMPONENTS C)
 find_dependency(Threads)
