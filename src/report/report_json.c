@@ -190,11 +190,9 @@ static json_t *suite_json(const struct glint_report_suite *s)
 
 static json_t *curve_json(const struct glint_report_curve *c)
 {
-    char csv[96], svg[96];
-    snprintf(csv, sizeof csv, "curves/%s.csv", c->id);
-    snprintf(svg, sizeof svg, "curves/%s.svg", c->id);
-    return json_pack("{s:s, s:s, s:s, s:s, s:s}", "id", c->id, "title", c->title, "csv", csv,
-                     "svg", svg, "note", c->note);
+    return json_pack("{s:s, s:s, s:o, s:o, s:s}", "id", c->id, "title", c->title, "csv",
+                     json_sprintf("curves/%s.csv", c->id), "svg",
+                     json_sprintf("curves/%s.svg", c->id), "note", c->note);
 }
 
 /* An array of n items made by one of the functions above (NULL if any failed). */

@@ -207,6 +207,24 @@ static int is_suite(const char *path)
     return stat(path, &st) == 0 && S_ISREG(st.st_mode) && access(path, X_OK) == 0;
 }
 
+/* The CSVs the suite wrote into vdir (those past s->csv's size are counted). */
+static void find_csvs(struct glint_report_suite *s, const char *vdir)
+{
+    char csvpat[GLINT_REPORT_PATH_MAX + 200];
+    glob_t gc;
+    size_t k;
+    snprintf(csvpat, sizeof csvpat, "%s/*%s*.csv", vdir, s->name);
+    if (glob(csvpat, 0, NULL, &gc) != 0) return;
+    for (k = 0; k < gc.gl_pathc; k++) {
+        if (s->ncsv >= (int)(sizeof s->csv / sizeof s->csv[0])) {
+            s->csv_dropped++;
+            continue;
+        }
+        snprintf(s->csv[s->ncsv++], sizeof s->csv[0], "%s", strrchr(gc.gl_pathv[k], '/') + 1);
+    }
+    globfree(&gc);
+}
+
 void glint_report_run_validation(struct glint_report *r, const char *dir, const char *out_dir)
 {
     char pattern[GLINT_REPORT_PATH_MAX + 32], vdir[GLINT_REPORT_PATH_MAX + 32];
@@ -240,12 +258,11 @@ void glint_report_run_validation(struct glint_report *r, const char *dir, const 
     for (i = 0; i < g.gl_pathc; i++) {
         struct glint_report_suite *s;
         char out_path[GLINT_REPORT_PATH_MAX + 200], err_path[GLINT_REPORT_PATH_MAX + 200];
-        char tmp[GLINT_REPORT_PATH_MAX + 300], csvpat[GLINT_REPORT_PATH_MAX + 200];
+        char tmp[GLINT_REPORT_PATH_MAX + 300];
         const char *base;
         char *text = NULL;
         size_t len = 0;
         double t0;
-        glob_t gc;
         glint_progress_add(&progress, 1);
         if (!is_suite(g.gl_pathv[i])) continue;
         s = &r->suites[r->nsuites++];
@@ -268,20 +285,7 @@ void glint_report_run_validation(struct glint_report *r, const char *dir, const 
             if (s->is_suite) glint_report_parse_suite_table(text, s);
             free(text);
         }
-        /* the CSVs the suite wrote */
-        snprintf(csvpat, sizeof csvpat, "%s/*%s*.csv", vdir, s->name);
-        if (glob(csvpat, 0, NULL, &gc) == 0) {
-            size_t k;
-            for (k = 0; k < gc.gl_pathc; k++) {
-                if (s->ncsv >= (int)(sizeof s->csv / sizeof s->csv[0])) {
-                    s->csv_dropped++;
-                    continue;
-                }
-                snprintf(s->csv[s->ncsv++], sizeof s->csv[0], "%s",
-                         strrchr(gc.gl_pathv[k], '/') + 1);
-            }
-            globfree(&gc);
-        }
+        find_csvs(s, vdir);
     }
     glint_progress_finish(&progress);
     globfree(&g);
