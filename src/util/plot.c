@@ -1,21 +1,18 @@
 /* glint plots (plot.h): a gnuplot script with the data inline, run by gnuplot. */
 #define _POSIX_C_SOURCE 200809L
-#include "report/plot.h"
+#include "util/plot.h"
 
 #include <errno.h>
 #include <fcntl.h>
 #include <math.h>
-#include <spawn.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 #include <sys/stat.h>
-#include <sys/wait.h>
 #include <unistd.h>
 
 #include "util/fileio.h"
-
-extern char **environ;
+#include "util/process.h"
 
 /* At most this many ticks per axis; finer spacings are doubled until they fit,
  * so tick labels never overlap. */
@@ -94,17 +91,10 @@ struct glint_plot_series *glint_plot_add_series(struct glint_plot *p, const char
     return s;
 }
 
-glint_status glint_plot_script(struct glint_textbuf *b, const struct glint_plot *p,
-                               const char *svg_path, struct glint_error *err)
+/* The data: one datablock per series, a blank line where the curve breaks. */
+static void script_data(struct glint_textbuf *b, const struct glint_plot *p)
 {
-    static const char *const keys[] = {"set key top left box opaque\n",
-                                       "set key bottom left box opaque\n",
-                                       "set key top right box opaque\n", "set key off\n"};
-    int k, i, first = 1;
-    glint_status st = check(p, svg_path, err);
-    if (st != GLINT_OK) return st;
-
-    /* the data: one datablock per series, a blank line where the curve breaks */
+    int k, i;
     for (k = 0; k < p->nseries; k++) {
         const struct glint_plot_series *s = &p->series[k];
         glint_textbuf_printf(b, "$d%d << EOD\n", k);
@@ -122,7 +112,15 @@ glint_status glint_plot_script(struct glint_textbuf *b, const struct glint_plot 
         }
         glint_textbuf_puts(b, "EOD\n");
     }
+}
 
+/* The terminal, texts, legend and axes. */
+static void script_axes(struct glint_textbuf *b, const struct glint_plot *p, const char *svg_path)
+{
+    static const char *const keys[] = {"set key top left box opaque\n",
+                                       "set key bottom left box opaque\n",
+                                       "set key top right box opaque\n",
+                                       "set key left center box opaque\n", "set key off\n"};
     glint_textbuf_printf(b,
                          "set terminal svg size %d,%d fixed %s font 'sans,12' "
                          "background rgb 'white'\nset encoding utf8\nset output ",
@@ -156,8 +154,12 @@ glint_status glint_plot_script(struct glint_textbuf *b, const struct glint_plot 
     if (p->ytick > 0.0 && !p->logy)
         glint_textbuf_printf(b, "set ytics %.17g\n",
                              p->yauto ? p->ytick : thin_ticks(p->ytick, p->ymax - p->ymin));
+}
 
-    /* markers: dashed vertical lines, the label along the line from the top */
+/* Markers: dashed vertical lines, the label along the line from the top. */
+static void script_markers(struct glint_textbuf *b, const struct glint_plot *p)
+{
+    int k;
     for (k = 0; k < p->nmarkers; k++) {
         double x = p->markers[k].x;
         if (!isfinite(x) || (!p->xauto && !(x >= p->xmin && x <= p->xmax))) continue;
@@ -171,7 +173,12 @@ glint_status glint_plot_script(struct glint_textbuf *b, const struct glint_plot 
                              "tc rgb '#404040' front\n",
                              x);
     }
+}
 
+/* The plot command: one line (and its point labels) per series. */
+static void script_plot(struct glint_textbuf *b, const struct glint_plot *p)
+{
+    int k, first = 1;
     for (k = 0; k < p->nseries; k++) {
         const struct glint_plot_series *s = &p->series[k];
         /* gnuplot dash types: 1 solid, 2 dashed, 4 dash-dot */
@@ -190,7 +197,18 @@ glint_status glint_plot_script(struct glint_textbuf *b, const struct glint_plot 
     /* a plot without series still draws its axes */
     if (first) glint_textbuf_puts(b, "plot NaN notitle");
     glint_textbuf_puts(b, "\nset output\n");
-    return b->failed ? glint_error_set(err, GLINT_EIO, "%s: out of memory for the plot.",
+}
+
+glint_status glint_plot_script(struct glint_textbuf *b, const struct glint_plot *p,
+                               const char *svg_path, struct glint_error *err)
+{
+    glint_status st = check(p, svg_path, err);
+    if (st != GLINT_OK) return st;
+    script_data(b, p);
+    script_axes(b, p, svg_path);
+    script_markers(b, p);
+    script_plot(b, p);
+    return b->failed ? glint_error_set(err, GLINT_ENOMEM, "%s: out of memory for the plot.",
                                        svg_path)
                      : GLINT_OK;
 }
@@ -220,11 +238,10 @@ glint_status glint_plot_write_svg(const char *path, const struct glint_plot *p,
 {
     char base[4200], script_path[4200], svg_tmp[4200], err_path[4200], why[PLOT_ERROR_QUOTE_MAX + 8];
     struct glint_textbuf script;
-    posix_spawn_file_actions_t fa;
+    struct glint_process_options po;
+    struct glint_process_result pr;
     struct stat sb;
-    char *args[3];
-    pid_t pid;
-    int status = 0, rc;
+    const char *args[3];
     glint_status st;
 
     if ((st = check(p, path, err)) != GLINT_OK) return st;
@@ -241,38 +258,23 @@ glint_status glint_plot_write_svg(const char *path, const struct glint_plot *p,
     if (st == GLINT_OK) st = glint_textbuf_write(&script, script_path, err);
     glint_textbuf_free(&script);
     if (st != GLINT_OK) return st;
-
-    /* gnuplot SCRIPT, stdout to /dev/null, stderr kept for the message; no shell */
-    args[0] = (char *)"gnuplot";
+    args[0] = "gnuplot";
     args[1] = script_path;
     args[2] = NULL;
-    if (posix_spawn_file_actions_init(&fa) != 0) {
-        remove(script_path);
-        return glint_error_set(err, GLINT_EIO, "%s: cannot prepare to run gnuplot.", path);
-    }
-    posix_spawn_file_actions_addopen(&fa, STDIN_FILENO, "/dev/null", O_RDONLY, 0);
-    posix_spawn_file_actions_addopen(&fa, STDOUT_FILENO, "/dev/null", O_WRONLY, 0);
-    posix_spawn_file_actions_addopen(&fa, STDERR_FILENO, err_path,
-                                     O_WRONLY | O_CREAT | O_TRUNC, 0600);
-    rc = posix_spawnp(&pid, "gnuplot", &fa, NULL, args, environ);
-    posix_spawn_file_actions_destroy(&fa);
-    if (rc != 0) {
-        st = glint_error_set(err, GLINT_EIO,
-                             "Cannot draw %s: gnuplot %s (scripts/install-deps.sh installs "
-                             "gnuplot-nox).",
-                             path, rc == ENOENT ? "is not installed or not on PATH"
-                                                : "could not be started");
-    } else if (waitpid(pid, &status, 0) < 0 || !WIFEXITED(status) ||
-               WEXITSTATUS(status) != 0) {
-        first_error_line(err_path, why, sizeof why);
-        if (WIFEXITED(status) && WEXITSTATUS(status) == 127)
+
+    /* gnuplot SCRIPT, stdout to /dev/null, stderr kept for the message; no shell */
+    glint_process_options_init(&po, args);
+    po.stderr_path = err_path;
+    if ((st = glint_process_run(&po, &pr, err)) != GLINT_OK) {
+        if (pr.start_errno == ENOENT)
             st = glint_error_set(err, GLINT_EIO,
                                  "Cannot draw %s: gnuplot is not installed or not on PATH "
                                  "(scripts/install-deps.sh installs gnuplot-nox).",
                                  path);
-        else
-            st = glint_error_set(err, GLINT_EIO, "gnuplot failed drawing %s%s%s", path,
-                                 why[0] ? ": " : ".", why);
+    } else if (pr.exit_code != 0) {
+        first_error_line(err_path, why, sizeof why);
+        st = glint_error_set(err, GLINT_EIO, "gnuplot failed drawing %s%s%s", path,
+                             why[0] ? ": " : ".", why);
     } else if (stat(svg_tmp, &sb) != 0 || sb.st_size == 0) {
         st = glint_error_set(err, GLINT_EIO, "gnuplot wrote no SVG for %s.", path);
     } else {

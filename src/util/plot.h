@@ -9,7 +9,7 @@
 #ifndef GLINT_PLOT_H
 #define GLINT_PLOT_H
 
-#include "report/textbuf.h"
+#include "util/textbuf.h"
 #include "util/error.h"
 
 #define GLINT_PLOT_SERIES_MAX 8
@@ -41,6 +41,7 @@ enum glint_plot_key {
     GLINT_PLOT_KEY_TOP_LEFT = 0,
     GLINT_PLOT_KEY_BOTTOM_LEFT,
     GLINT_PLOT_KEY_TOP_RIGHT,
+    GLINT_PLOT_KEY_CENTER_LEFT,
     GLINT_PLOT_KEY_NONE
 };
 
