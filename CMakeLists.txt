@@ -62,6 +62,12 @@ function(glint_target_flags target)
 endfunction()
 
 set(GLINT_SOURCE_DIR ${CMAKE_CURRENT_SOURCE_DIR}/src)
+# glint_module_sources(VAR module file...): VAR = the files of src/<module>/, so each
+# module's sources.cmake lists its files once, by name.
+function(glint_module_sources var module)
+  list(TRANSFORM ARGN PREPEND "${GLINT_SOURCE_DIR}/${module}/")
+  set(${var} ${ARGN} PARENT_SCOPE)
+endfunction()
 include(src/util/sources.cmake)
 include(src/optics/sources.cmake)
 include(src/geom/sources.cmake)

@@ -1,13 +1,4 @@
-set(GLINT_CLI_LIB_SOURCES
-  ${GLINT_SOURCE_DIR}/cli/dispatch.c
-  ${GLINT_SOURCE_DIR}/cli/opts.c
-  ${GLINT_SOURCE_DIR}/cli/common.c
-  ${GLINT_SOURCE_DIR}/cli/cmd_render.c
-  ${GLINT_SOURCE_DIR}/cli/cmd_effects.c
-  ${GLINT_SOURCE_DIR}/cli/cmd_raytree.c
-  ${GLINT_SOURCE_DIR}/cli/cmd_optics.c
-  ${GLINT_SOURCE_DIR}/cli/cmd_export_pov.c
-  ${GLINT_SOURCE_DIR}/cli/cmd_compare.c
-  ${GLINT_SOURCE_DIR}/cli/cmd_report.c
-  ${GLINT_SOURCE_DIR}/cli/cmd_cost.c)
-set(GLINT_CLI_MAIN_SOURCES ${GLINT_SOURCE_DIR}/cli/main.c)
+glint_module_sources(GLINT_CLI_LIB_SOURCES cli dispatch.c opts.c common.c cmd_render.c
+  cmd_effects.c cmd_raytree.c cmd_optics.c cmd_export_pov.c cmd_compare.c cmd_report.c
+  cmd_cost.c)
+glint_module_sources(GLINT_CLI_MAIN_SOURCES cli main.c)

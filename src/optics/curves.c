@@ -98,52 +98,42 @@ void glint_curves_beer_eval(glint_vec3 sigma, double d, struct glint_curves_beer
     row->t_b = t.z;
 }
 
-/* A number, or an empty field when it does not exist (NaN), then sep. */
-static int num(FILE *f, double v, char sep)
+/* One CSV row: each number with %.17g (it round-trips), an empty field where it
+ * does not exist (NaN), commas between and a newline after. A TIR flag travels as
+ * 0.0 or 1.0, which %.17g prints as 0 or 1. */
+static int print_row(FILE *f, const double *v, size_t n)
 {
-    if (isnan(v)) return fputc(sep, f) == EOF ? -1 : 0;
-    return fprintf(f, "%.17g%c", v, sep) < 0 ? -1 : 0;
+    size_t i;
+    for (i = 0; i < n; i++) {
+        char sep = i + 1 < n ? ',' : '\n';
+        int bad = isnan(v[i]) ? fputc(sep, f) == EOF : fprintf(f, "%.17g%c", v[i], sep) < 0;
+        if (bad) return -1;
+    }
+    return 0;
 }
+
+#define ROW_COUNT(a) (sizeof(a) / sizeof((a)[0]))
 
 int glint_curves_fresnel_print(FILE *f, const struct glint_curves_fresnel_row *row)
 {
-    int bad = 0;
-    bad |= num(f, row->n1, ',');
-    bad |= num(f, row->n2, ',');
-    bad |= num(f, row->theta_i_deg, ',');
-    bad |= num(f, row->cos_i, ',');
-    bad |= num(f, row->theta_t_deg, ',');
-    bad |= num(f, row->cos_t, ',');
-    bad |= fprintf(f, "%d,", row->tir) < 0 ? -1 : 0;
-    bad |= num(f, row->rs, ',');
-    bad |= num(f, row->rp, ',');
-    bad |= num(f, row->r, ',');
-    bad |= num(f, row->t, ',');
-    bad |= num(f, row->schlick, ',');
-    bad |= num(f, row->schlick2, '\n');
-    return bad ? -1 : 0;
+    const double v[] = {row->n1,          row->n2,     row->theta_i_deg, row->cos_i,
+                        row->theta_t_deg, row->cos_t,  (double)row->tir, row->rs,
+                        row->rp,          row->r,      row->t,           row->schlick,
+                        row->schlick2};
+    return print_row(f, v, ROW_COUNT(v));
 }
 
 int glint_curves_snell_print(FILE *f, const struct glint_curves_snell_row *row)
 {
-    int bad = 0;
-    bad |= num(f, row->n1, ',');
-    bad |= num(f, row->n2, ',');
-    bad |= num(f, row->theta_i_deg, ',');
-    bad |= num(f, row->theta_t_deg, ',');
-    bad |= fprintf(f, "%d,", row->tir) < 0 ? -1 : 0;
-    bad |= num(f, row->critical_deg, '\n');
-    return bad ? -1 : 0;
+    const double v[] = {row->n1,          row->n2,          row->theta_i_deg,
+                        row->theta_t_deg, (double)row->tir, row->critical_deg};
+    return print_row(f, v, ROW_COUNT(v));
 }
 
 int glint_curves_beer_print(FILE *f, const struct glint_curves_beer_row *row)
 {
-    int bad = 0;
-    bad |= num(f, row->distance, ',');
-    bad |= num(f, row->t_r, ',');
-    bad |= num(f, row->t_g, ',');
-    bad |= num(f, row->t_b, '\n');
-    return bad ? -1 : 0;
+    const double v[] = {row->distance, row->t_r, row->t_g, row->t_b};
+    return print_row(f, v, ROW_COUNT(v));
 }
 
 static glint_status write_failed(const char *what, struct glint_error *err)
@@ -151,40 +141,50 @@ static glint_status write_failed(const char *what, struct glint_error *err)
     return glint_error_set(err, GLINT_EIO, "Cannot write the %s curve CSV.", what);
 }
 
-glint_status glint_curves_fresnel_csv(FILE *f, double n1, double n2, double step_deg,
-                                      struct glint_error *err)
+/* One CSV row of an angle sweep at theta_i = d degrees. */
+typedef int (*angle_row_fn)(FILE *f, double n1, double n2, double d);
+
+static int fresnel_row(FILE *f, double n1, double n2, double d)
+{
+    struct glint_curves_fresnel_row row;
+    glint_curves_fresnel_eval(n1, n2, d, glint_curves_cos_deg(d), glint_curves_sin_deg(d), &row);
+    return glint_curves_fresnel_print(f, &row);
+}
+
+static int snell_row(FILE *f, double n1, double n2, double d)
+{
+    struct glint_curves_snell_row row;
+    glint_curves_snell_eval(n1, n2, d, &row);
+    return glint_curves_snell_print(f, &row);
+}
+
+/* The header, then one row per angle of the sweep from 0 to 90 degrees. */
+static glint_status angle_csv(FILE *f, double n1, double n2, double step_deg, const char *header,
+                              const char *what, angle_row_fn row, struct glint_error *err)
 {
     long i, rows = glint_curves_angle_rows(step_deg);
     if (rows == 0)
         return glint_error_set(err, GLINT_EINVALID,
                                "The angle step %g must be in (0, 90] and give at most %ld rows.",
                                step_deg, GLINT_CURVES_MAX_ROWS);
-    if (fputs(GLINT_CURVES_FRESNEL_HEADER, f) == EOF) return write_failed("Fresnel", err);
-    for (i = 0; i < rows; i++) {
-        struct glint_curves_fresnel_row row;
-        double d = glint_curves_sweep_angle(i, rows, step_deg);
-        glint_curves_fresnel_eval(n1, n2, d, glint_curves_cos_deg(d), glint_curves_sin_deg(d),
-                                  &row);
-        if (glint_curves_fresnel_print(f, &row) != 0) return write_failed("Fresnel", err);
-    }
-    return ferror(f) ? write_failed("Fresnel", err) : GLINT_OK;
+    if (fputs(header, f) == EOF) return write_failed(what, err);
+    for (i = 0; i < rows; i++)
+        if (row(f, n1, n2, glint_curves_sweep_angle(i, rows, step_deg)) != 0)
+            return write_failed(what, err);
+    return ferror(f) ? write_failed(what, err) : GLINT_OK;
+}
+
+glint_status glint_curves_fresnel_csv(FILE *f, double n1, double n2, double step_deg,
+                                      struct glint_error *err)
+{
+    return angle_csv(f, n1, n2, step_deg, GLINT_CURVES_FRESNEL_HEADER, "Fresnel", fresnel_row,
+                     err);
 }
 
 glint_status glint_curves_snell_csv(FILE *f, double n1, double n2, double step_deg,
                                     struct glint_error *err)
 {
-    long i, rows = glint_curves_angle_rows(step_deg);
-    if (rows == 0)
-        return glint_error_set(err, GLINT_EINVALID,
-                               "The angle step %g must be in (0, 90] and give at most %ld rows.",
-                               step_deg, GLINT_CURVES_MAX_ROWS);
-    if (fputs(GLINT_CURVES_SNELL_HEADER, f) == EOF) return write_failed("Snell", err);
-    for (i = 0; i < rows; i++) {
-        struct glint_curves_snell_row row;
-        glint_curves_snell_eval(n1, n2, glint_curves_sweep_angle(i, rows, step_deg), &row);
-        if (glint_curves_snell_print(f, &row) != 0) return write_failed("Snell", err);
-    }
-    return ferror(f) ? write_failed("Snell", err) : GLINT_OK;
+    return angle_csv(f, n1, n2, step_deg, GLINT_CURVES_SNELL_HEADER, "Snell", snell_row, err);
 }
 
 glint_status glint_curves_beer_csv(FILE *f, glint_vec3 sigma, double max_distance, long steps,

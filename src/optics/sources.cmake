@@ -1,6 +1,1 @@
-set(GLINT_OPTICS_SOURCES
-  ${GLINT_SOURCE_DIR}/optics/ddouble.c
-  ${GLINT_SOURCE_DIR}/optics/snell.c
-  ${GLINT_SOURCE_DIR}/optics/fresnel.c
-  ${GLINT_SOURCE_DIR}/optics/beer.c
-  ${GLINT_SOURCE_DIR}/optics/curves.c)
+glint_module_sources(GLINT_OPTICS_SOURCES optics ddouble.c snell.c fresnel.c beer.c curves.c)

@@ -1,3 +1,1 @@
-set(GLINT_POVRAY_SOURCES
-  ${GLINT_SOURCE_DIR}/povray/export.c
-  ${GLINT_SOURCE_DIR}/povray/run.c)
+glint_module_sources(GLINT_POVRAY_SOURCES povray export.c run.c)

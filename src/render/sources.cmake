@@ -1,6 +1,1 @@
-set(GLINT_RENDER_SOURCES
-  ${GLINT_SOURCE_DIR}/render/camera.c
-  ${GLINT_SOURCE_DIR}/render/media.c
-  ${GLINT_SOURCE_DIR}/render/tracer.c
-  ${GLINT_SOURCE_DIR}/render/render.c
-  ${GLINT_SOURCE_DIR}/render/raytree.c)
+glint_module_sources(GLINT_RENDER_SOURCES render camera.c media.c tracer.c render.c raytree.c)

@@ -1,9 +1,2 @@
-set(GLINT_SCENE_SOURCES
-  ${GLINT_SOURCE_DIR}/scene/scene.c
-  ${GLINT_SOURCE_DIR}/scene/load.c
-  ${GLINT_SOURCE_DIR}/scene/load_tree.c
-  ${GLINT_SOURCE_DIR}/scene/load_table.c
-  ${GLINT_SOURCE_DIR}/scene/load_field.c
-  ${GLINT_SOURCE_DIR}/scene/load_markdown.c
-  ${GLINT_SOURCE_DIR}/scene/pairs.c
-  ${GLINT_SOURCE_DIR}/scene/effects.c)
+glint_module_sources(GLINT_SCENE_SOURCES scene scene.c load.c load_tree.c load_table.c
+  load_field.c load_markdown.c pairs.c effects.c)

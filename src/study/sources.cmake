@@ -1,6 +1,3 @@
 # study: the cost study (accuracy against time), called as a function by
 # `glint cost` and by `glint report --cost`.
-set(GLINT_STUDY_SOURCES
-  ${GLINT_SOURCE_DIR}/study/cost.c
-  ${GLINT_SOURCE_DIR}/study/cost_conclude.c
-  ${GLINT_SOURCE_DIR}/study/cost_files.c)
+glint_module_sources(GLINT_STUDY_SOURCES study cost.c cost_conclude.c cost_files.c)
