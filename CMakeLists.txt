@@ -32,6 +32,22 @@ if(GLINT_FMA AND CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64" AND EXISTS /proc/
   endif()
 endif()
 
+# Link-time optimisation: the tracer's hot path crosses files (shapes, optics,
+# offsets, media), and only LTO inlines across them. It changes no result: every
+# file keeps -fno-fast-math -ffp-contract=off, so inlining moves no rounding.
+# libglint.a carries fat objects (machine code beside the LTO form), so programs
+# built without LTO, or by another compiler, link it as before.
+option(GLINT_LTO "Link-time optimisation for Release builds with GCC" ON)
+set(GLINT_USE_LTO OFF)
+if(GLINT_LTO AND CMAKE_BUILD_TYPE STREQUAL "Release" AND CMAKE_C_COMPILER_ID STREQUAL "GNU"
+   AND NOT GLINT_SANITIZE)
+  include(CheckIPOSupported)
+  check_ipo_supported(RESULT GLINT_USE_LTO LANGUAGES C)
+  if(GLINT_USE_LTO)
+    message(STATUS "glint: link-time optimisation on")
+  endif()
+endif()
+
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(OIIO REQUIRED IMPORTED_TARGET OpenImageIO)
 pkg_check_modules(OCIO REQUIRED IMPORTED_TARGET OpenColorIO)
@@ -49,6 +65,9 @@ set(GLINT_C_WARNINGS -Wall -Wextra -Wshadow -Wconversion -Wdouble-promotion
 set(GLINT_CXX_WARNINGS -Wall -Wextra -Wshadow)
 
 function(glint_target_flags target)
+  if(GLINT_USE_LTO)
+    set_property(TARGET ${target} PROPERTY INTERPROCEDURAL_OPTIMIZATION ON)
+  endif()
   target_compile_options(${target} PRIVATE
     $<$<COMPILE_LANGUAGE:C>:${GLINT_C_WARNINGS}>
     $<$<COMPILE_LANGUAGE:CXX>:${GLINT_CXX_WARNINGS}>
@@ -96,6 +115,9 @@ target_compile_definitions(glintlib PUBLIC
   $<BUILD_INTERFACE:GLINT_SOURCE_ROOT="${CMAKE_CURRENT_SOURCE_DIR}">
   $<BUILD_INTERFACE:GLINT_VERSION="${PROJECT_VERSION}">)
 glint_target_flags(glintlib)
+if(GLINT_USE_LTO)
+  target_compile_options(glintlib PRIVATE -ffat-lto-objects)
+endif()
 
 # libglint_image.so: the OpenImageIO/OpenColorIO bridges, loaded by image_loader.c.
 # It carries its own copy of the small util helpers and binds its symbols to

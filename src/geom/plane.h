@@ -4,6 +4,7 @@
 #ifndef GLINT_PLANE_H
 #define GLINT_PLANE_H
 
+#include <math.h>
 #include <stdbool.h>
 
 #include "geom/hit.h"
@@ -21,8 +22,14 @@ struct glint_plane {
 
 /* Plane dot(n, p) = offset with unit n. Sets *t (may be negative) and returns true
  * unless the ray is parallel to the plane. */
-bool glint_plane_intersect(glint_vec3 n, double offset, glint_vec3 o, glint_vec3 d,
-                           double *t);
+static inline bool glint_plane_intersect(glint_vec3 n, double offset, glint_vec3 o,
+                                         glint_vec3 d, double *t)
+{
+    double dn = glint_vec3_dot(n, d);
+    if (fabs(dn) < GLINT_PLANE_PARALLEL_EPS) return false;
+    *t = (offset - glint_vec3_dot(n, o)) / dn;
+    return true;
+}
 
 /* The half-space's part of the line: [t, inf) for a ray going against the
  * normal (entering), (-inf, t] otherwise; none for a parallel ray. */

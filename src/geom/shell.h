@@ -52,11 +52,14 @@ static inline void glint_shell_nearest(const struct glint_shell *s, int object, 
                                        glint_vec3 d, double t_min, double t_max,
                                        struct glint_hit *best)
 {
+    /* the inner sphere is concentric and smaller: when the outer one lies wholly
+     * behind the origin (the ahead_only skip), so does the inner one */
+    bool ahead_only = t_min >= 0.0;
     double t0, t1;
-    if (!glint_sphere_intersect(s->center, s->radius, o, d, &t0, &t1)) return;
+    if (!glint_sphere_roots(s->center, s->radius, o, d, ahead_only, &t0, &t1)) return;
     glint_hit_consider(best, t0, t_min, t_max, object, 0);
     glint_hit_consider(best, t1, t_min, t_max, object, 0);
-    if (glint_sphere_intersect(s->center, glint_shell_inner_radius(s), o, d, &t0, &t1)) {
+    if (glint_sphere_roots(s->center, glint_shell_inner_radius(s), o, d, ahead_only, &t0, &t1)) {
         glint_hit_consider(best, t0, t_min, t_max, object, 1);
         glint_hit_consider(best, t1, t_min, t_max, object, 1);
     }

@@ -3,6 +3,9 @@
 #ifndef GLINT_SPHERE_H
 #define GLINT_SPHERE_H
 
+#include <math.h>
+#include <stdbool.h>
+
 #include "geom/hit.h"
 #include "util/vec3.h"
 
@@ -11,15 +14,79 @@ struct glint_sphere {
     double radius; /* > 0 */
 };
 
+/* The fast miss test compares |f_perp|^2 with r^2 scaled up by this: the
+ * rounding of r^2 and of the product is ~2 ulps (4.4e-16 relative), so a
+ * squared distance above the scaled r^2 has a correctly rounded root above r,
+ * and the test rejects exactly rays the sqrt test below would reject. */
+#define GLINT_SPHERE_REJECT_SCALE (1.0 + 1e-12)
+
+/* Below this r^2 (r < 1e-145) the product r * r may be subnormal and lose
+ * relative precision: such spheres skip the fast tests and take the sqrt. */
+#define GLINT_SPHERE_REJECT_MIN_R2 1e-290
+
 /* Roots t0 <= t1 of |o + t d - c| = r for a UNIT direction d. Returns the number
  * of real roots (0 or 2; a tangent ray gives t0 == t1).
  *   f = o - c, b = f.d, and the discriminant is taken as r^2 - |f - b d|^2,
  *   factored (r - |f_perp|)(r + |f_perp|): the classic b^2 - (f.f - r^2) cancels
  *   for small or far spheres (a false tangent hit, or t = 1e8 for both roots).
  *   The larger-magnitude root q = -b - sign(b) h is computed first and the other
- *   as c / q with c = (|f| - r)(|f| + r), so neither root suffers cancellation. */
-int glint_sphere_intersect(glint_vec3 center, double radius, glint_vec3 o, glint_vec3 d,
-                           double *t0, double *t1);
+ *   as c / q with c = (|f| - r)(|f| + r), so neither root suffers cancellation.
+ * With ahead_only the caller keeps only roots t > 0 (a nearest hit from t_min >=
+ * 0): a sphere the origin is outside of and moves away from (b > 0, |f| > r) has
+ * both roots negative (q < 0 and c > 0) and is skipped as a miss. Both fast
+ * tests run before any sqrt and reject only rays whose roots the full
+ * computation would reject, so every returned root is the same bits. */
+static inline int glint_sphere_roots(glint_vec3 center, double radius, glint_vec3 o,
+                                     glint_vec3 d, bool ahead_only, double *t0, double *t1)
+{
+    glint_vec3 f = glint_vec3_sub(o, center);
+    double b = glint_vec3_dot(f, d);
+    double ff = glint_vec3_dot(f, f);
+    /* distance from the centre to the ray's line: f minus its component along d */
+    glint_vec3 f_perp = glint_vec3_madd(f, d, -b);
+    double pp = glint_vec3_dot(f_perp, f_perp);
+    double rr = radius * radius, l_perp, disc, h, q, c, lf, ta, tb;
+
+    if (rr >= GLINT_SPHERE_REJECT_MIN_R2) {
+        double reject = rr * GLINT_SPHERE_REJECT_SCALE;
+        if (pp > reject || (ahead_only && b > 0.0 && ff > reject)) return 0;
+    }
+    l_perp = sqrt(pp);
+    if (l_perp > radius) return 0;
+    disc = (radius - l_perp) * (radius + l_perp);
+    h = sqrt(disc);
+    /* q has the sign of -b and the larger magnitude: no cancellation */
+    q = (b > 0.0) ? -b - h : -b + h;
+    lf = sqrt(ff);
+    c = (lf - radius) * (lf + radius);
+    if (h == 0.0) {
+        /* tangent (discriminant exactly 0): one double root q = -b. c / q would round
+         * differently from q (c carries the rounding of |f|), giving two "roots" an
+         * ulp apart and a hit with cos_i = 1e-16 instead of 0; b == 0 gives +0 (the
+         * origin on the sphere, the ray tangent) */
+        *t0 = *t1 = q;
+        return 2;
+    }
+    ta = q;
+    tb = c / q;
+    /* this order exactly (not a swap on tb < ta): it decides which end a NaN
+     * or a signed zero lands on */
+    if (ta < tb) {
+        *t0 = ta;
+        *t1 = tb;
+    } else {
+        *t0 = tb;
+        *t1 = ta;
+    }
+    return 2;
+}
+
+/* Every root, ahead of the origin or behind it. */
+static inline int glint_sphere_intersect(glint_vec3 center, double radius, glint_vec3 o,
+                                         glint_vec3 d, double *t0, double *t1)
+{
+    return glint_sphere_roots(center, radius, o, d, false, t0, t1);
+}
 
 /* Moves p radially onto the sphere (c + r (p - c)/|p - c|): removes most of the
  * error of o + t d, so spawned rays start within a few ulps of the surface. */
@@ -41,7 +108,7 @@ static inline void glint_sphere_nearest(const struct glint_sphere *s, int object
                                         struct glint_hit *best)
 {
     double t0, t1;
-    if (glint_sphere_intersect(s->center, s->radius, o, d, &t0, &t1)) {
+    if (glint_sphere_roots(s->center, s->radius, o, d, t_min >= 0.0, &t0, &t1)) {
         glint_hit_consider(best, t0, t_min, t_max, object, 0);
         glint_hit_consider(best, t1, t_min, t_max, object, 0);
     }

@@ -11,11 +11,13 @@
 
 #include <float.h>
 #include <math.h>
+#include <stdint.h>
 #include <string.h>
 
 #include "geom/bvh.h"
 #include "geom/offset.h"
 #include "geom/shape.h"
+#include "geom/shape_set.h"
 #include "optics/beer.h"
 #include "optics/fresnel.h"
 #include "optics/snell.h"
@@ -36,25 +38,23 @@
 
 /* ---- intersection ----------------------------------------------------------- */
 
-/* Nearest hit with t_min < t < t_max over every object, in index order; false if
- * none. The shapes are dispatched by kind inline (geom/shape.h). */
-static bool nearest_hit(const struct glint_tracer *tr, glint_vec3 o, glint_vec3 d, double t_min,
-                        double t_max, struct glint_hit *best)
-{
-    int k, n = tr->scene->object_count;
-    const struct glint_object *objects = tr->scene->objects;
-    glint_hit_clear(best);
-    for (k = 0; k < n; k++) glint_shape_nearest(&objects[k].shape, k, o, d, t_min, t_max, best);
-    return best->object >= 0;
-}
-
-/* nearest_hit through the tracer's bounding hierarchy when it has one (same hit,
- * bit for bit: geom/bvh.h), else the loop above. */
+/* Nearest hit with t_min < t < t_max over every object: through the tracer's
+ * bounding hierarchy when it has one, else the flat loop over the shape set
+ * (the same hit, bit for bit: geom/bvh.h, geom/shape_set.h). */
 static bool find_hit(const struct glint_tracer *tr, glint_vec3 o, glint_vec3 d, double t_min,
                      double t_max, struct glint_hit *best)
 {
-    if (!tr->use_bvh) return nearest_hit(tr, o, d, t_min, t_max, best);
+    if (!tr->use_bvh) return glint_shape_set_nearest(&tr->shapes, o, d, t_min, t_max, best);
     return glint_bvh_nearest(&tr->bvh, o, d, t_min, t_max, best);
+}
+
+/* Whether any surface lies in t_min < t < t_max. */
+static bool occluded(const struct glint_tracer *tr, glint_vec3 o, glint_vec3 d, double t_min,
+                     double t_max)
+{
+    struct glint_hit h;
+    if (!tr->use_bvh) return glint_shape_set_occluded(&tr->shapes, o, d, t_min, t_max);
+    return glint_bvh_nearest(&tr->bvh, o, d, t_min, t_max, &h);
 }
 
 /* The media on the far side of the crossing of hit h. */
@@ -68,6 +68,16 @@ static void cross(const struct glint_tracer *tr, struct glint_trace_ctx *ctx,
 
 /* ---- shading ---------------------------------------------------------------- */
 
+/* Whether the integer-valued cell sum is even: fmod(|cells|, 2) < 0.5 without
+ * the libm call. Every double from 2^53 up is an even integer; an infinite or
+ * NaN sum is odd, as fmod's NaN made it. */
+static bool cells_even(double cells)
+{
+    double a = fabs(cells);
+    if (a < 0x1p53) return ((uint64_t)a & 1u) == 0;
+    return isfinite(a);
+}
+
 static glint_vec3 surface_color(const struct glint_tracer *tr, const struct glint_material *m,
                                 glint_vec3 p)
 {
@@ -75,9 +85,43 @@ static glint_vec3 surface_color(const struct glint_tracer *tr, const struct glin
         double s = m->checker.size;
         double cells = floor(p.x / s + GLINT_CHECKER_EPS) + floor(p.y / s + GLINT_CHECKER_EPS) +
                        floor(p.z / s + GLINT_CHECKER_EPS);
-        return fmod(fabs(cells), 2.0) < 0.5 ? m->checker.a : m->checker.b;
+        return cells_even(cells) ? m->checker.a : m->checker.b;
     }
     return glint_vec3_make(1.0, 1.0, 1.0);
+}
+
+/* The filtered crossings of a shadow ray (POV-Ray's rule), nearest first:
+ * trans is multiplied by cT at every crossing and by Beer inside media (st,
+ * when track); *t_prev ends at the last crossing. Returns the number of
+ * crossings, -1 when an opaque object blocks the ray. */
+static int shadow_crossings(const struct glint_tracer *tr, struct glint_trace_ctx *ctx,
+                            glint_vec3 o, glint_vec3 l, double dist, bool track,
+                            struct glint_medium_stack *st, glint_vec3 *trans, double *t_prev)
+{
+    const struct glint_scene *scene = tr->scene;
+    struct glint_hit h;
+    int crossings;
+    for (crossings = 0; crossings < GLINT_SHADOW_MAX_CROSSINGS; crossings++) {
+        const struct glint_material *m;
+        if (!find_hit(tr, o, l, *t_prev, dist, &h)) break;
+        m = &scene->materials[scene->objects[h.object].material];
+        if (m->refract <= 0.0) return -1;
+        if (track) {
+            const glint_vec3 *sigma = glint_media_absorption(scene, st);
+            struct glint_surface_point sp;
+            struct glint_medium_stack next;
+            if (sigma) {
+                ctx->stats.beer_evals++;
+                *trans = glint_vec3_mul(*trans, glint_beer_transmittance3(*sigma, h.t - *t_prev));
+            }
+            glint_shape_surface(&scene->objects[h.object].shape, h.surface, o, l, h.t, &sp);
+            cross(tr, ctx, st, &h, glint_vec3_dot(l, sp.normal) < 0.0, &next);
+            *st = next;
+        }
+        *trans = glint_vec3_scale(*trans, m->refract);
+        *t_prev = h.t;
+    }
+    return crossings;
 }
 
 /* What reaches p from a light at distance dist along unit l: 0 if an opaque object
@@ -87,40 +131,23 @@ static glint_vec3 shadow_transmission(const struct glint_tracer *tr, struct glin
                                       glint_vec3 o, glint_vec3 l, double dist,
                                       const struct glint_medium_stack *media)
 {
-    const struct glint_scene *scene = tr->scene;
     glint_vec3 trans = glint_vec3_make(1.0, 1.0, 1.0);
     struct glint_medium_stack st;
     double t_prev = 0.0;
-    int crossings;
-    struct glint_hit h;
     bool track = tr->do_absorption && media != NULL;
     ctx->stats.shadow++;
     if (track) st = *media;
-    for (crossings = 0; crossings < GLINT_SHADOW_MAX_CROSSINGS; crossings++) {
-        const struct glint_material *m;
-        if (!find_hit(tr, o, l, t_prev, dist, &h)) break;
-        m = &scene->materials[scene->objects[h.object].material];
-        if (tr->settings.shadows == GLINT_SHADOW_OPAQUE || m->refract <= 0.0 ||
-            !tr->do_refraction)
+    /* every crossing blocks (opaque shadows, or no refraction): whether the
+     * segment is blocked is the whole question, not which surface blocks it */
+    if (tr->settings.shadows == GLINT_SHADOW_OPAQUE || !tr->do_refraction) {
+        if (occluded(tr, o, l, 0.0, dist)) return glint_vec3_make(0.0, 0.0, 0.0);
+    } else {
+        int crossings = shadow_crossings(tr, ctx, o, l, dist, track, &st, &trans, &t_prev);
+        if (crossings < 0 || crossings == GLINT_SHADOW_MAX_CROSSINGS)
             return glint_vec3_make(0.0, 0.0, 0.0);
-        if (track) {
-            const glint_vec3 *sigma = glint_media_absorption(scene, &st);
-            struct glint_surface_point sp;
-            struct glint_medium_stack next;
-            if (sigma) {
-                ctx->stats.beer_evals++;
-                trans = glint_vec3_mul(trans, glint_beer_transmittance3(*sigma, h.t - t_prev));
-            }
-            glint_shape_surface(&scene->objects[h.object].shape, h.surface, o, l, h.t, &sp);
-            cross(tr, ctx, &st, &h, glint_vec3_dot(l, sp.normal) < 0.0, &next);
-            st = next;
-        }
-        trans = glint_vec3_scale(trans, m->refract);
-        t_prev = h.t;
     }
-    if (crossings == GLINT_SHADOW_MAX_CROSSINGS) return glint_vec3_make(0.0, 0.0, 0.0);
     if (track) {
-        const glint_vec3 *sigma = glint_media_absorption(scene, &st);
+        const glint_vec3 *sigma = glint_media_absorption(tr->scene, &st);
         if (sigma) {
             ctx->stats.beer_evals++;
             trans = glint_vec3_mul(trans, glint_beer_transmittance3(*sigma, dist - t_prev));
@@ -482,13 +509,20 @@ glint_status glint_tracer_init(struct glint_tracer *tr, const struct glint_scene
         st = glint_media_at(scene, scene->camera.position, &tr->camera_media, err);
         if (st != GLINT_OK) return st;
     }
-    return init_hierarchy(tr, accel, err);
+    st = glint_shape_set_build(&tr->shapes,
+                               scene->object_count > 0 ? &scene->objects[0].shape : NULL,
+                               sizeof scene->objects[0], scene->object_count, err);
+    if (st != GLINT_OK) return st;
+    st = init_hierarchy(tr, accel, err);
+    if (st != GLINT_OK) glint_shape_set_destroy(&tr->shapes);
+    return st;
 }
 
 void glint_tracer_destroy(struct glint_tracer *tr)
 {
     if (tr->use_bvh) glint_bvh_destroy(&tr->bvh);
     tr->use_bvh = false;
+    glint_shape_set_destroy(&tr->shapes);
 }
 
 glint_vec3 glint_tracer_trace_ray(const struct glint_tracer *tr, struct glint_trace_ctx *ctx,

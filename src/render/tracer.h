@@ -7,6 +7,7 @@
 #include <stdbool.h>
 
 #include "geom/bvh.h"
+#include "geom/shape_set.h"
 #include "geom/shape.h"
 #include "render/camera.h"
 #include "render/media.h"
@@ -54,6 +55,7 @@ struct glint_tracer {
     bool do_shadows, do_reflection, do_refraction, do_fresnel, do_absorption, do_texture;
     struct glint_camera_basis camera;
     struct glint_medium_stack camera_media; /* media containing the camera */
+    struct glint_shape_set shapes; /* every shape, by kind, for the flat loop */
     struct glint_bvh bvh;      /* over the shapes, when use_bvh */
     bool use_bvh;              /* enough objects for the hierarchy to pay (geom/bvh.h) */
 };
@@ -71,10 +73,12 @@ struct glint_trace_ctx {
     struct glint_raytree *tree; /* NULL when not recording */
 };
 
-/* Configures tr for one render: with GLINT_TRACER_ACCEL_AUTO it owns a bounding
- * hierarchy for scenes of GLINT_BVH_MIN_OBJECTS bounded shapes or more: free it
- * with glint_tracer_destroy. A failed init leaves nothing to free (destroying is
- * still allowed). GLINT_EINVALID for a degenerate camera or media nested deeper
+/* Configures tr for one render. It owns a copy of the scene's shapes laid out
+ * for the hot loop (geom/shape_set.h) and, with GLINT_TRACER_ACCEL_AUTO, a
+ * bounding hierarchy for scenes of GLINT_BVH_MIN_OBJECTS bounded shapes or more:
+ * free them with glint_tracer_destroy; a scene whose objects change afterwards
+ * needs a new init. A failed init leaves nothing to free (destroying is still
+ * allowed). GLINT_EINVALID for a degenerate camera or media nested deeper
  * than the medium stack holds, GLINT_ENOMEM if memory runs out. */
 glint_status glint_tracer_init(struct glint_tracer *tr, const struct glint_scene *scene,
                                const struct glint_render_settings *settings,

@@ -194,6 +194,7 @@ static void test_camera_in_opaque_absorbing_medium(void **state)
     glint_assert_near(c.x, exp(-1.5), 1e-15);
     glint_assert_near(c.y, exp(-0.6), 1e-15);
     glint_assert_near(c.z, exp(-0.3), 1e-15);
+    glint_tracer_destroy(&tr);
     glint_scene_destroy(s);
 }
 

@@ -290,6 +290,7 @@ static void test_absorbing_hollow_central_ray(void **state)
         assert_int_equal(n, 4);
         assert_true(found);
     }
+    glint_tracer_destroy(&tr);
     glint_scene_destroy(s);
 }
 
@@ -437,6 +438,7 @@ static void test_fresnel_vs_r0(void **state)
     }
     /* at b = 0.99 R (81.9 deg) the Fresnel sphere reflects ten times R0 more */
     assert_true(prev > 5.0 * r0);
+    glint_tracer_destroy(&tr);
     glint_scene_destroy(s);
 }
 
@@ -493,6 +495,7 @@ static void test_schlick_variants(void **state)
     glint_assert_near(exit_r[0], enter_r[0], recip_tol[0]);
     glint_assert_near(exit_r[2], enter_r[2], recip_tol[2]);
     assert_true(exit_r[0] - exit_r[1] > 0.25);
+    glint_tracer_destroy(&tr);
     glint_scene_destroy(s);
 }
 
@@ -536,6 +539,7 @@ static void test_beer_chords(void **state)
     assert_int_equal(balls, 4);
     printf("measured: beer-depth worst relative error over %d balls x %d impact parameters: "
            "%.3g\n", balls, (int)(sizeof bs / sizeof bs[0]), worst);
+    glint_tracer_destroy(&tr);
     glint_scene_destroy(s);
 }
 

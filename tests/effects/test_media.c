@@ -64,6 +64,7 @@ static void test_glass_next_to_liquid(void **state)
         n++;
     }
     assert_int_equal(n, 4);
+    glint_tracer_destroy(&tr);
     glint_scene_destroy(s);
 }
 
@@ -99,6 +100,7 @@ static void test_glass_to_water_at_45_degrees(void **state)
     assert_int_equal(tree_nodes[1].kind, GLINT_RAY_REFRACTED);
     glint_assert_near(tree_nodes[1].n_i, 1.333, 0.0);
     glint_assert_near(tree_nodes[1].n_t, 1.5, 0.0);
+    glint_tracer_destroy(&tr);
     glint_scene_destroy(s);
 }
 

@@ -66,9 +66,12 @@ static void test_mirror_centre_sees_behind_camera(void **state)
     glint_assert_near(c.z, 0.4, COLOR_TOL);
     /* without the wall the mirror shows the background */
     s->object_count = 1;
+    glint_tracer_destroy(&tr); /* the tracer keeps its own copy of the shapes */
+    assert_int_equal(glint_tracer_init(&tr, s, &st, glint_effects_analyze(s, &st), GLINT_TRACER_ACCEL_AUTO, &err), GLINT_OK);
     c = glint_tracer_pixel_sample(&tr, &ctx, 50, 50, 0.5, 0.5);
     glint_assert_near(c.x, 0.2, COLOR_TOL);
     assert_int_equal(ctx.stats.reflected, 2);
+    glint_tracer_destroy(&tr);
     glint_scene_destroy(s);
 }
 
@@ -121,6 +124,7 @@ static void test_solid_sphere_refracts_twice(void **state)
     assert_true(found);
     /* the internal chord: entry and exit both on the sphere, angle theta_t at each */
     glint_assert_near(nodes[1].cos_theta_i, cos(theta_t), 1e-12);
+    glint_tracer_destroy(&tr);
     glint_scene_destroy(s);
 }
 
@@ -166,6 +170,7 @@ static void test_hollow_sphere_four_refractions(void **state)
     glint_assert_near(nodes[1].point.z, -0.9, 1e-15);
     glint_assert_near(nodes[2].point.z, 0.9, 1e-15);
     glint_assert_near(nodes[3].point.z, 1.0, 1e-15);
+    glint_tracer_destroy(&tr);
     glint_scene_destroy(s);
 }
 
@@ -196,6 +201,7 @@ static void test_total_internal_reflection(void **state)
     assert_int_equal(ctx.stats.tir, 1);
     assert_int_equal(ctx.stats.refracted, 0);
     assert_int_equal(ctx.stats.reflected, 1);
+    glint_tracer_destroy(&tr);
     glint_scene_destroy(s);
 }
 
@@ -339,9 +345,11 @@ static void test_depth_limit_returns_local_only(void **state)
     glint_assert_near(c.x, 0.25 * 0.4, COLOR_TOL);
     assert_int_equal(ctx.stats.depth_limited, 1);
     st.max_depth = 1; /* one reflection: the background, weighted 0.75 */
+    glint_tracer_destroy(&tr);
     assert_int_equal(glint_tracer_init(&tr, s, &st, glint_effects_analyze(s, &st), GLINT_TRACER_ACCEL_AUTO, &err), GLINT_OK);
     c = glint_tracer_trace_ray(&tr, &ctx, v3(0, 0, -5), v3(0, 0, 1), &air);
     glint_assert_near(c.x, 0.25 * 0.4 + 0.75, COLOR_TOL);
+    glint_tracer_destroy(&tr);
     glint_scene_destroy(s);
 }
 
