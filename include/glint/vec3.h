@@ -86,9 +86,12 @@ static inline double glint_vec3_max_component(glint_vec3 a)
     if (a.z > m) m = a.z;
     return m;
 }
+/* All three components finite. x * 0 is 0 for finite x and NaN for an infinite
+ * or NaN one, and NaN survives the sum: one branch-free test instead of three
+ * branches (it runs on every hit and every traced colour). */
 static inline int glint_vec3_isfinite(glint_vec3 a)
 {
-    return isfinite(a.x) && isfinite(a.y) && isfinite(a.z);
+    return a.x * 0.0 + a.y * 0.0 + a.z * 0.0 == 0.0;
 }
 
 #ifdef __cplusplus

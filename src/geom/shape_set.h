@@ -2,12 +2,19 @@
  *
  * The objects of a scene sit in one array of scene objects (materials and all),
  * one kind after another in no order. For the nearest-hit loop the set keeps
- * each kind in a flat array of its own parameters, in increasing object index,
- * so the loop over one kind is a tight loop over small contiguous records with
- * the kind's inline intersection (geom/sphere.h, shell.h, plane.h) and no
- * dispatch per object. Kinds are visited one after another, so objects are
- * offered out of index order: candidates are kept by the one tie rule in its
- * any-order form over objects (glint_shape_set_consider below).
+ * each kind in a flat array of its own parameters, and every shape bounded by
+ * a sphere (spheres, and shells by their outer wall) once more as a "ball" in
+ * structure-of-arrays form, GLINT_SET_LANES balls to a block. The loop tests a
+ * block's balls at once (one vector operation per step, GCC vector extensions:
+ * AVX where the build has it, pairs of SSE2 operations otherwise) with the
+ * sphere's own fast rejection (glint_sphere_roots), and only the balls that
+ * pass go on to the shape's exact intersection. Each lane computes the very
+ * operations of the scalar test, in the same order, so the rejection is the
+ * same bit for bit and the hit is the one of the loop over objects.
+ *
+ * Kinds are visited one after another, so objects are offered out of index
+ * order: candidates are kept by the one tie rule in its any-order form over
+ * objects (glint_shape_set_consider below).
  *
  * Occlusion (any hit in an interval, for opaque shadows) stops at the first
  * candidate it finds: the answer does not depend on which one. */
@@ -21,6 +28,25 @@
 #include "geom/shape.h"
 #include "util/error.h"
 #include "util/vec3.h"
+
+/* Balls per block: four doubles fill one 256-bit AVX register. */
+#define GLINT_SET_LANES 4
+
+typedef double glint_lanes __attribute__((vector_size(GLINT_SET_LANES * sizeof(double))));
+typedef long long glint_lane_mask
+    __attribute__((vector_size(GLINT_SET_LANES * sizeof(long long))));
+
+/* One block of balls: centres, the rejection threshold of each (r^2 scaled as
+ * in glint_sphere_roots, +inf where the sphere skips the fast test, -1 in the
+ * unused lanes of the last block so they always fail), and the shape behind
+ * each lane: slot >= 0 is spheres[slot], GLINT_SLOT_NONE an unused lane, any
+ * other negative slot shells[-1 - slot]. */
+#define GLINT_SLOT_NONE (-2147483647 - 1)
+
+struct glint_ball_block {
+    glint_lanes cx, cy, cz, reject;
+    int slot[GLINT_SET_LANES];
+};
 
 struct glint_set_sphere {
     struct glint_sphere s;
@@ -41,8 +67,23 @@ struct glint_shape_set {
     struct glint_set_sphere *spheres;
     struct glint_set_shell *shells;
     struct glint_set_plane *planes;
-    int sphere_count, shell_count, plane_count;
+    struct glint_ball_block *blocks; /* balls in increasing object index */
+    int sphere_count, shell_count, plane_count, block_count;
 };
+
+/* Building a set piece by piece (the bounding hierarchy lays its leaves' balls
+ * out as blocks in its own order): room for the given numbers of each kind and
+ * of blocks, every block empty (GLINT_ENOMEM, the set empty, if memory runs
+ * out); then each shape added, by object index, returning its slot (a plane's
+ * slot is its index in planes); then each ball put into a lane. */
+glint_status glint_shape_set_reserve(struct glint_shape_set *set, const int n[GLINT_SHAPE_KIND_COUNT],
+                                     int blocks, struct glint_error *err);
+int glint_shape_set_add(struct glint_shape_set *set, const struct glint_shape *s, int object);
+void glint_ball_block_put(struct glint_ball_block *blk, int lane, const struct glint_shape *s,
+                          int slot);
+
+/* Whether a shape is a ball of the set (bounded by its outer sphere). */
+bool glint_shape_is_ball(const struct glint_shape *s);
 
 /* Builds the set from count shapes, the k-th at (char *)shapes + k * stride (the
  * shape embedded in each scene object). GLINT_ENOMEM if memory runs out (the
@@ -66,39 +107,89 @@ static inline void glint_shape_set_consider(struct glint_hit *best, double t, do
     }
 }
 
-/* Nearest hit with t_min < t < t_max over the set; false if none. */
-static inline bool glint_shape_set_nearest(const struct glint_shape_set *set, glint_vec3 o,
-                                           glint_vec3 d, double t_min, double t_max,
-                                           struct glint_hit *best)
+/* The lanes of block b whose ball the ray may hit: the vector form of the
+ * fast tests of glint_sphere_roots (f = o - c, b = f.d, |f|^2, |f - b d|^2). */
+static inline glint_lane_mask glint_ball_block_keep(const struct glint_ball_block *blk,
+                                                    glint_vec3 o, glint_vec3 d, bool ahead_only)
 {
-    bool ahead_only = t_min >= 0.0;
-    int k;
-    glint_hit_clear(best);
-    for (k = 0; k < set->sphere_count; k++) {
-        const struct glint_set_sphere *e = &set->spheres[k];
+    glint_lanes fx = o.x - blk->cx, fy = o.y - blk->cy, fz = o.z - blk->cz;
+    glint_lanes b = fx * d.x + fy * d.y + fz * d.z;
+    glint_lanes ff = fx * fx + fy * fy + fz * fz;
+    glint_lanes px = fx + -b * d.x, py = fy + -b * d.y, pz = fz + -b * d.z;
+    glint_lanes pp = px * px + py * py + pz * pz;
+    glint_lane_mask out = pp > blk->reject;
+    if (ahead_only) out |= (b > 0.0) & (ff > blk->reject);
+    return ~out;
+}
+
+/* The nearest candidate of the ball in lane `lane` (a sphere or a shell). */
+static inline void glint_ball_nearest(const struct glint_shape_set *set, int slot, glint_vec3 o,
+                                      glint_vec3 d, double t_min, double t_max,
+                                      struct glint_hit *best)
+{
+    if (slot >= 0) {
+        const struct glint_set_sphere *e = &set->spheres[slot];
         double t0, t1;
-        if (!glint_sphere_roots(e->s.center, e->s.radius, o, d, ahead_only, &t0, &t1)) continue;
+        if (!glint_sphere_roots(e->s.center, e->s.radius, o, d, t_min >= 0.0, &t0, &t1)) return;
         glint_shape_set_consider(best, t0, t_min, t_max, e->object, 0);
         glint_shape_set_consider(best, t1, t_min, t_max, e->object, 0);
+    } else {
+        const struct glint_set_shell *e = &set->shells[-1 - slot];
+        struct glint_hit h;
+        glint_hit_clear(&h);
+        glint_shell_nearest(&e->s, e->object, o, d, t_min, t_max, &h);
+        glint_hit_merge(best, &h);
     }
+}
+
+/* Offers the candidates of the balls of one block to best. */
+static inline void glint_shape_set_block_nearest(const struct glint_shape_set *set,
+                                                 const struct glint_ball_block *blk, glint_vec3 o,
+                                                 glint_vec3 d, double t_min, double t_max,
+                                                 struct glint_hit *best)
+{
+    glint_lane_mask keep = glint_ball_block_keep(blk, o, d, t_min >= 0.0);
+    int lane;
+    for (lane = 0; lane < GLINT_SET_LANES; lane++)
+        if (keep[lane] && blk->slot[lane] != GLINT_SLOT_NONE)
+            glint_ball_nearest(set, blk->slot[lane], o, d, t_min, t_max, best);
+}
+
+/* Offers the candidates of the set's planes to best. */
+static inline void glint_shape_set_planes_nearest(const struct glint_shape_set *set,
+                                                  glint_vec3 o, glint_vec3 d, double t_min,
+                                                  double t_max, struct glint_hit *best)
+{
+    int k;
     for (k = 0; k < set->plane_count; k++) {
         const struct glint_set_plane *e = &set->planes[k];
         double t;
         if (glint_plane_intersect(e->s.normal, e->s.offset, o, d, &t))
             glint_shape_set_consider(best, t, t_min, t_max, e->object, 0);
     }
-    for (k = 0; k < set->shell_count; k++) {
-        const struct glint_set_shell *e = &set->shells[k];
-        struct glint_hit h;
-        glint_hit_clear(&h);
-        glint_shell_nearest(&e->s, e->object, o, d, t_min, t_max, &h);
-        glint_hit_merge(best, &h);
-    }
+}
+
+/* Nearest hit with t_min < t < t_max over the set; false if none. */
+static inline bool glint_shape_set_nearest(const struct glint_shape_set *set, glint_vec3 o,
+                                           glint_vec3 d, double t_min, double t_max,
+                                           struct glint_hit *best)
+{
+    int k;
+    glint_hit_clear(best);
+    for (k = 0; k < set->block_count; k++)
+        glint_shape_set_block_nearest(set, &set->blocks[k], o, d, t_min, t_max, best);
+    glint_shape_set_planes_nearest(set, o, d, t_min, t_max, best);
     return best->object >= 0;
 }
 
 /* Whether some candidate lies in t_min < t < t_max (strictly, as for the
- * nearest hit): the first one found ends the search. */
+ * nearest hit): the first one found ends the search. The block form tests one
+ * block's balls only, the plane form the set's planes only. */
+bool glint_shape_set_block_occluded(const struct glint_shape_set *set,
+                                    const struct glint_ball_block *blk, glint_vec3 o,
+                                    glint_vec3 d, double t_min, double t_max);
+bool glint_shape_set_planes_occluded(const struct glint_shape_set *set, glint_vec3 o,
+                                     glint_vec3 d, double t_min, double t_max);
 bool glint_shape_set_occluded(const struct glint_shape_set *set, glint_vec3 o, glint_vec3 d,
                               double t_min, double t_max);
 

@@ -1,2 +1,2 @@
 glint_module_sources(GLINT_GEOM_SOURCES geom sphere.c shell.c plane.c shape.c frame.c offset.c
-  bvh.c shape_set.c)
+  bvh.c bvh_build.c shape_set.c)

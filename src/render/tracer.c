@@ -52,9 +52,8 @@ static bool find_hit(const struct glint_tracer *tr, glint_vec3 o, glint_vec3 d, 
 static bool occluded(const struct glint_tracer *tr, glint_vec3 o, glint_vec3 d, double t_min,
                      double t_max)
 {
-    struct glint_hit h;
     if (!tr->use_bvh) return glint_shape_set_occluded(&tr->shapes, o, d, t_min, t_max);
-    return glint_bvh_nearest(&tr->bvh, o, d, t_min, t_max, &h);
+    return glint_bvh_occluded(&tr->bvh, o, d, t_min, t_max);
 }
 
 /* The media on the far side of the crossing of hit h. */
@@ -509,13 +508,12 @@ glint_status glint_tracer_init(struct glint_tracer *tr, const struct glint_scene
         st = glint_media_at(scene, scene->camera.position, &tr->camera_media, err);
         if (st != GLINT_OK) return st;
     }
-    st = glint_shape_set_build(&tr->shapes,
-                               scene->object_count > 0 ? &scene->objects[0].shape : NULL,
-                               sizeof scene->objects[0], scene->object_count, err);
-    if (st != GLINT_OK) return st;
+    /* the hierarchy, or else the flat set: each holds its own copy of the shapes */
     st = init_hierarchy(tr, accel, err);
-    if (st != GLINT_OK) glint_shape_set_destroy(&tr->shapes);
-    return st;
+    if (st != GLINT_OK || tr->use_bvh) return st;
+    return glint_shape_set_build(&tr->shapes,
+                                 scene->object_count > 0 ? &scene->objects[0].shape : NULL,
+                                 sizeof scene->objects[0], scene->object_count, err);
 }
 
 void glint_tracer_destroy(struct glint_tracer *tr)

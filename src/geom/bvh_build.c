@@ -1,0 +1,319 @@
+/* glint geometry: building the bounding volume hierarchy (see bvh.h). */
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "geom/bvh.h"
+
+/* Boxes are grown by this fraction of the object's coordinate magnitude
+ * (max |centre component| + radius). A hit that glint_sphere_roots reports
+ * lies within a few ulps (~1e-15 relative) of that magnitude from the true
+ * sphere, including near-tangent rays whose computed distance to the centre
+ * rounds down to the radius; 1e-9 is a million times that, so no reported hit
+ * can fall outside its box, and it enlarges boxes by a negligible amount. */
+#define GLINT_BVH_PAD_REL 1e-9
+
+struct build_item {
+    double centre[3];
+    double lo[3], hi[3];
+    double key; /* centre on the axis of a median split, set before the sort */
+    int object;
+};
+
+struct build_ctx {
+    struct build_item *items;
+    struct glint_bvh *bvh;
+};
+
+/* A box as the union of items, and the extent of their centres. */
+struct extent {
+    double lo[3], hi[3], clo[3], chi[3];
+};
+
+static const struct glint_shape *shape_at(const struct glint_shape *shapes, size_t stride, int k)
+{
+    return (const struct glint_shape *)(const void *)((const char *)shapes + (size_t)k * stride);
+}
+
+static double axis_of(glint_vec3 v, int axis)
+{
+    return axis == 0 ? v.x : axis == 1 ? v.y : v.z;
+}
+
+/* Half the surface area of a box: the heuristic's probability of a hit, up to
+ * a factor common to every candidate. */
+static double half_area(const double lo[3], const double hi[3])
+{
+    double dx = hi[0] - lo[0], dy = hi[1] - lo[1], dz = hi[2] - lo[2];
+    return dx * dy + dy * dz + dz * dx;
+}
+
+static void extent_clear(struct extent *e)
+{
+    int a;
+    for (a = 0; a < 3; a++) {
+        e->lo[a] = e->clo[a] = INFINITY;
+        e->hi[a] = e->chi[a] = -INFINITY;
+    }
+}
+
+static void extent_add(struct extent *e, const struct build_item *it)
+{
+    int a;
+    for (a = 0; a < 3; a++) {
+        e->lo[a] = fmin(e->lo[a], it->lo[a]);
+        e->hi[a] = fmax(e->hi[a], it->hi[a]);
+        e->clo[a] = fmin(e->clo[a], it->centre[a]);
+        e->chi[a] = fmax(e->chi[a], it->centre[a]);
+    }
+}
+
+/* The bin of a centre along an axis of extent [clo, clo + ext], ext > 0. */
+static int bin_of(double c, double clo, double ext)
+{
+    int b = (int)((c - clo) * ((double)GLINT_BVH_BINS / ext));
+    return b < 0 ? 0 : b >= GLINT_BVH_BINS ? GLINT_BVH_BINS - 1 : b;
+}
+
+/* The binned heuristic's best plane: sets *axis and *split (items of bin <
+ * split go left) and returns true, or false when no plane separates them. */
+static bool best_split(const struct build_ctx *bc, int begin, int end, const struct extent *e,
+                       int *axis, int *split)
+{
+    double best = INFINITY;
+    int a, k, b;
+    for (a = 0; a < 3; a++) {
+        struct extent bins[GLINT_BVH_BINS], acc;
+        int n[GLINT_BVH_BINS] = {0}, left = 0;
+        double left_cost[GLINT_BVH_BINS], ext = e->chi[a] - e->clo[a];
+        if (!(ext > 0.0) || !isfinite(ext)) continue;
+        for (b = 0; b < GLINT_BVH_BINS; b++) extent_clear(&bins[b]);
+        for (k = begin; k < end; k++) {
+            b = bin_of(bc->items[k].centre[a], e->clo[a], ext);
+            n[b]++;
+            extent_add(&bins[b], &bc->items[k]);
+        }
+        extent_clear(&acc);
+        for (b = 0; b < GLINT_BVH_BINS - 1; b++) { /* left of plane b + 1 */
+            int j;
+            for (j = 0; j < 3; j++) {
+                acc.lo[j] = fmin(acc.lo[j], bins[b].lo[j]);
+                acc.hi[j] = fmax(acc.hi[j], bins[b].hi[j]);
+            }
+            left += n[b];
+            left_cost[b] = left > 0 ? (double)left * half_area(acc.lo, acc.hi) : 0.0;
+        }
+        extent_clear(&acc);
+        for (b = GLINT_BVH_BINS - 1; b > 0; b--) { /* right of plane b */
+            int j, right = 0;
+            double cost;
+            for (j = 0; j < 3; j++) {
+                acc.lo[j] = fmin(acc.lo[j], bins[b].lo[j]);
+                acc.hi[j] = fmax(acc.hi[j], bins[b].hi[j]);
+            }
+            for (j = b; j < GLINT_BVH_BINS; j++) right += n[j];
+            if (right == 0 || right == end - begin) continue;
+            cost = left_cost[b - 1] + (double)right * half_area(acc.lo, acc.hi);
+            if (cost < best) {
+                best = cost;
+                *axis = a;
+                *split = b;
+            }
+        }
+    }
+    return best < (double)INFINITY;
+}
+
+/* Order by the key (the centre on the split axis), then by object index: a
+ * total order, so the tree (and the traversal order) is the same on every run. */
+static int compare_items(const void *pa, const void *pb)
+{
+    const struct build_item *a = pa, *b = pb;
+    if (a->key < b->key) return -1;
+    if (a->key > b->key) return 1;
+    return (a->object > b->object) - (a->object < b->object);
+}
+
+/* Splits [begin, end) in two non-empty parts and returns the first index of
+ * the second: by the heuristic while the tree is shallow, else at the median of
+ * the widest centre extent. Sets *axis. */
+static int partition(struct build_ctx *bc, int begin, int end, const struct extent *e, int depth,
+                     int *axis)
+{
+    int split, k, a, i = begin, j = end - 1;
+    if (depth < GLINT_BVH_SAH_DEPTH_MAX && best_split(bc, begin, end, e, axis, &split)) {
+        double ext = e->chi[*axis] - e->clo[*axis];
+        while (i <= j) {
+            if (bin_of(bc->items[i].centre[*axis], e->clo[*axis], ext) < split) {
+                i++;
+            } else {
+                struct build_item tmp = bc->items[i];
+                bc->items[i] = bc->items[j];
+                bc->items[j--] = tmp;
+            }
+        }
+        return i;
+    }
+    *axis = 0;
+    for (a = 1; a < 3; a++)
+        if (e->chi[a] - e->clo[a] > e->chi[*axis] - e->clo[*axis]) *axis = a;
+    for (k = begin; k < end; k++) bc->items[k].key = bc->items[k].centre[*axis];
+    qsort(&bc->items[begin], (size_t)(end - begin), sizeof bc->items[0], compare_items);
+    return begin + (end - begin) / 2;
+}
+
+/* A float not above v (not below it with up): the box stays around its shapes. */
+static float round_float(double v, bool up)
+{
+    float f = (float)v;
+    if (up && (double)f < v) f = nextafterf(f, INFINITY);
+    if (!up && (double)f > v) f = nextafterf(f, -INFINITY);
+    return f;
+}
+
+/* Builds the subtree of items [begin, end); leaves keep their item range in
+ * first/count until place_leaves gives them their blocks. */
+static int build_node(struct build_ctx *bc, int begin, int end, int depth)
+{
+    struct glint_bvh *bvh = bc->bvh;
+    int index = bvh->node_count++, a, k, mid, axis = 0;
+    struct glint_bvh_node *node = &bvh->nodes[index];
+    struct extent e;
+    extent_clear(&e);
+    for (k = begin; k < end; k++) extent_add(&e, &bc->items[k]);
+    for (a = 0; a < 3; a++) {
+        node->lo[a] = round_float(e.lo[a], false);
+        node->hi[a] = round_float(e.hi[a], true);
+    }
+    node->axis = 0;
+    if (end - begin <= GLINT_BVH_LEAF_MAX) {
+        node->first = begin;
+        node->count = end - begin;
+        node->child = -1;
+        return index;
+    }
+    mid = partition(bc, begin, end, &e, depth, &axis);
+    node->axis = axis;
+    node->count = -1;
+    node->first = 0;
+    (void)build_node(bc, begin, mid, depth + 1); /* left child: index + 1 */
+    bvh->nodes[index].child = build_node(bc, mid, end, depth + 1); /* nodes preallocated */
+    return index;
+}
+
+/* Gives each leaf its block of balls and its other shapes. */
+static glint_status place_leaves(struct build_ctx *bc, const struct glint_shape *shapes,
+                                 size_t stride, int count, struct glint_error *err)
+{
+    struct glint_bvh *bvh = bc->bvh;
+    int n[GLINT_SHAPE_KIND_COUNT] = {0}, k, i, blocks = 0;
+    glint_status st;
+    for (k = 0; k < count; k++) {
+        enum glint_shape_kind kind = shape_at(shapes, stride, k)->kind;
+        if ((int)kind >= 0 && (int)kind < GLINT_SHAPE_KIND_COUNT) n[kind]++;
+    }
+    for (k = 0; k < bvh->node_count; k++) blocks += bvh->nodes[k].count >= 0;
+    if ((st = glint_shape_set_reserve(&bvh->set, n, blocks, err)) != GLINT_OK) return st;
+    blocks = 0;
+    for (k = 0; k < bvh->node_count; k++) {
+        struct glint_bvh_node *node = &bvh->nodes[k];
+        int begin = node->first, end = node->first + node->count, lane = 0;
+        if (node->count < 0) continue;
+        node->child = blocks;
+        node->first = bvh->other_count;
+        node->count = 0;
+        for (i = begin; i < end; i++) {
+            int object = bc->items[i].object;
+            const struct glint_shape *s = shape_at(shapes, stride, object);
+            if (glint_shape_is_ball(s)) {
+                int slot = glint_shape_set_add(&bvh->set, s, object);
+                glint_ball_block_put(&bvh->set.blocks[blocks], lane++, s, slot);
+            } else {
+                bvh->others[bvh->other_count].shape = *s;
+                bvh->others[bvh->other_count++].object = object;
+                node->count++;
+            }
+        }
+        if (lane == 0) node->child = -1;
+        blocks++;
+    }
+    return GLINT_OK;
+}
+
+/* The item of one bounded shape: its box grown by the padding (see above). */
+static void make_item(struct build_item *it, const struct glint_bounds *b, int object)
+{
+    double pad = GLINT_BVH_PAD_REL * b->magnitude;
+    int a;
+    it->object = object;
+    it->key = 0.0;
+    for (a = 0; a < 3; a++) {
+        it->centre[a] = axis_of(b->centroid, a);
+        it->lo[a] = axis_of(b->lo, a) - pad;
+        it->hi[a] = axis_of(b->hi, a) + pad;
+    }
+}
+
+static glint_status out_of_memory(struct glint_bvh *bvh, struct build_item *items, int count,
+                                  struct glint_error *err)
+{
+    free(items);
+    glint_bvh_destroy(bvh);
+    return glint_error_set(err, GLINT_ENOMEM,
+                           "Not enough memory for the bounding hierarchy of %d objects.", count);
+}
+
+glint_status glint_bvh_build(struct glint_bvh *bvh, const struct glint_shape *shapes,
+                             size_t stride, int count, struct glint_error *err)
+{
+    struct build_ctx bc;
+    struct glint_bounds b;
+    int k, f = 0;
+    glint_status st;
+    memset(bvh, 0, sizeof *bvh);
+    bvh->object_count = count;
+    /* a tree with leaves of >= 1 object has fewer than 2 n nodes */
+    bvh->nodes = malloc((size_t)(2 * count + 1) * sizeof *bvh->nodes);
+    bvh->others = malloc((size_t)(count + 1) * sizeof *bvh->others);
+    bc.items = malloc((size_t)(count + 1) * sizeof *bc.items);
+    bc.bvh = bvh;
+    if (!bvh->nodes || !bvh->others || !bc.items) return out_of_memory(bvh, bc.items, count, err);
+    for (k = 0; k < count; k++) {
+        if (glint_shape_bounds(shape_at(shapes, stride, k), &b))
+            make_item(&bc.items[f++], &b, k);
+        else
+            bvh->plane_count++;
+    }
+    if (f > 0) (void)build_node(&bc, 0, f, 0);
+    if (bvh->node_count > 0) { /* give back the unused part of the 2 n - 1 nodes */
+        struct glint_bvh_node *fit =
+            realloc(bvh->nodes, (size_t)bvh->node_count * sizeof *bvh->nodes);
+        if (fit) bvh->nodes = fit;
+    }
+    st = place_leaves(&bc, shapes, stride, count, err);
+    if (st != GLINT_OK) return out_of_memory(bvh, bc.items, count, err);
+    for (k = 0; k < count; k++) /* the unbounded shapes, in increasing index */
+        if (!glint_shape_bounds(shape_at(shapes, stride, k), &b))
+            (void)glint_shape_set_add(&bvh->set, shape_at(shapes, stride, k), k);
+    free(bc.items);
+    return GLINT_OK;
+}
+
+void glint_bvh_destroy(struct glint_bvh *bvh)
+{
+    if (bvh == NULL) return;
+    free(bvh->nodes);
+    free(bvh->others);
+    glint_shape_set_destroy(&bvh->set);
+    memset(bvh, 0, sizeof *bvh);
+}
+
+size_t glint_bvh_bytes(const struct glint_bvh *bvh)
+{
+    const struct glint_shape_set *s = &bvh->set;
+    return (size_t)bvh->node_count * sizeof *bvh->nodes +
+           (size_t)bvh->other_count * sizeof *bvh->others +
+           (size_t)s->block_count * sizeof *s->blocks +
+           (size_t)s->sphere_count * sizeof *s->spheres +
+           (size_t)s->shell_count * sizeof *s->shells + (size_t)s->plane_count * sizeof *s->planes;
+}
