@@ -100,72 +100,73 @@ glint_dd glint_dd_exact_sum(const double *terms, int n);
  * cosine). */
 #define GLINT_DD_EXACT_THRESHOLD 0x1p-50
 
+/* The exact products both numerators start from: a = n_t^2, b = n_i^2, xx = x^2
+ * (x the cosine or the sine) and d = fl(n_i^2) * fl(x^2), each by TwoProduct. */
+struct glint_dd_k_products {
+    glint_dd a, b, xx, d;
+};
+
+static inline struct glint_dd_k_products glint_dd_k_products(double n_i, double n_t, double x)
+{
+    struct glint_dd_k_products q;
+    q.a = glint_dd_two_prod(n_t, n_t);
+    q.b = glint_dd_two_prod(n_i, n_i);
+    q.xx = glint_dd_two_prod(x, x);
+    q.d = glint_dd_two_prod(q.b.hi, q.xx.hi);
+    return q;
+}
+
+/* The numerator exactly, for the cold path near the critical angle: the
+ * expansion a - b + b x^2 (cosine side, minus_b) or a - b x^2 (sine side,
+ * !minus_b), with b x^2 as the four TwoProducts of its halves, summed by
+ * glint_dd_exact_sum in that order. */
+static inline glint_dd glint_dd_k_numerator_exact(const struct glint_dd_k_products *q,
+                                                  bool minus_b)
+{
+    const double halves[4][2] = {{q->b.hi, q->xx.hi},
+                                 {q->b.hi, q->xx.lo},
+                                 {q->b.lo, q->xx.hi},
+                                 {q->b.lo, q->xx.lo}};
+    double t[12];
+    int n = 0, k;
+    t[n++] = q->a.hi;
+    t[n++] = q->a.lo;
+    if (minus_b) {
+        t[n++] = -q->b.hi;
+        t[n++] = -q->b.lo;
+    }
+    for (k = 0; k < 4; k++) {
+        glint_dd p = glint_dd_two_prod(halves[k][0], halves[k][1]);
+        /* + b x^2 on the cosine side, - b x^2 on the sine side */
+        t[n++] = minus_b ? p.hi : -p.hi;
+        t[n++] = minus_b ? p.lo : -p.lo;
+    }
+    return glint_dd_exact_sum(t, n);
+}
+
 static inline glint_dd glint_dd_k_numerator(double n_i, double n_t, double c)
 {
-    glint_dd a = glint_dd_two_prod(n_t, n_t);
-    glint_dd b = glint_dd_two_prod(n_i, n_i);
-    glint_dd cc = glint_dd_two_prod(c, c);
-    glint_dd d = glint_dd_two_prod(b.hi, cc.hi);
-    glint_dd s1 = glint_dd_two_sum(a.hi, -b.hi);
-    glint_dd s2 = glint_dd_two_sum(s1.hi, d.hi);
-    double small = s1.lo + s2.lo + a.lo - b.lo + d.lo + b.hi * cc.lo + b.lo * cc.hi +
-                   b.lo * cc.lo;
+    struct glint_dd_k_products q = glint_dd_k_products(n_i, n_t, c);
+    glint_dd s1 = glint_dd_two_sum(q.a.hi, -q.b.hi);
+    glint_dd s2 = glint_dd_two_sum(s1.hi, q.d.hi);
+    double small = s1.lo + s2.lo + q.a.lo - q.b.lo + q.d.lo + q.b.hi * q.xx.lo +
+                   q.b.lo * q.xx.hi + q.b.lo * q.xx.lo;
     glint_dd n = glint_dd_two_sum(s2.hi, small);
-    double scale = a.hi > b.hi ? a.hi : b.hi;
-    if (fabs(n.hi) < GLINT_DD_EXACT_THRESHOLD * scale) {
-        /* near the critical angle: decide the sign exactly */
-        double t[12];
-        glint_dd p;
-        t[0] = a.hi;
-        t[1] = a.lo;
-        t[2] = -b.hi;
-        t[3] = -b.lo;
-        p = glint_dd_two_prod(b.hi, cc.hi);
-        t[4] = p.hi;
-        t[5] = p.lo;
-        p = glint_dd_two_prod(b.hi, cc.lo);
-        t[6] = p.hi;
-        t[7] = p.lo;
-        p = glint_dd_two_prod(b.lo, cc.hi);
-        t[8] = p.hi;
-        t[9] = p.lo;
-        p = glint_dd_two_prod(b.lo, cc.lo);
-        t[10] = p.hi;
-        t[11] = p.lo;
-        n = glint_dd_exact_sum(t, 12);
-    }
+    double scale = q.a.hi > q.b.hi ? q.a.hi : q.b.hi;
+    /* near the critical angle: decide the sign exactly */
+    if (fabs(n.hi) < GLINT_DD_EXACT_THRESHOLD * scale) n = glint_dd_k_numerator_exact(&q, true);
     return n;
 }
 
 /* Same numerator from the sine side: N = n_t^2 - n_i^2 s^2 (s = sin theta_i). */
 static inline glint_dd glint_dd_k_numerator_sin(double n_i, double n_t, double s)
 {
-    glint_dd a = glint_dd_two_prod(n_t, n_t);
-    glint_dd b = glint_dd_two_prod(n_i, n_i);
-    glint_dd ss = glint_dd_two_prod(s, s);
-    glint_dd d = glint_dd_two_prod(b.hi, ss.hi);
-    glint_dd s1 = glint_dd_two_sum(a.hi, -d.hi);
-    double small = s1.lo + a.lo - d.lo - b.hi * ss.lo - b.lo * ss.hi - b.lo * ss.lo;
+    struct glint_dd_k_products q = glint_dd_k_products(n_i, n_t, s);
+    glint_dd s1 = glint_dd_two_sum(q.a.hi, -q.d.hi);
+    double small = s1.lo + q.a.lo - q.d.lo - q.b.hi * q.xx.lo - q.b.lo * q.xx.hi -
+                   q.b.lo * q.xx.lo;
     glint_dd n = glint_dd_two_sum(s1.hi, small);
-    if (fabs(n.hi) < GLINT_DD_EXACT_THRESHOLD * a.hi) {
-        double t[10];
-        glint_dd p;
-        t[0] = a.hi;
-        t[1] = a.lo;
-        p = glint_dd_two_prod(b.hi, ss.hi);
-        t[2] = -p.hi;
-        t[3] = -p.lo;
-        p = glint_dd_two_prod(b.hi, ss.lo);
-        t[4] = -p.hi;
-        t[5] = -p.lo;
-        p = glint_dd_two_prod(b.lo, ss.hi);
-        t[6] = -p.hi;
-        t[7] = -p.lo;
-        p = glint_dd_two_prod(b.lo, ss.lo);
-        t[8] = -p.hi;
-        t[9] = -p.lo;
-        n = glint_dd_exact_sum(t, 10);
-    }
+    if (fabs(n.hi) < GLINT_DD_EXACT_THRESHOLD * q.a.hi) n = glint_dd_k_numerator_exact(&q, false);
     return n;
 }
 
