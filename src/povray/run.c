@@ -148,6 +148,7 @@ glint_status glint_povray_run_sdl(const char *sdl, size_t length,
     const char *text;
     struct glint_process_options po;
     struct glint_process_result pr;
+    char not_found[GLINT_ERROR_MESSAGE_MAX];
     glint_status st;
 
     memset(run, 0, sizeof *run);
@@ -179,12 +180,10 @@ glint_status glint_povray_run_sdl(const char *sdl, size_t length,
     glint_process_options_init(&po, a.argv);
     po.cwd = run->dir;
     po.capture_stderr = 1;
+    snprintf(not_found, sizeof not_found,
+             "Cannot run '%s': is POV-Ray 3.7 installed (or $GLINT_POVRAY set)?", exe);
+    po.not_found = not_found;
     if ((st = glint_process_run(&po, &pr, err)) != GLINT_OK) {
-        if (pr.start_errno == ENOENT)
-            st = glint_error_set(err, GLINT_EIO,
-                                 "Cannot run '%s': is POV-Ray 3.7 installed (or $GLINT_POVRAY "
-                                 "set)?",
-                                 exe);
         glint_process_result_free(&pr);
         glint_povray_run_cleanup(run);
         return st;

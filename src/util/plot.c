@@ -2,7 +2,6 @@
 #define _POSIX_C_SOURCE 200809L
 #include "util/plot.h"
 
-#include <errno.h>
 #include <fcntl.h>
 #include <math.h>
 #include <stdio.h>
@@ -237,6 +236,7 @@ glint_status glint_plot_write_svg(const char *path, const struct glint_plot *p,
                                   struct glint_error *err)
 {
     char base[4200], script_path[4200], svg_tmp[4200], err_path[4200], why[PLOT_ERROR_QUOTE_MAX + 8];
+    char not_found[GLINT_ERROR_MESSAGE_MAX];
     struct glint_textbuf script;
     struct glint_process_options po;
     struct glint_process_result pr;
@@ -265,19 +265,19 @@ glint_status glint_plot_write_svg(const char *path, const struct glint_plot *p,
     /* gnuplot SCRIPT, stdout to /dev/null, stderr kept for the message; no shell */
     glint_process_options_init(&po, args);
     po.stderr_path = err_path;
-    if ((st = glint_process_run(&po, &pr, err)) != GLINT_OK) {
-        if (pr.start_errno == ENOENT)
-            st = glint_error_set(err, GLINT_EIO,
-                                 "Cannot draw %s: gnuplot is not installed or not on PATH "
-                                 "(scripts/install-deps.sh installs gnuplot-nox).",
-                                 path);
-    } else if (pr.exit_code != 0) {
+    snprintf(not_found, sizeof not_found,
+             "Cannot draw %s: gnuplot is not installed or not on PATH "
+             "(scripts/install-deps.sh installs gnuplot-nox).",
+             path);
+    po.not_found = not_found;
+    st = glint_process_run(&po, &pr, err);
+    if (st == GLINT_OK && pr.exit_code != 0) {
         first_error_line(err_path, why, sizeof why);
         st = glint_error_set(err, GLINT_EIO, "gnuplot failed drawing %s%s%s", path,
                              why[0] ? ": " : ".", why);
-    } else if (stat(svg_tmp, &sb) != 0 || sb.st_size == 0) {
+    } else if (st == GLINT_OK && (stat(svg_tmp, &sb) != 0 || sb.st_size == 0)) {
         st = glint_error_set(err, GLINT_EIO, "gnuplot wrote no SVG for %s.", path);
-    } else {
+    } else if (st == GLINT_OK) {
         st = glint_fileio_commit(svg_tmp, path, err);
     }
     remove(script_path);

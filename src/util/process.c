@@ -210,8 +210,8 @@ static void set_status(struct glint_process_result *res, int status)
     res->signal = WIFSIGNALED(status) ? WTERMSIG(status) : 0;
 }
 
-glint_status glint_process_run(const struct glint_process_options *opt,
-                               struct glint_process_result *res, struct glint_error *err)
+static glint_status run(const struct glint_process_options *opt,
+                        struct glint_process_result *res, struct glint_error *err)
 {
     int out = -1, errfd = -1, cap[2] = {-1, -1}, report[2] = {-1, -1}, e = 0;
     char *exe = NULL, **envp = NULL;
@@ -276,5 +276,14 @@ done:
     if (report[1] >= 0) close(report[1]);
     free(envp);
     free(exe);
+    return st;
+}
+
+glint_status glint_process_run(const struct glint_process_options *opt,
+                               struct glint_process_result *res, struct glint_error *err)
+{
+    glint_status st = run(opt, res, err);
+    if (st != GLINT_OK && res->start_errno == ENOENT && opt->not_found != NULL)
+        st = glint_error_set(err, GLINT_EIO, "%s", opt->not_found);
     return st;
 }

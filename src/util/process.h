@@ -25,6 +25,10 @@ struct glint_process_options {
     size_t capture_max;      /* bytes of it kept; 0: GLINT_PROCESS_CAPTURE_DEFAULT */
     const char *const *env;  /* NULL-terminated "NAME=VALUE" set in the child; or NULL */
     double timeout_seconds;  /* > 0: killed after this long; 0: no limit */
+    /* the whole message of the error when the program is not found (start_errno
+     * ENOENT), in the caller's words ("is POV-Ray installed?"); NULL: "Cannot
+     * run 'NAME': it is not installed or not on PATH." */
+    const char *not_found;
 };
 
 struct glint_process_result {
@@ -42,7 +46,8 @@ void glint_process_options_init(struct glint_process_options *opt, const char *c
 
 /* Runs the program to its end (or the timeout). GLINT_OK when it ran, whatever
  * its exit status (see res); GLINT_EIO when it could not be started (res->start_errno
- * says why; ENOENT: not installed or not on PATH) or an output file cannot be
+ * says why; ENOENT: not installed or not on PATH, and err says opt->not_found
+ * when set) or an output file cannot be
  * opened; GLINT_ENOMEM. res is always filled; free it with glint_process_result_free. */
 glint_status glint_process_run(const struct glint_process_options *opt,
                                struct glint_process_result *res, struct glint_error *err);
