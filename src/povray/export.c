@@ -106,6 +106,14 @@ static int fresnel_active(const struct glint_material *m)
     return m->fresnel != GLINT_FRESNEL_NONE && m->refract > 0.0;
 }
 
+/* Records the approximation `id` of material m (of object `object`):
+ * "Material 'NAME' " and then text. */
+static void material_deviation(struct glint_povray_deviations *dev, const char *id, int object,
+                               const struct glint_material *m, const char *text)
+{
+    record(dev, id, GLINT_POVRAY_APPROX, object, "Material '%s' %s", m->name, text);
+}
+
 /* Reflection and transmission (POV-Ray's reflection block, transmit and
  * conserve_energy) for a material whose local share is `local`. */
 static void map_transmission(const struct glint_material *m, double outside_ior, double local,
@@ -133,11 +141,10 @@ static void map_transmission(const struct glint_material *m, double outside_ior,
             pm->conserve_energy = 1;
         } else {
             pm->transmit = (1.0 - r0) * c_t;
-            record(dev, "shadow_filter", GLINT_POVRAY_APPROX, object,
-                   "Material '%s' (Fresnel 'constant' with reflect > 0): POV-Ray filters "
-                   "shadow rays by the same transmit as view rays, so shadows through it "
-                   "are multiplied by (1 - R0) cT at each crossing instead of glint's cT.",
-                   m->name);
+            material_deviation(dev, "shadow_filter", object, m,
+                               "(Fresnel 'constant' with reflect > 0): POV-Ray filters shadow "
+                               "rays by the same transmit as view rays, so shadows through it are "
+                               "multiplied by (1 - R0) cT at each crossing instead of glint's cT.");
         }
     } else {
         /* reflec = min + F (max - min) = cR + F cT with min = cR, max = cR + cT;
@@ -164,17 +171,15 @@ static void map_transmission(const struct glint_material *m, double outside_ior,
                    "instead of glint's cT (1 - F), too much by cT F (1 - cR - cT) / (1 - cR).",
                    m->name, c_r + c_t);
         if (m->fresnel == GLINT_FRESNEL_SCHLICK)
-            record(dev, "fresnel_schlick", GLINT_POVRAY_APPROX, object,
-                   "Material '%s' uses Schlick's approximation, which POV-Ray does not have: "
-                   "the exported scene uses exact Fresnel (off by about 0.04 entering glass, "
-                   "and by up to 0.96 leaving it near the critical angle).",
-                   m->name);
+            material_deviation(dev, "fresnel_schlick", object, m,
+                               "uses Schlick's approximation, which POV-Ray does not have: the "
+                               "exported scene uses exact Fresnel (off by about 0.04 entering "
+                               "glass, and by up to 0.96 leaving it near the critical angle).");
         else if (m->fresnel == GLINT_FRESNEL_SCHLICK2)
-            record(dev, "fresnel_schlick2", GLINT_POVRAY_APPROX, object,
-                   "Material '%s' uses Schlick's approximation with cos_t on exit, which "
-                   "POV-Ray does not have: the exported scene uses exact Fresnel (off by "
-                   "up to about 0.04 for glass, 0.074 for diamond).",
-                   m->name);
+            material_deviation(dev, "fresnel_schlick2", object, m,
+                               "uses Schlick's approximation with cos_t on exit, which POV-Ray "
+                               "does not have: the exported scene uses exact Fresnel (off by up "
+                               "to about 0.04 for glass, 0.074 for diamond).");
     }
 }
 
@@ -204,11 +209,10 @@ static void map_local(const struct glint_material *m, double local, int object,
             } else {
                 set_component(&pm->ambient, k, 0.0);
                 if (ka > 0.0 && local > 0.0)
-                    record(dev, "ambient_without_diffuse", GLINT_POVRAY_APPROX, object,
-                           "Material '%s' has a coloured kd with a zero channel where ka is "
-                           "not zero: POV-Ray's ambient multiplies the same pigment as its "
-                           "diffuse, so that channel's ambient term is lost.",
-                           m->name);
+                    material_deviation(dev, "ambient_without_diffuse", object, m,
+                                       "has a coloured kd with a zero channel where ka is not "
+                                       "zero: POV-Ray's ambient multiplies the same pigment as "
+                                       "its diffuse, so that channel's ambient term is lost.");
             }
         }
     }
@@ -225,10 +229,9 @@ static void map_highlight(const struct glint_material *m, double local, int obje
     } else {
         pm->phong = local * (m->ks.x + m->ks.y + m->ks.z) / 3.0;
         if (pm->phong > 0.0)
-            record(dev, "ks_colour", GLINT_POVRAY_APPROX, object,
-                   "Material '%s' has a coloured ks: POV-Ray's phong highlight is white, so "
-                   "the exported scene uses the mean of its channels.",
-                   m->name);
+            material_deviation(dev, "ks_colour", object, m,
+                               "has a coloured ks: POV-Ray's phong highlight is white, so the "
+                               "exported scene uses the mean of its channels.");
     }
     pm->phong_size = m->shininess;
     if (pm->phong > 0.0 && m->shininess >= POV_PHONG_CUTOFF_SIZE)
@@ -237,10 +240,9 @@ static void map_highlight(const struct glint_material *m, double local, int obje
                "0.0008, which are below 1e-185 of ks.",
                m->name);
     if (pm->phong > 0.0 && m->shininess == 0.0)
-        record(dev, "phong_size_zero", GLINT_POVRAY_APPROX, object,
-               "Material '%s' has shininess 0: glint adds ks on every lit point "
-               "(max(0, R.L)^0 = 1), POV-Ray only where R.L > 0.",
-               m->name);
+        material_deviation(dev, "phong_size_zero", object, m,
+                           "has shininess 0: glint adds ks on every lit point (max(0, R.L)^0 = "
+                           "1), POV-Ray only where R.L > 0.");
 }
 
 void glint_povray_map_material(const struct glint_material *m, double outside_ior,
@@ -340,14 +342,21 @@ static void put_num(struct writer *w, double v)
     put(w, "%s", buf);
 }
 
+/* The n numbers of v, separated by ", ". */
+static void put_nums(struct writer *w, const double *v, int n)
+{
+    int k;
+    for (k = 0; k < n; k++) {
+        if (k > 0) put(w, ", ");
+        put_num(w, v[k]);
+    }
+}
+
 static void put_vec(struct writer *w, glint_vec3 v)
 {
+    const double xyz[3] = {v.x, v.y, v.z};
     put(w, "<");
-    put_num(w, v.x);
-    put(w, ", ");
-    put_num(w, v.y);
-    put(w, ", ");
-    put_num(w, v.z);
+    put_nums(w, xyz, 3);
     put(w, ">");
 }
 
@@ -360,14 +369,9 @@ static void put_key_vec(struct writer *w, const char *key, glint_vec3 v)
 
 static void put_rgbt(struct writer *w, glint_vec3 c, double t)
 {
+    const double rgbt[4] = {c.x, c.y, c.z, t};
     put(w, "rgbt <");
-    put_num(w, c.x);
-    put(w, ", ");
-    put_num(w, c.y);
-    put(w, ", ");
-    put_num(w, c.z);
-    put(w, ", ");
-    put_num(w, t);
+    put_nums(w, rgbt, 4);
     put(w, ">");
 }
 
@@ -523,113 +527,101 @@ struct object_facts {
     int overlaps_medium, overlaps_any; /* shares volume with an enterable / any object */
 };
 
+/* Records deviation `id` of object c->i: "Object I (line L) " and then text. */
+static void object_deviation(struct glint_povray_deviations *dev, const struct object_facts *c,
+                             const char *id, const char *text)
+{
+    record(dev, id, GLINT_POVRAY_APPROX, c->i, "Object %d (line %d) %s", c->i, c->o->line, text);
+}
+
+/* The surface adds light of its own besides what it transmits: a mirror part,
+ * Fresnel reflection, or local shading (reflect + refract < 1). */
+static int not_only_transmitting(const struct glint_material *m)
+{
+    return m->reflect > 0.0 || fresnel_active(m) ||
+           1.0 - m->reflect - m->refract > MAP_EQUAL_EPSILON;
+}
+
 /* Fresnel next to other media [4]. */
 static void nesting_deviations(const struct object_facts *c, struct glint_povray_deviations *dev)
 {
-    const struct glint_scene *s = c->s;
-    const struct glint_object *o = c->o;
     const struct glint_material *m = c->m;
-    const int i = c->i;
-    const int overlaps_medium = c->overlaps_medium;
-    const struct glint_material *fill = c->fill;
     /* POV-Ray's Fresnel uses n_innermost / n_obj when the ray is inside
      * the object and another one [4] */
-    if (fresnel_active(m) && overlaps_medium && enterable(s, i))
-        record(dev, "fresnel_nested", GLINT_POVRAY_APPROX, i,
-               "Object %d (line %d) uses Fresnel and shares volume with another "
-               "object a ray can be inside: POV-Ray computes Fresnel for a ray leaving "
-               "it there with eta = 1 (no reflection), glint with the real indices.",
-               i, o->line);
+    if (fresnel_active(m) && c->overlaps_medium && enterable(c->s, c->i))
+        object_deviation(dev, c, "fresnel_nested",
+                         "uses Fresnel and shares volume with another object a ray can be "
+                         "inside: POV-Ray computes Fresnel for a ray leaving it there with "
+                         "eta = 1 (no reflection), glint with the real indices.");
     if (m->fresnel == GLINT_FRESNEL_CONSTANT && m->refract > 0.0 &&
-        (overlaps_medium || fill != NULL))
-        record(dev, "fresnel_constant_nested", GLINT_POVRAY_APPROX, i,
-               "Object %d (line %d) uses Fresnel 'constant' next to another medium: "
-               "POV-Ray has no angle-independent Fresnel, so the exported scene uses "
-               "R0 of the object/ambient interface at every interface.",
-               i, o->line);
+        (c->overlaps_medium || c->fill != NULL))
+        object_deviation(dev, c, "fresnel_constant_nested",
+                         "uses Fresnel 'constant' next to another medium: POV-Ray has no "
+                         "angle-independent Fresnel, so the exported scene uses R0 of the "
+                         "object/ambient interface at every interface.");
 }
 
 /* Index-matched interfaces and the weight under total internal reflection [5]. */
 static void index_deviations(const struct object_facts *c, struct glint_povray_deviations *dev)
 {
     const struct glint_scene *s = c->s;
-    const struct glint_object *o = c->o;
     const struct glint_material *m = c->m;
-    const int i = c->i;
-    const struct glint_material *fill = c->fill;
-    double n_rel = m->ior / s->ambient_ior;
-    int j;
+    int matched, j;
     /* index-matched interfaces: POV continues the ray without a level [5] */
-    if (m->refract > 0.0) {
-        int matched = fabs(n_rel - 1.0) < POV_IOR_EPSILON;
-        if (fill != NULL && fabs(fill->ior / m->ior - 1.0) < POV_IOR_EPSILON) matched = 1;
-        for (j = 0; j < s->object_count && !matched; j++)
-            if (j != i && enterable(s, j) && volumes_overlap(o, &s->objects[j]) &&
-                fabs(s->materials[s->objects[j].material].ior / m->ior - 1.0) <
-                    POV_IOR_EPSILON)
-                matched = 1;
-        if (matched)
-            record(dev, "ior_matched", GLINT_POVRAY_APPROX, i,
-                   "Object %d (line %d) has an interface with equal indices on both "
-                   "sides: POV-Ray continues such rays without using a trace level, "
-                   "glint counts the crossing, so depth-limited branches differ.",
-                   i, o->line);
-        else if (1.0 - m->reflect - m->refract > MAP_EQUAL_EPSILON)
-            record(dev, "tir_weight", GLINT_POVRAY_APPROX, i,
-                   "Object %d (line %d) refracts with reflect + refract < 1: under "
-                   "total internal reflection POV-Ray adds the whole reflected ray, "
-                   "glint (reflect + refract) of it.",
-                   i, o->line);
-    }
+    if (!(m->refract > 0.0)) return;
+    matched = fabs(m->ior / s->ambient_ior - 1.0) < POV_IOR_EPSILON;
+    if (c->fill != NULL && fabs(c->fill->ior / m->ior - 1.0) < POV_IOR_EPSILON) matched = 1;
+    for (j = 0; j < s->object_count && !matched; j++)
+        if (j != c->i && enterable(s, j) && volumes_overlap(c->o, &s->objects[j]) &&
+            fabs(s->materials[s->objects[j].material].ior / m->ior - 1.0) < POV_IOR_EPSILON)
+            matched = 1;
+    if (matched)
+        object_deviation(dev, c, "ior_matched",
+                         "has an interface with equal indices on both sides: POV-Ray "
+                         "continues such rays without using a trace level, glint counts the "
+                         "crossing, so depth-limited branches differ.");
+    else if (1.0 - m->reflect - m->refract > MAP_EQUAL_EPSILON)
+        object_deviation(dev, c, "tir_weight",
+                         "refracts with reflect + refract < 1: under total internal "
+                         "reflection POV-Ray adds the whole reflected ray, glint (reflect + "
+                         "refract) of it.");
 }
 
 /* Beer absorption and filled cavities [6]. */
 static void beer_deviations(const struct object_facts *c, struct glint_povray_deviations *dev)
 {
-    const struct glint_scene *s = c->s;
-    const struct glint_object *o = c->o;
     const struct glint_material *m = c->m;
-    const int i = c->i;
-    const struct glint_material *fill = c->fill;
     struct glint_bounds bounds;
     /* Beer: POV fades only the transmitted path, at the medium's own
      * surfaces, and only between two of them [6] */
-    if (absorbs(m) && enterable(s, i)) {
-        if (m->reflect > 0.0 || fresnel_active(m) ||
-            1.0 - m->reflect - m->refract > MAP_EQUAL_EPSILON)
-            record(dev, "beer_scope", GLINT_POVRAY_APPROX, i,
-                   "Object %d (line %d) absorbs and its surface also reflects or "
-                   "shades: glint attenuates everything arriving along a segment "
-                   "inside it, POV-Ray only the light transmitted out of it.",
-                   i, o->line);
-        if (c->overlaps_any || fill != NULL)
-            record(dev, "beer_nested", GLINT_POVRAY_APPROX, i,
-                   "Object %d (line %d) absorbs and shares volume with another "
-                   "object: POV-Ray applies its fade only on segments that end on its "
-                   "own surface, glint on every segment inside it.",
-                   i, o->line);
-        if (!glint_shape_bounds(&o->shape, &bounds))
-            record(dev, "beer_escape", GLINT_POVRAY_APPROX, i,
-                   "Object %d (line %d) is an absorbing half-space: a ray escaping "
-                   "inside it gets 0 from glint (infinite path) but the background "
-                   "from POV-Ray (no surface, no fade).",
-                   i, o->line);
+    if (absorbs(m) && enterable(c->s, c->i)) {
+        if (not_only_transmitting(m))
+            object_deviation(dev, c, "beer_scope",
+                             "absorbs and its surface also reflects or shades: glint "
+                             "attenuates everything arriving along a segment inside it, "
+                             "POV-Ray only the light transmitted out of it.");
+        if (c->overlaps_any || c->fill != NULL)
+            object_deviation(dev, c, "beer_nested",
+                             "absorbs and shares volume with another object: POV-Ray applies "
+                             "its fade only on segments that end on its own surface, glint on "
+                             "every segment inside it.");
+        if (!glint_shape_bounds(&c->o->shape, &bounds))
+            object_deviation(dev, c, "beer_escape",
+                             "is an absorbing half-space: a ray escaping inside it gets 0 "
+                             "from glint (infinite path) but the background from POV-Ray (no "
+                             "surface, no fade).");
     }
-    if (fill != NULL) {
+    if (c->fill != NULL) {
         if (fresnel_active(m))
-            record(dev, "fresnel_nested", GLINT_POVRAY_APPROX, i,
-                   "Object %d (line %d) is a filled hollow sphere with Fresnel: POV-Ray "
-                   "computes Fresnel for a ray leaving the fill with eta = 1 (no "
-                   "reflection), glint with n_fill / n_shell.",
-                   i, o->line);
-        if (absorbs(fill) &&
-            (m->reflect > 0.0 || fresnel_active(m) ||
-             1.0 - m->reflect - m->refract > MAP_EQUAL_EPSILON))
-            record(dev, "beer_scope", GLINT_POVRAY_APPROX, i,
-                   "Object %d (line %d) holds an absorbing fill and its inner surface "
-                   "reflects or shades: glint attenuates everything arriving along a "
-                   "segment inside the fill, POV-Ray only the transmitted light.",
-                   i, o->line);
+            object_deviation(dev, c, "fresnel_nested",
+                             "is a filled hollow sphere with Fresnel: POV-Ray computes Fresnel "
+                             "for a ray leaving the fill with eta = 1 (no reflection), glint "
+                             "with n_fill / n_shell.");
+        if (absorbs(c->fill) && not_only_transmitting(m))
+            object_deviation(dev, c, "beer_scope",
+                             "holds an absorbing fill and its inner surface reflects or "
+                             "shades: glint attenuates everything arriving along a segment "
+                             "inside the fill, POV-Ray only the transmitted light.");
     }
 }
 
