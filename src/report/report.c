@@ -46,14 +46,17 @@
  * on it. 1e-9 percent is far below one pixel of any image glint can allocate. */
 #define REPORT_PERCENT_SLACK 1e-9
 
+static const struct glint_report_thresholds default_thresholds = {
+    .within_error = REPORT_WITHIN_ERROR,
+    .min_within = REPORT_MIN_WITHIN,
+    .over_error = REPORT_OVER_ERROR,
+    .max_over = REPORT_MAX_OVER,
+    .source = "built-in default",
+};
+
 void glint_report_thresholds_default(struct glint_report_thresholds *t)
 {
-    memset(t, 0, sizeof *t);
-    t->within_error = REPORT_WITHIN_ERROR;
-    t->min_within = REPORT_MIN_WITHIN;
-    t->over_error = REPORT_OVER_ERROR;
-    t->max_over = REPORT_MAX_OVER;
-    snprintf(t->source, sizeof t->source, "built-in default");
+    *t = default_thresholds;
 }
 
 glint_status glint_report_thresholds_load(const char *path, const char *name,

@@ -95,16 +95,22 @@ static void csv_num(struct glint_textbuf *b, double v)
         glint_textbuf_puts(b, ",");
 }
 
+/* The columns of summary.csv, in the order glint_report_write_csv writes them. */
+static const char *const SUMMARY_COLUMNS[] = {
+    "scene", "status", "pass", "width", "height", "mean_error", "rms_error", "psnr_db",
+    "max_error", "fail_percent", "within_percent", "over_percent", "within_error",
+    "min_within_percent", "over_error", "max_over_percent", "glint_seconds", "povray_seconds",
+    "glint_rays", "glint_shadow_rays", "povray_rays", "povray_shadow_tests", "povray_source",
+    "effects", "deviations", NULL};
+
 glint_status glint_report_write_csv(const struct glint_report *r, struct glint_error *err)
 {
     struct glint_textbuf b;
     int i, k;
     glint_textbuf_init(&b);
-    glint_textbuf_puts(&b, "scene,status,pass,width,height,mean_error,rms_error,psnr_db,max_error,"
-                           "fail_percent,within_percent,over_percent,within_error,min_within_percent,"
-                           "over_error,max_over_percent,glint_seconds,povray_seconds,glint_rays,"
-                           "glint_shadow_rays,povray_rays,povray_shadow_tests,povray_source,effects,"
-                           "deviations\n");
+    for (k = 0; SUMMARY_COLUMNS[k] != NULL; k++)
+        glint_textbuf_printf(&b, "%s%s", k ? "," : "", SUMMARY_COLUMNS[k]);
+    glint_textbuf_puts(&b, "\n");
     for (i = 0; i < r->nscenes; i++) {
         const struct glint_report_scene *s = &r->scenes[i];
         const int d = s->done;
@@ -219,11 +225,62 @@ static void td_num(struct glint_textbuf *b, const char *fmt, double v)
     glint_textbuf_puts(b, "</td>");
 }
 
+/* Trusted markup, text HTML-escaped, trusted markup. */
+static void escaped(struct glint_textbuf *b, const char *before, const char *text,
+                    const char *after)
+{
+    glint_textbuf_puts(b, before);
+    glint_textbuf_html(b, text);
+    glint_textbuf_puts(b, after);
+}
+
 static void td_text(struct glint_textbuf *b, const char *s)
 {
-    glint_textbuf_puts(b, "<td>");
-    glint_textbuf_html(b, s);
-    glint_textbuf_puts(b, "</td>");
+    escaped(b, "<td>", s, "</td>");
+}
+
+/* <a href="PREFIX SEGMENT SUFFIX">LABEL</a>, the segment URL-escaped and the
+ * label HTML-escaped. */
+static void segment_link(struct glint_textbuf *b, const char *prefix, const char *segment,
+                         const char *suffix, const char *label)
+{
+    glint_textbuf_puts(b, "<a href=\"");
+    glint_textbuf_puts(b, prefix);
+    glint_report_url_segment(b, segment);
+    glint_textbuf_puts(b, suffix);
+    escaped(b, "\">", label, "</a>");
+}
+
+/* A section of the page: its heading (id and title), then its note paragraph
+ * if note is not NULL (both trusted markup). */
+static void section_head(struct glint_textbuf *b, const char *id, const char *title,
+                         const char *note)
+{
+    glint_textbuf_printf(b, "<h2 id=\"%s\">%s</h2>\n", id, title);
+    if (note != NULL) glint_textbuf_printf(b, "<p class=\"note\">%s</p>\n", note);
+}
+
+/* <table id="ID"> (id "ID-INDEX" when index >= 0), its header row of the
+ * columns (trusted markup, NULL-terminated), and its body opened. */
+static void table_head(struct glint_textbuf *b, const char *id, int index,
+                       const char *const *columns)
+{
+    glint_textbuf_printf(b, "<table id=\"%s", id);
+    if (index >= 0) glint_textbuf_printf(b, "-%d", index);
+    glint_textbuf_puts(b, "\"><thead><tr>");
+    for (; *columns != NULL; columns++) glint_textbuf_printf(b, "<th>%s</th>", *columns);
+    glint_textbuf_puts(b, "</tr></thead><tbody>\n");
+}
+
+/* <TAG id="PREFIX NAME">NAME: a heading that a segment_link to #PREFIX NAME
+ * reaches, left open for what follows the name. */
+static void named_heading(struct glint_textbuf *b, const char *tag, const char *prefix,
+                          const char *name)
+{
+    glint_textbuf_printf(b, "<%s id=\"%s", tag, prefix);
+    glint_report_url_segment(b, name);
+    glint_textbuf_puts(b, "\">");
+    glint_textbuf_html(b, name);
 }
 
 static void seconds_cell(struct glint_textbuf *b, double s)
@@ -234,27 +291,19 @@ static void seconds_cell(struct glint_textbuf *b, double s)
         glint_textbuf_puts(b, "<td class=\"num\">unknown</td>");
 }
 
-static void scene_anchor(struct glint_textbuf *b, const char *name)
-{
-    glint_textbuf_puts(b, "scene-");
-    glint_report_url_segment(b, name);
-}
-
 static void html_overview(struct glint_textbuf *b, const struct glint_report *r)
 {
+    static const char *const columns[] = {
+        "scene", "verdict", "within 1/255", "over 0.02", "max error", "PSNR", "glint time",
+        "POV-Ray time", "deviations", NULL};
     int i;
-    glint_textbuf_puts(b, "<h2 id=\"overview\">Scenes against POV-Ray 3.7</h2>\n"
-                          "<table id=\"overview-table\"><thead><tr><th>scene</th><th>verdict</th>"
-                          "<th>within 1/255</th><th>over 0.02</th><th>max error</th>"
-                          "<th>PSNR</th><th>glint time</th><th>POV-Ray time</th>"
-                          "<th>deviations</th></tr></thead><tbody>\n");
+    section_head(b, "overview", "Scenes against POV-Ray 3.7", NULL);
+    table_head(b, "overview-table", -1, columns);
     for (i = 0; i < r->nscenes; i++) {
         const struct glint_report_scene *s = &r->scenes[i];
-        glint_textbuf_puts(b, "<tr><td><a href=\"#");
-        scene_anchor(b, s->name);
-        glint_textbuf_puts(b, "\">");
-        glint_textbuf_html(b, s->name);
-        glint_textbuf_puts(b, "</a></td><td>");
+        glint_textbuf_puts(b, "<tr><td>");
+        segment_link(b, "#scene-", s->name, "", s->name);
+        glint_textbuf_puts(b, "</td><td>");
         badge(b, s->done, s->pass);
         glint_textbuf_puts(b, "</td>");
         if (s->done) {
@@ -297,9 +346,7 @@ static void link(struct glint_textbuf *b, const struct glint_report_scene *s, co
 {
     glint_textbuf_puts(b, "<a href=\"");
     glint_report_scene_url(b, s->name, file);
-    glint_textbuf_puts(b, "\">");
-    glint_textbuf_html(b, label);
-    glint_textbuf_puts(b, "</a>");
+    escaped(b, "\">", label, "</a>");
 }
 
 /* One scene's section: the glint and POV-Ray renders and the two heat maps. */
@@ -324,9 +371,9 @@ static void scene_images(struct glint_textbuf *b, const struct glint_report_scen
 /* One scene's section: the comparison against the thresholds. */
 static void scene_metrics(struct glint_textbuf *b, const struct glint_report_scene *s, int index)
 {
-    glint_textbuf_printf(b, "<table id=\"metrics-%d\"><thead><tr><th>metric (linear values, glint "
-                            "clamped to [0,1])</th><th>value</th><th>threshold</th></tr></thead><tbody>\n",
-                         index);
+    static const char *const columns[] = {
+        "metric (linear values, glint clamped to [0,1])", "value", "threshold", NULL};
+    table_head(b, "metrics", index, columns);
     glint_textbuf_printf(b, "<tr><td>pixels with error &le; %.6g (1/255)</td><td class=\"num\">%.4f %%</td>"
                             "<td>&ge; %g %% %s</td></tr>\n",
                          s->thr.within_error, s->within_percent, s->thr.min_within,
@@ -357,8 +404,8 @@ static void scene_metrics(struct glint_textbuf *b, const struct glint_report_sce
 /* One scene's section: glint and POV-Ray side by side: times and ray counts. */
 static void scene_renders(struct glint_textbuf *b, const struct glint_report_scene *s, int index)
 {
-    glint_textbuf_printf(b, "<table id=\"renders-%d\"><thead><tr><th></th><th>glint</th><th>POV-Ray</th>"
-                            "</tr></thead><tbody>\n", index);
+    static const char *const columns[] = {"", "glint", "POV-Ray", NULL};
+    table_head(b, "renders", index, columns);
     glint_textbuf_puts(b, "<tr><td>trace time</td>");
     seconds_cell(b, s->glint.seconds);
     seconds_cell(b, s->pov.trace_seconds);
@@ -409,11 +456,11 @@ static void scene_effects(struct glint_textbuf *b, const struct glint_report_sce
 /* One scene's section: the exporter's deviations with their measured size. */
 static void scene_deviations(struct glint_textbuf *b, const struct glint_report_scene *s, int index)
 {
+    static const char *const columns[] = {
+        "deviation", "severity", "object", "what differs", "footprint (pixels)",
+        "max error there", "mean error there", "over 1/255 there", NULL};
     int k;
-    glint_textbuf_printf(b, "<table id=\"deviations-%d\"><thead><tr><th>deviation</th><th>severity</th>"
-                            "<th>object</th><th>what differs</th><th>footprint (pixels)</th>"
-                            "<th>max error there</th><th>mean error there</th>"
-                            "<th>over 1/255 there</th></tr></thead><tbody>\n", index);
+    table_head(b, "deviations", index, columns);
     if (s->dev_count == 0)
         glint_textbuf_puts(b, "<tr><td colspan=\"8\">none: the exporter maps this scene exactly</td></tr>\n");
     for (k = 0; k < s->dev_count; k++) {
@@ -460,10 +507,7 @@ static void scene_files(struct glint_textbuf *b, const struct glint_report_scene
 
 static void html_scene(struct glint_textbuf *b, const struct glint_report_scene *s, int index)
 {
-    glint_textbuf_puts(b, "<h2 id=\"");
-    scene_anchor(b, s->name);
-    glint_textbuf_puts(b, "\">");
-    glint_textbuf_html(b, s->name);
+    named_heading(b, "h2", "scene-", s->name);
     glint_textbuf_puts(b, " ");
     badge(b, s->done, s->pass);
     glint_textbuf_puts(b, "</h2>\n<p class=\"note\">");
@@ -473,9 +517,7 @@ static void html_scene(struct glint_textbuf *b, const struct glint_report_scene 
                              s->width, s->height, s->max_depth, s->max_depth + 1, s->spp);
     glint_textbuf_puts(b, "</p>\n");
     if (!s->done) {
-        glint_textbuf_puts(b, "<p><b>This scene could not be compared:</b> ");
-        glint_textbuf_html(b, s->error);
-        glint_textbuf_puts(b, "</p>\n");
+        escaped(b, "<p><b>This scene could not be compared:</b> ", s->error, "</p>\n");
         return;
     }
     scene_images(b, s);
@@ -495,74 +537,79 @@ static int have_cost(const struct glint_report *r)
     return r->opt->cost;
 }
 
+/* Does the file name end in one of the extensions of exts (NULL-terminated)? */
+static int has_extension(const char *base, const char *const *exts)
+{
+    const char *dot = strrchr(base, '.');
+    for (; dot != NULL && *exts != NULL; exts++)
+        if (strcmp(dot, *exts) == 0) return 1;
+    return 0;
+}
+
+/* The files of a scene's cost study (g: OUT/scenes/NAME/cost/ *) with one of
+ * the extensions exts, as figures (the plots) or as links (the data). */
+static void cost_files(struct glint_textbuf *b, const struct glint_report_scene *s,
+                       const glob_t *g, const char *const *exts, int as_figures)
+{
+    size_t k;
+    for (k = 0; k < g->gl_pathc; k++) {
+        const char *base = strrchr(g->gl_pathv[k], '/') + 1;
+        if (!has_extension(base, exts)) continue;
+        glint_textbuf_puts(b, as_figures ? "<figure><img src=\"" : "<a href=\"");
+        glint_report_scene_url(b, s->name, "cost");
+        glint_textbuf_puts(b, "/");
+        glint_report_url_segment(b, base);
+        if (as_figures) {
+            escaped(b, "\" alt=\"", base, "\"><figcaption>");
+            glint_textbuf_html(b, base);
+            glint_textbuf_puts(b, "</figcaption></figure>\n");
+        } else {
+            escaped(b, "\">", base, "</a> ");
+        }
+    }
+}
+
+/* The study's own conclusions (OUT/scenes/NAME/cost/conclusions.txt), verbatim. */
+static void cost_conclusions(struct glint_textbuf *b, const struct glint_report *r,
+                             const struct glint_report_scene *s)
+{
+    char path[GLINT_REPORT_PATH_MAX * 2];
+    char *text = NULL;
+    size_t len = 0;
+    struct glint_error err;
+    snprintf(path, sizeof path, "%s/scenes/%s/cost/conclusions.txt", r->opt->out_dir, s->name);
+    if (glint_fileio_read_all(path, &text, &len, &err) == GLINT_OK) {
+        escaped(b, "<pre>", text, "</pre>\n");
+        free(text);
+    }
+}
+
 static void html_cost(struct glint_textbuf *b, const struct glint_report *r)
 {
+    static const char *const plots[] = {".svg", ".png", NULL};
+    static const char *const data[] = {".csv", ".log", ".txt", ".json", NULL};
     int i;
-    glint_textbuf_puts(b, "<h2 id=\"cost\">Accuracy against time (the cost study)</h2>\n"
-                          "<p class=\"note\">Each accuracy knob (recursion depth, adaptive "
-                          "threshold, Fresnel model, samples per pixel, offset bias) rendered at "
-                          "every setting, timed, and compared with the knob's reference setting, "
-                          "which is named in each plot's title and not drawn on its curve. "
-                          "pixels_over_1_255 in cost.csv is a percentage of the pixels.</p>\n");
+    section_head(b, "cost", "Accuracy against time (the cost study)",
+                 "Each accuracy knob (recursion depth, adaptive threshold, Fresnel model, "
+                 "samples per pixel, offset bias) rendered at every setting, timed, and "
+                 "compared with the knob's reference setting, which is named in each plot's "
+                 "title and not drawn on its curve. pixels_over_1_255 in cost.csv is a "
+                 "percentage of the pixels.");
     for (i = 0; i < r->nscenes; i++) {
         const struct glint_report_scene *s = &r->scenes[i];
         char pattern[GLINT_REPORT_PATH_MAX * 2];
         glob_t g;
-        size_t k;
-        glint_textbuf_puts(b, "<h3>");
-        glint_textbuf_html(b, s->name);
-        glint_textbuf_puts(b, "</h3>\n<p class=\"note\">");
-        glint_textbuf_html(b, s->cost_note[0] ? s->cost_note : "not run");
-        glint_textbuf_puts(b, "</p>\n");
+        escaped(b, "<h3>", s->name, "</h3>\n");
+        escaped(b, "<p class=\"note\">", s->cost_note[0] ? s->cost_note : "not run", "</p>\n");
         snprintf(pattern, sizeof pattern, "%s/scenes/%s/cost/*", r->opt->out_dir, s->name);
         if (glob(pattern, 0, NULL, &g) != 0) continue;
         glint_textbuf_puts(b, "<div class=\"row curves\">\n");
-        for (k = 0; k < g.gl_pathc; k++) {
-            const char *base = strrchr(g.gl_pathv[k], '/') + 1;
-            const char *dot = strrchr(base, '.');
-            if (dot == NULL || (strcmp(dot, ".svg") && strcmp(dot, ".png"))) continue;
-            glint_textbuf_puts(b, "<figure><img src=\"");
-            glint_report_scene_url(b, s->name, "cost");
-            glint_textbuf_puts(b, "/");
-            glint_report_url_segment(b, base);
-            glint_textbuf_puts(b, "\" alt=\"");
-            glint_textbuf_html(b, base);
-            glint_textbuf_puts(b, "\"><figcaption>");
-            glint_textbuf_html(b, base);
-            glint_textbuf_puts(b, "</figcaption></figure>\n");
-        }
+        cost_files(b, s, &g, plots, 1);
         glint_textbuf_puts(b, "</div>\n<p class=\"note\">Data: ");
-        for (k = 0; k < g.gl_pathc; k++) {
-            const char *base = strrchr(g.gl_pathv[k], '/') + 1;
-            const char *dot = strrchr(base, '.');
-            if (dot == NULL || (strcmp(dot, ".csv") && strcmp(dot, ".log") && strcmp(dot, ".txt") &&
-                                strcmp(dot, ".json")))
-                continue;
-            glint_textbuf_puts(b, "<a href=\"");
-            glint_report_scene_url(b, s->name, "cost");
-            glint_textbuf_puts(b, "/");
-            glint_report_url_segment(b, base);
-            glint_textbuf_puts(b, "\">");
-            glint_textbuf_html(b, base);
-            glint_textbuf_puts(b, "</a> ");
-        }
+        cost_files(b, s, &g, data, 0);
         glint_textbuf_puts(b, "</p>\n");
         globfree(&g);
-        /* the study's own conclusions, verbatim */
-        {
-            char path[GLINT_REPORT_PATH_MAX * 2];
-            char *text = NULL;
-            size_t len = 0;
-            struct glint_error err;
-            snprintf(path, sizeof path, "%s/scenes/%s/cost/conclusions.txt", r->opt->out_dir,
-                     s->name);
-            if (glint_fileio_read_all(path, &text, &len, &err) == GLINT_OK) {
-                glint_textbuf_puts(b, "<pre>");
-                glint_textbuf_html(b, text);
-                glint_textbuf_puts(b, "</pre>\n");
-                free(text);
-            }
-        }
+        cost_conclusions(b, r, s);
     }
 }
 
@@ -575,17 +622,14 @@ static void html_suite(struct glint_textbuf *b, const struct glint_report *r,
     char *text = NULL;
     size_t len = 0;
     struct glint_error err;
-    glint_textbuf_puts(b, "<h3 id=\"suite-");
-    glint_report_url_segment(b, s->name);
-    glint_textbuf_puts(b, "\">");
-    glint_textbuf_html(b, s->name);
+    named_heading(b, "h3", "suite-", s->name);
     glint_textbuf_puts(b, " ");
     badge(b, s->exit_code >= 0, glint_report_suite_passed(s));
     glint_textbuf_puts(b, "</h3>\n");
     if (s->checks > 0) {
-        glint_textbuf_printf(b, "<table id=\"suite-table-%d\"><thead><tr><th>check</th><th></th>"
-                                "<th>worst</th><th>tolerance</th><th>unit</th><th>samples</th>"
-                                "<th>where</th></tr></thead><tbody>\n", i);
+        static const char *const columns[] = {
+            "check", "", "worst", "tolerance", "unit", "samples", "where", NULL};
+        table_head(b, "suite-table", i, columns);
         for (k = 0; k < s->checks; k++) {
             const struct glint_report_check *c = &s->check[k];
             glint_textbuf_puts(b, "<tr>");
@@ -607,9 +651,7 @@ static void html_suite(struct glint_textbuf *b, const struct glint_report *r,
                              s->checks_dropped, GLINT_REPORT_CHECKS_MAX);
     snprintf(path, sizeof path, "%s/validation/%s.txt", r->opt->out_dir, s->name);
     if (glint_fileio_read_all(path, &text, &len, &err) == GLINT_OK) {
-        glint_textbuf_puts(b, "<details><summary>printed table</summary><pre>");
-        glint_textbuf_html(b, text);
-        glint_textbuf_puts(b, "</pre></details>\n");
+        escaped(b, "<details><summary>printed table</summary><pre>", text, "</pre></details>\n");
         free(text);
     }
     if (s->exit_code < 0)
@@ -618,28 +660,22 @@ static void html_suite(struct glint_textbuf *b, const struct glint_report *r,
 
 static void html_validation(struct glint_textbuf *b, const struct glint_report *r)
 {
+    static const char *const columns[] = {
+        "suite", "kind", "verdict", "checks failed", "time", "files", NULL};
     int i, k;
-    glint_textbuf_puts(b, "<h2 id=\"validation\">Validation suites</h2>\n"
-                          "<p class=\"note\">Physics checks against closed forms and MPFR references "
-                          "(the ctest label <code>validation</code>), run now from the build "
-                          "directory; each suite's printed table is kept verbatim below.</p>\n");
-    if (r->validation_note[0]) {
-        glint_textbuf_puts(b, "<p>");
-        glint_textbuf_html(b, r->validation_note);
-        glint_textbuf_puts(b, "</p>\n");
-    }
+    section_head(b, "validation", "Validation suites",
+                 "Physics checks against closed forms and MPFR references (the ctest label "
+                 "<code>validation</code>), run now from the build directory; each suite's "
+                 "printed table is kept verbatim below.");
+    if (r->validation_note[0]) escaped(b, "<p>", r->validation_note, "</p>\n");
     if (r->nsuites == 0) return;
-    glint_textbuf_puts(b, "<table id=\"validation-summary\"><thead><tr><th>suite</th><th>kind</th>"
-                          "<th>verdict</th><th>checks failed</th><th>time</th><th>files</th></tr>"
-                          "</thead><tbody>\n");
+    table_head(b, "validation-summary", -1, columns);
     for (i = 0; i < r->nsuites; i++) {
         const struct glint_report_suite *s = &r->suites[i];
-        glint_textbuf_puts(b, "<tr><td><a href=\"#suite-");
-        glint_report_url_segment(b, s->name);
-        glint_textbuf_puts(b, "\">");
-        glint_textbuf_html(b, s->name);
-        glint_textbuf_puts(b, s->is_suite ? "</a></td><td>suite</td><td>"
-                                          : "</a></td><td>test of the checkers</td><td>");
+        glint_textbuf_puts(b, "<tr><td>");
+        segment_link(b, "#suite-", s->name, "", s->name);
+        glint_textbuf_puts(b, s->is_suite ? "</td><td>suite</td><td>"
+                                          : "</td><td>test of the checkers</td><td>");
         badge(b, s->exit_code >= 0, glint_report_suite_passed(s));
         if (!s->is_suite)
             glint_textbuf_printf(b, "</td><td>exit status %d (its FAIL lines are expected: it "
@@ -653,15 +689,11 @@ static void html_validation(struct glint_textbuf *b, const struct glint_report *
             glint_textbuf_printf(b, "</td><td class=\"num\">%d of %d%s</td>", s->failed, s->checks,
                                  s->exit_code > 0 ? " (non-zero exit)" : "");
         td_num(b, "%.2f s", s->seconds);
-        glint_textbuf_puts(b, "<td><a href=\"validation/");
-        glint_report_url_segment(b, s->name);
-        glint_textbuf_puts(b, ".txt\">table</a>");
+        glint_textbuf_puts(b, "<td>");
+        segment_link(b, "validation/", s->name, ".txt", "table");
         for (k = 0; k < s->ncsv; k++) {
-            glint_textbuf_puts(b, " &middot; <a href=\"validation/");
-            glint_report_url_segment(b, s->csv[k]);
-            glint_textbuf_puts(b, "\">");
-            glint_textbuf_html(b, s->csv[k]);
-            glint_textbuf_puts(b, "</a>");
+            glint_textbuf_puts(b, " &middot; ");
+            segment_link(b, "validation/", s->csv[k], "", s->csv[k]);
         }
         if (s->csv_dropped > 0)
             glint_textbuf_printf(b, " &middot; %d more CSVs in validation/", s->csv_dropped);
@@ -675,29 +707,23 @@ static void html_validation(struct glint_textbuf *b, const struct glint_report *
 static void html_curves(struct glint_textbuf *b, const struct glint_report *r)
 {
     int i;
-    glint_textbuf_puts(b, "<h2 id=\"curves\">Optics curves</h2>\n"
-                          "<p class=\"note\">Computed by the functions of src/optics/ that the "
-                          "renderer calls (exact Fresnel, Schlick, Snell, Beer). Numbers in the "
-                          "CSVs are printed with %.17g.</p>\n");
-    if (r->curves_error[0]) {
-        glint_textbuf_puts(b, "<p><b>The curves could not be written:</b> ");
-        glint_textbuf_html(b, r->curves_error);
-        glint_textbuf_puts(b, "</p>\n");
-    }
+    section_head(b, "curves", "Optics curves",
+                 "Computed by the functions of src/optics/ that the renderer calls (exact "
+                 "Fresnel, Schlick, Snell, Beer). Numbers in the CSVs are printed with %.17g.");
+    if (r->curves_error[0])
+        escaped(b, "<p><b>The curves could not be written:</b> ", r->curves_error, "</p>\n");
     glint_textbuf_puts(b, "<div class=\"row curves\">\n");
     for (i = 0; i < r->ncurves; i++) {
         const struct glint_report_curve *c = &r->curves[i];
         glint_textbuf_puts(b, "<figure><img src=\"curves/");
         glint_report_url_segment(b, c->id);
-        glint_textbuf_puts(b, ".svg\" alt=\"");
-        glint_textbuf_html(b, c->title);
-        glint_textbuf_puts(b, "\"><figcaption>");
+        escaped(b, ".svg\" alt=\"", c->title, "\"><figcaption>");
         glint_textbuf_html(b, c->note);
-        glint_textbuf_puts(b, " <a href=\"curves/");
-        glint_report_url_segment(b, c->id);
-        glint_textbuf_puts(b, ".csv\">CSV</a> &middot; <a href=\"curves/");
-        glint_report_url_segment(b, c->id);
-        glint_textbuf_puts(b, ".svg\">SVG</a></figcaption></figure>\n");
+        glint_textbuf_puts(b, " ");
+        segment_link(b, "curves/", c->id, ".csv", "CSV");
+        glint_textbuf_puts(b, " &middot; ");
+        segment_link(b, "curves/", c->id, ".svg", "SVG");
+        glint_textbuf_puts(b, "</figcaption></figure>\n");
     }
     glint_textbuf_puts(b, "</div>\n");
 }
