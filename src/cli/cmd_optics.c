@@ -320,56 +320,41 @@ static glint_status draw(const char *path, struct glint_figure *fig, glint_statu
     return st;
 }
 
+/* An angle sweep (fresnel or snell): its CSV and its figure, from the same
+ * n1, n2 and step. */
+struct angle_sweep {
+    glint_status (*csv)(FILE *f, double n1, double n2, double step_deg,
+                        struct glint_error *err);
+    glint_status (*figure)(struct glint_figure *f, double n1, double n2, double step_deg,
+                           const char *media, struct glint_error *err);
+};
+
+static const struct angle_sweep fresnel_sweep = {glint_curves_fresnel_csv, glint_figure_fresnel};
+static const struct angle_sweep snell_sweep = {glint_curves_snell_csv, glint_figure_snell};
+
 struct angle_args {
+    const struct angle_sweep *sweep;
     double n1, n2, step;
 };
 
-static glint_status fresnel_csv(FILE *f, const void *a, struct glint_error *err)
+static glint_status angle_csv(FILE *f, const void *a, struct glint_error *err)
 {
     const struct angle_args *x = a;
-    return glint_curves_fresnel_csv(f, x->n1, x->n2, x->step, err);
+    return x->sweep->csv(f, x->n1, x->n2, x->step, err);
 }
 
-static glint_status snell_csv(FILE *f, const void *a, struct glint_error *err)
+static glint_status curves_angle(const struct curves_opts *o, const struct angle_sweep *sweep)
 {
-    const struct angle_args *x = a;
-    return glint_curves_snell_csv(f, x->n1, x->n2, x->step, err);
-}
-
-static glint_status curves_fresnel(const struct curves_opts *o)
-{
-    struct angle_args a = {0.0, 0.0, 0.0};
+    struct angle_args a = {sweep, 0.0, 0.0, 0.0};
+    struct glint_figure fig;
+    struct glint_error err;
     long rows;
     glint_status rc = angle_sweep_args(o, &a.n1, &a.n2, &a.step, &rows);
     if (rc != GLINT_OK || (rc = check_output(o)) != GLINT_OK) return rc;
-    rc = emit(o, fresnel_csv, &a);
+    rc = emit(o, angle_csv, &a);
     if (rc != GLINT_OK || o->plot == NULL) return rc;
-
-    {
-        struct glint_figure fig;
-        struct glint_error err;
-        glint_error_clear(&err);
-        return draw(o->plot, &fig, glint_figure_fresnel(&fig, a.n1, a.n2, a.step, NULL, &err),
-                    &err);
-    }
-}
-
-static glint_status curves_snell(const struct curves_opts *o)
-{
-    struct angle_args a = {0.0, 0.0, 0.0};
-    long rows;
-    glint_status rc = angle_sweep_args(o, &a.n1, &a.n2, &a.step, &rows);
-    if (rc != GLINT_OK || (rc = check_output(o)) != GLINT_OK) return rc;
-    rc = emit(o, snell_csv, &a);
-    if (rc != GLINT_OK || o->plot == NULL) return rc;
-
-    {
-        struct glint_figure fig;
-        struct glint_error err;
-        glint_error_clear(&err);
-        return draw(o->plot, &fig, glint_figure_snell(&fig, a.n1, a.n2, a.step, NULL, &err),
-                    &err);
-    }
+    glint_error_clear(&err);
+    return draw(o->plot, &fig, sweep->figure(&fig, a.n1, a.n2, a.step, NULL, &err), &err);
 }
 
 struct beer_args {
@@ -389,6 +374,8 @@ static glint_status curves_beer(const struct curves_opts *o)
     const double *sigma = o->sigma;
     double dmax = o->dmax, steps_d = o->steps;
     struct beer_args a;
+    struct glint_figure fig;
+    struct glint_error err;
     long i, steps;
     glint_status rc;
     if (!given(o, "absorption") || !given(o, "max-distance"))
@@ -421,13 +408,8 @@ static glint_status curves_beer(const struct curves_opts *o)
     a.steps = steps;
     rc = emit(o, beer_csv, &a);
     if (rc != GLINT_OK || o->plot == NULL) return rc;
-
-    {
-        struct glint_figure fig;
-        struct glint_error err;
-        glint_error_clear(&err);
-        return draw(o->plot, &fig, glint_figure_beer(&fig, a.sigma, dmax, steps, &err), &err);
-    }
+    glint_error_clear(&err);
+    return draw(o->plot, &fig, glint_figure_beer(&fig, a.sigma, dmax, steps, &err), &err);
 }
 
 glint_status glint_cmd_curves(int argc, char **argv)
@@ -436,8 +418,8 @@ glint_status glint_cmd_curves(int argc, char **argv)
     glint_status st = glint_opts_parse(&curves_spec, argc, argv, &o, &o.args);
     if (st != GLINT_OK || o.args.help) return st;
     o.kind = o.args.operands[0];
-    if (strcmp(o.kind, "fresnel") == 0) return curves_fresnel(&o);
-    if (strcmp(o.kind, "snell") == 0) return curves_snell(&o);
+    if (strcmp(o.kind, "fresnel") == 0) return curves_angle(&o, &fresnel_sweep);
+    if (strcmp(o.kind, "snell") == 0) return curves_angle(&o, &snell_sweep);
     if (strcmp(o.kind, "beer") == 0) return curves_beer(&o);
     return glint_opts_refuse("curves", "unknown curve '%s'; expected fresnel, snell or beer.",
                              o.kind);
