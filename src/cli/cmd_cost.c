@@ -21,23 +21,18 @@ static glint_status parse_knobs(const char *cmd, const struct glint_opt *opt, co
                                 void *values);
 
 static const struct glint_opt cost_opts[] = {
-    {.name = "out", .kind = GLINT_OPT_TEXT, .offset = offsetof(struct cost_opts, out),
-     .metavar = "DIR", .required = 1, .help = "output directory (created if missing)"},
-    {.name = "width", .kind = GLINT_OPT_INT, .offset = offsetof(struct cost_opts, study.width),
-     .metavar = "W", .min = 1, .max = GLINT_IMAGE_MAX_SIDE,
-     .help = "image width (default " GLINT_CLI_STR(GLINT_COST_DEFAULT_WIDTH) ")"},
-    {.name = "height", .kind = GLINT_OPT_INT,
-     .offset = offsetof(struct cost_opts, study.height), .metavar = "H", .min = 1,
-     .max = GLINT_IMAGE_MAX_SIDE,
-     .help = "image height (default " GLINT_CLI_STR(GLINT_COST_DEFAULT_HEIGHT) ")"},
+    GLINT_CLI_OUT_DIR_OPT(struct cost_opts, out),
+    GLINT_CLI_SIZE_OPTS(struct cost_opts, study.width, study.height,
+                        "image width (default " GLINT_CLI_STR(GLINT_COST_DEFAULT_WIDTH) ")",
+                        "image height (default " GLINT_CLI_STR(GLINT_COST_DEFAULT_HEIGHT) ")"),
     {.name = "runs", .kind = GLINT_OPT_INT, .offset = offsetof(struct cost_opts, study.runs),
      .metavar = "N", .min = 1, .max = COST_RUNS_MAX,
      .help = "timed renders per setting (default " GLINT_CLI_STR(GLINT_COST_DEFAULT_RUNS) ")"},
     GLINT_CLI_THREADS_OPT(struct cost_opts, study.threads),
     {.name = "knobs", .kind = GLINT_OPT_CUSTOM, .metavar = "LIST", .parse = parse_knobs,
      .help = "comma-separated subset of depth,threshold,fresnel,spp,bias"},
-    {.name = "quiet", .kind = GLINT_OPT_FLAG, .offset = offsetof(struct cost_opts, quiet),
-     .help = "no progress on stderr (shown only on a terminal anyway)"},
+    GLINT_CLI_QUIET_OPT(struct cost_opts, quiet,
+                        "no progress on stderr (shown only on a terminal anyway)"),
 };
 
 static const struct glint_cmd_spec cost_spec = {
@@ -58,7 +53,7 @@ static const struct glint_cmd_spec cost_spec = {
              "is a percentage (0..100) of the pixels, not a count; the plots leave each\n"
              "knob's reference off the curve and name it in the title (docs/cost.md).\n",
     GLINT_OPTS_TABLE(cost_opts),
-    .operands = "a SCENE file", .min_operands = 1, .max_operands = 1,
+    GLINT_CLI_SCENE_OPERAND,
 };
 
 static glint_status parse_knobs(const char *cmd, const struct glint_opt *opt, const char *text,

@@ -22,7 +22,7 @@ static const struct glint_cmd_spec effects_spec = {
              "direct shadows reflection refraction fresnel absorption nested_media\n"
              "texture antialiasing adaptive_depth. The renderer does no work for the others.\n",
     GLINT_OPTS_TABLE(effects_opts),
-    .operands = "a SCENE file", .min_operands = 1, .max_operands = 1,
+    GLINT_CLI_SCENE_OPERAND,
 };
 
 glint_status glint_cmd_effects(int argc, char **argv)

@@ -34,7 +34,7 @@ static const struct glint_cmd_spec export_spec = {
              "  povray +IOUT.pov +OOUT.png +WW +HH -D -A +FN16 File_Gamma=1.0\n",
     .epilogue = "exit codes: 0 success, 2 usage error, 3 invalid scene, 4 I/O error\n",
     GLINT_OPTS_TABLE(export_opts),
-    .operands = "a SCENE file", .min_operands = 1, .max_operands = 1,
+    GLINT_CLI_SCENE_OPERAND,
 };
 
 static void print_deviations(const struct glint_povray_deviations *dev)

@@ -61,7 +61,7 @@ static const struct glint_cmd_spec raytree_spec = {
              "nodes are hits (or the background), edges are primary, reflected, refracted,\n"
              "total-internal-reflection and shadow rays, with their weights.\n",
     GLINT_OPTS_TABLE(raytree_opts),
-    .operands = "a SCENE file", .min_operands = 1, .max_operands = 1,
+    GLINT_CLI_SCENE_OPERAND,
 };
 
 /* Prints the tree as JSON or DOT to stdout, or writes it to out_path atomically. */

@@ -46,8 +46,7 @@ static const struct glint_opt render_opts[] = {
     {.name = "all-effects", .kind = GLINT_OPT_FLAG,
      .offset = offsetof(struct render_opts, all_effects),
      .help = "trace with every effect enabled (for checking the analysis)"},
-    {.name = "quiet", .kind = GLINT_OPT_FLAG, .offset = offsetof(struct render_opts, quiet),
-     .help = "no progress bar"},
+    GLINT_CLI_QUIET_OPT(struct render_opts, quiet, "no progress bar"),
 };
 
 static const struct glint_cmd_spec render_spec = {
@@ -61,7 +60,7 @@ static const struct glint_cmd_spec render_spec = {
              "SCENE-NAME.png in the current directory. Outputs are written to a temporary\n"
              "file and renamed, so a failed run never damages an existing file.\n",
     GLINT_OPTS_TABLE(render_opts),
-    .operands = "a SCENE file", .min_operands = 1, .max_operands = 1,
+    GLINT_CLI_SCENE_OPERAND,
 };
 
 static void effects_string(unsigned e, char *buf, size_t size)

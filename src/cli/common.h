@@ -17,16 +17,33 @@ struct glint_cli_overrides {
 
 void glint_cli_overrides_init(struct glint_cli_overrides *o);
 
+/* --width W and --height H into the int fields wfield and hfield of `type`,
+ * with the loader's limits; the help lines say what the default is. */
+#define GLINT_CLI_SIZE_OPTS(type, wfield, hfield, whelp, hhelp)                            \
+    {.name = "width", .kind = GLINT_OPT_INT, .offset = offsetof(type, wfield),            \
+     .metavar = "W", .min = 1, .max = GLINT_IMAGE_MAX_SIDE, .help = whelp},               \
+    {.name = "height", .kind = GLINT_OPT_INT, .offset = offsetof(type, hfield),           \
+     .metavar = "H", .min = 1, .max = GLINT_IMAGE_MAX_SIDE, .help = hhelp}
+
+/* --out DIR, required: the output directory of report and cost. */
+#define GLINT_CLI_OUT_DIR_OPT(type, field)                                                 \
+    {.name = "out", .kind = GLINT_OPT_TEXT, .offset = offsetof(type, field),              \
+     .metavar = "DIR", .required = 1, .help = "output directory (created if missing)"}
+
+/* --quiet: no progress on stderr; help says how the command shows it otherwise. */
+#define GLINT_CLI_QUIET_OPT(type, field, text)                                             \
+    {.name = "quiet", .kind = GLINT_OPT_FLAG, .offset = offsetof(type, field), .help = text}
+
+/* The operand of a command that reads one scene (.yaml or .nff). */
+#define GLINT_CLI_SCENE_OPERAND .operands = "a SCENE file", .min_operands = 1, .max_operands = 1
+
 /* Option rows of the overrides, for a command whose option struct `type` holds
  * a struct glint_cli_overrides named `member`. The limits are the loader's
  * (scene/limits.h), so a size the command line takes a scene file takes too. */
 #define GLINT_CLI_SIZE_DEPTH_OPTS(type, member)                                            \
-    {.name = "width", .kind = GLINT_OPT_INT, .offset = offsetof(type, member.width),      \
-     .metavar = "W", .min = 1, .max = GLINT_IMAGE_MAX_SIDE,                               \
-     .help = "image width (default: the scene's)"},                                       \
-    {.name = "height", .kind = GLINT_OPT_INT, .offset = offsetof(type, member.height),    \
-     .metavar = "H", .min = 1, .max = GLINT_IMAGE_MAX_SIDE,                               \
-     .help = "image height (default: the scene's)"},                                      \
+    GLINT_CLI_SIZE_OPTS(type, member.width, member.height,                                \
+                        "image width (default: the scene's)",                             \
+                        "image height (default: the scene's)"),                           \
     {.name = "depth", .kind = GLINT_OPT_INT, .offset = offsetof(type, member.depth),      \
      .metavar = "N", .min = 0, .max = GLINT_DEPTH_MAX,                                    \
      .help = "recursion depth (default: the scene's render.max_depth)"}
