@@ -30,6 +30,17 @@ struct glint_span {
     int surface_in, surface_out;
 };
 
+static inline struct glint_span glint_span_make(double t_in, int surface_in, double t_out,
+                                                int surface_out)
+{
+    struct glint_span sp;
+    sp.t_in = t_in;
+    sp.surface_in = surface_in;
+    sp.t_out = t_out;
+    sp.surface_out = surface_out;
+    return sp;
+}
+
 /* The nearest hit of a ray: object -1 when none. */
 struct glint_hit {
     double t;

@@ -3,23 +3,40 @@
 
 #include <math.h>
 
-int glint_plane_boundaries(const struct glint_plane *s,
-                           struct glint_boundary out[GLINT_BOUNDARIES_MAX])
+#include "geom/shape.h"
+
+static bool bounds(const struct glint_shape *s, struct glint_bounds *b)
 {
-    out[0] = glint_boundary_make(GLINT_BOUNDARY_PLANE, s->normal, s->offset);
+    (void)s;
+    (void)b;
+    return false; /* unbounded: the hierarchy tests it on every ray */
+}
+
+static double extent(const struct glint_shape *s)
+{
+    (void)s;
+    return HUGE_VAL;
+}
+
+static int boundaries(const struct glint_shape *s, struct glint_boundary out[GLINT_BOUNDARIES_MAX])
+{
+    out[0] = glint_boundary_make(GLINT_BOUNDARY_PLANE, s->plane.normal, s->plane.offset);
     return 1;
 }
 
 /* A ball lies below the plane iff its top, n.c + r, is at most the offset; a
  * half-space of the same orientation lies in this one iff its offset is lower
  * (the planes are known not to cross, so "same orientation" is n1.n2 > 0). */
-enum glint_region glint_plane_region_around(const struct glint_plane *s,
-                                            const struct glint_boundary *hull)
+static enum glint_region region_around(const struct glint_shape *s,
+                                       const struct glint_boundary *hull)
 {
-    if (hull->kind == GLINT_BOUNDARY_PLANE)
-        return glint_vec3_dot(s->normal, hull->c) > 0.0 && hull->r < s->offset
-                   ? GLINT_REGION_SOLID
-                   : GLINT_REGION_OUTSIDE;
-    return glint_vec3_dot(s->normal, hull->c) + hull->r <= s->offset ? GLINT_REGION_SOLID
-                                                                     : GLINT_REGION_OUTSIDE;
+    const struct glint_plane *p = &s->plane;
+    bool inside = hull->kind == GLINT_BOUNDARY_PLANE
+                      ? glint_vec3_dot(p->normal, hull->c) > 0.0 && hull->r < p->offset
+                      : glint_vec3_dot(p->normal, hull->c) + hull->r <= p->offset;
+    return inside ? GLINT_REGION_SOLID : GLINT_REGION_OUTSIDE;
 }
+
+const struct glint_shape_class glint_plane_class = {
+    "plane", false, bounds, extent, boundaries, region_around,
+};

@@ -38,17 +38,9 @@ static inline int glint_plane_spans(const struct glint_plane *s, glint_vec3 o, g
 {
     double t;
     if (!glint_plane_intersect(s->normal, s->offset, o, d, &t)) return 0;
-    if (glint_vec3_dot(s->normal, d) < 0.0) {
-        sp[0].t_in = t;
-        sp[0].surface_in = 0;
-        sp[0].t_out = INFINITY;
-        sp[0].surface_out = GLINT_SURFACE_NONE;
-    } else {
-        sp[0].t_in = -INFINITY;
-        sp[0].surface_in = GLINT_SURFACE_NONE;
-        sp[0].t_out = t;
-        sp[0].surface_out = 0;
-    }
+    sp[0] = glint_vec3_dot(s->normal, d) < 0.0
+                ? glint_span_make(t, 0, INFINITY, GLINT_SURFACE_NONE)
+                : glint_span_make(-INFINITY, GLINT_SURFACE_NONE, t, 0);
     return 1;
 }
 
@@ -76,9 +68,5 @@ static inline enum glint_region glint_plane_region_at(const struct glint_plane *
     return glint_vec3_dot(s->normal, p) < s->offset ? GLINT_REGION_SOLID : GLINT_REGION_OUTSIDE;
 }
 
-int glint_plane_boundaries(const struct glint_plane *s,
-                           struct glint_boundary out[GLINT_BOUNDARIES_MAX]);
-enum glint_region glint_plane_region_around(const struct glint_plane *s,
-                                            const struct glint_boundary *hull);
 
 #endif

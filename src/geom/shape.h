@@ -17,9 +17,10 @@
  * inline functions of its own header, so a per-kind loop over a flat array of
  * one kind's parameters (the speed work) calls them directly.
  *
- * Adding a shape: its header and .c file (parameters and the operations), a
- * member of the union and a case in each switch here, a row in the loader's
- * table, a writer in povray/export.c. */
+ * Adding a shape: its header (parameters and the hot operations) and .c file
+ * (its class: the cold operations), a member of the union, a case in each hot
+ * switch here and a row in shape.c's class table, a row in the loader's table,
+ * a writer in povray/export.c. */
 #ifndef GLINT_SHAPE_H
 #define GLINT_SHAPE_H
 
@@ -120,6 +121,29 @@ static inline enum glint_region glint_shape_region_beyond(const struct glint_sha
     }
     return GLINT_REGION_OUTSIDE;
 }
+
+/* ---- cold: per scene --------------------------------------------------------- */
+
+/* What a kind is beyond its hot operations: one constant of this type in each
+ * shape's .c file, found through the kind (shape.c), so the cold operations
+ * below need no switch and a new shape fills in one table. */
+struct glint_shape_class {
+    const char *name;  /* the scene-file key */
+    bool has_cavity;   /* a region a fill material may occupy */
+    /* false for an unbounded shape (b untouched) */
+    bool (*bounds)(const struct glint_shape *s, struct glint_bounds *b);
+    double (*extent)(const struct glint_shape *s);
+    int (*boundaries)(const struct glint_shape *s, struct glint_boundary out[GLINT_BOUNDARIES_MAX]);
+    enum glint_region (*region_around)(const struct glint_shape *outer,
+                                       const struct glint_boundary *hull);
+};
+
+extern const struct glint_shape_class glint_sphere_class;
+extern const struct glint_shape_class glint_plane_class;
+extern const struct glint_shape_class glint_shell_class;
+
+/* The class of a kind, NULL for a value outside the enumeration. */
+const struct glint_shape_class *glint_shape_class_of(enum glint_shape_kind kind);
 
 /* Whether the shape has a cavity (a region a fill material may occupy). */
 bool glint_shape_has_cavity(const struct glint_shape *s);

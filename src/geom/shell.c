@@ -3,33 +3,38 @@
 
 #include <math.h>
 
-void glint_shell_bounds(const struct glint_shell *s, struct glint_bounds *b)
+#include "geom/shape.h"
+
+static bool bounds(const struct glint_shape *s, struct glint_bounds *b)
 {
-    struct glint_sphere outer;
-    outer.center = s->center;
-    outer.radius = s->radius;
-    glint_sphere_bounds(&outer, b);
+    glint_sphere_box(s->shell.center, s->shell.radius, b);
+    return true;
 }
 
-int glint_shell_boundaries(const struct glint_shell *s,
-                           struct glint_boundary out[GLINT_BOUNDARIES_MAX])
+static double extent(const struct glint_shape *s)
 {
-    out[0] = glint_boundary_make(GLINT_BOUNDARY_SPHERE, s->center, s->radius);
-    out[1] = glint_boundary_make(GLINT_BOUNDARY_SPHERE, s->center, glint_shell_inner_radius(s));
+    return s->shell.radius;
+}
+
+static int boundaries(const struct glint_shape *s, struct glint_boundary out[GLINT_BOUNDARIES_MAX])
+{
+    const struct glint_shell *sh = &s->shell;
+    out[0] = glint_boundary_make(GLINT_BOUNDARY_SPHERE, sh->center, sh->radius);
+    out[1] = glint_boundary_make(GLINT_BOUNDARY_SPHERE, sh->center, glint_shell_inner_radius(sh));
     return 2;
 }
 
-/* A ball at distance d with radius r: in the cavity iff d + r <= the inner
- * radius, else in the solid iff d + r <= the outer radius (the surfaces do not
- * cross, so a ball not in the cavity but within the outer sphere is in the
- * wall). No half-space fits. */
-enum glint_region glint_shell_region_around(const struct glint_shell *s,
-                                            const struct glint_boundary *hull)
+/* A ball in the cavity reaches at most the inner radius from the centre; one
+ * not in the cavity but within the outer sphere is in the wall (the surfaces
+ * do not cross). No half-space fits. */
+static enum glint_region region_around(const struct glint_shape *s,
+                                       const struct glint_boundary *hull)
 {
-    double d;
-    if (hull->kind != GLINT_BOUNDARY_SPHERE) return GLINT_REGION_OUTSIDE;
-    d = glint_vec3_length(glint_vec3_sub(hull->c, s->center));
-    if (d + hull->r > s->radius) return GLINT_REGION_OUTSIDE;
-    if (d + hull->r <= glint_shell_inner_radius(s)) return GLINT_REGION_CAVITY;
-    return GLINT_REGION_SOLID;
+    double reach = glint_sphere_reach(s->shell.center, hull);
+    if (reach > s->shell.radius) return GLINT_REGION_OUTSIDE;
+    return reach <= glint_shell_inner_radius(&s->shell) ? GLINT_REGION_CAVITY : GLINT_REGION_SOLID;
 }
+
+const struct glint_shape_class glint_shell_class = {
+    "hollow_sphere", true, bounds, extent, boundaries, region_around,
+};

@@ -30,19 +30,11 @@ static inline int glint_shell_spans(const struct glint_shell *s, glint_vec3 o, g
     double o0, o1, i0, i1;
     if (!glint_sphere_intersect(s->center, s->radius, o, d, &o0, &o1)) return 0;
     if (!glint_sphere_intersect(s->center, glint_shell_inner_radius(s), o, d, &i0, &i1)) {
-        sp[0].t_in = o0;
-        sp[0].t_out = o1;
-        sp[0].surface_in = sp[0].surface_out = 0;
+        sp[0] = glint_span_make(o0, 0, o1, 0);
         return 1;
     }
-    sp[0].t_in = o0;
-    sp[0].surface_in = 0;
-    sp[0].t_out = i0;
-    sp[0].surface_out = 1;
-    sp[1].t_in = i1;
-    sp[1].surface_in = 1;
-    sp[1].t_out = o1;
-    sp[1].surface_out = 0;
+    sp[0] = glint_span_make(o0, 0, i0, 1);
+    sp[1] = glint_span_make(i1, 1, o1, 0);
     return 2;
 }
 
@@ -87,10 +79,5 @@ static inline enum glint_region glint_shell_region_leaving(int surface)
     return surface == 1 ? GLINT_REGION_CAVITY : GLINT_REGION_OUTSIDE;
 }
 
-void glint_shell_bounds(const struct glint_shell *s, struct glint_bounds *b);
-int glint_shell_boundaries(const struct glint_shell *s,
-                           struct glint_boundary out[GLINT_BOUNDARIES_MAX]);
-enum glint_region glint_shell_region_around(const struct glint_shell *s,
-                                            const struct glint_boundary *hull);
 
 #endif

@@ -141,10 +141,13 @@ static inline enum glint_region glint_sphere_region_at(const struct glint_sphere
                                                                         : GLINT_REGION_OUTSIDE;
 }
 
-void glint_sphere_bounds(const struct glint_sphere *s, struct glint_bounds *b);
-int glint_sphere_boundaries(const struct glint_sphere *s,
-                            struct glint_boundary out[GLINT_BOUNDARIES_MAX]);
-enum glint_region glint_sphere_region_around(const struct glint_sphere *s,
-                                             const struct glint_boundary *hull);
+/* How far from the centre c a shape bounded by hull reaches: |hull centre - c|
+ * + hull radius for a ball, +inf for a half-space (no half-space fits in a
+ * ball). The cold region relations of spheres and shells compare it with their
+ * radii. */
+double glint_sphere_reach(glint_vec3 center, const struct glint_boundary *hull);
+
+/* The box of the ball of radius r about c, for the hierarchy. */
+void glint_sphere_box(glint_vec3 c, double r, struct glint_bounds *b);
 
 #endif
