@@ -107,37 +107,57 @@ static inline void glint_shape_set_consider(struct glint_hit *best, double t, do
     }
 }
 
-/* The lanes of block b whose ball the ray may hit: the vector form of the
- * fast tests of glint_sphere_roots (f = o - c, b = f.d, |f|^2, |f - b d|^2). */
+/* The ray's relation to each lane's centre (struct glint_sphere_ray, by lane). */
+struct glint_ball_lanes {
+    glint_lanes b, ff, pp;
+};
+
+/* The lanes of block blk whose ball the ray may hit: the vector form of
+ * glint_sphere_ray_at and glint_sphere_rejects (f = o - c, b = f.d, |f|^2,
+ * |f - b d|^2, in the same order of operations), which it leaves in *g. */
 static inline glint_lane_mask glint_ball_block_keep(const struct glint_ball_block *blk,
-                                                    glint_vec3 o, glint_vec3 d, bool ahead_only)
+                                                    glint_vec3 o, glint_vec3 d, bool ahead_only,
+                                                    struct glint_ball_lanes *g)
 {
-    glint_lanes fx = o.x - blk->cx, fy = o.y - blk->cy, fz = o.z - blk->cz;
-    glint_lanes b = fx * d.x + fy * d.y + fz * d.z;
-    glint_lanes ff = fx * fx + fy * fy + fz * fz;
-    glint_lanes px = fx + -b * d.x, py = fy + -b * d.y, pz = fz + -b * d.z;
-    glint_lanes pp = px * px + py * py + pz * pz;
-    glint_lane_mask out = pp > blk->reject;
-    if (ahead_only) out |= (b > 0.0) & (ff > blk->reject);
+    glint_lanes fx = o.x - blk->cx, fy = o.y - blk->cy, fz = o.z - blk->cz, px, py, pz;
+    glint_lane_mask out;
+    g->b = fx * d.x + fy * d.y + fz * d.z;
+    g->ff = fx * fx + fy * fy + fz * fz;
+    px = fx + -g->b * d.x;
+    py = fy + -g->b * d.y;
+    pz = fz + -g->b * d.z;
+    g->pp = px * px + py * py + pz * pz;
+    out = g->pp > blk->reject;
+    if (ahead_only) out |= (g->b > 0.0) & (g->ff > blk->reject);
     return ~out;
 }
 
-/* The nearest candidate of the ball in lane `lane` (a sphere or a shell). */
-static inline void glint_ball_nearest(const struct glint_shape_set *set, int slot, glint_vec3 o,
-                                      glint_vec3 d, double t_min, double t_max,
-                                      struct glint_hit *best)
+static inline struct glint_sphere_ray glint_ball_lane(const struct glint_ball_lanes *g, int lane)
+{
+    struct glint_sphere_ray r;
+    r.b = g->b[lane];
+    r.ff = g->ff[lane];
+    r.pp = g->pp[lane];
+    return r;
+}
+
+/* The candidates of the ball in `slot` (a sphere or a shell) that passed the
+ * fast tests, from the ray's relation g to its centre. */
+static inline void glint_ball_nearest(const struct glint_shape_set *set, int slot,
+                                      const struct glint_sphere_ray *g, double t_min,
+                                      double t_max, struct glint_hit *best)
 {
     if (slot >= 0) {
         const struct glint_set_sphere *e = &set->spheres[slot];
         double t0, t1;
-        if (!glint_sphere_roots(e->s.center, e->s.radius, o, d, t_min >= 0.0, &t0, &t1)) return;
+        if (!glint_sphere_roots_of(g, e->s.radius, &t0, &t1)) return;
         glint_shape_set_consider(best, t0, t_min, t_max, e->object, 0);
         glint_shape_set_consider(best, t1, t_min, t_max, e->object, 0);
     } else {
         const struct glint_set_shell *e = &set->shells[-1 - slot];
         struct glint_hit h;
         glint_hit_clear(&h);
-        glint_shell_nearest(&e->s, e->object, o, d, t_min, t_max, &h);
+        glint_shell_nearest_from(&e->s, g, e->object, t_min, t_max, &h);
         glint_hit_merge(best, &h);
     }
 }
@@ -148,11 +168,15 @@ static inline void glint_shape_set_block_nearest(const struct glint_shape_set *s
                                                  glint_vec3 d, double t_min, double t_max,
                                                  struct glint_hit *best)
 {
-    glint_lane_mask keep = glint_ball_block_keep(blk, o, d, t_min >= 0.0);
+    struct glint_ball_lanes g;
+    glint_lane_mask keep = glint_ball_block_keep(blk, o, d, t_min >= 0.0, &g);
     int lane;
-    for (lane = 0; lane < GLINT_SET_LANES; lane++)
-        if (keep[lane] && blk->slot[lane] != GLINT_SLOT_NONE)
-            glint_ball_nearest(set, blk->slot[lane], o, d, t_min, t_max, best);
+    for (lane = 0; lane < GLINT_SET_LANES; lane++) {
+        if (keep[lane] && blk->slot[lane] != GLINT_SLOT_NONE) {
+            struct glint_sphere_ray r = glint_ball_lane(&g, lane);
+            glint_ball_nearest(set, blk->slot[lane], &r, t_min, t_max, best);
+        }
+    }
 }
 
 /* Offers the candidates of the set's planes to best. */

@@ -38,23 +38,35 @@ static inline int glint_shell_spans(const struct glint_shell *s, glint_vec3 o, g
     return 2;
 }
 
+/* glint_shell_nearest from the ray's relation to the centre, which both walls
+ * share (concentric spheres); the vector ball test (geom/shape_set.h) has it. */
+static inline void glint_shell_nearest_from(const struct glint_shell *s,
+                                            const struct glint_sphere_ray *g, int object,
+                                            double t_min, double t_max, struct glint_hit *best)
+{
+    /* the inner sphere is concentric and smaller: when the outer one lies wholly
+     * behind the origin (the ahead_only skip), so does the inner one */
+    bool ahead_only = t_min >= 0.0;
+    double r_in = glint_shell_inner_radius(s), t0, t1;
+    if (glint_sphere_rejects(g, s->radius, ahead_only) ||
+        !glint_sphere_roots_of(g, s->radius, &t0, &t1))
+        return;
+    glint_hit_consider(best, t0, t_min, t_max, object, 0);
+    glint_hit_consider(best, t1, t_min, t_max, object, 0);
+    if (!glint_sphere_rejects(g, r_in, ahead_only) && glint_sphere_roots_of(g, r_in, &t0, &t1)) {
+        glint_hit_consider(best, t0, t_min, t_max, object, 1);
+        glint_hit_consider(best, t1, t_min, t_max, object, 1);
+    }
+}
+
 /* The candidates in surface order: outer t0, t1 (surface 0), then inner t0, t1
  * (surface 1), the inner sphere only when the outer one is hit. */
 static inline void glint_shell_nearest(const struct glint_shell *s, int object, glint_vec3 o,
                                        glint_vec3 d, double t_min, double t_max,
                                        struct glint_hit *best)
 {
-    /* the inner sphere is concentric and smaller: when the outer one lies wholly
-     * behind the origin (the ahead_only skip), so does the inner one */
-    bool ahead_only = t_min >= 0.0;
-    double t0, t1;
-    if (!glint_sphere_roots(s->center, s->radius, o, d, ahead_only, &t0, &t1)) return;
-    glint_hit_consider(best, t0, t_min, t_max, object, 0);
-    glint_hit_consider(best, t1, t_min, t_max, object, 0);
-    if (glint_sphere_roots(s->center, glint_shell_inner_radius(s), o, d, ahead_only, &t0, &t1)) {
-        glint_hit_consider(best, t0, t_min, t_max, object, 1);
-        glint_hit_consider(best, t1, t_min, t_max, object, 1);
-    }
+    struct glint_sphere_ray g = glint_sphere_ray_at(s->center, o, d);
+    glint_shell_nearest_from(s, &g, object, t_min, t_max, best);
 }
 
 /* The inner wall bounds the solid from inside: its normal points to the centre. */

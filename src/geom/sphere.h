@@ -36,28 +36,49 @@ struct glint_sphere {
  * both roots negative (q < 0 and c > 0) and is skipped as a miss. Both fast
  * tests run before any sqrt and reject only rays whose roots the full
  * computation would reject, so every returned root is the same bits. */
-static inline int glint_sphere_roots(glint_vec3 center, double radius, glint_vec3 o,
-                                     glint_vec3 d, bool ahead_only, double *t0, double *t1)
-{
-    glint_vec3 f = glint_vec3_sub(o, center);
-    double b = glint_vec3_dot(f, d);
-    double ff = glint_vec3_dot(f, f);
-    /* distance from the centre to the ray's line: f minus its component along d */
-    glint_vec3 f_perp = glint_vec3_madd(f, d, -b);
-    double pp = glint_vec3_dot(f_perp, f_perp);
-    double rr = radius * radius, l_perp, disc, h, q, c, lf, ta, tb;
+struct glint_sphere_ray {
+    double b;  /* f.d with f = o - c */
+    double ff; /* |f|^2 */
+    double pp; /* |f - b d|^2, the squared distance from c to the ray's line */
+};
 
-    if (rr >= GLINT_SPHERE_REJECT_MIN_R2) {
-        double reject = rr * GLINT_SPHERE_REJECT_SCALE;
-        if (pp > reject || (ahead_only && b > 0.0 && ff > reject)) return 0;
-    }
-    l_perp = sqrt(pp);
+/* The ray's relation to a centre: what the roots and the fast tests need. */
+static inline struct glint_sphere_ray glint_sphere_ray_at(glint_vec3 center, glint_vec3 o,
+                                                          glint_vec3 d)
+{
+    struct glint_sphere_ray g;
+    glint_vec3 f = glint_vec3_sub(o, center);
+    /* distance from the centre to the ray's line: f minus its component along d */
+    glint_vec3 f_perp;
+    g.b = glint_vec3_dot(f, d);
+    g.ff = glint_vec3_dot(f, f);
+    f_perp = glint_vec3_madd(f, d, -g.b);
+    g.pp = glint_vec3_dot(f_perp, f_perp);
+    return g;
+}
+
+/* The fast tests: true when the sphere of this radius is surely missed. */
+static inline bool glint_sphere_rejects(const struct glint_sphere_ray *g, double radius,
+                                        bool ahead_only)
+{
+    double rr = radius * radius, reject;
+    if (!(rr >= GLINT_SPHERE_REJECT_MIN_R2)) return false;
+    reject = rr * GLINT_SPHERE_REJECT_SCALE;
+    return g->pp > reject || (ahead_only && g->b > 0.0 && g->ff > reject);
+}
+
+/* The roots from the ray's relation to the centre (after the fast tests, or
+ * without them: they reject nothing this keeps). */
+static inline int glint_sphere_roots_of(const struct glint_sphere_ray *g, double radius,
+                                        double *t0, double *t1)
+{
+    double b = g->b, l_perp = sqrt(g->pp), disc, h, q, c, lf, ta, tb;
     if (l_perp > radius) return 0;
     disc = (radius - l_perp) * (radius + l_perp);
     h = sqrt(disc);
     /* q has the sign of -b and the larger magnitude: no cancellation */
     q = (b > 0.0) ? -b - h : -b + h;
-    lf = sqrt(ff);
+    lf = sqrt(g->ff);
     c = (lf - radius) * (lf + radius);
     if (h == 0.0) {
         /* tangent (discriminant exactly 0): one double root q = -b. c / q would round
@@ -79,6 +100,14 @@ static inline int glint_sphere_roots(glint_vec3 center, double radius, glint_vec
         *t1 = ta;
     }
     return 2;
+}
+
+static inline int glint_sphere_roots(glint_vec3 center, double radius, glint_vec3 o,
+                                     glint_vec3 d, bool ahead_only, double *t0, double *t1)
+{
+    struct glint_sphere_ray g = glint_sphere_ray_at(center, o, d);
+    if (glint_sphere_rejects(&g, radius, ahead_only)) return 0;
+    return glint_sphere_roots_of(&g, radius, t0, t1);
 }
 
 /* Every root, ahead of the origin or behind it. */
