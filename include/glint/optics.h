@@ -95,6 +95,27 @@ double glint_fresnel_schlick(double n_i, double n_t, double cos_theta_i);
 /* Schlick with cos_theta_t when n_i > n_t, and 1 under TIR (course notes). */
 double glint_fresnel_schlick2(double n_i, double n_t, double cos_theta_i);
 
+/* ---- textbook forms (render.arithmetic: plain) ----
+ * The same quantities as the textbooks write them, in plain double: the price
+ * of the compensated forms above is measured against these (glint cost, knob
+ * arithmetic). They lose digits where the compensated forms keep them: cos_t
+ * near the critical angle (1 - eta^2 sin^2 cancels), and so everything built
+ * on it. n_i == n_t keeps the exact index-matched shortcuts. */
+/* cos_t = sqrt(1 - eta^2 (1 - cos_i^2)), eta = n_i / n_t; false under TIR (the
+ * rounded k < 0), leaving *cos_theta_t = 0. */
+bool glint_snell_cos_t_plain(double n_i, double n_t, double cos_theta_i,
+                             double *cos_theta_t);
+/* glint_refract_n with the plain cos_t: T = eta D + (eta cos_i - cos_t) N. */
+bool glint_refract_plain(glint_vec3 d, glint_vec3 n, double n_i, double n_t, glint_vec3 *t,
+                         double *cos_theta_t);
+/* The Fresnel equations with the plain cos_t: R_s = ((n_i c_i - n_t c_t) /
+ * (n_i c_i + n_t c_t))^2, R_p = ((n_t c_i - n_i c_t) / (n_t c_i + n_i c_t))^2,
+ * R = (R_s + R_p) / 2, T = 1 - R. */
+void glint_fresnel_exact_plain(double n_i, double n_t, double cos_theta_i,
+                               struct glint_fresnel *out);
+/* Schlick with the plain cos_t (glint_fresnel_schlick2 otherwise). Schlick with
+ * cos_i and R0 are textbook forms already and serve both arithmetics. */
+double glint_fresnel_schlick2_plain(double n_i, double n_t, double cos_theta_i);
 /* ---- Beer-Lambert absorption I = I0 exp(-c x) ---- */
 
 /* exp(-sigma * distance); underflows cleanly to 0 (never NaN) for huge depths.

@@ -30,7 +30,7 @@ static const struct glint_opt cost_opts[] = {
      .help = "timed renders per setting (default " GLINT_CLI_STR(GLINT_COST_DEFAULT_RUNS) ")"},
     GLINT_CLI_THREADS_OPT(struct cost_opts, study.threads),
     {.name = "knobs", .kind = GLINT_OPT_CUSTOM, .metavar = "LIST", .parse = parse_knobs,
-     .help = "comma-separated subset of depth,threshold,fresnel,spp,bias"},
+     .help = "comma-separated subset of depth,threshold,fresnel,spp,bias,arithmetic"},
     GLINT_CLI_QUIET_OPT(struct cost_opts, quiet,
                         "no progress on stderr (shown only on a terminal anyway)"),
 };
@@ -48,6 +48,8 @@ static const struct glint_cmd_spec cost_spec = {
              "             material of a copy of the scene)\n"
              "  spp        1, 4, 16, 64 samples per pixel against 256\n"
              "  bias       fixed offsets 1e-2..1e-8 against the scaled offset (acne pixels)\n"
+             "  arithmetic textbook (plain) cos_t and Fresnel against the compensated forms\n"
+             "             (exact Fresnel on every refractive material of a copy)\n"
              "Writes DIR/cost.csv, DIR/cost_<knob>.svg (gnuplot; script cost_<knob>.gp),\n"
              "DIR/conclusions.txt and DIR/conclusions.json. In cost.csv, pixels_over_1_255\n"
              "is a percentage (0..100) of the pixels, not a count; the plots leave each\n"

@@ -149,10 +149,11 @@ static void make_attrs(const char *path, const struct glint_render_settings *s,
     effects_string(stats->effects, a->effects, sizeof a->effects);
     snprintf(a->settings, sizeof a->settings,
              "width=%d height=%d max_depth=%d threshold=%.17g spp=%d shadows=%s offset=%s "
-             "offset_eps=%.17g",
+             "offset_eps=%.17g arithmetic=%s",
              s->width, s->height, s->max_depth, s->threshold, s->spp,
              s->shadows == GLINT_SHADOW_OPAQUE ? "opaque" : "filtered",
-             s->offset == GLINT_OFFSET_FIXED ? "fixed" : "scaled", s->offset_eps);
+             s->offset == GLINT_OFFSET_FIXED ? "fixed" : "scaled", s->offset_eps,
+             s->arithmetic == GLINT_ARITHMETIC_PLAIN ? "plain" : "compensated");
     snprintf(a->stats, sizeof a->stats,
              "primary=%llu shadow=%llu reflected=%llu refracted=%llu tir=%llu saved=%llu "
              "nonfinite=%llu max_depth_reached=%d seconds=%.6f",

@@ -112,3 +112,43 @@ double glint_fresnel_schlick2(double n_i, double n_t, double cos_theta_i)
     if (!glint_dd_cos_t(n_i, n_t, c, &ct)) return 1.0;
     return schlick_of(glint_fresnel_r0(n_i, n_t), ct.hi);
 }
+
+/* ---- textbook forms (render.arithmetic: plain) -------------------------------- */
+
+/* ((x - y) / (x + y))^2 in plain double. */
+static double plain_ratio2(double x, double y)
+{
+    double q = (x - y) / (x + y);
+    return q * q;
+}
+
+void glint_fresnel_exact_plain(double n_i, double n_t, double cos_theta_i,
+                               struct glint_fresnel *out)
+{
+    double c = clamp_cos(cos_theta_i), ct;
+    out->tir = !glint_snell_cos_t_plain(n_i, n_t, c, &ct);
+    out->cos_theta_t = ct;
+    if (n_i == n_t) {
+        out->rs = out->rp = out->r = 0.0;
+        out->t = 1.0;
+        return;
+    }
+    if (out->tir) {
+        out->rs = out->rp = out->r = 1.0;
+        out->t = 0.0;
+        return;
+    }
+    out->rs = plain_ratio2(n_i * c, n_t * ct);
+    out->rp = plain_ratio2(n_t * c, n_i * ct);
+    out->r = 0.5 * (out->rs + out->rp);
+    out->t = 1.0 - out->r;
+}
+
+double glint_fresnel_schlick2_plain(double n_i, double n_t, double cos_theta_i)
+{
+    double c = clamp_cos(cos_theta_i), ct;
+    if (n_i == n_t) return 0.0;
+    if (n_i <= n_t) return schlick_of(glint_fresnel_r0(n_i, n_t), c);
+    if (!glint_snell_cos_t_plain(n_i, n_t, c, &ct)) return 1.0;
+    return schlick_of(glint_fresnel_r0(n_i, n_t), ct);
+}

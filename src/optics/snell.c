@@ -148,3 +148,39 @@ bool glint_refract_n(glint_vec3 d, glint_vec3 n, double n_i, double n_t, glint_v
     ok = glint_snell_cos_t_n(n_i, n_t, cos_i, &cos_t);
     return refract_with(d, n, n_i / n_t, cos_i, ok, cos_t, t, cos_theta_t);
 }
+
+/* ---- textbook forms (render.arithmetic: plain) -------------------------------- */
+
+bool glint_snell_cos_t_plain(double n_i, double n_t, double cos_theta_i, double *cos_theta_t)
+{
+    double c = clamp_cos(cos_theta_i), eta, k;
+    if (n_i == n_t) {
+        *cos_theta_t = c;
+        return true;
+    }
+    eta = n_i / n_t;
+    k = 1.0 - eta * eta * (1.0 - c * c);
+    if (k < 0.0) {
+        *cos_theta_t = 0.0;
+        return false;
+    }
+    *cos_theta_t = sqrt(k);
+    return true;
+}
+
+bool glint_refract_plain(glint_vec3 d, glint_vec3 n, double n_i, double n_t, glint_vec3 *t,
+                         double *cos_theta_t)
+{
+    double cos_i, cos_t;
+    bool ok;
+    if (n_i == n_t) {
+        *t = d;
+        if (cos_theta_t) *cos_theta_t = clamp_cos(glint_vec3_dot(d, n));
+        return true;
+    }
+    cos_i = glint_vec3_dot(d, n);
+    if (cos_i > 0.0) n = glint_vec3_neg(n);
+    cos_i = clamp_cos(cos_i);
+    ok = glint_snell_cos_t_plain(n_i, n_t, cos_i, &cos_t);
+    return refract_with(d, n, n_i / n_t, cos_i, ok, cos_t, t, cos_theta_t);
+}

@@ -202,16 +202,24 @@ static glint_vec3 local_shading(const struct glint_tracer *tr, struct glint_trac
     return color;
 }
 
-/* Fresnel factor R of the material's mode at an interface n_i -> n_t. */
-static double fresnel_factor(enum glint_fresnel_mode mode, double n_i, double n_t,
+/* Fresnel factor R of the material's mode at an interface n_i -> n_t, in the
+ * render's arithmetic (the forms that use cos_t have a plain twin). */
+static double fresnel_factor(enum glint_fresnel_mode mode, bool plain, double n_i, double n_t,
                              double cos_i)
 {
     struct glint_fresnel f;
     switch (mode) {
     case GLINT_FRESNEL_CONSTANT: return glint_fresnel_r0(n_i, n_t);
     case GLINT_FRESNEL_SCHLICK: return glint_fresnel_schlick(n_i, n_t, cos_i);
-    case GLINT_FRESNEL_SCHLICK2: return glint_fresnel_schlick2(n_i, n_t, cos_i);
-    case GLINT_FRESNEL_EXACT: glint_fresnel_exact(n_i, n_t, cos_i, &f); return f.r;
+    case GLINT_FRESNEL_SCHLICK2:
+        return plain ? glint_fresnel_schlick2_plain(n_i, n_t, cos_i)
+                     : glint_fresnel_schlick2(n_i, n_t, cos_i);
+    case GLINT_FRESNEL_EXACT:
+        if (plain)
+            glint_fresnel_exact_plain(n_i, n_t, cos_i, &f);
+        else
+            glint_fresnel_exact(n_i, n_t, cos_i, &f);
+        return f.r;
     case GLINT_FRESNEL_NONE: break;
     }
     return 0.0;
@@ -324,9 +332,11 @@ static void refraction_at(const struct glint_tracer *tr, struct glint_trace_ctx 
 {
     const struct glint_scene *scene = tr->scene;
     double n_i = glint_media_ior(scene, media), n_t, fr = 0.0;
+    bool plain = tr->settings.arithmetic == GLINT_ARITHMETIC_PLAIN;
     cross(tr, ctx, media, h, f->entering, &rf->next);
     n_t = glint_media_ior(scene, &rf->next);
-    rf->tir = !glint_refract_n(d, f->n, n_i, n_t, &rf->t_dir, &rf->cos_t);
+    rf->tir = plain ? !glint_refract_plain(d, f->n, n_i, n_t, &rf->t_dir, &rf->cos_t)
+                    : !glint_refract_n(d, f->n, n_i, n_t, &rf->t_dir, &rf->cos_t);
     if (n_i == n_t) { /* index matched: straight through, bit for bit */
         rf->t_dir = d;
         rf->cos_t = f->cos_i;
@@ -335,7 +345,7 @@ static void refraction_at(const struct glint_tracer *tr, struct glint_trace_ctx 
     }
     if (tr->do_fresnel && m->fresnel != GLINT_FRESNEL_NONE) {
         ctx->stats.fresnel_evals++;
-        fr = fresnel_factor(m->fresnel, n_i, n_t, f->cos_i);
+        fr = fresnel_factor(m->fresnel, plain, n_i, n_t, f->cos_i);
         *c_r += fr * *c_t;
         *c_t -= fr * *c_t;
     }

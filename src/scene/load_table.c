@@ -124,6 +124,7 @@ static const struct glint_section image_section = {
 
 static const char *const shadow_names[] = {"filtered", "opaque", NULL};
 static const char *const offset_names[] = {"scaled", "fixed", NULL};
+static const char *const arithmetic_names[] = {"compensated", "plain", NULL};
 static const char *const fresnel_names[] = {"none", "constant", "schlick", "schlick2", "exact",
                                             NULL};
 
@@ -143,6 +144,11 @@ static const struct glint_field render_fields[] = {
          "magnitude, or the course notes' fixed bias"),
     NUM("offset_eps", struct glint_scene, settings.offset_eps, 1e-4, GLINT_RANGE_POSITIVE,
         "the fixed bias (used with `offset: fixed`)"),
+    ENUM("arithmetic", struct glint_scene, settings.arithmetic, GLINT_ARITHMETIC_COMPENSATED,
+         arithmetic_names,
+         "the optics at each interface (cos_t, refraction, Fresnel): `compensated` "
+         "(error-free products, exact to the last bit near the critical angle) or `plain` "
+         "(the textbook formulas in double, to measure what the care costs)"),
 };
 static const struct glint_section render_section = {"render", render_fields,
                                                     COUNT(render_fields), NULL, NULL};

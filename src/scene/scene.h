@@ -30,6 +30,14 @@ enum glint_fresnel_mode {
 };
 
 /* What a shadow ray does at a transparent object. */
+/* The arithmetic of the optics at each interface (cos_t, refraction, Fresnel):
+ * the compensated forms of src/optics/ (default), or the textbook formulas in
+ * plain double, whose price and error the cost study measures. */
+enum glint_arithmetic {
+    GLINT_ARITHMETIC_COMPENSATED = 0,
+    GLINT_ARITHMETIC_PLAIN
+};
+
 enum glint_shadow_mode {
     GLINT_SHADOW_FILTERED = 0, /* POV-Ray's rule: straight ray, light *= cT at every
                                   crossing (entry and exit), Beer inside media */
@@ -85,6 +93,7 @@ struct glint_render_settings {
     enum glint_shadow_mode shadows;
     enum glint_offset_mode offset;
     double offset_eps;  /* fixed bias (GLINT_OFFSET_FIXED) */
+    enum glint_arithmetic arithmetic;
 };
 
 struct glint_scene {

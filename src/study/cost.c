@@ -19,7 +19,8 @@
 /* The knobs in cost.csv's order, as cost.csv and --knobs name them. */
 static const struct glint_name knob_table[] = {
     {GLINT_COST_DEPTH, "depth"}, {GLINT_COST_THRESHOLD, "threshold"},
-    {GLINT_COST_FRESNEL, "fresnel"}, {GLINT_COST_SPP, "spp"}, {GLINT_COST_BIAS, "bias"}};
+    {GLINT_COST_FRESNEL, "fresnel"}, {GLINT_COST_SPP, "spp"}, {GLINT_COST_BIAS, "bias"},
+    {GLINT_COST_ARITHMETIC, "arithmetic"}};
 
 /* The Fresnel modes the fresnel knob sweeps, as cost.csv names them. */
 static const struct glint_name fresnel_table[] = {
@@ -224,6 +225,14 @@ static int knob_cases(enum glint_cost_knob knob, const struct glint_render_setti
         add_powers(cases, &n, &s, &s.offset_eps, 2, 8);
         s.offset = GLINT_OFFSET_SCALED;
         add_case(cases, &n, "scaled", NAN, &s, -1, 1);
+        break;
+    case GLINT_COST_ARITHMETIC:
+        /* exact Fresnel on every refractive material, so that both the compensated
+         * cos_t and the compensated Fresnel equations are priced */
+        s.arithmetic = GLINT_ARITHMETIC_PLAIN;
+        add_case(cases, &n, "plain", NAN, &s, GLINT_FRESNEL_EXACT, 0);
+        s.arithmetic = GLINT_ARITHMETIC_COMPENSATED;
+        add_case(cases, &n, "compensated", NAN, &s, GLINT_FRESNEL_EXACT, 1);
         break;
     case GLINT_COST_KNOB_COUNT: break;
     }

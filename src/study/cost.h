@@ -38,6 +38,7 @@ enum glint_cost_knob {
     GLINT_COST_FRESNEL,
     GLINT_COST_SPP,
     GLINT_COST_BIAS,
+    GLINT_COST_ARITHMETIC,
     GLINT_COST_KNOB_COUNT
 };
 
@@ -92,7 +93,8 @@ struct glint_cost_results {
 
 void glint_cost_options_init(struct glint_cost_options *opt);
 
-/* Name of a knob as in cost.csv ("depth", "threshold", "fresnel", "spp", "bias"). */
+/* Name of a knob as in cost.csv ("depth", "threshold", "fresnel", "spp", "bias",
+ * "arithmetic"). */
 const char *glint_cost_knob_name(enum glint_cost_knob knob);
 
 /* Runs the study of scene (not modified) and writes its files to out_dir (NULL:

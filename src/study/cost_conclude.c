@@ -179,6 +179,22 @@ static void conclude_bias(const struct glint_cost_results *res, char *out, size_
     if (used > 0 && used < size && out[used - 1] == ',') out[used - 1] = '\0';
 }
 
+/* What the compensated arithmetic buys: the plain formulas' error and the
+ * share of the time the compensated ones take. */
+static void conclude_arithmetic(const struct glint_cost_results *res, char *out, size_t size)
+{
+    const struct glint_cost_row *ref = find_row(res, GLINT_COST_ARITHMETIC, NULL);
+    const struct glint_cost_row *plain = find_row(res, GLINT_COST_ARITHMETIC, "plain");
+    if (!ref || !plain) return;
+    snprintf(out, size,
+             "the textbook (plain) cos_t and Fresnel equations take %.3g %% of the compensated "
+             "forms' time and differ from them on %.4g %% of pixels by more than 1/255 (max "
+             "%.3g, RMS %.3g); the compensated forms cost %+.3g %% of the render",
+             pct(plain->seconds_median, ref->seconds_median), plain->pixels_over_percent,
+             plain->max_error, plain->rms_error,
+             pct(ref->seconds_median - plain->seconds_median, plain->seconds_median));
+}
+
 void glint_cost_conclude(struct glint_cost_results *res)
 {
     conclude_depth(res, res->conclusions[GLINT_COST_DEPTH], GLINT_COST_CONCLUSION_MAX);
@@ -186,5 +202,6 @@ void glint_cost_conclude(struct glint_cost_results *res)
     conclude_fresnel(res, res->conclusions[GLINT_COST_FRESNEL], GLINT_COST_CONCLUSION_MAX);
     conclude_spp(res, res->conclusions[GLINT_COST_SPP], GLINT_COST_CONCLUSION_MAX);
     conclude_bias(res, res->conclusions[GLINT_COST_BIAS], GLINT_COST_CONCLUSION_MAX);
+    conclude_arithmetic(res, res->conclusions[GLINT_COST_ARITHMETIC], GLINT_COST_CONCLUSION_MAX);
 }
 

@@ -102,7 +102,8 @@ static const char *const plot_titles[GLINT_COST_KNOB_COUNT] = {
     "adaptive threshold against the reference fixed depth 32 (threshold 0)",
     "Fresnel model against the reference exact Fresnel",
     "samples per pixel against the reference 256 spp",
-    "fixed shadow/secondary-ray bias against the reference scaled offset"};
+    "fixed shadow/secondary-ray bias against the reference scaled offset",
+    "textbook (plain) optics arithmetic against the reference compensated arithmetic"};
 
 /* The plot's title: the knob, its reference, the size, and the settings left off
  * the curve because they equal the reference (RMS 0). */

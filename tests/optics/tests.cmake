@@ -8,3 +8,6 @@ glint_add_test(NAME optics_unit LABELS unit
 glint_add_test(NAME optics_properties LABELS hardcases
   SOURCES ${GLINT_OPTICS_TEST_DIR}/test_properties.c LIBS glint_validation)
 glint_add_script_test(NAME optics_cli LABELS cli SCRIPT tests/optics/cli_optics.sh)
+# The textbook forms of render.arithmetic: plain, against the same references.
+glint_add_test(NAME optics_plain LABELS unit
+  SOURCES ${GLINT_OPTICS_TEST_DIR}/test_plain.c LIBS glint_validation)
