@@ -131,8 +131,12 @@ bool glint_refract(glint_vec3 d, glint_vec3 n, double eta, glint_vec3 *t,
     return refract_with(d, n, eta, cos_i, ok, cos_t, t, cos_theta_t);
 }
 
-bool glint_refract_n(glint_vec3 d, glint_vec3 n, double n_i, double n_t, glint_vec3 *t,
-                     double *cos_theta_t)
+/* Refraction from the two indices with cos_t from cos_t_of (compensated or
+ * plain): the normal is flipped to face the incident side, n_i == n_t leaves d
+ * unchanged bit for bit. */
+static inline bool refract_two(glint_vec3 d, glint_vec3 n, double n_i, double n_t,
+                               bool (*cos_t_of)(double, double, double, double *),
+                               glint_vec3 *t, double *cos_theta_t)
 {
     double cos_i, cos_t;
     bool ok;
@@ -144,9 +148,15 @@ bool glint_refract_n(glint_vec3 d, glint_vec3 n, double n_i, double n_t, glint_v
     cos_i = glint_vec3_dot(d, n);
     if (cos_i > 0.0) n = glint_vec3_neg(n);
     cos_i = clamp_cos(cos_i);
-    /* TIR decided from the two indices, as glint_fresnel_exact decides it */
-    ok = glint_snell_cos_t_n(n_i, n_t, cos_i, &cos_t);
+    ok = cos_t_of(n_i, n_t, cos_i, &cos_t);
     return refract_with(d, n, n_i / n_t, cos_i, ok, cos_t, t, cos_theta_t);
+}
+
+bool glint_refract_n(glint_vec3 d, glint_vec3 n, double n_i, double n_t, glint_vec3 *t,
+                     double *cos_theta_t)
+{
+    /* TIR decided from the two indices, as glint_fresnel_exact decides it */
+    return refract_two(d, n, n_i, n_t, glint_snell_cos_t_n, t, cos_theta_t);
 }
 
 /* ---- textbook forms (render.arithmetic: plain) -------------------------------- */
@@ -171,16 +181,5 @@ bool glint_snell_cos_t_plain(double n_i, double n_t, double cos_theta_i, double 
 bool glint_refract_plain(glint_vec3 d, glint_vec3 n, double n_i, double n_t, glint_vec3 *t,
                          double *cos_theta_t)
 {
-    double cos_i, cos_t;
-    bool ok;
-    if (n_i == n_t) {
-        *t = d;
-        if (cos_theta_t) *cos_theta_t = clamp_cos(glint_vec3_dot(d, n));
-        return true;
-    }
-    cos_i = glint_vec3_dot(d, n);
-    if (cos_i > 0.0) n = glint_vec3_neg(n);
-    cos_i = clamp_cos(cos_i);
-    ok = glint_snell_cos_t_plain(n_i, n_t, cos_i, &cos_t);
-    return refract_with(d, n, n_i / n_t, cos_i, ok, cos_t, t, cos_theta_t);
+    return refract_two(d, n, n_i, n_t, glint_snell_cos_t_plain, t, cos_theta_t);
 }
