@@ -118,36 +118,13 @@ static bool in_range(double t, double t_min, double t_max)
     return t > t_min && t < t_max;
 }
 
-/* Whether the ball in `slot`, past the fast tests, has a candidate in
- * (t_min, t_max). */
-static bool ball_occludes(const struct glint_shape_set *set, int slot,
-                          const struct glint_sphere_ray *g, double t_min, double t_max)
-{
-    struct glint_hit h;
-    if (slot >= 0) {
-        double t0, t1;
-        return glint_sphere_roots_of(g, set->spheres[slot].s.radius, &t0, &t1) &&
-               (in_range(t0, t_min, t_max) || in_range(t1, t_min, t_max));
-    }
-    glint_hit_clear(&h);
-    glint_shell_nearest_from(&set->shells[-1 - slot].s, g, 0, t_min, t_max, &h);
-    return h.object >= 0;
-}
-
 bool glint_shape_set_block_occluded(const struct glint_shape_set *set,
                                     const struct glint_ball_block *blk, glint_vec3 o,
                                     glint_vec3 d, double t_min, double t_max)
 {
-    struct glint_ball_lanes g;
-    glint_lane_mask keep = glint_ball_block_keep(blk, o, d, t_min >= 0.0, &g);
-    int lane;
-    for (lane = 0; lane < GLINT_SET_LANES; lane++) {
-        if (keep[lane] && blk->slot[lane] != GLINT_SLOT_NONE) {
-            struct glint_sphere_ray r = glint_ball_lane(&g, lane);
-            if (ball_occludes(set, blk->slot[lane], &r, t_min, t_max)) return true;
-        }
-    }
-    return false;
+    struct glint_hit h;
+    glint_hit_clear(&h);
+    return glint_shape_set_block_visit(set, blk, o, d, t_min, t_max, true, &h);
 }
 
 bool glint_shape_set_planes_occluded(const struct glint_shape_set *set, glint_vec3 o,

@@ -162,11 +162,13 @@ static inline void glint_ball_nearest(const struct glint_shape_set *set, int slo
     }
 }
 
-/* Offers the candidates of the balls of one block to best. */
-static inline void glint_shape_set_block_nearest(const struct glint_shape_set *set,
-                                                 const struct glint_ball_block *blk, glint_vec3 o,
-                                                 glint_vec3 d, double t_min, double t_max,
-                                                 struct glint_hit *best)
+/* Offers the candidates of the balls of one block to best; with `any`, stops
+ * at the first candidate accepted (an occlusion query on a cleared best).
+ * Returns whether best holds a hit. */
+static inline bool glint_shape_set_block_visit(const struct glint_shape_set *set,
+                                               const struct glint_ball_block *blk, glint_vec3 o,
+                                               glint_vec3 d, double t_min, double t_max,
+                                               bool any, struct glint_hit *best)
 {
     struct glint_ball_lanes g;
     glint_lane_mask keep = glint_ball_block_keep(blk, o, d, t_min >= 0.0, &g);
@@ -175,8 +177,18 @@ static inline void glint_shape_set_block_nearest(const struct glint_shape_set *s
         if (keep[lane] && blk->slot[lane] != GLINT_SLOT_NONE) {
             struct glint_sphere_ray r = glint_ball_lane(&g, lane);
             glint_ball_nearest(set, blk->slot[lane], &r, t_min, t_max, best);
+            if (any && best->object >= 0) return true;
         }
     }
+    return best->object >= 0;
+}
+
+static inline void glint_shape_set_block_nearest(const struct glint_shape_set *set,
+                                                 const struct glint_ball_block *blk, glint_vec3 o,
+                                                 glint_vec3 d, double t_min, double t_max,
+                                                 struct glint_hit *best)
+{
+    (void)glint_shape_set_block_visit(set, blk, o, d, t_min, t_max, false, best);
 }
 
 /* Offers the candidates of the set's planes to best. */
