@@ -106,6 +106,12 @@ static void print_stats(FILE *out, const struct glint_stats *st, const struct gl
             (unsigned long long)st->beer_evals, (unsigned long long)st->medium_ops,
             (unsigned long long)st->nonfinite, (unsigned long long)total, st->max_depth_reached,
             s->max_depth, st->seconds, st->seconds > 0 ? (double)total / st->seconds * 1e-6 : 0.0);
+    if (st->accel_nodes > 0)
+        fprintf(out, "  Hierarchy         %d nodes over %d objects, %.1f MB (%.0f bytes per "
+                     "object), built in %.3f s\n",
+                st->accel_nodes, st->accel_objects, (double)st->accel_bytes / 1048576.0,
+                (double)st->accel_bytes / (double)(st->accel_objects > 0 ? st->accel_objects : 1),
+                st->accel_seconds);
 }
 
 /* Without -o: SCENE-NAME.png in the current directory. */

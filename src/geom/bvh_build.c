@@ -57,21 +57,42 @@ static void extent_clear(struct extent *e)
     }
 }
 
+/* min and max of finite coordinates: a compare each, not a libm call */
+static inline double lesser(double a, double b)
+{
+    return b < a ? b : a;
+}
+
+static inline double greater(double a, double b)
+{
+    return b > a ? b : a;
+}
+
 static void extent_add(struct extent *e, const struct build_item *it)
 {
     int a;
     for (a = 0; a < 3; a++) {
-        e->lo[a] = fmin(e->lo[a], it->lo[a]);
-        e->hi[a] = fmax(e->hi[a], it->hi[a]);
-        e->clo[a] = fmin(e->clo[a], it->centre[a]);
-        e->chi[a] = fmax(e->chi[a], it->centre[a]);
+        e->lo[a] = lesser(e->lo[a], it->lo[a]);
+        e->hi[a] = greater(e->hi[a], it->hi[a]);
+        e->clo[a] = lesser(e->clo[a], it->centre[a]);
+        e->chi[a] = greater(e->chi[a], it->centre[a]);
     }
 }
 
-/* The bin of a centre along an axis of extent [clo, clo + ext], ext > 0. */
-static int bin_of(double c, double clo, double ext)
+/* The box of a bin grows by an item's box (its centre extent is not needed). */
+static void box_add(struct extent *e, const double lo[3], const double hi[3])
 {
-    int b = (int)((c - clo) * ((double)GLINT_BVH_BINS / ext));
+    int a;
+    for (a = 0; a < 3; a++) {
+        e->lo[a] = lesser(e->lo[a], lo[a]);
+        e->hi[a] = greater(e->hi[a], hi[a]);
+    }
+}
+
+/* The bin of a centre along an axis from clo, scale = GLINT_BVH_BINS / extent. */
+static int bin_of(double c, double clo, double scale)
+{
+    int b = (int)((c - clo) * scale);
     return b < 0 ? 0 : b >= GLINT_BVH_BINS ? GLINT_BVH_BINS - 1 : b;
 }
 
@@ -89,17 +110,13 @@ static bool best_split(const struct build_ctx *bc, int begin, int end, const str
         if (!(ext > 0.0) || !isfinite(ext)) continue;
         for (b = 0; b < GLINT_BVH_BINS; b++) extent_clear(&bins[b]);
         for (k = begin; k < end; k++) {
-            b = bin_of(bc->items[k].centre[a], e->clo[a], ext);
+            b = bin_of(bc->items[k].centre[a], e->clo[a], (double)GLINT_BVH_BINS / ext);
             n[b]++;
-            extent_add(&bins[b], &bc->items[k]);
+            box_add(&bins[b], bc->items[k].lo, bc->items[k].hi);
         }
         extent_clear(&acc);
         for (b = 0; b < GLINT_BVH_BINS - 1; b++) { /* left of plane b + 1 */
-            int j;
-            for (j = 0; j < 3; j++) {
-                acc.lo[j] = fmin(acc.lo[j], bins[b].lo[j]);
-                acc.hi[j] = fmax(acc.hi[j], bins[b].hi[j]);
-            }
+            box_add(&acc, bins[b].lo, bins[b].hi);
             left += n[b];
             left_cost[b] = left > 0 ? (double)left * half_area(acc.lo, acc.hi) : 0.0;
         }
@@ -107,10 +124,7 @@ static bool best_split(const struct build_ctx *bc, int begin, int end, const str
         for (b = GLINT_BVH_BINS - 1; b > 0; b--) { /* right of plane b */
             int j, right = 0;
             double cost;
-            for (j = 0; j < 3; j++) {
-                acc.lo[j] = fmin(acc.lo[j], bins[b].lo[j]);
-                acc.hi[j] = fmax(acc.hi[j], bins[b].hi[j]);
-            }
+            box_add(&acc, bins[b].lo, bins[b].hi);
             for (j = b; j < GLINT_BVH_BINS; j++) right += n[j];
             if (right == 0 || right == end - begin) continue;
             cost = left_cost[b - 1] + (double)right * half_area(acc.lo, acc.hi);
@@ -142,9 +156,9 @@ static int partition(struct build_ctx *bc, int begin, int end, const struct exte
 {
     int split, k, a, i = begin, j = end - 1;
     if (depth < GLINT_BVH_SAH_DEPTH_MAX && best_split(bc, begin, end, e, axis, &split)) {
-        double ext = e->chi[*axis] - e->clo[*axis];
+        double scale = (double)GLINT_BVH_BINS / (e->chi[*axis] - e->clo[*axis]);
         while (i <= j) {
-            if (bin_of(bc->items[i].centre[*axis], e->clo[*axis], ext) < split) {
+            if (bin_of(bc->items[i].centre[*axis], e->clo[*axis], scale) < split) {
                 i++;
             } else {
                 struct build_item tmp = bc->items[i];

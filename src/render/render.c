@@ -207,6 +207,12 @@ glint_status glint_render(const struct glint_scene *scene,
         for (k = 0; k < threads; k++) stats_add(stats, &ctxs[k].ctx.stats);
         stats->seconds = glint_clock_now() - t0;
         stats->effects = effects;
+        if (tr.use_bvh) {
+            stats->accel_nodes = tr.bvh.node_count;
+            stats->accel_objects = tr.bvh.object_count - tr.bvh.plane_count;
+            stats->accel_bytes = glint_bvh_bytes(&tr.bvh);
+            stats->accel_seconds = tr.bvh_seconds;
+        }
     }
     free(ctxs);
     glint_tracer_destroy(&tr);

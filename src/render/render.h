@@ -30,6 +30,10 @@ struct glint_stats {
     uint64_t nonfinite;       /* non-finite values caught (and replaced) */
     int max_depth_reached;    /* deepest recursion level reached */
     double seconds;           /* wall time of the trace */
+    int accel_nodes;          /* bounding hierarchy: nodes (0: the flat loop) */
+    int accel_objects;        /* ... objects it holds */
+    size_t accel_bytes;       /* ... memory it holds */
+    double accel_seconds;     /* ... wall time of its build (before the trace) */
     unsigned effects;         /* effect mask the tracer was configured with */
 };
 

@@ -22,6 +22,7 @@
 #include "optics/fresnel.h"
 #include "optics/snell.h"
 #include "scene/effects.h"
+#include "util/clock.h"
 
 /* A light is skipped when dot(N, L) is below this, as in POV-Ray: grazing light
  * contributes nothing measurable and the test keeps the shadow ray count equal. */
@@ -485,8 +486,10 @@ static glint_status init_hierarchy(struct glint_tracer *tr, enum glint_tracer_ac
     for (k = 0; k < scene->object_count; k++)
         if (glint_shape_bounds(&scene->objects[k].shape, &b)) bounded++;
     if (accel != GLINT_TRACER_ACCEL_AUTO || bounded < GLINT_BVH_MIN_OBJECTS) return GLINT_OK;
+    tr->bvh_seconds = glint_clock_now();
     st = glint_bvh_build(&tr->bvh, &scene->objects[0].shape, sizeof scene->objects[0],
                          scene->object_count, err);
+    tr->bvh_seconds = glint_clock_now() - tr->bvh_seconds;
     if (st != GLINT_OK) return st;
     tr->use_bvh = true;
     return GLINT_OK;

@@ -58,6 +58,7 @@ struct glint_tracer {
     struct glint_shape_set shapes; /* every shape, by kind, for the flat loop */
     struct glint_bvh bvh;      /* over the shapes, when use_bvh */
     bool use_bvh;              /* enough objects for the hierarchy to pay (geom/bvh.h) */
+    double bvh_seconds;        /* wall time of its build */
 };
 
 /* How the tracer finds the nearest hit. */
