@@ -30,6 +30,13 @@ if(GLINT_FMA AND CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64" AND EXISTS /proc/
     add_compile_options(-mfma)
     message(STATUS "glint: using the FMA instruction")
   endif()
+  # The shape set's vector test (src/geom/shape_set.h) works on four doubles and
+  # their four 64-bit masks: AVX has the arithmetic, AVX2 the 256-bit integer
+  # operations on the masks. Either way each lane computes the scalar test's bits.
+  if(GLINT_CPU_FLAGS MATCHES " avx2( |$)")
+    add_compile_options(-mavx2)
+    message(STATUS "glint: using AVX2")
+  endif()
 endif()
 
 # Link-time optimisation: the tracer's hot path crosses files (shapes, optics,
