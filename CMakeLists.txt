@@ -35,6 +35,10 @@ endif()
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(OIIO REQUIRED IMPORTED_TARGET OpenImageIO)
 pkg_check_modules(OCIO REQUIRED IMPORTED_TARGET OpenColorIO)
+pkg_check_modules(PNG REQUIRED IMPORTED_TARGET libpng)
+# OpenEXR's C library only (OpenEXRCore): its pkg-config file names the C++
+# libraries too, its CMake package has a target for the C one.
+find_package(OpenEXR 3.1 CONFIG REQUIRED)
 pkg_check_modules(YAML REQUIRED IMPORTED_TARGET yaml-0.1)
 pkg_check_modules(CMOCKA REQUIRED IMPORTED_TARGET cmocka)
 pkg_check_modules(JANSSON REQUIRED IMPORTED_TARGET jansson)
@@ -90,37 +94,49 @@ set_target_properties(glintlib PROPERTIES OUTPUT_NAME glint)
 target_include_directories(glintlib PUBLIC $<BUILD_INTERFACE:${GLINT_SOURCE_DIR}>
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)
 find_package(Threads REQUIRED)
-target_link_libraries(glintlib PUBLIC PkgConfig::YAML PkgConfig::JANSSON OpenMP::OpenMP_C
-  Threads::Threads ${CMAKE_DL_LIBS} ${MATH_LIBRARY})
+target_link_libraries(glintlib PUBLIC PkgConfig::YAML PkgConfig::JANSSON PkgConfig::PNG
+  OpenEXR::OpenEXRCore OpenMP::OpenMP_C Threads::Threads ${CMAKE_DL_LIBS} ${MATH_LIBRARY})
 target_compile_definitions(glintlib PUBLIC
   $<BUILD_INTERFACE:GLINT_SOURCE_ROOT="${CMAKE_CURRENT_SOURCE_DIR}">
   $<BUILD_INTERFACE:GLINT_VERSION="${PROJECT_VERSION}">)
 glint_target_flags(glintlib)
 
-# libglint_image.so: the OpenImageIO/OpenColorIO bridges, loaded by image_loader.c.
-# It carries its own copy of the small util helpers and binds its symbols to
-# itself (-Bsymbolic), so it never depends on what the loading program exports.
-add_library(glint_image SHARED ${GLINT_IMAGE_BRIDGE_SOURCES}
-  ${GLINT_SOURCE_DIR}/util/error.c ${GLINT_SOURCE_DIR}/util/fileio.c
-  ${GLINT_SOURCE_DIR}/util/image.c)
-target_include_directories(glint_image PRIVATE ${GLINT_SOURCE_DIR}
-  ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(glint_image PRIVATE PkgConfig::OIIO PkgConfig::OCIO ${MATH_LIBRARY})
-target_link_options(glint_image PRIVATE -Wl,-Bsymbolic)
-target_compile_definitions(glint_image PRIVATE GLINT_SOURCE_ROOT="${CMAKE_CURRENT_SOURCE_DIR}")
-glint_target_flags(glint_image)
+# The C++ bridges, loaded by image_loader.c when first needed. Each carries its own
+# copy of the small util helpers and binds its symbols to itself (-Bsymbolic), so
+# it never depends on what the loading program exports.
+# libglint_image.so: OpenImageIO (reading, comparison, heat maps; the heat maps are
+# PNGs, written by its own copy of the writers and the display transform).
+add_library(glint_image SHARED ${GLINT_IMAGE_BRIDGE_SOURCES} ${GLINT_IMAGE_DISPLAY_SOURCES}
+  ${GLINT_IMAGE_WRITER_SOURCES} ${GLINT_SOURCE_DIR}/util/error.c
+  ${GLINT_SOURCE_DIR}/util/fileio.c ${GLINT_SOURCE_DIR}/util/image.c)
+target_link_libraries(glint_image PRIVATE PkgConfig::OIIO PkgConfig::OCIO PkgConfig::PNG
+  OpenEXR::OpenEXRCore ${MATH_LIBRARY})
+# libglint_display.so: OpenColorIO only (the display transform of a PNG), so that
+# writing a PNG never loads OpenImageIO.
+add_library(glint_display SHARED ${GLINT_IMAGE_DISPLAY_SOURCES}
+  ${GLINT_SOURCE_DIR}/util/error.c)
+target_link_libraries(glint_display PRIVATE PkgConfig::OCIO)
 include(GNUInstallDirs)
-# Where the image library is looked for: the build tree's copy, then the installed
-# one (image_loader.c; $GLINT_IMAGE_LIB overrides both, e.g. for a moved install).
-target_compile_definitions(glintlib PRIVATE GLINT_IMAGE_LIB_PATH="$<TARGET_FILE:glint_image>"
-  GLINT_IMAGE_LIB_INSTALLED="${CMAKE_INSTALL_FULL_LIBDIR}/$<TARGET_FILE_NAME:glint_image>")
-add_dependencies(glintlib glint_image)
-if(GLINT_SANITIZE)
-  # LeakSanitizer (gcc 12) crashes scanning the dynamic TLS of libraries that were
-  # dlopen'ed (OpenImageIO's tree has some): under the sanitizers the image library
-  # is linked at start-up instead, and image_loader.c's dlopen finds it loaded.
-  target_link_libraries(glintlib PUBLIC -Wl,--no-as-needed glint_image -Wl,--as-needed)
-endif()
+foreach(bridge glint_image glint_display)
+  target_include_directories(${bridge} PRIVATE ${GLINT_SOURCE_DIR}
+    ${CMAKE_CURRENT_SOURCE_DIR}/include)
+  target_link_options(${bridge} PRIVATE -Wl,-Bsymbolic)
+  target_compile_definitions(${bridge} PRIVATE GLINT_SOURCE_ROOT="${CMAKE_CURRENT_SOURCE_DIR}")
+  glint_target_flags(${bridge})
+  add_dependencies(glintlib ${bridge})
+  # Where the library is looked for: the build tree's copy, then the installed one
+  # (image_loader.c; $GLINT_IMAGE_LIB / $GLINT_DISPLAY_LIB override both, e.g. for
+  # a moved install).
+  string(TOUPPER ${bridge} macro)
+  target_compile_definitions(glintlib PRIVATE ${macro}_LIB_PATH="$<TARGET_FILE:${bridge}>"
+    ${macro}_LIB_INSTALLED="${CMAKE_INSTALL_FULL_LIBDIR}/$<TARGET_FILE_NAME:${bridge}>")
+  if(GLINT_SANITIZE)
+    # LeakSanitizer (gcc 12) crashes scanning the dynamic TLS of libraries that were
+    # dlopen'ed (OpenImageIO's tree has some): under the sanitizers the bridges are
+    # linked at start-up instead, and image_loader.c's dlopen finds them loaded.
+    target_link_libraries(glintlib PUBLIC -Wl,--no-as-needed ${bridge} -Wl,--as-needed)
+  endif()
+endforeach()
 
 add_executable(glint ${GLINT_CLI_MAIN_SOURCES})
 target_link_libraries(glint PRIVATE glintlib)
@@ -128,20 +144,22 @@ glint_target_flags(glint)
 
 # ---- install: cmake --install BUILD [--prefix DIR] --------------------------------
 # lib/libglint.a (static: every program gets the tested code, no ABI to keep),
-# lib/libglint_image.so (loaded at run time by the image functions), bin/glint,
+# lib/libglint_image.so and lib/libglint_display.so (loaded at run time by the image
+# functions), bin/glint,
 # include/glint/*.h (the public headers, and only those), a pkg-config file and a
 # CMake package: find_package(glint) gives glint::glint. Both are relocatable: they
 # find the prefix from where they were installed. tests/install builds a consumer
 # against an installed tree both ways.
 set_target_properties(glintlib PROPERTIES EXPORT_NAME glint)
 set_target_properties(glint_image PROPERTIES EXPORT_NAME image)
+set_target_properties(glint_display PROPERTIES EXPORT_NAME display)
 target_include_directories(glintlib INTERFACE $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 if(GLINT_SANITIZE)
   # a sanitized libglint.a needs the sanitizer runtimes in whatever links it
   target_link_options(glintlib INTERFACE -fsanitize=address,undefined)
   set(GLINT_PC_SANITIZE "-fsanitize=address,undefined")
 endif()
-install(TARGETS glintlib glint_image EXPORT glintTargets
+install(TARGETS glintlib glint_image glint_display EXPORT glintTargets
   ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
   LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
 install(TARGETS glint RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
@@ -151,9 +169,11 @@ set(GLINT_CMAKE_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/glint)
 install(EXPORT glintTargets NAMESPACE glint:: DESTINATION ${GLINT_CMAKE_DIR})
 
 # What libglint.a links, for the two package files. Keep in step with
-# target_link_libraries(glintlib): pkg-config modules, then plain flags.
-set(GLINT_PC_REQUIRES "yaml-0.1 jansson")
-set(GLINT_PC_LIBS "${OpenMP_C_FLAGS} -pthread")
+# target_link_libraries(glintlib): pkg-config modules, then plain flags (OpenEXR's
+# pkg-config module would add its C++ libraries: the C one is named alone, by the
+# unversioned name its development package installs).
+set(GLINT_PC_REQUIRES "yaml-0.1 jansson libpng")
+set(GLINT_PC_LIBS "-lOpenEXRCore ${OpenMP_C_FLAGS} -pthread")
 foreach(lib ${CMAKE_DL_LIBS})
   string(APPEND GLINT_PC_LIBS " -l${lib}")
 endforeach()
@@ -184,6 +204,10 @@ endif()
 if(NOT TARGET PkgConfig::JANSSON)
   pkg_check_modules(JANSSON REQUIRED IMPORTED_TARGET jansson)
 endif()
+if(NOT TARGET PkgConfig::PNG)
+  pkg_check_modules(PNG REQUIRED IMPORTED_TARGET libpng)
+endif()
+find_dependency(OpenEXR 3.1 CONFIG)
 find_dependency(OpenMP COMPONENTS C)
 find_dependency(Threads)
 include("${CMAKE_CURRENT_LIST_DIR}/glintTargets.cmake")

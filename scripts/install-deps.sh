@@ -8,8 +8,10 @@ set -euo pipefail
 
 packages=(
   cmake make gcc g++ pkg-config
-  libopenimageio-dev openimageio-tools   # image I/O, compare, heat maps, idiff
+  libopenimageio-dev openimageio-tools   # image reading, compare, heat maps, idiff
   libopencolorio-dev                     # display transform for PNG output
+  libopenexr-dev                         # EXR output (OpenEXR's C library, OpenEXRCore)
+  libpng-dev                             # PNG output
   libyaml-dev                            # scene files
   libcmocka-dev                          # unit tests
   libjansson-dev                         # every JSON file glint writes and reads

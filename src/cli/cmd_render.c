@@ -8,7 +8,6 @@
 #include "cli/commands.h"
 #include "cli/common.h"
 #include "image/image_io.h"
-#include "image/image_loader.h"
 #include "render/render.h"
 #include "scene/effects.h"
 #include "util/fileio.h"
@@ -228,10 +227,6 @@ glint_status glint_cmd_render(int argc, char **argv)
     if ((st = glint_cli_load_scene(args.operands[0], &scene)) != GLINT_OK) return st;
     glint_render_options_init(&opt, scene);
     glint_cli_apply_overrides(scene, &o.ov, &opt.settings);
-    /* OpenImageIO's start-up (~0.4 s of dynamic loading) overlaps with the trace;
-     * an image the renderer refuses as too large is refused without it */
-    if ((long long)opt.settings.width * opt.settings.height <= GLINT_IMAGE_MAX_PIXELS)
-        glint_image_preload();
     opt.threads = o.threads;
     opt.progress = !o.quiet;
     opt.force_all_effects = o.all_effects;

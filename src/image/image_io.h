@@ -1,5 +1,8 @@
-/* glint image I/O: the C face of the thin C++ bridges to OpenImageIO and
- * OpenColorIO (image_io.cpp). Callers own every buffer they pass in. */
+/* glint image I/O: writing EXR and PNG (image_write.c, through OpenEXRCore and
+ * libpng, no OpenImageIO), reading any image (image_read.cpp, OpenImageIO), and
+ * the OpenColorIO display transform of PNG output (display.cpp). The C++ parts
+ * are shared libraries loaded on first use (image_loader.c). Callers own every
+ * buffer they pass in. */
 #ifndef GLINT_IMAGE_IO_H
 #define GLINT_IMAGE_IO_H
 
@@ -18,12 +21,14 @@ struct glint_image_attr {
 
 /* Writes img to path; the format follows the extension:
  *   .exr  scene-linear 32-bit float R, G, B, then img's extra channels under their
- *         names (docs/aov.md), with the attributes as metadata;
+ *         names (docs/aov.md), zip-compressed, with the attributes as string
+ *         attributes (exr_write.h: the header OpenImageIO's writer made);
  *   .png  display-referred 8-bit sRGB through the OpenColorIO display transform
  *         (config: $OCIO, else the config shipped in ocio/ of the source tree),
- *         the beauty only;
+ *         the beauty only, with the attributes as tEXt chunks (png_write.h);
  *   .png16 is not an extension: use glint_image_write_linear16 for linear PNG.
- * The file is written to a temporary name and renamed, so a failure leaves any
+ * The file is written to a temporary name beside it and renamed, so a failure
+ * (including a full disk or a short write, GLINT_EIO naming the path) leaves any
  * existing file untouched. Non-finite pixels are refused (GLINT_EINVALID). */
 glint_status glint_image_write(const char *path, const struct glint_image *img,
                                const struct glint_image_attr *attrs, int attr_count,

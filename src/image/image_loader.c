@@ -1,13 +1,16 @@
-/* glint image loader: the C++ bridges to OpenImageIO and OpenColorIO live in a
- * shared library (libglint_image.so) that is loaded on first use, or in the
- * background as soon as a command knows it will need it (glint_image_preload).
+/* glint image loader: the C++ bridges live in two shared libraries that are
+ * loaded on first use, each only by what needs it:
+ *
+ *   libglint_image.so    OpenImageIO: reading images, comparisons, heat maps
+ *   libglint_display.so  OpenColorIO: the display transform of an sRGB PNG
  *
  * Why: Debian's OpenImageIO pulls in ~260 shared libraries; mapping and relocating
- * them costs 0.3-0.6 s of process start-up, more than a whole render of the course
- * scene. Loading them on a second thread while the scene is parsed and traced
- * hides that cost, and commands that write no image (effects, fresnel, curves,
- * raytree, export-pov) never pay it. The functions here have the names and
- * contracts of image_io.h and compare.h and forward to the library's. */
+ * them costs ~0.7 s of CPU, more than a whole render of the course scene. Writing
+ * images does not need it (image_write.c writes EXR and PNG through OpenEXRCore
+ * and libpng), so `glint render` never loads it, and commands that read no image
+ * never pay for it. OpenColorIO costs ~10 ms to load: only a PNG output pays that,
+ * not every start of glint. The functions here have the names and contracts of
+ * image_io.h and compare.h and forward to the libraries'. */
 #define _GNU_SOURCE
 #include <dlfcn.h>
 #include <math.h>
@@ -19,20 +22,11 @@
 
 #include "image/compare.h"
 #include "image/image_io.h"
-#include "image/image_loader.h"
 
-#define API_FUNCTIONS(X)                                                                   \
-    X(glint_status, glint_image_write,                                                     \
-      (const char *path, const struct glint_image *img, const struct glint_image_attr *attrs, \
-       int attr_count, struct glint_error *err),                                           \
-      (path, img, attrs, attr_count, err))                                                 \
-    X(glint_status, glint_image_write_linear16,                                            \
-      (const char *path, const struct glint_image *img, struct glint_error *err),          \
-      (path, img, err))                                                                    \
+/* The functions of libglint_image.so (OpenImageIO). */
+#define IMAGE_FUNCTIONS(X)                                                                 \
     X(glint_status, glint_image_read,                                                      \
       (const char *path, struct glint_image *img, struct glint_error *err), (path, img, err)) \
-    X(glint_status, glint_image_display_transform,                                         \
-      (float *rgb, int width, int height, struct glint_error *err), (rgb, width, height, err)) \
     X(glint_status, glint_compare_images,                                                  \
       (const struct glint_image *a, const struct glint_image *b,                           \
        const struct glint_compare_thresholds *t, struct glint_compare_result *res,         \
@@ -47,144 +41,151 @@
        const char *colormap, const char *path, struct glint_error *err),                   \
       (a, b, scale, colormap, path, err))
 
+/* The functions of libglint_display.so (OpenColorIO). */
+#define DISPLAY_FUNCTIONS(X)                                                               \
+    X(glint_status, glint_image_display_transform,                                         \
+      (float *rgb, int width, int height, struct glint_error *err), (rgb, width, height, err))
+
 struct api {
 #define X(ret, name, params, args) ret(*name) params;
-    API_FUNCTIONS(X)
+    IMAGE_FUNCTIONS(X)
+    DISPLAY_FUNCTIONS(X)
 #undef X
     void (*thresholds_default)(struct glint_compare_thresholds *t);
     int (*has_labels)(void);
 };
 
-static struct api api;
-static int loaded = 0;            /* 1 loaded, -1 failed */
-static char load_message[1024];
-static pthread_mutex_t load_lock = PTHREAD_MUTEX_INITIALIZER;
-static pthread_t preload_thread;
-static int preload_started = 0;
+/* One bridge library: where it is looked for and whether it was loaded. */
+struct bridge {
+    const char *file;      /* its file name, also looked for beside the executable */
+    const char *env;       /* the variable naming it explicitly */
+    const char *build;     /* the build tree's copy (NULL if not configured) */
+    const char *installed; /* the installed copy (NULL if not configured) */
+    int (*bind)(void *handle);
+    int loaded;            /* 1 loaded, -1 failed, 0 not tried */
+    char message[1024];
+};
 
-/* Candidate paths: $GLINT_IMAGE_LIB, the build tree's library, the installed one
- * (cmake --install to the configured prefix), then beside the executable. */
-static void *open_library(void)
+static struct api api;
+static pthread_mutex_t load_lock = PTHREAD_MUTEX_INITIALIZER;
+
+static int bind_image(void *h)
 {
-    const char *env = getenv("GLINT_IMAGE_LIB");
+#define X(ret, name, params, args) *(void **)(&api.name) = dlsym(h, #name);
+    IMAGE_FUNCTIONS(X)
+#undef X
+    *(void **)(&api.thresholds_default) = dlsym(h, "glint_compare_thresholds_default");
+    *(void **)(&api.has_labels) = dlsym(h, "glint_compare_heatmap_has_labels");
+    return api.glint_image_read && api.glint_compare_images && api.glint_compare_heatmap &&
+                   api.glint_compare_heatmap_map && api.thresholds_default && api.has_labels
+               ? 0
+               : -1;
+}
+
+static int bind_display(void *h)
+{
+#define X(ret, name, params, args) *(void **)(&api.name) = dlsym(h, #name);
+    DISPLAY_FUNCTIONS(X)
+#undef X
+    return api.glint_image_display_transform ? 0 : -1;
+}
+
+#ifndef GLINT_IMAGE_LIB_PATH
+#define GLINT_IMAGE_LIB_PATH NULL
+#endif
+#ifndef GLINT_IMAGE_LIB_INSTALLED
+#define GLINT_IMAGE_LIB_INSTALLED NULL
+#endif
+#ifndef GLINT_DISPLAY_LIB_PATH
+#define GLINT_DISPLAY_LIB_PATH NULL
+#endif
+#ifndef GLINT_DISPLAY_LIB_INSTALLED
+#define GLINT_DISPLAY_LIB_INSTALLED NULL
+#endif
+
+static struct bridge image_lib = {"libglint_image.so", "GLINT_IMAGE_LIB", GLINT_IMAGE_LIB_PATH,
+                                  GLINT_IMAGE_LIB_INSTALLED, bind_image, 0, ""};
+static struct bridge display_lib = {"libglint_display.so", "GLINT_DISPLAY_LIB",
+                                    GLINT_DISPLAY_LIB_PATH, GLINT_DISPLAY_LIB_INSTALLED,
+                                    bind_display, 0, ""};
+
+/* Candidate paths: $<env>, the build tree's library, the installed one (cmake
+ * --install to the configured prefix), beside the executable, then the loader's
+ * search path. */
+static void *open_library(const struct bridge *b)
+{
+    const char *candidates[3] = {getenv(b->env), b->build, b->installed};
     char path[4096];
     void *h;
     ssize_t n;
-    if (env && env[0]) {
-        h = dlopen(env, RTLD_NOW | RTLD_LOCAL);
-        if (h) return h;
+    int i;
+    for (i = 0; i < 3; i++) {
+        if (candidates[i] == NULL || candidates[i][0] == '\0') continue;
+        if ((h = dlopen(candidates[i], RTLD_NOW | RTLD_LOCAL)) != NULL) return h;
     }
-#ifdef GLINT_IMAGE_LIB_PATH
-    h = dlopen(GLINT_IMAGE_LIB_PATH, RTLD_NOW | RTLD_LOCAL);
-    if (h) return h;
-#endif
-#ifdef GLINT_IMAGE_LIB_INSTALLED
-    h = dlopen(GLINT_IMAGE_LIB_INSTALLED, RTLD_NOW | RTLD_LOCAL);
-    if (h) return h;
-#endif
-    n = readlink("/proc/self/exe", path, sizeof path - 32);
+    n = readlink("/proc/self/exe", path, sizeof path - 64);
     if (n > 0) {
         char *slash;
         path[n] = '\0';
         slash = strrchr(path, '/');
         if (slash) {
-            strcpy(slash + 1, "libglint_image.so");
-            h = dlopen(path, RTLD_NOW | RTLD_LOCAL);
-            if (h) return h;
+            snprintf(slash + 1, sizeof path - (size_t)(slash + 1 - path), "%s", b->file);
+            if ((h = dlopen(path, RTLD_NOW | RTLD_LOCAL)) != NULL) return h;
         }
     }
-    return dlopen("libglint_image.so", RTLD_NOW | RTLD_LOCAL);
+    return dlopen(b->file, RTLD_NOW | RTLD_LOCAL);
 }
 
-static void load_now(void)
+static void load_now(struct bridge *b)
 {
-    void *h = open_library();
+    void *h = open_library(b);
     if (h == NULL) {
         const char *why = dlerror();
-        snprintf(load_message, sizeof load_message,
-                 "The image library libglint_image.so could not be loaded (%s); it is built "
-                 "beside the glint executable.",
-                 why ? why : "not found");
-        loaded = -1;
+        snprintf(b->message, sizeof b->message,
+                 "The image library %s could not be loaded (%s); it is built beside the "
+                 "glint executable.",
+                 b->file, why ? why : "not found");
+        b->loaded = -1;
         return;
     }
-#define X(ret, name, params, args) *(void **)(&api.name) = dlsym(h, #name);
-    API_FUNCTIONS(X)
-#undef X
-    *(void **)(&api.thresholds_default) = dlsym(h, "glint_compare_thresholds_default");
-    *(void **)(&api.has_labels) = dlsym(h, "glint_compare_heatmap_has_labels");
-    if (!api.glint_image_write || !api.glint_compare_images || !api.thresholds_default ||
-        !api.has_labels) {
-        snprintf(load_message, sizeof load_message,
-                 "The image library libglint_image.so lacks glint's functions; rebuild glint.");
-        loaded = -1;
+    if (b->bind(h) != 0) {
+        snprintf(b->message, sizeof b->message,
+                 "The image library %s lacks glint's functions; rebuild glint.", b->file);
+        b->loaded = -1;
         return;
     }
-    loaded = 1;
+    b->loaded = 1;
 }
 
-static void *preload_main(void *arg)
+static int ensure(struct bridge *b, struct glint_error *err)
 {
-    (void)arg;
     pthread_mutex_lock(&load_lock);
-    if (loaded == 0) load_now();
+    if (b->loaded == 0) load_now(b);
     pthread_mutex_unlock(&load_lock);
-    return NULL;
-}
-
-/* A program that returns from main while the loading thread is still inside
- * dlopen would tear the libraries down under it (and LeakSanitizer crashes on the
- * half-loaded TLS): exit waits for the thread. */
-static void join_preload(void)
-{
-    int started;
-    pthread_mutex_lock(&load_lock);
-    started = preload_started;
-    preload_started = 0;
-    pthread_mutex_unlock(&load_lock);
-    if (started) pthread_join(preload_thread, NULL);
-}
-
-void glint_image_preload(void)
-{
-    const char *env = getenv("GLINT_IMAGE_PRELOAD"); /* "0": load on first use only */
-    if (env && strcmp(env, "0") == 0) return;
-    pthread_mutex_lock(&load_lock);
-    if (loaded == 0 && !preload_started &&
-        pthread_create(&preload_thread, NULL, preload_main, NULL) == 0) {
-        static int registered = 0;
-        preload_started = 1;
-        if (!registered) registered = atexit(join_preload) == 0;
-    }
-    pthread_mutex_unlock(&load_lock);
-}
-
-static int ensure(struct glint_error *err)
-{
-    join_preload();
-    pthread_mutex_lock(&load_lock);
-    if (loaded == 0) load_now();
-    pthread_mutex_unlock(&load_lock);
-    if (loaded < 0) {
-        glint_error_set(err, GLINT_EIO, "%s", load_message);
+    if (b->loaded < 0) {
+        glint_error_set(err, GLINT_EIO, "%s", b->message);
         return -1;
     }
     return 0;
 }
 
-#define X(ret, name, params, args)                                                         \
+#define FORWARD(bridge, ret, name, params, args)                                           \
     ret name params                                                                        \
     {                                                                                      \
-        if (ensure(err) != 0) return GLINT_EIO;                                            \
+        if (ensure(&bridge, err) != 0) return GLINT_EIO;                                   \
         return api.name args;                                                              \
     }
-API_FUNCTIONS(X)
+#define X(ret, name, params, args) FORWARD(image_lib, ret, name, params, args)
+IMAGE_FUNCTIONS(X)
+#undef X
+#define X(ret, name, params, args) FORWARD(display_lib, ret, name, params, args)
+DISPLAY_FUNCTIONS(X)
 #undef X
 
 void glint_compare_thresholds_default(struct glint_compare_thresholds *t)
 {
     /* idiff's defaults; kept here too so no library load is needed for them */
-    if (ensure(NULL) == 0) {
+    if (ensure(&image_lib, NULL) == 0) {
         api.thresholds_default(t);
         return;
     }
@@ -196,5 +197,5 @@ void glint_compare_thresholds_default(struct glint_compare_thresholds *t)
 
 int glint_compare_heatmap_has_labels(void)
 {
-    return ensure(NULL) == 0 ? api.has_labels() : 0;
+    return ensure(&image_lib, NULL) == 0 ? api.has_labels() : 0;
 }

@@ -16,6 +16,10 @@
  * rather than read until memory runs out. */
 #define GLINT_FILEIO_READ_MAX ((size_t)256 << 20)
 
+/* The length of a temporary path: any path the file system accepts plus the
+ * ".name.tmp-PID-N" decoration. */
+#define GLINT_FILEIO_TEMP_MAX 4200
+
 /* Directory part of path ("." if none) into dir. */
 static void dir_of(const char *path, char *dir, size_t size)
 {
@@ -35,7 +39,7 @@ static void dir_of(const char *path, char *dir, size_t size)
 glint_status glint_fileio_check_writable(const char *path, struct glint_error *err)
 {
     struct stat st;
-    char dir[4096], probe[4200];
+    char dir[4096], probe[GLINT_FILEIO_TEMP_MAX];
     int fd;
     if (path == NULL || path[0] == '\0')
         return glint_error_set(err, GLINT_EUSAGE, "An output path is empty.");
@@ -94,25 +98,58 @@ glint_status glint_fileio_commit(const char *tmp, const char *path,
     return GLINT_OK;
 }
 
-glint_status glint_fileio_write_atomic(const char *path, const void *data,
-                                       size_t len, struct glint_error *err)
+glint_status glint_fileio_write_stream(const char *path, glint_fileio_writer writer,
+                                       const void *ctx, struct glint_error *err)
 {
-    char tmp[4200];
+    char tmp[GLINT_FILEIO_TEMP_MAX];
     FILE *f;
+    int stream_failed, close_failed, e;
     glint_status st = glint_fileio_check_writable(path, err);
     if (st != GLINT_OK) return st;
     st = glint_fileio_temp_path(path, tmp, sizeof tmp, err);
     if (st != GLINT_OK) return st;
-    f = fopen(tmp, "wb");
+    f = fopen(tmp, "wbx"); /* x: never reuse a file another run left or made */
     if (f == NULL)
         return glint_error_set(err, GLINT_EIO, "%s: cannot create the file (%s).", path,
                                strerror(errno));
-    if (fwrite(data, 1, len, f) != len || fclose(f) != 0) {
+    st = writer(f, path, ctx, err);
+    /* stdio keeps the last bytes in its buffer: a full disk may show only when
+     * they are flushed, so the flush and the close are checked like any write */
+    errno = 0;
+    stream_failed = fflush(f) != 0 || ferror(f);
+    e = errno;
+    close_failed = fclose(f) != 0;
+    if (!stream_failed && close_failed) e = errno;
+    if (st == GLINT_OK && (stream_failed || close_failed))
+        st = glint_error_set(err, GLINT_EIO, "%s: writing failed (%s).", path,
+                             e ? strerror(e) : "the stream reported an error");
+    if (st != GLINT_OK) {
         remove(tmp);
-        return glint_error_set(err, GLINT_EIO, "%s: writing failed (%s).", path,
-                               strerror(errno));
+        return st;
     }
     return glint_fileio_commit(tmp, path, err);
+}
+
+struct bytes {
+    const void *data;
+    size_t len;
+};
+
+static glint_status write_bytes(FILE *out, const char *path, const void *ctx,
+                                struct glint_error *err)
+{
+    const struct bytes *b = ctx;
+    if (fwrite(b->data, 1, b->len, out) != b->len)
+        return glint_error_set(err, GLINT_EIO, "%s: writing failed (%s).", path,
+                               strerror(errno));
+    return GLINT_OK;
+}
+
+glint_status glint_fileio_write_atomic(const char *path, const void *data,
+                                       size_t len, struct glint_error *err)
+{
+    const struct bytes b = {data, len};
+    return glint_fileio_write_stream(path, write_bytes, &b, err);
 }
 
 glint_status glint_fileio_read_all(const char *path, char **data, size_t *len,

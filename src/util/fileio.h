@@ -5,6 +5,7 @@
 #define GLINT_FILEIO_H
 
 #include <stddef.h>
+#include <stdio.h>
 
 #include "util/error.h"
 
@@ -25,6 +26,17 @@ glint_status glint_fileio_temp_path(const char *path, char *tmp, size_t tmp_size
 /* Renames tmp onto path; on failure removes tmp and reports GLINT_EIO. */
 glint_status glint_fileio_commit(const char *tmp, const char *path,
                                  struct glint_error *err);
+
+/* Writes the bytes a writer produces into path atomically: the writer gets a stream
+ * on a temporary file beside path (created new), and the file is renamed onto path
+ * only when the writer returned GLINT_OK and every byte reached the file (no stream
+ * error, fclose succeeded: a full disk or a short write is GLINT_EIO naming path).
+ * On any failure the temporary is removed and an existing file at path is
+ * untouched. The writer reports its own errors in err, naming path. */
+typedef glint_status (*glint_fileio_writer)(FILE *out, const char *path, const void *ctx,
+                                            struct glint_error *err);
+glint_status glint_fileio_write_stream(const char *path, glint_fileio_writer writer,
+                                       const void *ctx, struct glint_error *err);
 
 /* Writes len bytes to path atomically (temp file + rename). */
 glint_status glint_fileio_write_atomic(const char *path, const void *data,
