@@ -33,15 +33,18 @@ struct exr_sink {
     char message[EXR_MESSAGE_MAX]; /* OpenEXR's first error message, "" if none */
 };
 
+/* The sink of the write under way on this thread: OpenEXR calls its error
+ * handler with the context locked, so the handler cannot ask the context for its
+ * user data (exr_get_user_data would wait on that lock forever). */
+static _Thread_local struct exr_sink *current_sink;
+
 /* OpenEXR reports errors here instead of printing them on stderr; the first one
  * is kept for glint's message. */
 static void on_exr_error(exr_const_context_t ctxt, exr_result_t code, const char *msg)
 {
-    void *user = NULL;
-    struct exr_sink *sink;
-    if (exr_get_user_data(ctxt, &user) != EXR_ERR_SUCCESS || user == NULL) return;
-    sink = user;
-    if (sink->message[0] == '\0')
+    struct exr_sink *sink = current_sink;
+    (void)ctxt;
+    if (sink != NULL && sink->message[0] == '\0')
         snprintf(sink->message, sizeof sink->message, "%s",
                  msg ? msg : exr_get_default_error_message(code));
 }
@@ -164,6 +167,7 @@ glint_status glint_exr_write(FILE *out, const char *path, const struct glint_ima
     exr_context_t ctx = NULL;
     int part = 0;
     exr_result_t rv, finished;
+    current_sink = &sink;
     init.error_handler_fn = on_exr_error;
     init.user_data = &sink;
     init.write_fn = sink_write; /* with a write function the path only names the file */
@@ -173,6 +177,7 @@ glint_status glint_exr_write(FILE *out, const char *path, const struct glint_ima
     if (rv == EXR_ERR_SUCCESS) rv = write_chunks(ctx, part, img);
     /* exr_finish writes the chunk offset table, so its result counts too */
     finished = ctx != NULL ? exr_finish(&ctx) : EXR_ERR_SUCCESS;
+    current_sink = NULL;
     if (rv == EXR_ERR_SUCCESS) rv = finished;
     if (rv == EXR_ERR_SUCCESS && sink.write_errno == 0) return GLINT_OK;
     if (rv == EXR_ERR_OUT_OF_MEMORY)

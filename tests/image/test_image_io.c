@@ -1,6 +1,7 @@
-/* Unit tests of glint's image I/O bridge (src/image/image_io.cpp): EXR round trip
- * and metadata, extra named channels (AOVs), the sRGB PNG display transform, the
- * linear 16-bit PNG, atomic writes and refused inputs. Images are generated here; nothing binary is kept. */
+/* Unit tests of glint's image I/O (src/image/: the EXR and PNG writers, the OpenImageIO
+ * reader, the OpenColorIO display transform): EXR round trip and metadata, extra named
+ * channels (AOVs), the sRGB PNG display transform, the linear 16-bit PNG, atomic writes
+ * and refused inputs. Images are generated here; nothing binary is kept. */
 #define _POSIX_C_SOURCE 200809L
 #include <setjmp.h>
 #include <stdarg.h>
@@ -15,6 +16,7 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include "../common/image_files.h"
 #include "image/image_io.h"
 #include "util/image.h"
 #include "util/fileio.h"
@@ -25,33 +27,9 @@
  * from the double quotient by one float ulp of a value <= 1. */
 #define FLOAT_ULP_AT_ONE 1.2e-7
 
-static char g_dir[256];
-
 /* |got - want| <= tol, in double (cmocka's float assertion works in float). */
 #define assert_near(got, want, tol) \
     assert_true(fabs((double)(got) - (double)(want)) <= (double)(tol))
-
-static int setup_dir(void **state)
-{
-    (void)state;
-    /* The sRGB checks are about the shipped config, whatever the caller's $OCIO. */
-    unsetenv("OCIO");
-    snprintf(g_dir, sizeof g_dir, "/tmp/glint_image_io_XXXXXX");
-    return mkdtemp(g_dir) == NULL ? -1 : 0;
-}
-
-static int teardown_dir(void **state)
-{
-    char cmd[512];
-    (void)state;
-    snprintf(cmd, sizeof cmd, "rm -rf '%s'", g_dir);
-    return system(cmd) == 0 ? 0 : -1;
-}
-
-static void path_in_dir(char *out, size_t size, const char *name)
-{
-    snprintf(out, size, "%s/%s", g_dir, name);
-}
 
 /* A w x h image with values that exercise the float format: fractions that are
  * not dyadic, values above 1, tiny values and zero. */
@@ -71,39 +49,13 @@ static struct glint_image make_image(int w, int h)
     return img;
 }
 
-/* FNV-1a of a whole file, or 0 if it cannot be read. */
-static uint64_t file_hash(const char *path)
-{
-    FILE *f = fopen(path, "rb");
-    uint64_t h = 1469598103934665603ull;
-    int c;
-    if (f == NULL) return 0;
-    while ((c = fgetc(f)) != EOF) {
-        h ^= (uint64_t)(unsigned char)c;
-        h *= 1099511628211ull;
-    }
-    fclose(f);
-    return h;
-}
-
-/* Runs a shell command and returns its first output line (for oiiotool/iinfo). */
-static int command_output(const char *cmd, char *out, size_t size)
-{
-    FILE *p = popen(cmd, "r");
-    size_t n;
-    if (p == NULL) return -1;
-    n = fread(out, 1, size - 1, p);
-    out[n] = '\0';
-    return pclose(p);
-}
-
 static void test_exr_round_trip_bit_exact(void **state)
 {
     struct glint_error err;
     char path[512];
     struct glint_image img = make_image(37, 23), back = {0};
     (void)state;
-    path_in_dir(path, sizeof path, "round.exr");
+    glint_test_path(path, sizeof path, "round.exr");
     assert_int_equal(glint_image_write(path, &img, NULL, 0, &err), GLINT_OK);
     assert_int_equal(glint_image_read(path, &back, &err), GLINT_OK);
     assert_int_equal(back.width, 37);
@@ -123,11 +75,11 @@ static void test_exr_attributes(void **state)
         {"glint:stats", "primary=32 shadow=64"},
     };
     (void)state;
-    path_in_dir(path, sizeof path, "attrs.exr");
+    glint_test_path(path, sizeof path, "attrs.exr");
     assert_int_equal(glint_image_write(path, &img, attrs, 2, &err), GLINT_OK);
     /* Read the header back with OpenImageIO's own tool, independently of glint. */
     snprintf(cmd, sizeof cmd, "oiiotool --info -v '%s' 2>&1", path);
-    assert_int_equal(command_output(cmd, out, sizeof out), 0);
+    assert_int_equal(glint_test_command_output(cmd, out, sizeof out), 0);
     assert_non_null(strstr(out, "glint:scene: \"scenes/four_spheres.yaml\""));
     assert_non_null(strstr(out, "glint:stats: \"primary=32 shadow=64\""));
     assert_non_null(strstr(out, "compression: \"zip\""));
@@ -153,7 +105,7 @@ static void test_png_srgb_half_is_188(void **state)
     img.rgb = malloc(sizeof in);
     assert_non_null(img.rgb);
     memcpy(img.rgb, in, sizeof in);
-    path_in_dir(path, sizeof path, "srgb.png");
+    glint_test_path(path, sizeof path, "srgb.png");
     assert_int_equal(glint_image_write(path, &img, NULL, 0, &err), GLINT_OK);
     assert_int_equal(glint_image_read(path, &back, &err), GLINT_OK);
     assert_int_equal(back.width, 2);
@@ -176,7 +128,7 @@ static void test_linear16_round_trip(void **state)
     img.rgb = malloc(n * sizeof(float));
     assert_non_null(img.rgb);
     for (i = 0; i < n; ++i) img.rgb[i] = (float)((double)i / (double)(n - 1));
-    path_in_dir(path, sizeof path, "lin16.png");
+    glint_test_path(path, sizeof path, "lin16.png");
     assert_int_equal(glint_image_write_linear16(path, &img, &err), GLINT_OK);
     assert_int_equal(glint_image_read(path, &back, &err), GLINT_OK);
     for (i = 0; i < n; ++i) {
@@ -200,23 +152,23 @@ static void test_failed_write_keeps_existing_file(void **state)
     struct glint_image img = make_image(5, 5), other = make_image(6, 6);
     uint64_t before;
     (void)state;
-    path_in_dir(path, sizeof path, "keep.exr");
+    glint_test_path(path, sizeof path, "keep.exr");
     assert_int_equal(glint_image_write(path, &img, NULL, 0, &err), GLINT_OK);
-    before = file_hash(path);
+    before = glint_test_file_hash(path);
     assert_true(before != 0);
 
     /* Non-finite pixel: refused, the existing file is unchanged. */
     other.rgb[7] = NAN;
     assert_int_equal(glint_image_write(path, &other, NULL, 0, &err), GLINT_EINVALID);
     assert_non_null(strstr(err.message, "not finite"));
-    assert_true(file_hash(path) == before);
+    assert_true(glint_test_file_hash(path) == before);
     other.rgb[7] = INFINITY;
     assert_int_equal(glint_image_write(path, &other, NULL, 0, &err), GLINT_EINVALID);
-    assert_true(file_hash(path) == before);
+    assert_true(glint_test_file_hash(path) == before);
     other.rgb[7] = 0.25f;
 
     /* A directory given as the output path is refused and left alone. */
-    path_in_dir(sub, sizeof sub, "adir.exr");
+    glint_test_path(sub, sizeof sub, "adir.exr");
     assert_int_equal(mkdir(sub, 0755), 0);
     assert_int_equal(glint_image_write(sub, &other, NULL, 0, &err), GLINT_EIO);
 
@@ -226,11 +178,11 @@ static void test_failed_write_keeps_existing_file(void **state)
     {
         char cmd[1200];
         int locked;
-        path_in_dir(sub, sizeof sub, "ro");
+        glint_test_path(sub, sizeof sub, "ro");
         assert_int_equal(mkdir(sub, 0755), 0);
         snprintf(subfile, sizeof subfile, "%s/keep.png", sub);
         assert_int_equal(glint_image_write(subfile, &img, NULL, 0, &err), GLINT_OK);
-        before = file_hash(subfile);
+        before = glint_test_file_hash(subfile);
         if (geteuid() != 0) {
             locked = chmod(sub, 0555) == 0;
         } else {
@@ -240,9 +192,9 @@ static void test_failed_write_keeps_existing_file(void **state)
         if (locked) {
             assert_int_equal(glint_image_write(subfile, &other, NULL, 0, &err), GLINT_EIO);
             assert_non_null(strstr(err.message, subfile));
-            assert_true(file_hash(subfile) == before);
+            assert_true(glint_test_file_hash(subfile) == before);
             assert_int_equal(glint_image_write_linear16(subfile, &other, &err), GLINT_EIO);
-            assert_true(file_hash(subfile) == before);
+            assert_true(glint_test_file_hash(subfile) == before);
         } else {
             print_message("the unwritable-directory case was skipped: cannot lock %s\n", sub);
         }
@@ -255,12 +207,12 @@ static void test_failed_write_keeps_existing_file(void **state)
     }
 
     /* A missing directory. */
-    path_in_dir(sub, sizeof sub, "no/such/dir/x.png");
+    glint_test_path(sub, sizeof sub, "no/such/dir/x.png");
     assert_int_equal(glint_image_write(sub, &other, NULL, 0, &err), GLINT_EIO);
 
     /* A successful write does replace the file. */
     assert_int_equal(glint_image_write(path, &other, NULL, 0, &err), GLINT_OK);
-    assert_true(file_hash(path) != before);
+    assert_true(glint_test_file_hash(path) != before);
     free(img.rgb);
     free(other.rgb);
 }
@@ -268,18 +220,13 @@ static void test_failed_write_keeps_existing_file(void **state)
 static void test_no_temporary_left_behind(void **state)
 {
     struct glint_error err;
-    char cmd[512], out[4096];
+    char path[512];
     struct glint_image img = make_image(3, 3);
     (void)state;
     img.rgb[4] = NAN;
-    {
-        char path[512];
-        path_in_dir(path, sizeof path, "nan.png");
-        assert_int_equal(glint_image_write(path, &img, NULL, 0, &err), GLINT_EINVALID);
-    }
-    snprintf(cmd, sizeof cmd, "ls -A '%s' | grep -c '\\.tmp-' || true", g_dir);
-    assert_int_equal(command_output(cmd, out, sizeof out), 0);
-    assert_int_equal(atoi(out), 0);
+    glint_test_path(path, sizeof path, "nan.png");
+    assert_int_equal(glint_image_write(path, &img, NULL, 0, &err), GLINT_EINVALID);
+    glint_test_assert_no_temporary();
     free(img.rgb);
 }
 
@@ -290,26 +237,26 @@ static void test_unknown_extension_and_bad_reads(void **state)
     struct glint_image img = make_image(2, 2), back = {0};
     FILE *f;
     (void)state;
-    path_in_dir(path, sizeof path, "x.tiff");
+    glint_test_path(path, sizeof path, "x.tiff");
     assert_int_equal(glint_image_write(path, &img, NULL, 0, &err), GLINT_EUSAGE);
     assert_non_null(strstr(err.message, ".exr"));
     assert_non_null(strstr(err.message, ".png"));
-    path_in_dir(path, sizeof path, "noext");
+    glint_test_path(path, sizeof path, "noext");
     assert_int_equal(glint_image_write(path, &img, NULL, 0, &err), GLINT_EUSAGE);
 
-    path_in_dir(path, sizeof path, "missing.exr");
+    glint_test_path(path, sizeof path, "missing.exr");
     assert_int_equal(glint_image_read(path, &back, &err), GLINT_EIO);
     assert_non_null(strstr(err.message, path));
     assert_null(back.rgb);
 
-    path_in_dir(path, sizeof path, "garbage.png");
+    glint_test_path(path, sizeof path, "garbage.png");
     f = fopen(path, "wb");
     assert_non_null(f);
     fputs("this is not a PNG file\n", f);
     fclose(f);
     assert_int_equal(glint_image_read(path, &back, &err), GLINT_EIO);
     assert_non_null(strstr(err.message, path));
-    assert_int_equal(glint_image_read(g_dir, &back, &err), GLINT_EIO);
+    assert_int_equal(glint_image_read(glint_test_dir(), &back, &err), GLINT_EIO);
     free(img.rgb);
 }
 
@@ -321,10 +268,10 @@ static void test_read_grey_and_alpha(void **state)
     (void)state;
     /* A grey 8-bit image of code 51 (0.2) and an RGBA 16-bit image made by
      * OpenImageIO's tool: grey expands to RGB, alpha is dropped. */
-    path_in_dir(path, sizeof path, "grey.png");
+    glint_test_path(path, sizeof path, "grey.png");
     snprintf(cmd, sizeof cmd,
              "oiiotool --pattern constant:color=0.2 4x3 1 -d uint8 -o '%s' 2>&1", path);
-    assert_int_equal(command_output(cmd, out, sizeof out), 0);
+    assert_int_equal(glint_test_command_output(cmd, out, sizeof out), 0);
     assert_int_equal(glint_image_read(path, &back, &err), GLINT_OK);
     assert_int_equal(back.width, 4);
     assert_int_equal(back.height, 3);
@@ -333,12 +280,12 @@ static void test_read_grey_and_alpha(void **state)
     assert_near(back.rgb[35], 51.0 / 255.0, FLOAT_ULP_AT_ONE);
     free(back.rgb);
 
-    path_in_dir(path, sizeof path, "rgba.tif");
+    glint_test_path(path, sizeof path, "rgba.tif");
     snprintf(cmd, sizeof cmd,
              "oiiotool --pattern constant:color=0.25,0.5,0.75,0.125 2x2 4 -d uint16 -o '%s' "
              "2>&1",
              path);
-    assert_int_equal(command_output(cmd, out, sizeof out), 0);
+    assert_int_equal(glint_test_command_output(cmd, out, sizeof out), 0);
     assert_int_equal(glint_image_read(path, &back, &err), GLINT_OK);
     /* TIFF keeps the (associated) colour as given; 16-bit codes are
      * round(v * 65535): 0.25 -> 16384, 0.75 -> 49151. */
@@ -360,8 +307,8 @@ static void test_ocio_environment(void **state)
     FILE *f;
     (void)state;
     img.rgb[0] = 0.5f;
-    path_in_dir(path, sizeof path, "ocio.png");
-    path_in_dir(cfg, sizeof cfg, "identity.ocio");
+    glint_test_path(path, sizeof path, "ocio.png");
+    glint_test_path(cfg, sizeof cfg, "identity.ocio");
     f = fopen(cfg, "w");
     assert_non_null(f);
     fputs("ocio_profile_version: 2\n"
@@ -377,20 +324,20 @@ static void test_ocio_environment(void **state)
     assert_int_equal(glint_image_read(path, &back, &err), GLINT_OK);
     assert_int_equal((int)lround((double)back.rgb[0] * 255.0), 128);
     free(back.rgb);
-    before = file_hash(path);
+    before = glint_test_file_hash(path);
 
-    path_in_dir(cfg, sizeof cfg, "missing.ocio");
+    glint_test_path(cfg, sizeof cfg, "missing.ocio");
     assert_int_equal(setenv("OCIO", cfg, 1), 0);
     assert_int_equal(glint_image_write(path, &img, NULL, 0, &err), GLINT_EIO);
     assert_non_null(strstr(err.message, "missing.ocio"));
-    assert_true(file_hash(path) == before);
+    assert_true(glint_test_file_hash(path) == before);
     /* EXR output does not use OpenColorIO. */
-    path_in_dir(path, sizeof path, "ocio.exr");
+    glint_test_path(path, sizeof path, "ocio.exr");
     assert_int_equal(glint_image_write(path, &img, NULL, 0, &err), GLINT_OK);
     assert_int_equal(unsetenv("OCIO"), 0);
 
     /* Back to the shipped config: 188 again. */
-    path_in_dir(path, sizeof path, "ocio.png");
+    glint_test_path(path, sizeof path, "ocio.png");
     assert_int_equal(glint_image_write(path, &img, NULL, 0, &err), GLINT_OK);
     assert_int_equal(glint_image_read(path, &back, &err), GLINT_OK);
     assert_int_equal((int)lround((double)back.rgb[0] * 255.0), 188);
@@ -479,29 +426,19 @@ static void test_exr_channels_round_trip(void **state)
     struct glint_error err;
     struct glint_image img = {0}, back = {0}, plain = {0};
     char path[512], plain_path[512];
-    int k;
     (void)state;
     make_aov_image(&img);
-    path_in_dir(path, sizeof path, "aov.exr");
+    glint_test_path(path, sizeof path, "aov.exr");
     assert_int_equal(glint_image_write(path, &img, NULL, 0, &err), GLINT_OK);
     assert_int_equal(glint_image_read(path, &back, &err), GLINT_OK);
-    assert_int_equal(back.width, AOV_W);
-    assert_int_equal(back.height, AOV_H);
-    assert_memory_equal(back.rgb, img.rgb, sizeof(float) * AOV_W * AOV_H * 3);
-    /* every channel comes back under its name, bit for bit (EXR stores channels
-     * sorted by name, so the order is not the order they were added in) */
-    assert_int_equal(back.channel_count, NAMES);
-    for (k = 0; k < NAMES; k++) {
-        const float *d = glint_image_find_channel(&back, names[k]);
-        assert_non_null(d);
-        assert_memory_equal(d, glint_image_find_channel(&img, names[k]), sizeof(float) * AOV_W * AOV_H);
-    }
+    /* every channel comes back under its name, bit for bit */
+    glint_test_assert_same_image(&img, &back);
 
     /* the beauty of a file with extra channels is the beauty of an RGB-only file */
     plain.width = AOV_W;
     plain.height = AOV_H;
     plain.rgb = img.rgb;
-    path_in_dir(plain_path, sizeof plain_path, "plain.exr");
+    glint_test_path(plain_path, sizeof plain_path, "plain.exr");
     assert_int_equal(glint_image_write(plain_path, &plain, NULL, 0, &err), GLINT_OK);
     glint_image_destroy(&back);
     assert_int_equal(glint_image_read(plain_path, &back, &err), GLINT_OK);
@@ -510,7 +447,7 @@ static void test_exr_channels_round_trip(void **state)
     glint_image_destroy(&back);
 
     /* a PNG holds the beauty only */
-    path_in_dir(path, sizeof path, "aov.png");
+    glint_test_path(path, sizeof path, "aov.png");
     assert_int_equal(glint_image_write(path, &img, NULL, 0, &err), GLINT_OK);
     assert_int_equal(glint_image_read(path, &back, &err), GLINT_OK);
     assert_int_equal(back.channel_count, 0);
@@ -518,7 +455,7 @@ static void test_exr_channels_round_trip(void **state)
 
     /* a non-finite value in a channel is refused, naming the channel and pixel */
     glint_image_find_channel(&img, "stokes.S1")[AOV_W + 2] = NAN;
-    path_in_dir(path, sizeof path, "nan.exr");
+    glint_test_path(path, sizeof path, "nan.exr");
     assert_int_equal(glint_image_write(path, &img, NULL, 0, &err), GLINT_EINVALID);
     assert_non_null(strstr(err.message, "stokes.S1"));
     assert_non_null(strstr(err.message, "(2, 1)"));
@@ -542,5 +479,5 @@ int main(void)
         cmocka_unit_test(test_add_and_find),
         cmocka_unit_test(test_exr_channels_round_trip),
     };
-    return cmocka_run_group_tests(tests, setup_dir, teardown_dir);
+    return cmocka_run_group_tests(tests, glint_test_dir_setup, glint_test_dir_teardown);
 }
