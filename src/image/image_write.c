@@ -102,7 +102,9 @@ static glint_status write_png8(const char *path, const struct glint_image *img,
     const size_t n = (size_t)img->width * (size_t)img->height * 3u;
     float *display = malloc(n * sizeof *display);
     uint8_t *codes = malloc(n);
-    struct glint_png_spec spec = {img->width, img->height, 8, codes, 1, attrs, attr_count};
+    const struct glint_png_spec spec = {.width = img->width, .height = img->height,
+                                        .bit_depth = 8, .codes = codes, .srgb = 1,
+                                        .attrs = attrs, .attr_count = attr_count};
     glint_status st;
     size_t i;
     if (display == NULL || codes == NULL) {
@@ -145,7 +147,7 @@ glint_status glint_image_write_linear16(const char *path, const struct glint_ima
 {
     size_t n, i;
     uint16_t *codes;
-    struct glint_png_spec spec = {0};
+    struct glint_png_spec spec = {.bit_depth = 16, .srgb = 0};
     glint_status st = check_output(path, "png", "a linear 16-bit image", img, err);
     if (st != GLINT_OK) return st;
     /* No colour transform: code / 65535 is the linear value, as in POV-Ray's
@@ -157,7 +159,6 @@ glint_status glint_image_write_linear16(const char *path, const struct glint_ima
     for (i = 0; i < n; ++i) codes[i] = (uint16_t)quantize((double)img->rgb[i], GLINT_CODE_MAX16);
     spec.width = img->width;
     spec.height = img->height;
-    spec.bit_depth = 16;
     spec.codes = codes;
     st = glint_fileio_write_stream(path, write_png, &spec, err);
     free(codes);
