@@ -110,7 +110,7 @@ add_library(glint_image SHARED ${GLINT_IMAGE_BRIDGE_SOURCES} ${GLINT_IMAGE_DISPL
   ${GLINT_IMAGE_WRITER_SOURCES} ${GLINT_SOURCE_DIR}/util/error.c
   ${GLINT_SOURCE_DIR}/util/fileio.c ${GLINT_SOURCE_DIR}/util/image.c)
 target_link_libraries(glint_image PRIVATE PkgConfig::OIIO PkgConfig::OCIO PkgConfig::PNG
-  OpenEXR::OpenEXRCore ${MATH_LIBRARY})
+  OpenEXR::OpenEXRCore OpenMP::OpenMP_C ${MATH_LIBRARY})
 # libglint_display.so: OpenColorIO only (the display transform of a PNG), so that
 # writing a PNG never loads OpenImageIO.
 add_library(glint_display SHARED ${GLINT_IMAGE_DISPLAY_SOURCES}

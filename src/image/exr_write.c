@@ -33,9 +33,10 @@ struct exr_sink {
     char message[EXR_MESSAGE_MAX]; /* OpenEXR's first error message, "" if none */
 };
 
-/* The sink of the write under way on this thread: OpenEXR calls its error
- * handler with the context locked, so the handler cannot ask the context for its
- * user data (exr_get_user_data would wait on that lock forever). */
+/* The sink of the write under way on this thread (and on the threads that
+ * compress its chunks): OpenEXR calls its error handler with the context locked,
+ * so the handler cannot ask the context for its user data (exr_get_user_data
+ * would wait on that lock forever). */
 static _Thread_local struct exr_sink *current_sink;
 
 /* OpenEXR reports errors here instead of printing them on stderr; the first one
@@ -44,7 +45,9 @@ static void on_exr_error(exr_const_context_t ctxt, exr_result_t code, const char
 {
     struct exr_sink *sink = current_sink;
     (void)ctxt;
-    if (sink != NULL && sink->message[0] == '\0')
+    if (sink == NULL) return;
+#pragma omp critical(glint_exr_message)
+    if (sink->message[0] == '\0')
         snprintf(sink->message, sizeof sink->message, "%s",
                  msg ? msg : exr_get_default_error_message(code));
 }
@@ -133,28 +136,62 @@ static exr_result_t point_channels(exr_encode_pipeline_t *enc, const struct glin
     return EXR_ERR_SUCCESS;
 }
 
-/* Encodes and writes every chunk (16 lines for zip) in increasing y. */
+/* Packs and compresses the chunk starting at line y into enc (set up on first
+ * use, *ready then 1), without writing it: the caller writes chunks in order. */
+static exr_result_t encode_chunk(exr_context_t ctx, int part, const struct glint_image *img,
+                                 int y, exr_encode_pipeline_t *enc, int *ready)
+{
+    exr_chunk_info_t chunk;
+    exr_result_t rv = exr_write_scanline_chunk_info(ctx, part, y, &chunk);
+    if (rv != EXR_ERR_SUCCESS) return rv;
+    rv = *ready ? exr_encoding_update(ctx, part, &chunk, enc)
+                : exr_encoding_initialize(ctx, part, &chunk, enc);
+    if (rv != EXR_ERR_SUCCESS) return rv;
+    if (!*ready) {
+        rv = exr_encoding_choose_default_routines(ctx, part, enc);
+        /* no waiting for the chunk's turn and no writing inside the pipeline */
+        enc->yield_until_ready_fn = NULL;
+        enc->write_fn = NULL;
+        *ready = 1;
+    }
+    if (rv == EXR_ERR_SUCCESS) rv = point_channels(enc, img, chunk.start_y);
+    if (rv == EXR_ERR_SUCCESS) rv = exr_encoding_run(ctx, part, enc);
+    return rv;
+}
+
+/* Encodes every chunk (16 lines for zip) and writes them in increasing y, as
+ * OpenImageIO's writer did. Deflating is most of the time of an EXR, so the
+ * chunks are compressed on OpenMP's threads (OpenEXR's C++ library, under
+ * OpenImageIO, compressed on a thread pool too) and written in order, one at a
+ * time, each by the thread that compressed it. */
 static exr_result_t write_chunks(exr_context_t ctx, int part, const struct glint_image *img)
 {
-    exr_encode_pipeline_t enc = EXR_ENCODE_PIPELINE_INITIALIZER;
+    struct exr_sink *sink = current_sink;
     int32_t lines = 0;
-    int y, initialized = 0;
+    int chunks, c;
     exr_result_t rv = exr_get_scanlines_per_chunk(ctx, part, &lines);
-    if (rv == EXR_ERR_SUCCESS && lines <= 0) rv = EXR_ERR_INVALID_ARGUMENT;
-    for (y = 0; rv == EXR_ERR_SUCCESS && y < img->height; y += lines) {
-        exr_chunk_info_t chunk;
-        rv = exr_write_scanline_chunk_info(ctx, part, y, &chunk);
-        if (rv != EXR_ERR_SUCCESS) break;
-        rv = initialized ? exr_encoding_update(ctx, part, &chunk, &enc)
-                         : exr_encoding_initialize(ctx, part, &chunk, &enc);
-        if (rv != EXR_ERR_SUCCESS) break;
-        rv = point_channels(&enc, img, chunk.start_y);
-        if (rv == EXR_ERR_SUCCESS && !initialized)
-            rv = exr_encoding_choose_default_routines(ctx, part, &enc);
-        initialized = 1;
-        if (rv == EXR_ERR_SUCCESS) rv = exr_encoding_run(ctx, part, &enc);
+    if (rv != EXR_ERR_SUCCESS) return rv;
+    if (lines <= 0) return EXR_ERR_INVALID_ARGUMENT;
+    chunks = (img->height + lines - 1) / lines;
+#pragma omp parallel
+    {
+        exr_encode_pipeline_t enc = EXR_ENCODE_PIPELINE_INITIALIZER;
+        int ready = 0;
+        current_sink = sink; /* OpenEXR reports on the thread that failed */
+#pragma omp for ordered schedule(static, 1)
+        for (c = 0; c < chunks; c++) {
+            exr_result_t r = encode_chunk(ctx, part, img, c * lines, &enc, &ready);
+#pragma omp ordered
+            {
+                /* rv is only read and written here, one chunk at a time */
+                if (r == EXR_ERR_SUCCESS && rv == EXR_ERR_SUCCESS)
+                    r = exr_write_scanline_chunk(ctx, part, enc.chunk.start_y,
+                                                 enc.compressed_buffer, enc.compressed_bytes);
+                if (rv == EXR_ERR_SUCCESS) rv = r;
+            }
+        }
+        if (ready) exr_encoding_destroy(ctx, &enc);
     }
-    if (initialized) exr_encoding_destroy(ctx, &enc);
     return rv;
 }
 
