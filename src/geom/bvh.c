@@ -2,6 +2,11 @@
 #include "geom/bvh.h"
 
 #include <math.h>
+#include <stdint.h>
+
+#if defined(__AVX__)
+#include <immintrin.h>
+#endif
 
 /* The slab test's t range is widened by this fraction of |t| and of the ray
  * origin's magnitude: the slab subtraction (box - o) and the product with 1/d
@@ -10,66 +15,149 @@
  * costs an extra box visit, never a different hit. */
 #define GLINT_BVH_T_SLACK_REL 1e-9
 
-/* One ray as the traversal uses it. */
+_Static_assert(GLINT_BVH_WIDTH == GLINT_SET_LANES, "a node's boxes are tested in the lanes of a ball block");
+
+/* One ray as the traversal uses it: per axis the origin and 1/d broadcast over
+ * the lanes, and the box sides met first and last (near[a] is the lower bound
+ * box[a] where d > 0, the upper one box[3 + a] where d < 0). A zero component
+ * is tested by position alone (no 0 * inf = NaN when the origin lies on a slab
+ * plane), on the slower path of rays with one. */
 struct bvh_ray {
     glint_vec3 o, d;
-    double org[3], dir[3], inv[3];
+    glint_lanes org[3], inv[3];
+    int near[3], far[3];
+    bool zero[3];
     double slack_o, t_min, t_max;
 };
 
 static void ray_init(struct bvh_ray *r, glint_vec3 o, glint_vec3 d, double t_min, double t_max)
 {
+    double org[3] = {o.x, o.y, o.z}, dir[3] = {d.x, d.y, d.z};
     int a;
     r->o = o;
     r->d = d;
-    r->org[0] = o.x, r->org[1] = o.y, r->org[2] = o.z;
-    r->dir[0] = d.x, r->dir[1] = d.y, r->dir[2] = d.z;
-    for (a = 0; a < 3; a++) r->inv[a] = 1.0 / r->dir[a];
+    for (a = 0; a < 3; a++) {
+        glint_lanes zero = {0.0, 0.0, 0.0, 0.0};
+        r->org[a] = zero + org[a];
+        r->inv[a] = zero + 1.0 / dir[a];
+        r->zero[a] = dir[a] == 0.0;
+        r->near[a] = dir[a] < 0.0 ? 3 + a : a;
+        r->far[a] = dir[a] < 0.0 ? a : 3 + a;
+    }
     r->slack_o = GLINT_BVH_T_SLACK_REL * glint_vec3_max_abs(o);
     r->t_min = t_min;
     r->t_max = t_max;
 }
 
-/* Whether the ray's interval (t_min, limit] meets the node's box, widened by
- * the rounding slack; a box whose entry equals limit is kept (a lower index
- * could tie there). A direction component of 0 constrains by position alone (no
- * 0 * inf = NaN when the origin lies on a slab plane); a NaN ray fails every
- * comparison and meets no box, as it meets no shape. */
-static inline bool box_hit(const struct glint_bvh_node *node, const struct bvh_ray *r,
-                           double limit)
+/* Lane-wise |x|. */
+static inline glint_lanes lanes_abs(glint_lanes x)
 {
-    double t_near = -INFINITY, t_far = INFINITY;
-    int a;
-    for (a = 0; a < 3; a++) {
-        double lo = (double)node->lo[a], hi = (double)node->hi[a], t1, t2;
-        if (r->dir[a] == 0.0) {
-            if (r->org[a] < lo || r->org[a] > hi) return false;
-            continue;
-        }
-        t1 = (lo - r->org[a]) * r->inv[a];
-        t2 = (hi - r->org[a]) * r->inv[a];
-        if (t1 > t2) {
-            double tmp = t1;
-            t1 = t2;
-            t2 = tmp;
-        }
-        if (t1 > t_near) t_near = t1;
-        if (t2 < t_far) t_far = t2;
-    }
-    t_near -= GLINT_BVH_T_SLACK_REL * fabs(t_near) + r->slack_o;
-    t_far += GLINT_BVH_T_SLACK_REL * fabs(t_far) + r->slack_o;
-    return t_near <= t_far && t_near <= limit && t_far >= r->t_min;
+    const glint_lane_mask sign = {INT64_MIN, INT64_MIN, INT64_MIN, INT64_MIN};
+    return (glint_lanes)((glint_lane_mask)x & ~sign);
 }
 
-/* The candidates of one leaf, offered to best. */
-static void leaf_nearest(const struct glint_bvh *bvh, const struct glint_bvh_node *node,
+/* Lane-wise (x > acc ? x : acc) and (x < acc ? x : acc): a NaN x keeps acc.
+ * These are exactly AVX's max and min (which return the second operand when
+ * either is NaN), and the float-to-double widening of a node's box one
+ * instruction; GCC's generic forms take several. */
+#if defined(__AVX__)
+static inline glint_lanes lanes_max_keep(glint_lanes x, glint_lanes acc)
+{
+    return (glint_lanes)_mm256_max_pd((__m256d)x, (__m256d)acc);
+}
+
+static inline glint_lanes lanes_min_keep(glint_lanes x, glint_lanes acc)
+{
+    return (glint_lanes)_mm256_min_pd((__m256d)x, (__m256d)acc);
+}
+
+static inline glint_lanes lanes_of_floats(glint_bvh_flanes f)
+{
+    return (glint_lanes)_mm256_cvtps_pd((__m128)f);
+}
+#else
+static inline glint_lanes lanes_pick(glint_lane_mask m, glint_lanes a, glint_lanes b)
+{
+    return (glint_lanes)((m & (glint_lane_mask)a) | (~m & (glint_lane_mask)b));
+}
+
+static inline glint_lanes lanes_max_keep(glint_lanes x, glint_lanes acc)
+{
+    return lanes_pick(x > acc, x, acc);
+}
+
+static inline glint_lanes lanes_min_keep(glint_lanes x, glint_lanes acc)
+{
+    return lanes_pick(x < acc, x, acc);
+}
+
+static inline glint_lanes lanes_of_floats(glint_bvh_flanes f)
+{
+    return __builtin_convertvector(f, glint_lanes);
+}
+#endif
+
+/* Bit k set for each lane k of m that is all ones. */
+static inline int lanes_bits(glint_lane_mask m)
+{
+#if defined(__AVX__)
+    return _mm256_movemask_pd((__m256d)m);
+#else
+    int k, bits = 0;
+    for (k = 0; k < GLINT_BVH_WIDTH; k++) bits |= (m[k] != 0) << k;
+    return bits;
+#endif
+}
+
+/* The slab of axis a for each lane: entry and exit t folded into near and far
+ * (a NaN distance constrains nothing: the comparison keeps the running value),
+ * or for a zero direction component the lanes the origin lies outside of. */
+static inline void slab(const struct glint_bvh_node *node, const struct bvh_ray *r, int a,
+                        glint_lanes *near, glint_lanes *far, glint_lane_mask *out)
+{
+    glint_lanes n = lanes_of_floats(node->box[r->near[a]]);
+    glint_lanes f = lanes_of_floats(node->box[r->far[a]]);
+    if (r->zero[a]) {
+        *out |= (r->org[a] < n) | (r->org[a] > f);
+        return;
+    }
+    n = (n - r->org[a]) * r->inv[a];
+    f = (f - r->org[a]) * r->inv[a];
+    *near = lanes_max_keep(n, *near);
+    *far = lanes_min_keep(f, *far);
+}
+
+/* Which of the node's children's boxes the ray's interval (t_min, limit] meets,
+ * widened by the rounding slack, as bits; each lane's entry t in t_near. A box
+ * whose entry equals limit is kept (a lower index could tie there). A NaN ray
+ * may meet a box, but no shape. */
+static inline int node_hits(const struct glint_bvh_node *node, const struct bvh_ray *r,
+                            double limit, glint_lanes *t_near)
+{
+    glint_lanes none = {0.0, 0.0, 0.0, 0.0};
+    glint_lanes near = none - INFINITY, far = none + INFINITY;
+    glint_lane_mask out = {0, 0, 0, 0}, hit;
+    slab(node, r, 0, &near, &far, &out);
+    slab(node, r, 1, &near, &far, &out);
+    slab(node, r, 2, &near, &far, &out);
+    near -= GLINT_BVH_T_SLACK_REL * lanes_abs(near) + r->slack_o;
+    far += GLINT_BVH_T_SLACK_REL * lanes_abs(far) + r->slack_o;
+    hit = ~out & (near <= far) & (near <= limit) & (far >= r->t_min);
+    *t_near = near;
+    return lanes_bits(hit) & ((1 << node->count) - 1);
+}
+
+/* The candidates of leaf `index` with the given flags, offered to best. */
+static void leaf_nearest(const struct glint_bvh *bvh, int index, int flags,
                          const struct bvh_ray *r, struct glint_hit *best)
 {
+    const struct glint_bvh_leaf *leaf = &bvh->leaves[index];
     int k;
-    if (node->child >= 0)
-        glint_shape_set_block_nearest(&bvh->set, &bvh->set.blocks[node->child], r->o, r->d,
-                                      r->t_min, r->t_max, best);
-    for (k = node->first; k < node->first + node->count; k++) {
+    if (flags & GLINT_BVH_LEAF_BALLS)
+        glint_shape_set_block_nearest(&bvh->set, &bvh->set.blocks[index], r->o, r->d, r->t_min,
+                                      r->t_max, best);
+    if (!(flags & GLINT_BVH_LEAF_OTHERS)) return;
+    for (k = leaf->first; k < leaf->first + leaf->count; k++) {
         struct glint_hit h;
         glint_hit_clear(&h);
         glint_shape_nearest(&bvh->others[k].shape, bvh->others[k].object, r->o, r->d, r->t_min,
@@ -78,34 +166,63 @@ static void leaf_nearest(const struct glint_bvh *bvh, const struct glint_bvh_nod
     }
 }
 
-static bool leaf_occluded(const struct glint_bvh *bvh, const struct glint_bvh_node *node,
-                          const struct bvh_ray *r)
+static bool leaf_occluded(const struct glint_bvh *bvh, int code, const struct bvh_ray *r)
 {
+    int index = GLINT_BVH_LEAF_INDEX(code), flags = GLINT_BVH_LEAF_FLAGS(code);
     struct glint_hit h;
-    glint_hit_clear(&h);
-    if (node->child >= 0 &&
-        glint_shape_set_block_occluded(&bvh->set, &bvh->set.blocks[node->child], r->o, r->d,
-                                       r->t_min, r->t_max))
+    if ((flags & GLINT_BVH_LEAF_BALLS) &&
+        glint_shape_set_block_occluded(&bvh->set, &bvh->set.blocks[index], r->o, r->d, r->t_min,
+                                       r->t_max))
         return true;
-    if (node->count > 0) leaf_nearest(bvh, node, r, &h);
+    if (!(flags & GLINT_BVH_LEAF_OTHERS)) return false;
+    glint_hit_clear(&h);
+    leaf_nearest(bvh, index, GLINT_BVH_LEAF_OTHERS, r, &h);
     return h.object >= 0;
 }
 
-/* Pushes an inner node's children, the near one last (visited first). Returns
- * false when the stack is full, which a tree of bounded depth never reaches
- * (bvh.h); the callers then test every leaf, which is still exact. */
-static bool push_children(const struct glint_bvh *bvh, const struct glint_bvh_node *node,
-                          const struct bvh_ray *r, int *stack, int *sp)
+/* A child waiting on the traversal stack, with the entry t of its box. */
+struct bvh_entry {
+    int code;
+    double t;
+};
+
+/* Asks for the memory of a child while its siblings are visited: at 10^6
+ * objects the tree is ~100 MB and most visits would wait on a cache miss. */
+static inline void prefetch_child(const struct glint_bvh *bvh, int code)
 {
-    int left = (int)(node - bvh->nodes) + 1, right = node->child;
-    if (*sp + 2 > GLINT_BVH_STACK_MAX) return false;
-    if (r->dir[node->axis] < 0.0) {
-        stack[(*sp)++] = left;
-        stack[(*sp)++] = right;
-    } else {
-        stack[(*sp)++] = right;
-        stack[(*sp)++] = left;
+    if (code >= 0) {
+        __builtin_prefetch(&bvh->nodes[code]);
+        __builtin_prefetch((const char *)&bvh->nodes[code] + 64);
+    } else if (GLINT_BVH_LEAF_FLAGS(code) & GLINT_BVH_LEAF_BALLS) {
+        const char *blk = (const char *)&bvh->set.blocks[GLINT_BVH_LEAF_INDEX(code)];
+        __builtin_prefetch(blk);
+        __builtin_prefetch(blk + 64);
+        __builtin_prefetch(blk + 128);
     }
+}
+
+/* The children of `bits` (at least one), nearest first when `sorted`: the
+ * first is returned and the others pushed so that the nearer pop first. Returns
+ * false when the stack would overflow, which a tree of bounded depth never does
+ * (bvh.h); the callers then test every leaf, still exact. */
+static inline bool descend(const struct glint_bvh *bvh, const struct glint_bvh_node *node,
+                           int bits, const glint_lanes *t_near, bool sorted,
+                           struct bvh_entry *stack, int *sp, struct bvh_entry *next)
+{
+    struct bvh_entry e[GLINT_BVH_WIDTH];
+    int n = 0, j;
+    while (bits) {
+        int k = __builtin_ctz((unsigned)bits);
+        bits &= bits - 1;
+        /* insertion sort, farthest first */
+        for (j = n++; sorted && j > 0 && e[j - 1].t < (*t_near)[k]; j--) e[j] = e[j - 1];
+        e[j].code = node->child[k];
+        e[j].t = (*t_near)[k];
+        prefetch_child(bvh, e[j].code);
+    }
+    if (*sp + n > GLINT_BVH_STACK_MAX) return false;
+    for (j = 0; j < n - 1; j++) stack[(*sp)++] = e[j];
+    *next = e[n - 1];
     return true;
 }
 
@@ -113,29 +230,51 @@ static void every_leaf(const struct glint_bvh *bvh, const struct bvh_ray *r,
                        struct glint_hit *best)
 {
     int k;
-    for (k = 0; k < bvh->node_count; k++)
-        if (bvh->nodes[k].count >= 0) leaf_nearest(bvh, &bvh->nodes[k], r, best);
+    for (k = 0; k < bvh->leaf_count; k++)
+        leaf_nearest(bvh, k,
+                     (bvh->leaves[k].balls > 0 ? GLINT_BVH_LEAF_BALLS : 0) |
+                         (bvh->leaves[k].count > 0 ? GLINT_BVH_LEAF_OTHERS : 0),
+                     r, best);
+}
+
+/* The next entry to visit: the top of the stack whose box is not beyond
+ * limit (those beyond it lie behind the nearest hit found since they were
+ * pushed). False when none is left. */
+static inline bool pop_within(struct bvh_entry *stack, int *sp, double limit,
+                              struct bvh_entry *next)
+{
+    while (*sp > 0) {
+        *next = stack[--*sp];
+        if (next->t <= limit) return true;
+    }
+    return false;
 }
 
 bool glint_bvh_nearest(const struct glint_bvh *bvh, glint_vec3 o, glint_vec3 d, double t_min,
                        double t_max, struct glint_hit *best)
 {
-    int stack[GLINT_BVH_STACK_MAX], sp = 0;
+    struct bvh_entry stack[GLINT_BVH_STACK_MAX], e;
     struct bvh_ray r;
+    int sp = 0;
     glint_hit_clear(best);
     glint_shape_set_planes_nearest(&bvh->set, o, d, t_min, t_max, best);
-    if (bvh->node_count == 0) return best->object >= 0;
+    if (bvh->leaf_count == 0) return best->object >= 0;
     ray_init(&r, o, d, t_min, t_max);
-    stack[sp++] = 0;
-    while (sp > 0) {
-        const struct glint_bvh_node *node = &bvh->nodes[stack[--sp]];
-        if (!box_hit(node, &r, best->t < t_max ? best->t : t_max)) continue;
-        if (node->count >= 0) {
-            leaf_nearest(bvh, node, &r, best);
-        } else if (!push_children(bvh, node, &r, stack, &sp)) {
+    e.code = bvh->root;
+    e.t = -INFINITY;
+    for (;;) { /* visit e, then descend into a child or pop the next entry */
+        double limit = best->t < t_max ? best->t : t_max;
+        glint_lanes t_near;
+        int bits;
+        if (e.code < 0) {
+            leaf_nearest(bvh, GLINT_BVH_LEAF_INDEX(e.code), GLINT_BVH_LEAF_FLAGS(e.code), &r, best);
+            limit = best->t < t_max ? best->t : t_max;
+        } else if ((bits = node_hits(&bvh->nodes[e.code], &r, limit, &t_near)) != 0) {
+            if (descend(bvh, &bvh->nodes[e.code], bits, &t_near, true, stack, &sp, &e)) continue;
             every_leaf(bvh, &r, best);
             break;
         }
+        if (!pop_within(stack, &sp, limit, &e)) break;
     }
     return best->object >= 0;
 }
@@ -143,23 +282,26 @@ bool glint_bvh_nearest(const struct glint_bvh *bvh, glint_vec3 o, glint_vec3 d, 
 bool glint_bvh_occluded(const struct glint_bvh *bvh, glint_vec3 o, glint_vec3 d, double t_min,
                         double t_max)
 {
-    int stack[GLINT_BVH_STACK_MAX], sp = 0;
+    struct bvh_entry stack[GLINT_BVH_STACK_MAX], e;
     struct bvh_ray r;
     struct glint_hit h;
+    int sp = 0;
     if (glint_shape_set_planes_occluded(&bvh->set, o, d, t_min, t_max)) return true;
-    if (bvh->node_count == 0) return false;
+    if (bvh->leaf_count == 0) return false;
     ray_init(&r, o, d, t_min, t_max);
-    stack[sp++] = 0;
-    while (sp > 0) {
-        const struct glint_bvh_node *node = &bvh->nodes[stack[--sp]];
-        if (!box_hit(node, &r, t_max)) continue;
-        if (node->count >= 0) {
-            if (leaf_occluded(bvh, node, &r)) return true;
-        } else if (!push_children(bvh, node, &r, stack, &sp)) {
+    e.code = bvh->root;
+    e.t = -INFINITY;
+    for (;;) {
+        glint_lanes t_near;
+        int bits;
+        if (e.code < 0) {
+            if (leaf_occluded(bvh, e.code, &r)) return true;
+        } else if ((bits = node_hits(&bvh->nodes[e.code], &r, t_max, &t_near)) != 0) {
+            if (descend(bvh, &bvh->nodes[e.code], bits, &t_near, false, stack, &sp, &e)) continue;
             glint_hit_clear(&h);
             every_leaf(bvh, &r, &h);
             return h.object >= 0;
         }
+        if (!pop_within(stack, &sp, t_max, &e)) return false;
     }
-    return false;
 }

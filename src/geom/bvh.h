@@ -4,11 +4,15 @@
  * glint_shape_bounds) with the surface area heuristic, binned (pbrt's and
  * Wald's build: GLINT_BVH_BINS candidate planes per axis, the split of least
  * expected cost nL area(L) + nR area(R)), at most GLINT_BVH_LEAF_MAX shapes a
- * leaf, flattened into one array in depth-first order. A leaf's balls (spheres,
- * shells) are one block of the vector test of geom/shape_set.h; other bounded
- * shapes are kept beside them and tested one by one. Unbounded shapes (planes)
- * are tested on every ray, outside the tree. Node boxes are floats rounded
- * outwards, so they still hold every shape, in half the memory.
+ * leaf. The binary tree is then collapsed into a 4-wide one (each node holds
+ * the boxes of up to four children, found by opening the largest inner child
+ * of the binary tree until there are four: Wald et al. 2008, pbrt's and
+ * Embree's wide trees), laid out in depth-first order, so one vector operation
+ * per slab tests four boxes. A leaf's balls (spheres, shells) are one block of
+ * the vector test of geom/shape_set.h; other bounded shapes are kept beside
+ * them and tested one by one. Unbounded shapes (planes) are tested on every
+ * ray, outside the tree. Node boxes are floats rounded outwards, so they still
+ * hold every shape, in half the memory; the slab test converts them to double.
  *
  * Traversal uses a fixed stack: no allocation per ray. Each visited shape's
  * candidates are kept by (t, object index) (glint_shape_set_consider), so the
@@ -41,9 +45,13 @@
  * (which halves the count), so no tree is deeper than this plus log2(n). */
 #define GLINT_BVH_SAH_DEPTH_MAX 64
 
-/* Traversal stack depth: the depth bound above plus 32 halvings (an int's worth
- * of objects), plus one. */
-#define GLINT_BVH_STACK_MAX (GLINT_BVH_SAH_DEPTH_MAX + 33)
+/* Depth bound of the binary tree: the bound above plus 32 halvings (an int's
+ * worth of objects), plus one. The wide tree is no deeper. */
+#define GLINT_BVH_DEPTH_MAX (GLINT_BVH_SAH_DEPTH_MAX + 33)
+
+/* Traversal stack: each visited node leaves at most three more children on the
+ * stack than it took off, at most once per level of the wide tree. */
+#define GLINT_BVH_STACK_MAX ((GLINT_BVH_WIDTH - 1) * GLINT_BVH_DEPTH_MAX + 1)
 
 /* Scenes with fewer finite objects than this are traced with the plain loop: for
  * a handful of spheres the box tests cost more than they save. Measured with
@@ -51,12 +59,38 @@
  * at 100 the tree is ~3 x faster; 16 sits at the crossover. */
 #define GLINT_BVH_MIN_OBJECTS 16
 
+/* Children per node of the wide tree: four boxes in double fill one 256-bit
+ * AVX register per slab. */
+#define GLINT_BVH_WIDTH 4
+
+typedef float glint_bvh_flanes __attribute__((vector_size(GLINT_BVH_WIDTH * sizeof(float))));
+
+/* A child code names a wide node (>= 0) or a leaf: -1 - (index * 4 + flags),
+ * where index is both the leaf's and its ball block's, and the flags say which
+ * of the two it has, so a visit reads only what the leaf holds. */
+#define GLINT_BVH_LEAF_BALLS 1
+#define GLINT_BVH_LEAF_OTHERS 2
+#define GLINT_BVH_LEAF_CODE(index, flags) (-1 - ((index) * 4 + (flags)))
+#define GLINT_BVH_LEAF_INDEX(code) ((-1 - (code)) >> 2)
+#define GLINT_BVH_LEAF_FLAGS(code) ((-1 - (code)) & 3)
+
+/* One node of the wide tree: the boxes of its children by side, box[a] the
+ * lower and box[3 + a] the upper bound on axis a (lane k is child k), rounded
+ * outwards (see bvh_build.c), and their codes; lanes from `count` on are
+ * empty. 128 bytes: two cache lines. */
 struct glint_bvh_node {
-    float lo[3], hi[3]; /* box, rounded outwards (see bvh.c) */
-    int child;          /* inner: right child (the left one is next); leaf: block or -1 */
-    int count;          /* leaf: number of other shapes (>= 0); inner: -1 */
-    int first;          /* leaf: first of them in glint_bvh.others */
-    int axis;           /* inner: split axis, for front-to-back order */
+    glint_bvh_flanes box[6];
+    int child[GLINT_BVH_WIDTH];
+    int count;
+    int pad_[3];
+};
+
+/* A leaf (glint_bvh.leaves[i] beside glint_bvh.set.blocks[i]): its other
+ * shapes, and whether its block holds any ball. */
+struct glint_bvh_leaf {
+    int first; /* first of them in glint_bvh.others */
+    int count;
+    int balls; /* lanes of the block in use */
 };
 
 struct glint_bvh_other {
@@ -65,8 +99,10 @@ struct glint_bvh_other {
 };
 
 struct glint_bvh {
-    struct glint_bvh_node *nodes;
-    int node_count;
+    struct glint_bvh_node *nodes; /* the wide tree, root first */
+    struct glint_bvh_leaf *leaves;
+    int node_count, leaf_count;
+    int root;                       /* child code of the root; unused when no leaves */
     struct glint_shape_set set;     /* balls in leaf blocks, and the planes */
     struct glint_bvh_other *others; /* bounded shapes that are not balls, in leaf order */
     int other_count;

@@ -20,8 +20,23 @@ struct build_item {
     int object;
 };
 
+/* A node of the binary tree the build makes before it is collapsed: inner
+ * nodes have their left child next and the right one at `child`; leaves keep
+ * their item range in first/count, then (place_leaves) their block and leaf
+ * index in `child`, the lanes of the block in use in `balls` and their other
+ * shapes in first/count. */
+struct bin_node {
+    float lo[3], hi[3]; /* rounded outwards */
+    int child;
+    int count; /* inner: -1 */
+    int first;
+    int balls;
+};
+
 struct build_ctx {
     struct build_item *items;
+    struct bin_node *bins;
+    int bin_count;
     struct glint_bvh *bvh;
 };
 
@@ -150,15 +165,14 @@ static int compare_items(const void *pa, const void *pb)
 
 /* Splits [begin, end) in two non-empty parts and returns the first index of
  * the second: by the heuristic while the tree is shallow, else at the median of
- * the widest centre extent. Sets *axis. */
-static int partition(struct build_ctx *bc, int begin, int end, const struct extent *e, int depth,
-                     int *axis)
+ * the widest centre extent. */
+static int partition(struct build_ctx *bc, int begin, int end, const struct extent *e, int depth)
 {
-    int split, k, a, i = begin, j = end - 1;
-    if (depth < GLINT_BVH_SAH_DEPTH_MAX && best_split(bc, begin, end, e, axis, &split)) {
-        double scale = (double)GLINT_BVH_BINS / (e->chi[*axis] - e->clo[*axis]);
+    int split, k, a, i = begin, j = end - 1, axis = 0;
+    if (depth < GLINT_BVH_SAH_DEPTH_MAX && best_split(bc, begin, end, e, &axis, &split)) {
+        double scale = (double)GLINT_BVH_BINS / (e->chi[axis] - e->clo[axis]);
         while (i <= j) {
-            if (bin_of(bc->items[i].centre[*axis], e->clo[*axis], scale) < split) {
+            if (bin_of(bc->items[i].centre[axis], e->clo[axis], scale) < split) {
                 i++;
             } else {
                 struct build_item tmp = bc->items[i];
@@ -168,10 +182,9 @@ static int partition(struct build_ctx *bc, int begin, int end, const struct exte
         }
         return i;
     }
-    *axis = 0;
     for (a = 1; a < 3; a++)
-        if (e->chi[a] - e->clo[a] > e->chi[*axis] - e->clo[*axis]) *axis = a;
-    for (k = begin; k < end; k++) bc->items[k].key = bc->items[k].centre[*axis];
+        if (e->chi[a] - e->clo[a] > e->chi[axis] - e->clo[axis]) axis = a;
+    for (k = begin; k < end; k++) bc->items[k].key = bc->items[k].centre[axis];
     qsort(&bc->items[begin], (size_t)(end - begin), sizeof bc->items[0], compare_items);
     return begin + (end - begin) / 2;
 }
@@ -189,9 +202,8 @@ static float round_float(double v, bool up)
  * first/count until place_leaves gives them their blocks. */
 static int build_node(struct build_ctx *bc, int begin, int end, int depth)
 {
-    struct glint_bvh *bvh = bc->bvh;
-    int index = bvh->node_count++, a, k, mid, axis = 0;
-    struct glint_bvh_node *node = &bvh->nodes[index];
+    int index = bc->bin_count++, a, k, mid;
+    struct bin_node *node = &bc->bins[index];
     struct extent e;
     extent_clear(&e);
     for (k = begin; k < end; k++) extent_add(&e, &bc->items[k]);
@@ -199,19 +211,17 @@ static int build_node(struct build_ctx *bc, int begin, int end, int depth)
         node->lo[a] = round_float(e.lo[a], false);
         node->hi[a] = round_float(e.hi[a], true);
     }
-    node->axis = 0;
     if (end - begin <= GLINT_BVH_LEAF_MAX) {
         node->first = begin;
         node->count = end - begin;
         node->child = -1;
         return index;
     }
-    mid = partition(bc, begin, end, &e, depth, &axis);
-    node->axis = axis;
+    mid = partition(bc, begin, end, &e, depth);
     node->count = -1;
     node->first = 0;
     (void)build_node(bc, begin, mid, depth + 1); /* left child: index + 1 */
-    bvh->nodes[index].child = build_node(bc, mid, end, depth + 1); /* nodes preallocated */
+    bc->bins[index].child = build_node(bc, mid, end, depth + 1); /* nodes preallocated */
     return index;
 }
 
@@ -226,11 +236,11 @@ static glint_status place_leaves(struct build_ctx *bc, const struct glint_shape 
         enum glint_shape_kind kind = shape_at(shapes, stride, k)->kind;
         if ((int)kind >= 0 && (int)kind < GLINT_SHAPE_KIND_COUNT) n[kind]++;
     }
-    for (k = 0; k < bvh->node_count; k++) blocks += bvh->nodes[k].count >= 0;
+    for (k = 0; k < bc->bin_count; k++) blocks += bc->bins[k].count >= 0;
     if ((st = glint_shape_set_reserve(&bvh->set, n, blocks, err)) != GLINT_OK) return st;
     blocks = 0;
-    for (k = 0; k < bvh->node_count; k++) {
-        struct glint_bvh_node *node = &bvh->nodes[k];
+    for (k = 0; k < bc->bin_count; k++) {
+        struct bin_node *node = &bc->bins[k];
         int begin = node->first, end = node->first + node->count, lane = 0;
         if (node->count < 0) continue;
         node->child = blocks;
@@ -248,7 +258,7 @@ static glint_status place_leaves(struct build_ctx *bc, const struct glint_shape 
                 node->count++;
             }
         }
-        if (lane == 0) node->child = -1;
+        node->balls = lane;
         blocks++;
     }
     return GLINT_OK;
@@ -268,10 +278,99 @@ static void make_item(struct build_item *it, const struct glint_bounds *b, int o
     }
 }
 
-static glint_status out_of_memory(struct glint_bvh *bvh, struct build_item *items, int count,
+/* Half the area of a binary node's box, in double. */
+static double bin_area(const struct bin_node *b)
+{
+    double lo[3], hi[3];
+    int a;
+    for (a = 0; a < 3; a++) {
+        lo[a] = (double)b->lo[a];
+        hi[a] = (double)b->hi[a];
+    }
+    return half_area(lo, hi);
+}
+
+/* The binary nodes below inner node `bin` that become the children of one wide
+ * node: its two children, then the inner one of largest area opened into its
+ * two until there are GLINT_BVH_WIDTH (or only leaves). Returns how many. */
+static int gather(const struct build_ctx *bc, int bin, int kids[GLINT_BVH_WIDTH])
+{
+    int n = 2, k;
+    kids[0] = bin + 1;
+    kids[1] = bc->bins[bin].child;
+    while (n < GLINT_BVH_WIDTH) {
+        int pick = -1;
+        double best = -1.0;
+        for (k = 0; k < n; k++) {
+            const struct bin_node *c = &bc->bins[kids[k]];
+            if (c->count < 0 && bin_area(c) > best) {
+                best = bin_area(c);
+                pick = k;
+            }
+        }
+        if (pick < 0) break;
+        kids[n++] = bc->bins[kids[pick]].child;
+        kids[pick] += 1; /* its left child */
+    }
+    return n;
+}
+
+static int leaf_code(struct build_ctx *bc, int bin)
+{
+    const struct bin_node *b = &bc->bins[bin];
+    struct glint_bvh_leaf *leaf = &bc->bvh->leaves[b->child];
+    leaf->first = b->first;
+    leaf->count = b->count;
+    leaf->balls = b->balls;
+    return GLINT_BVH_LEAF_CODE(b->child, (b->balls > 0 ? GLINT_BVH_LEAF_BALLS : 0) |
+                                             (b->count > 0 ? GLINT_BVH_LEAF_OTHERS : 0));
+}
+
+/* The wide subtree of binary node `bin`, returned as a child code; wide nodes
+ * in depth-first order (a node's first child follows it). Empty lanes keep a
+ * zero box: the traversal masks them by the node's count. */
+static int collapse(struct build_ctx *bc, int bin)
+{
+    struct glint_bvh *bvh = bc->bvh;
+    int kids[GLINT_BVH_WIDTH], n, k, a, index;
+    struct glint_bvh_node *w;
+    if (bc->bins[bin].count >= 0) return leaf_code(bc, bin);
+    n = gather(bc, bin, kids);
+    index = bvh->node_count++;
+    w = &bvh->nodes[index]; /* preallocated: stays valid through the recursion */
+    memset(w, 0, sizeof *w);
+    w->count = n;
+    for (k = 0; k < n; k++) {
+        for (a = 0; a < 3; a++) {
+            w->box[a][k] = bc->bins[kids[k]].lo[a];
+            w->box[3 + a][k] = bc->bins[kids[k]].hi[a];
+        }
+    }
+    for (k = 0; k < n; k++) w->child[k] = collapse(bc, kids[k]);
+    return index;
+}
+
+/* The wide tree of the binary one: at most one node per binary inner node. */
+static glint_status make_wide(struct build_ctx *bc)
+{
+    struct glint_bvh *bvh = bc->bvh;
+    int k, leaves = 0;
+    size_t inner;
+    for (k = 0; k < bc->bin_count; k++) leaves += bc->bins[k].count >= 0;
+    inner = (size_t)(bc->bin_count - leaves) + 1u;
+    bvh->nodes = aligned_alloc(64, inner * sizeof *bvh->nodes);
+    bvh->leaves = malloc(((size_t)leaves + 1u) * sizeof *bvh->leaves);
+    if (!bvh->nodes || !bvh->leaves) return GLINT_ENOMEM;
+    bvh->leaf_count = leaves;
+    bvh->root = collapse(bc, 0);
+    return GLINT_OK;
+}
+
+static glint_status out_of_memory(struct glint_bvh *bvh, struct build_ctx *bc, int count,
                                   struct glint_error *err)
 {
-    free(items);
+    free(bc->items);
+    free(bc->bins);
     glint_bvh_destroy(bvh);
     return glint_error_set(err, GLINT_ENOMEM,
                            "Not enough memory for the bounding hierarchy of %d objects.", count);
@@ -283,15 +382,15 @@ glint_status glint_bvh_build(struct glint_bvh *bvh, const struct glint_shape *sh
     struct build_ctx bc;
     struct glint_bounds b;
     int k, f = 0;
-    glint_status st;
     memset(bvh, 0, sizeof *bvh);
+    memset(&bc, 0, sizeof bc);
     bvh->object_count = count;
     /* a tree with leaves of >= 1 object has fewer than 2 n nodes */
-    bvh->nodes = malloc((size_t)(2 * count + 1) * sizeof *bvh->nodes);
+    bc.bins = malloc((size_t)(2 * count + 1) * sizeof *bc.bins);
     bvh->others = malloc((size_t)(count + 1) * sizeof *bvh->others);
     bc.items = malloc((size_t)(count + 1) * sizeof *bc.items);
     bc.bvh = bvh;
-    if (!bvh->nodes || !bvh->others || !bc.items) return out_of_memory(bvh, bc.items, count, err);
+    if (!bc.bins || !bvh->others || !bc.items) return out_of_memory(bvh, &bc, count, err);
     for (k = 0; k < count; k++) {
         if (glint_shape_bounds(shape_at(shapes, stride, k), &b))
             make_item(&bc.items[f++], &b, k);
@@ -299,17 +398,14 @@ glint_status glint_bvh_build(struct glint_bvh *bvh, const struct glint_shape *sh
             bvh->plane_count++;
     }
     if (f > 0) (void)build_node(&bc, 0, f, 0);
-    if (bvh->node_count > 0) { /* give back the unused part of the 2 n - 1 nodes */
-        struct glint_bvh_node *fit =
-            realloc(bvh->nodes, (size_t)bvh->node_count * sizeof *bvh->nodes);
-        if (fit) bvh->nodes = fit;
-    }
-    st = place_leaves(&bc, shapes, stride, count, err);
-    if (st != GLINT_OK) return out_of_memory(bvh, bc.items, count, err);
+    if (place_leaves(&bc, shapes, stride, count, err) != GLINT_OK ||
+        (f > 0 && make_wide(&bc) != GLINT_OK))
+        return out_of_memory(bvh, &bc, count, err);
     for (k = 0; k < count; k++) /* the unbounded shapes, in increasing index */
         if (!glint_shape_bounds(shape_at(shapes, stride, k), &b))
             (void)glint_shape_set_add(&bvh->set, shape_at(shapes, stride, k), k);
     free(bc.items);
+    free(bc.bins);
     return GLINT_OK;
 }
 
@@ -317,6 +413,7 @@ void glint_bvh_destroy(struct glint_bvh *bvh)
 {
     if (bvh == NULL) return;
     free(bvh->nodes);
+    free(bvh->leaves);
     free(bvh->others);
     glint_shape_set_destroy(&bvh->set);
     memset(bvh, 0, sizeof *bvh);
@@ -326,6 +423,7 @@ size_t glint_bvh_bytes(const struct glint_bvh *bvh)
 {
     const struct glint_shape_set *s = &bvh->set;
     return (size_t)bvh->node_count * sizeof *bvh->nodes +
+           (size_t)bvh->leaf_count * sizeof *bvh->leaves +
            (size_t)bvh->other_count * sizeof *bvh->others +
            (size_t)s->block_count * sizeof *s->blocks +
            (size_t)s->sphere_count * sizeof *s->spheres +

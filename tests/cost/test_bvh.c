@@ -198,6 +198,8 @@ static void test_queries_match_linear_loop(void **state)
         fa = glint_bvh_nearest(&bvh, o, d, t_min, t_max, &a);
         fb = linear_hit(s, o, d, t_min, t_max, &b);
         assert_same_hit(fa, &a, fb, &b);
+        /* occlusion: some candidate in the interval exactly when there is a hit */
+        assert_int_equal(glint_bvh_occluded(&bvh, o, d, t_min, t_max), fb);
         /* the shape interface's loop (the tracer's, without the hierarchy), and
          * the ends of the shapes' hit intervals offered in reverse object order
          * under the order-free form of the tie rule: the same hit */
