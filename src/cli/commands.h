@@ -10,6 +10,7 @@
 glint_status glint_cmd_render(int argc, char **argv);
 glint_status glint_cmd_effects(int argc, char **argv);
 glint_status glint_cmd_raytree(int argc, char **argv);
+glint_status glint_cmd_trace_ray(int argc, char **argv);
 glint_status glint_cmd_fresnel(int argc, char **argv);
 glint_status glint_cmd_curves(int argc, char **argv);
 glint_status glint_cmd_export_pov(int argc, char **argv);

@@ -13,6 +13,7 @@ static const struct command commands[] = {
     {"render", glint_cmd_render, "render a scene to EXR and/or PNG"},
     {"effects", glint_cmd_effects, "list the optical effects a scene calls for"},
     {"raytree", glint_cmd_raytree, "the ray tree of one pixel, as JSON or DOT"},
+    {"trace-ray", glint_cmd_trace_ray, "the path of one ray with its weights (the probe)"},
     {"fresnel", glint_cmd_fresnel, "Fresnel reflectance at one angle, as a CSV row"},
     {"curves", glint_cmd_curves, "Fresnel, Snell or Beer curves as CSV"},
     {"export-pov", glint_cmd_export_pov, "write the scene as POV-Ray 3.7 SDL"},

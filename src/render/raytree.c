@@ -31,6 +31,28 @@ glint_status glint_raytree_trace(const struct glint_scene *scene,
     return GLINT_OK;
 }
 
+glint_status glint_raytree_trace_ray(const struct glint_scene *scene,
+                                     const struct glint_render_settings *settings,
+                                     glint_vec3 origin, glint_vec3 dir,
+                                     struct glint_raytree *tree, struct glint_error *err)
+{
+    struct glint_tracer tr;
+    struct glint_trace_ctx ctx;
+    struct glint_medium_stack media;
+    glint_status st = glint_media_at(scene, origin, &media, err);
+    if (st != GLINT_OK) return st;
+    st = glint_tracer_init(&tr, scene, settings, glint_effects_analyze(scene, settings),
+                           GLINT_TRACER_ACCEL_AUTO, err);
+    if (st != GLINT_OK) return st;
+    memset(&ctx, 0, sizeof ctx);
+    tree->count = 0;
+    tree->truncated = 0;
+    ctx.tree = tree;
+    (void)glint_tracer_trace_ray(&tr, &ctx, origin, dir, &media);
+    glint_tracer_destroy(&tr);
+    return GLINT_OK;
+}
+
 /* The ray kinds as the JSON and DOT trees name them. */
 static const struct glint_name ray_kinds[] = {{GLINT_RAY_PRIMARY, "primary"},
                                               {GLINT_RAY_REFLECTED, "reflected"},
@@ -99,7 +121,8 @@ static json_t *node_json(const struct glint_scene *scene, const struct glint_ray
 }
 
 glint_status glint_raytree_write_json(FILE *out, const struct glint_scene *scene,
-                                      const struct glint_raytree *tree, int x, int y,
+                                      const struct glint_raytree *tree,
+                                      const struct glint_raytree_source *src,
                                       struct glint_error *err)
 {
     json_t *nodes = json_array(), *root = NULL;
@@ -107,9 +130,13 @@ glint_status glint_raytree_write_json(FILE *out, const struct glint_scene *scene
     int k, bad = nodes == NULL;
     for (k = 0; k < tree->count && !bad; k++)
         bad = json_array_append_new(nodes, node_json(scene, &tree->nodes[k])) != 0;
-    if (!bad)
-        root = json_pack("{s:[i, i], s:b, s:O}", "pixel", x, y, "truncated", tree->truncated,
-                         "nodes", nodes);
+    if (!bad && src->is_ray)
+        root = json_pack("{s:{s:o, s:o}, s:b, s:O}", "ray", "origin", vec_json(src->origin),
+                         "direction", vec_json(src->dir), "truncated", tree->truncated, "nodes",
+                         nodes);
+    else if (!bad)
+        root = json_pack("{s:[i, i], s:b, s:O}", "pixel", src->x, src->y, "truncated",
+                         tree->truncated, "nodes", nodes);
     st = glint_json_write_stream(out, root, "the ray tree", err);
     json_decref(root);
     json_decref(nodes);
@@ -117,12 +144,18 @@ glint_status glint_raytree_write_json(FILE *out, const struct glint_scene *scene
 }
 
 void glint_raytree_write_dot(FILE *out, const struct glint_scene *scene,
-                             const struct glint_raytree *tree, int x, int y)
+                             const struct glint_raytree *tree,
+                             const struct glint_raytree_source *src)
 {
     int k, l;
-    fprintf(out, "digraph raytree {\n  label=\"glint ray tree, pixel %d,%d\";\n"
-                 "  node [shape=box, fontsize=10];\n  eye [shape=circle, label=\"eye\"];\n",
-            x, y);
+    if (src->is_ray)
+        fprintf(out, "digraph raytree {\n  label=\"glint ray tree, ray from %.17g,%.17g,%.17g "
+                     "along %.17g,%.17g,%.17g\";\n",
+                src->origin.x, src->origin.y, src->origin.z, src->dir.x, src->dir.y, src->dir.z);
+    else
+        fprintf(out, "digraph raytree {\n  label=\"glint ray tree, pixel %d,%d\";\n", src->x,
+                src->y);
+    fprintf(out, "  node [shape=box, fontsize=10];\n  eye [shape=circle, label=\"eye\"];\n");
     for (k = 0; k < tree->count; k++) {
         const struct glint_raytree_node *nd = &tree->nodes[k];
         if (nd->hit)
