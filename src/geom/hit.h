@@ -7,6 +7,7 @@
 
 #include <math.h>
 #include <stdbool.h>
+#include <stddef.h>
 
 #include "util/vec3.h"
 
@@ -99,6 +100,21 @@ static inline void glint_hit_consider_any(struct glint_hit *best, double t, doub
     }
 }
 
+/* Two candidates of one object (an interval's ends) offered in increasing
+ * surface id, so at equal t the lower surface wins, as glint_hit_consider_spans
+ * decides (the box and the cylinder). */
+static inline void glint_hit_consider_pair(struct glint_hit *best, double t0, int s0, double t1,
+                                           int s1, double t_min, double t_max, int object)
+{
+    if (s1 < s0) {
+        glint_hit_consider(best, t1, t_min, t_max, object, s1);
+        glint_hit_consider(best, t0, t_min, t_max, object, s0);
+    } else {
+        glint_hit_consider(best, t0, t_min, t_max, object, s0);
+        glint_hit_consider(best, t1, t_min, t_max, object, s1);
+    }
+}
+
 /* Both ends of every interval, as candidates of one object, in any order. */
 static inline void glint_hit_consider_spans(struct glint_hit *best, const struct glint_span *sp,
                                             int count, double t_min, double t_max, int object)
@@ -136,15 +152,21 @@ struct glint_bounds {
 };
 
 /* One bounding surface, for the pairwise relations of media (scene/effects.c)
- * and the exporter: a sphere |p - c| = r or a plane dot(c, p) = r with unit
- * normal c. Each shape lists its surfaces outer first; the first one bounds the
- * whole shape (its ball, or its half-space dot(c, p) < r). */
-enum glint_boundary_kind { GLINT_BOUNDARY_SPHERE = 0, GLINT_BOUNDARY_PLANE };
+ * and the exporter: a sphere |p - c| = r, a plane dot(c, p) = r with unit
+ * normal c, or the whole surface of a closed convex solid (a box, a cylinder)
+ * known through its shape's support function (geom/shape.h: solid points to
+ * that shape, c is its centre and r the radius of a ball about c holding it).
+ * Each shape lists its surfaces outer first; the first one bounds the whole
+ * shape (its ball, its half-space dot(c, p) < r, or the solid). */
+enum glint_boundary_kind { GLINT_BOUNDARY_SPHERE = 0, GLINT_BOUNDARY_PLANE, GLINT_BOUNDARY_SOLID };
+
+struct glint_shape;
 
 struct glint_boundary {
     enum glint_boundary_kind kind;
-    glint_vec3 c; /* sphere centre, or plane unit normal */
-    double r;     /* sphere radius, or plane offset */
+    glint_vec3 c; /* sphere centre, plane unit normal, or solid centre */
+    double r;     /* sphere radius, plane offset, or a radius holding the solid */
+    const struct glint_shape *solid; /* GLINT_BOUNDARY_SOLID: the shape (borrowed) */
 };
 
 static inline struct glint_boundary glint_boundary_make(enum glint_boundary_kind kind,
@@ -154,6 +176,7 @@ static inline struct glint_boundary glint_boundary_make(enum glint_boundary_kind
     b.kind = kind;
     b.c = c;
     b.r = r;
+    b.solid = NULL;
     return b;
 }
 

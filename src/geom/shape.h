@@ -26,6 +26,8 @@
 
 #include <stdbool.h>
 
+#include "geom/box.h"
+#include "geom/cylinder.h"
 #include "geom/hit.h"
 #include "geom/plane.h"
 #include "geom/shell.h"
@@ -35,10 +37,12 @@
 enum glint_shape_kind {
     GLINT_SHAPE_SPHERE = 0,
     GLINT_SHAPE_PLANE,
-    GLINT_SHAPE_HOLLOW_SPHERE /* a shell between radius and radius - thickness */
+    GLINT_SHAPE_HOLLOW_SPHERE, /* a shell between radius and radius - thickness */
+    GLINT_SHAPE_BOX,           /* a transformed box */
+    GLINT_SHAPE_CYLINDER       /* a transformed capped cylinder */
 };
 
-#define GLINT_SHAPE_KIND_COUNT 3
+#define GLINT_SHAPE_KIND_COUNT 5
 
 struct glint_shape {
     enum glint_shape_kind kind;
@@ -46,6 +50,8 @@ struct glint_shape {
         struct glint_sphere sphere;       /* GLINT_SHAPE_SPHERE */
         struct glint_plane plane;         /* GLINT_SHAPE_PLANE */
         struct glint_shell shell;         /* GLINT_SHAPE_HOLLOW_SPHERE */
+        struct glint_box box;             /* GLINT_SHAPE_BOX */
+        struct glint_cylinder cylinder;   /* GLINT_SHAPE_CYLINDER */
     };
 };
 
@@ -58,6 +64,8 @@ static inline int glint_shape_spans(const struct glint_shape *s, glint_vec3 o, g
     case GLINT_SHAPE_SPHERE: return glint_sphere_spans(&s->sphere, o, d, sp);
     case GLINT_SHAPE_PLANE: return glint_plane_spans(&s->plane, o, d, sp);
     case GLINT_SHAPE_HOLLOW_SPHERE: return glint_shell_spans(&s->shell, o, d, sp);
+    case GLINT_SHAPE_BOX: return glint_box_spans(&s->box, o, d, sp);
+    case GLINT_SHAPE_CYLINDER: return glint_cylinder_spans(&s->cylinder, o, d, sp);
     }
     return 0;
 }
@@ -78,6 +86,10 @@ static inline void glint_shape_nearest(const struct glint_shape *s, int object, 
     case GLINT_SHAPE_HOLLOW_SPHERE:
         glint_shell_nearest(&s->shell, object, o, d, t_min, t_max, best);
         return;
+    case GLINT_SHAPE_BOX: glint_box_nearest(&s->box, object, o, d, t_min, t_max, best); return;
+    case GLINT_SHAPE_CYLINDER:
+        glint_cylinder_nearest(&s->cylinder, object, o, d, t_min, t_max, best);
+        return;
     }
 }
 
@@ -88,6 +100,10 @@ static inline void glint_shape_surface(const struct glint_shape *s, int surface,
     case GLINT_SHAPE_SPHERE: glint_sphere_surface(&s->sphere, surface, o, d, t, out); return;
     case GLINT_SHAPE_PLANE: glint_plane_surface(&s->plane, surface, o, d, t, out); return;
     case GLINT_SHAPE_HOLLOW_SPHERE: glint_shell_surface(&s->shell, surface, o, d, t, out); return;
+    case GLINT_SHAPE_BOX: glint_box_surface(&s->box, surface, o, d, t, out); return;
+    case GLINT_SHAPE_CYLINDER:
+        glint_cylinder_surface(&s->cylinder, surface, o, d, t, out);
+        return;
     }
     /* not a kind: the unmoved point, and a NaN normal the tracer counts */
     out->point = glint_vec3_madd(o, d, t);
@@ -103,6 +119,8 @@ static inline enum glint_region glint_shape_region_at(const struct glint_shape *
     case GLINT_SHAPE_SPHERE: return glint_sphere_region_at(&s->sphere, p);
     case GLINT_SHAPE_PLANE: return glint_plane_region_at(&s->plane, p);
     case GLINT_SHAPE_HOLLOW_SPHERE: return glint_shell_region_at(&s->shell, p);
+    case GLINT_SHAPE_BOX: return glint_box_region_at(&s->box, p);
+    case GLINT_SHAPE_CYLINDER: return glint_cylinder_region_at(&s->cylinder, p);
     }
     return GLINT_REGION_OUTSIDE;
 }
@@ -116,7 +134,9 @@ static inline enum glint_region glint_shape_region_beyond(const struct glint_sha
     if (entering) return GLINT_REGION_SOLID;
     switch (s->kind) {
     case GLINT_SHAPE_SPHERE:
-    case GLINT_SHAPE_PLANE: return GLINT_REGION_OUTSIDE;
+    case GLINT_SHAPE_PLANE:
+    case GLINT_SHAPE_BOX:
+    case GLINT_SHAPE_CYLINDER: return GLINT_REGION_OUTSIDE;
     case GLINT_SHAPE_HOLLOW_SPHERE: return glint_shell_region_leaving(surface);
     }
     return GLINT_REGION_OUTSIDE;
@@ -136,11 +156,23 @@ struct glint_shape_class {
     int (*boundaries)(const struct glint_shape *s, struct glint_boundary out[GLINT_BOUNDARIES_MAX]);
     enum glint_region (*region_around)(const struct glint_shape *outer,
                                        const struct glint_boundary *hull);
+    /* Closed convex solids (box, cylinder; NULL for the others), whose
+     * boundary is GLINT_BOUNDARY_SOLID: the support function max n.p over the
+     * solid (exact); an upper bound of max |p - c| over it (exact for the box);
+     * whether the closed ball (c, r) surely lies in the solid (never true when
+     * it does not); and the world directions of its faces' normals (the box's
+     * three, the cylinder's axis), for separating-axis tests. */
+    double (*support)(const struct glint_shape *s, glint_vec3 n);
+    double (*reach)(const struct glint_shape *s, glint_vec3 c);
+    bool (*holds_ball)(const struct glint_shape *s, glint_vec3 c, double r);
+    int (*axes)(const struct glint_shape *s, glint_vec3 out[3]);
 };
 
 extern const struct glint_shape_class glint_sphere_class;
 extern const struct glint_shape_class glint_plane_class;
 extern const struct glint_shape_class glint_shell_class;
+extern const struct glint_shape_class glint_box_class;
+extern const struct glint_shape_class glint_cylinder_class;
 
 /* The class of a kind, NULL for a value outside the enumeration. */
 const struct glint_shape_class *glint_shape_class_of(enum glint_shape_kind kind);
@@ -167,6 +199,25 @@ double glint_shape_extent(const struct glint_shape *s);
 /* The shape's bounding surfaces, outer first; returns how many. */
 int glint_shape_boundaries(const struct glint_shape *s,
                            struct glint_boundary out[GLINT_BOUNDARIES_MAX]);
+
+/* ---- closed convex solids (GLINT_BOUNDARY_SOLID) ------------------------------- */
+
+/* max n.p over the solid s (a box or a cylinder; -inf for other shapes). */
+double glint_shape_support(const struct glint_shape *s, glint_vec3 n);
+
+/* An upper bound of the distance from c to the farthest point of the solid s
+ * (HUGE_VAL for other shapes): s lies in every ball about c of that radius. */
+double glint_shape_reach(const struct glint_shape *s, glint_vec3 c);
+
+/* Whether the closed ball (c, r) surely lies in the closed solid s (false when
+ * unsure, and for other shapes). */
+bool glint_shape_holds_ball(const struct glint_shape *s, glint_vec3 c, double r);
+
+/* Whether the solid s and the region bounded by b (a ball, the half-space
+ * dot(c, p) < r, or another solid) surely share no open volume: a separating
+ * direction among the one between their centres and the solids' face normals
+ * (exact for a plane; conservative, false when unsure, otherwise). */
+bool glint_shape_solid_apart(const struct glint_shape *s, const struct glint_boundary *b);
 
 /* The scene-file name of a kind ("sphere", "plane", "hollow_sphere"), or
  * "object" for a value outside the enumeration. */

@@ -43,9 +43,11 @@ glint_status glint_shape_set_reserve(struct glint_shape_set *set, const int n[GL
     set->spheres = calloc((size_t)n[GLINT_SHAPE_SPHERE] + 1u, sizeof *set->spheres);
     set->shells = calloc((size_t)n[GLINT_SHAPE_HOLLOW_SPHERE] + 1u, sizeof *set->shells);
     set->planes = calloc((size_t)n[GLINT_SHAPE_PLANE] + 1u, sizeof *set->planes);
+    set->others = calloc((size_t)n[GLINT_SHAPE_BOX] + (size_t)n[GLINT_SHAPE_CYLINDER] + 1u,
+                         sizeof *set->others);
     set->blocks = aligned_alloc(_Alignof(struct glint_ball_block),
                                 ((size_t)blocks + 1u) * sizeof *set->blocks);
-    if (!set->spheres || !set->shells || !set->planes || !set->blocks) {
+    if (!set->spheres || !set->shells || !set->planes || !set->others || !set->blocks) {
         glint_shape_set_destroy(set);
         return glint_error_set(err, GLINT_ENOMEM, "Not enough memory for the shapes of %d blocks.",
                                blocks);
@@ -77,6 +79,11 @@ int glint_shape_set_add(struct glint_shape_set *set, const struct glint_shape *s
         set->planes[set->plane_count].s = s->plane;
         set->planes[set->plane_count].object = object;
         return set->plane_count++;
+    case GLINT_SHAPE_BOX:
+    case GLINT_SHAPE_CYLINDER:
+        set->others[set->other_count].s = *s;
+        set->others[set->other_count].object = object;
+        return set->other_count++;
     }
     return GLINT_SLOT_NONE;
 }
@@ -109,6 +116,7 @@ void glint_shape_set_destroy(struct glint_shape_set *set)
     free(set->spheres);
     free(set->shells);
     free(set->planes);
+    free(set->others);
     free(set->blocks);
     memset(set, 0, sizeof *set);
 }
@@ -140,11 +148,25 @@ bool glint_shape_set_planes_occluded(const struct glint_shape_set *set, glint_ve
     return false;
 }
 
+bool glint_shape_set_others_occluded(const struct glint_shape_set *set, glint_vec3 o,
+                                     glint_vec3 d, double t_min, double t_max)
+{
+    int k;
+    for (k = 0; k < set->other_count; k++) {
+        struct glint_hit h;
+        glint_hit_clear(&h);
+        glint_shape_nearest(&set->others[k].s, set->others[k].object, o, d, t_min, t_max, &h);
+        if (h.object >= 0) return true;
+    }
+    return false;
+}
+
 bool glint_shape_set_occluded(const struct glint_shape_set *set, glint_vec3 o, glint_vec3 d,
                               double t_min, double t_max)
 {
     int k;
     for (k = 0; k < set->block_count; k++)
         if (glint_shape_set_block_occluded(set, &set->blocks[k], o, d, t_min, t_max)) return true;
-    return glint_shape_set_planes_occluded(set, o, d, t_min, t_max);
+    return glint_shape_set_planes_occluded(set, o, d, t_min, t_max) ||
+           glint_shape_set_others_occluded(set, o, d, t_min, t_max);
 }

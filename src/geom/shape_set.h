@@ -16,6 +16,10 @@
  * order: candidates are kept by the one tie rule in its any-order form over
  * objects (glint_shape_set_consider below).
  *
+ * Bounded shapes that are not balls (boxes, cylinders) are kept whole in an
+ * "others" list and tested one by one after the planes, as the bounding
+ * hierarchy keeps them beside its leaves' blocks (geom/bvh.h).
+ *
  * Occlusion (any hit in an interval, for opaque shadows) stops at the first
  * candidate it finds: the answer does not depend on which one. */
 #ifndef GLINT_SHAPE_SET_H
@@ -63,19 +67,28 @@ struct glint_set_plane {
     int object;
 };
 
+/* A bounded shape that is not a ball, whole (its kind's hot operations through
+ * the switches of geom/shape.h). */
+struct glint_set_other {
+    struct glint_shape s;
+    int object;
+};
+
 struct glint_shape_set {
     struct glint_set_sphere *spheres;
     struct glint_set_shell *shells;
     struct glint_set_plane *planes;
+    struct glint_set_other *others;  /* boxes, cylinders, in increasing object index */
     struct glint_ball_block *blocks; /* balls in increasing object index */
-    int sphere_count, shell_count, plane_count, block_count;
+    int sphere_count, shell_count, plane_count, other_count, block_count;
 };
 
 /* Building a set piece by piece (the bounding hierarchy lays its leaves' balls
  * out as blocks in its own order): room for the given numbers of each kind and
  * of blocks, every block empty (GLINT_ENOMEM, the set empty, if memory runs
  * out); then each shape added, by object index, returning its slot (a plane's
- * slot is its index in planes); then each ball put into a lane. */
+ * slot is its index in planes, another shape's its index in others); then each
+ * ball put into a lane. */
 glint_status glint_shape_set_reserve(struct glint_shape_set *set, const int n[GLINT_SHAPE_KIND_COUNT],
                                      int blocks, struct glint_error *err);
 int glint_shape_set_add(struct glint_shape_set *set, const struct glint_shape *s, int object);
@@ -205,6 +218,21 @@ static inline void glint_shape_set_planes_nearest(const struct glint_shape_set *
     }
 }
 
+/* Offers the candidates of the set's other shapes to best, each shape's best
+ * merged by the any-order rule. */
+static inline void glint_shape_set_others_nearest(const struct glint_shape_set *set,
+                                                  glint_vec3 o, glint_vec3 d, double t_min,
+                                                  double t_max, struct glint_hit *best)
+{
+    int k;
+    for (k = 0; k < set->other_count; k++) {
+        struct glint_hit h;
+        glint_hit_clear(&h);
+        glint_shape_nearest(&set->others[k].s, set->others[k].object, o, d, t_min, t_max, &h);
+        glint_hit_merge(best, &h);
+    }
+}
+
 /* Nearest hit with t_min < t < t_max over the set; false if none. */
 static inline bool glint_shape_set_nearest(const struct glint_shape_set *set, glint_vec3 o,
                                            glint_vec3 d, double t_min, double t_max,
@@ -215,6 +243,7 @@ static inline bool glint_shape_set_nearest(const struct glint_shape_set *set, gl
     for (k = 0; k < set->block_count; k++)
         glint_shape_set_block_nearest(set, &set->blocks[k], o, d, t_min, t_max, best);
     glint_shape_set_planes_nearest(set, o, d, t_min, t_max, best);
+    if (set->other_count > 0) glint_shape_set_others_nearest(set, o, d, t_min, t_max, best);
     return best->object >= 0;
 }
 
@@ -225,6 +254,8 @@ bool glint_shape_set_block_occluded(const struct glint_shape_set *set,
                                     const struct glint_ball_block *blk, glint_vec3 o,
                                     glint_vec3 d, double t_min, double t_max);
 bool glint_shape_set_planes_occluded(const struct glint_shape_set *set, glint_vec3 o,
+                                     glint_vec3 d, double t_min, double t_max);
+bool glint_shape_set_others_occluded(const struct glint_shape_set *set, glint_vec3 o,
                                      glint_vec3 d, double t_min, double t_max);
 bool glint_shape_set_occluded(const struct glint_shape_set *set, glint_vec3 o, glint_vec3 d,
                               double t_min, double t_max);

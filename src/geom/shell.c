@@ -37,4 +37,5 @@ static enum glint_region region_around(const struct glint_shape *s,
 
 const struct glint_shape_class glint_shell_class = {
     "hollow_sphere", true, bounds, extent, boundaries, region_around,
+    NULL, NULL, NULL, NULL, /* not a convex solid */
 };

@@ -25,6 +25,7 @@ void glint_sphere_box(glint_vec3 c, double r, struct glint_bounds *b)
 
 double glint_sphere_reach(glint_vec3 center, const struct glint_boundary *hull)
 {
+    if (hull->kind == GLINT_BOUNDARY_SOLID) return glint_shape_reach(hull->solid, center);
     if (hull->kind != GLINT_BOUNDARY_SPHERE) return INFINITY;
     return glint_vec3_length(glint_vec3_sub(hull->c, center)) + hull->r;
 }
@@ -56,4 +57,5 @@ static enum glint_region region_around(const struct glint_shape *s,
 
 const struct glint_shape_class glint_sphere_class = {
     "sphere", false, bounds, extent, boundaries, region_around,
+    NULL, NULL, NULL, NULL, /* not a convex solid */
 };

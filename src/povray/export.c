@@ -274,11 +274,14 @@ static int point_inside(const struct glint_object *o, glint_vec3 p)
 }
 
 /* Do the volumes of a and b share an open region? (Touching is not sharing: a
- * ray cannot be inside both.) Shells are treated as their outer ball, which can
- * only add overlaps, never miss one. */
+ * ray cannot be inside both.) Shells are treated as their outer ball, and boxes
+ * and cylinders overlap whatever they are not surely apart from
+ * (glint_shape_solid_apart), which can only add overlaps, never miss one. */
 static int volumes_overlap(const struct glint_object *a, const struct glint_object *b)
 {
     struct glint_boundary ha = hull_of(a), hb = hull_of(b);
+    if (ha.kind == GLINT_BOUNDARY_SOLID) return !glint_shape_solid_apart(ha.solid, &hb);
+    if (hb.kind == GLINT_BOUNDARY_SOLID) return !glint_shape_solid_apart(hb.solid, &ha);
     if (ha.kind == GLINT_BOUNDARY_PLANE && hb.kind == GLINT_BOUNDARY_PLANE) {
         double c = glint_vec3_dot(ha.c, hb.c);
         /* half-spaces n.p < o: disjoint only if anti-parallel and apart */
@@ -509,10 +512,62 @@ static void put_shell(struct writer *w, const struct glint_scene *s, int i,
     put_body(w, m, pm, &s->materials[o->fill_material], s->ambient_ior);
 }
 
+/* A transform as POV-Ray's `matrix <...>` (none for the identity). glint's axes
+ * are POV-Ray's (both left-handed with x right, y up, z forward; coordinates are
+ * written unchanged, as for spheres and planes), so the matrix is glint's A and
+ * t. POV-Ray multiplies row vectors, p' = p M with M's rows 0..2 the images of
+ * x, y, z and row 3 the translation, so it takes A's columns then t: glint's
+ * exact matrix (rotations by multiples of 90 degrees stay exact, where POV's own
+ * `rotate` would leave sin(pi) = 1.2e-16). Written before the texture, so the
+ * texture stays in world space as glint's checker is. */
+static void put_transform(struct writer *w, const struct glint_transform *xf)
+{
+    double v[12];
+    int i, j;
+    if (glint_transform_is_identity(xf)) return;
+    for (j = 0; j < 4; j++)
+        for (i = 0; i < 3; i++) v[3 * j + i] = xf->m[i][j];
+    put(w, "  matrix <");
+    put_nums(w, v, 12);
+    put(w, ">\n");
+}
+
+/* box { min, max }: the object-space corners, then the transform. */
+static void put_box(struct writer *w, const struct glint_scene *s, int i,
+                    const struct glint_povray_material *pm)
+{
+    const struct glint_object *o = &s->objects[i];
+    const struct glint_material *m = &s->materials[o->material];
+    put_key_vec(w, "box { ", o->shape.box.lo);
+    put_key_vec(w, ", ", o->shape.box.hi);
+    put(w, "\n");
+    put_transform(w, &o->shape.box.xf);
+    put_body(w, m, pm, m, s->ambient_ior);
+}
+
+/* cylinder { base, cap, r }, closed (POV-Ray's default, no `open`), then the
+ * transform. */
+static void put_cylinder(struct writer *w, const struct glint_scene *s, int i,
+                         const struct glint_povray_material *pm)
+{
+    const struct glint_object *o = &s->objects[i];
+    const struct glint_cylinder *c = &o->shape.cylinder;
+    const struct glint_material *m = &s->materials[o->material];
+    put_key_vec(w, "cylinder { ", c->base);
+    put_key_vec(w, ", ", c->apex);
+    put(w, ", ");
+    put_num(w, c->radius);
+    put(w, "\n");
+    put_transform(w, &c->xf);
+    put_body(w, m, pm, m, s->ambient_ior);
+}
+
 static const shape_writer shape_writers[GLINT_SHAPE_KIND_COUNT] = {
     [GLINT_SHAPE_SPHERE] = put_sphere,
     [GLINT_SHAPE_PLANE] = put_plane,
     [GLINT_SHAPE_HOLLOW_SPHERE] = put_shell,
+    [GLINT_SHAPE_BOX] = put_box,
+    [GLINT_SHAPE_CYLINDER] = put_cylinder,
 };
 
 /* ---- deviations that depend on the whole scene ---------------------------- */

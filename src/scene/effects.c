@@ -67,6 +67,34 @@ static void surfaces_of(const struct glint_object *ob, struct media_surfaces *s)
 
 enum surface_relation { SURF_APART = 0, SURF_CROSS, SURF_COINCIDE };
 
+/* The relation of a convex solid's surface (a box, a cylinder: geom/shape.h) to
+ * another surface o. Exact against a plane (the solid's extent along the normal,
+ * its support function); against a sphere or another solid conservative: apart
+ * when the solid surely lies in the ball, surely holds it, one solid surely
+ * holds the other (exact when the outer one is a box), or a separating
+ * direction is found (geom/shape.h); otherwise the surfaces MAY cross, and a
+ * pair of transparent objects is refused rather than traced with a medium
+ * stack that could be wrong. A solid's face lying in a plane is a coincidence;
+ * so is, conservatively, an edge or a cylinder's side touching it. */
+static enum surface_relation solid_relation(const struct glint_boundary *s,
+                                            const struct glint_boundary *o)
+{
+    if (o->kind == GLINT_BOUNDARY_PLANE) {
+        double hi = glint_shape_support(s->solid, o->c);
+        double lo = -glint_shape_support(s->solid, glint_vec3_neg(o->c));
+        if (hi < o->r || lo > o->r) return SURF_APART;
+        return hi == o->r || lo == o->r ? SURF_COINCIDE : SURF_CROSS;
+    }
+    if (o->kind == GLINT_BOUNDARY_SPHERE &&
+        (glint_shape_reach(s->solid, o->c) <= o->r || glint_shape_holds_ball(s->solid, o->c, o->r)))
+        return SURF_APART;
+    if (o->kind == GLINT_BOUNDARY_SOLID &&
+        (glint_shape_region_around(o->solid, s) != GLINT_REGION_OUTSIDE ||
+         glint_shape_region_around(s->solid, o) != GLINT_REGION_OUTSIDE))
+        return SURF_APART;
+    return glint_shape_solid_apart(s->solid, o) ? SURF_APART : SURF_CROSS;
+}
+
 /* Whether two surfaces cut each other (so one region is partly inside and partly
  * outside the other), coincide, or stay apart (disjoint, nested, or touching at
  * one point, which no ray of positive measure sees). */
@@ -74,6 +102,8 @@ static enum surface_relation surface_relation(const struct glint_boundary *a,
                                               const struct glint_boundary *b)
 {
     bool a_plane = a->kind == GLINT_BOUNDARY_PLANE, b_plane = b->kind == GLINT_BOUNDARY_PLANE;
+    if (a->kind == GLINT_BOUNDARY_SOLID) return solid_relation(a, b);
+    if (b->kind == GLINT_BOUNDARY_SOLID) return solid_relation(b, a);
     if (!a_plane && !b_plane) {
         double d = glint_vec3_length(glint_vec3_sub(a->c, b->c));
         if (d == 0.0 && a->r == b->r) return SURF_COINCIDE;

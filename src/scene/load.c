@@ -20,7 +20,9 @@
 #include "util/fileio.h"
 
 /* Most objects in one scene, sphere fields expanded: an object is
- * sizeof(struct glint_object) bytes (about 140), so 1e7 objects are 1.4 GB. */
+ * sizeof(struct glint_object) bytes (272 on x86-64 since the shape union holds a
+ * box's or cylinder's two 3x4 transform matrices; 64 before), so 1e7 objects
+ * are 2.7 GB. */
 #define OBJECTS_MAX 10000000
 
 /* ---- numbers ------------------------------------------------------------------------- */
@@ -41,8 +43,8 @@ static int looks_nonfinite(const char *t, size_t n)
  * strtod reads but YAML has no such numbers; finite. Text strtod cannot start on
  * is "not a number" (or "not finite" for .inf and .nan); a quoted number gets its
  * own hint. */
-static glint_status read_number(struct glint_load *ld, uint32_t node, const char *label,
-                                double *out)
+glint_status glint_load_number(struct glint_load *ld, uint32_t node, const char *label,
+                               double *out)
 {
     const struct glint_tnode *n = glint_load_node(ld, node);
     const char *t = glint_load_text(ld, node);
@@ -78,8 +80,8 @@ static int starts_number(const struct glint_load *ld, uint32_t node)
     return end != t;
 }
 
-static glint_status check_range(struct glint_load *ld, uint32_t node, const char *label,
-                                double v, const struct glint_range *r)
+glint_status glint_load_check_range(struct glint_load *ld, uint32_t node, const char *label,
+                                     double v, const struct glint_range *r)
 {
     char got[96];
     glint_load_describe(ld, node, got, sizeof got);
@@ -128,8 +130,8 @@ static glint_status read_int(struct glint_load *ld, uint32_t node, const struct 
 
 /* ---- values through the table -------------------------------------------------------------- */
 
-static glint_status read_vec(struct glint_load *ld, uint32_t node, const struct glint_field *f,
-                             double *out)
+glint_status glint_load_vec(struct glint_load *ld, uint32_t node, const struct glint_field *f,
+                            double *out)
 {
     const struct glint_tnode *n = glint_load_node(ld, node);
     double v[3];
@@ -146,15 +148,15 @@ static glint_status read_vec(struct glint_load *ld, uint32_t node, const struct 
      * count before the finer rules (whole text, range) */
     for (c = n->first; c != 0 && i < f->size; c = glint_load_node(ld, c)->next, i++) {
         snprintf(label, sizeof label, "%s[%d]", f->key, i);
-        if (!starts_number(ld, c)) return read_number(ld, c, label, &v[i]);
+        if (!starts_number(ld, c)) return glint_load_number(ld, c, label, &v[i]);
     }
     if (n->count != (uint32_t)f->size)
         return glint_load_fail(ld, node, "%s must be a list of exactly %d numbers, got %u.",
                                f->key, f->size, (unsigned)n->count);
     for (c = n->first, i = 0; c != 0; c = glint_load_node(ld, c)->next, i++) {
         snprintf(label, sizeof label, "%s[%d]", f->key, i);
-        if ((st = read_number(ld, c, label, &v[i])) != GLINT_OK) return st;
-        if ((st = check_range(ld, c, label, v[i], f->range)) != GLINT_OK) return st;
+        if ((st = glint_load_number(ld, c, label, &v[i])) != GLINT_OK) return st;
+        if ((st = glint_load_check_range(ld, c, label, v[i], f->range)) != GLINT_OK) return st;
     }
     memcpy(out, v, (size_t)f->size * sizeof *v);
     return GLINT_OK;
@@ -198,11 +200,11 @@ static glint_status read_field(struct glint_load *ld, uint32_t node, const struc
     switch (f->type) {
     case GLINT_FIELD_INT: return read_int(ld, node, f, (int *)(void *)p);
     case GLINT_FIELD_NUMBER:
-        st = read_number(ld, node, f->key, &v);
-        if (st == GLINT_OK) st = check_range(ld, node, f->label ? f->label : f->key, v, f->range);
+        st = glint_load_number(ld, node, f->key, &v);
+        if (st == GLINT_OK) st = glint_load_check_range(ld, node, f->label ? f->label : f->key, v, f->range);
         if (st == GLINT_OK) *(double *)(void *)p = v;
         return st;
-    case GLINT_FIELD_VEC: return read_vec(ld, node, f, (double *)(void *)p);
+    case GLINT_FIELD_VEC: return glint_load_vec(ld, node, f, (double *)(void *)p);
     case GLINT_FIELD_ENUM: return read_enum(ld, node, f, (int *)(void *)p);
     case GLINT_FIELD_SECTION: return glint_load_mapping(ld, node, f->sub, base, f->key);
     case GLINT_FIELD_CUSTOM: return f->read(ld, node, base);
@@ -414,7 +416,8 @@ static glint_status resolve(struct glint_load *ld, const struct objects_ctx *oc,
 static glint_status find_shape(struct glint_load *ld, uint32_t node, unsigned idx,
                                const struct glint_field **shape, uint32_t *value)
 {
-    static const char give[] = "give exactly one of sphere, plane, hollow_sphere, sphere_field.";
+    static const char give[] = "give exactly one of sphere, plane, hollow_sphere, box, cylinder, "
+                                "sphere_field.";
     uint32_t k;
     size_t i;
     *shape = NULL;

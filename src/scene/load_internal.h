@@ -5,6 +5,7 @@
  *                 model, default, range, one line of documentation);
  *   load.c        the walk that reads a tree through the tables into a scene;
  *   load_field.c  the seeded sphere_field generator;
+ *   load_transform.c  the `transform:` lists of boxes and cylinders;
  *   load_markdown.c  docs/scene-format.md, written from the tables.
  * Nothing here is part of the public scene interface (scene/scene.h). */
 #ifndef GLINT_SCENE_LOAD_INTERNAL_H
@@ -168,6 +169,24 @@ struct glint_sphere_field {
 };
 extern const struct glint_section glint_load_sphere_field;
 #define GLINT_SPHERE_FIELD_MAX 10000000
+
+/* The value readers of load.c, for readers outside the tables (load_transform.c):
+ * a whole finite unquoted number; a value checked against a range (label names
+ * it in the message); a list of f->size numbers, each in f->range. */
+glint_status glint_load_number(struct glint_load *ld, uint32_t node, const char *label,
+                               double *out);
+glint_status glint_load_check_range(struct glint_load *ld, uint32_t node, const char *label,
+                                    double v, const struct glint_range *r);
+glint_status glint_load_vec(struct glint_load *ld, uint32_t node, const struct glint_field *f,
+                            double *out);
+
+/* Reads a `transform:` list (load_transform.c) into xf, the identity composed
+ * with each step in the order written; refuses unknown steps and singular
+ * results (geom/transform.h). glint_load_transform_steps documents the steps. */
+struct glint_transform;
+glint_status glint_load_transform(struct glint_load *ld, uint32_t node,
+                                  struct glint_transform *xf);
+extern const struct glint_section glint_load_transform_steps;
 
 /* Writes every field's default into base (a required field's is 0; a nested
  * section's defaults are those the model holds while the section is absent). */

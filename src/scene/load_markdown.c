@@ -118,6 +118,7 @@ static const char *type_name(const struct glint_field *f, char *buf, size_t size
     case GLINT_FIELD_SECTION:
     case GLINT_FIELD_SHAPE: return "mapping";
     case GLINT_FIELD_NAME: return "name";
+    case GLINT_FIELD_CUSTOM: return f->label ? f->label : ""; /* a reader's own form */
     default: return "";
     }
 }

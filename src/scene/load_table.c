@@ -315,6 +315,94 @@ static const struct glint_field hollow_fields[] = {
 static const struct glint_section hollow_section = {"hollow_sphere", hollow_fields,
                                                     COUNT(hollow_fields), check_hollow, NULL};
 
+/* ---- box and cylinder: object-space shapes with a transform ---------------------------- */
+
+/* transform: absent means the identity (the object's zeroed transform is not one) */
+static glint_status read_transform_into(struct glint_load *ld, uint32_t node,
+                                        struct glint_transform *xf)
+{
+    uint32_t t = glint_load_map_get(ld, node, "transform", NULL);
+    if (t == 0) {
+        glint_transform_identity(xf);
+        return GLINT_OK;
+    }
+    return glint_load_transform(ld, t, xf);
+}
+
+/* The transform row only documents the key (its sub is the step table): the
+ * shape's check reads it, after the shape's own keys. */
+static glint_status read_later(struct glint_load *ld, uint32_t node, void *base)
+{
+    (void)ld;
+    (void)node;
+    (void)base;
+    return GLINT_OK;
+}
+
+#define TRANSFORM_ROW                                                                   \
+    {.key = "transform", .type = GLINT_FIELD_CUSTOM, .read = read_later,               \
+     .sub = &glint_load_transform_steps, .label = "list",                               \
+     .doc = "steps from object space to the world (below); default none (the identity)"}
+
+static glint_status check_box(struct glint_load *ld, uint32_t node, void *base)
+{
+    struct glint_box *b = &((struct glint_object *)base)->shape.box;
+    uint32_t at = glint_load_map_get(ld, node, "max", NULL);
+    const char *axis[3] = {"x", "y", "z"};
+    int a;
+    for (a = 0; a < 3; a++)
+        if (!(glint_box_axis(b->lo, a) < glint_box_axis(b->hi, a)))
+            return glint_load_fail(ld, at,
+                                   "box max must be greater than min on every axis, got max[%d] "
+                                   "= %.17g and min[%d] = %.17g (%s): the box would be empty or "
+                                   "flat.",
+                                   a, glint_box_axis(b->hi, a), a, glint_box_axis(b->lo, a),
+                                   axis[a]);
+    return read_transform_into(ld, node, &b->xf);
+}
+
+static glint_status check_cylinder(struct glint_load *ld, uint32_t node, void *base)
+{
+    struct glint_cylinder *c = &((struct glint_object *)base)->shape.cylinder;
+    uint32_t at = glint_load_map_get(ld, node, "apex", NULL);
+    /* the length exactly as the hot path computes it (cylinder.h): positive, and
+     * its reciprocal finite, so the unit axis is finite */
+    double h = glint_vec3_length(glint_vec3_sub(c->apex, c->base));
+    if (!(h > 0.0) || !isfinite(1.0 / h))
+        return glint_load_fail(ld, at,
+                               "cylinder apex must differ from base (the axis from base to apex "
+                               "has length %.17g).",
+                               h);
+    return read_transform_into(ld, node, &c->xf);
+}
+
+static const struct glint_field box_fields[] = {
+    VEC3("min", struct glint_object, shape.box.lo, 1, 0, 0, 0, GLINT_RANGE_COORD,
+         "the corner with the least coordinates, in object space"),
+    VEC3("max", struct glint_object, shape.box.hi, 1, 0, 0, 0, GLINT_RANGE_COORD,
+         "the opposite corner: greater than `min` on every axis"),
+    TRANSFORM_ROW,
+};
+static const struct glint_section box_section = {
+    "box", box_fields, COUNT(box_fields), check_box,
+    "POV-Ray's `box { min, max }`: the points with min <= p <= max on every axis, then mapped "
+    "by `transform`. Its faces are surfaces 0 to 5: -x, +x, -y, +y, -z, +z."};
+
+static const struct glint_field cylinder_fields[] = {
+    VEC3("base", struct glint_object, shape.cylinder.base, 1, 0, 0, 0, GLINT_RANGE_COORD,
+         "the centre of one cap, in object space"),
+    VEC3("apex", struct glint_object, shape.cylinder.apex, 1, 0, 0, 0, GLINT_RANGE_COORD,
+         "the centre of the other cap; must differ from `base`"),
+    {.key = "radius", .type = GLINT_FIELD_NUMBER,
+     .offset = offsetof(struct glint_object, shape.cylinder.radius), .required = 1,
+     .range = RANGE(GLINT_RANGE_LENGTH), .size = 1, .doc = "the radius"},
+    TRANSFORM_ROW,
+};
+static const struct glint_section cylinder_section = {
+    "cylinder", cylinder_fields, COUNT(cylinder_fields), check_cylinder,
+    "POV-Ray's `cylinder { base, apex, radius }`, closed by its two caps, then mapped by "
+    "`transform`. Surfaces: 0 the side, 1 the base cap, 2 the apex cap."};
+
 #define SHAPE(k, section, shape_kind, text) \
     {.key = k, .type = GLINT_FIELD_SHAPE, .sub = section, .kind = shape_kind, .doc = text}
 #define NAME(k, req, text) {.key = k, .type = GLINT_FIELD_NAME, .required = req, .doc = text}
@@ -324,6 +412,9 @@ static const struct glint_field object_fields[] = {
     SHAPE("plane", &plane_section, GLINT_SHAPE_PLANE, "a half-space bounded by a plane"),
     SHAPE("hollow_sphere", &hollow_section, GLINT_SHAPE_HOLLOW_SPHERE,
           "a spherical shell (a glass bowl)"),
+    SHAPE("box", &box_section, GLINT_SHAPE_BOX, "a box, optionally transformed (a glass slab, a cube)"),
+    SHAPE("cylinder", &cylinder_section, GLINT_SHAPE_CYLINDER,
+          "a capped cylinder, optionally transformed (a rod, a fibre)"),
     SHAPE("sphere_field", &glint_load_sphere_field, GLINT_SHAPE_FIELD,
           "`count` spheres drawn from a seeded generator (below)"),
     NAME("material", 1,
