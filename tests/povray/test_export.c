@@ -339,6 +339,32 @@ static void test_schlick_and_colours_recorded(void **state)
     assert_non_null(find_dev(&dev, "ambient_without_diffuse"));
 }
 
+/* box and cylinder: object-space parameters, then the transform as POV-Ray's
+ * row-vector matrix (columns of A, then t), exact for a quarter turn; none for
+ * the identity */
+static void test_box_cylinder(void **state)
+{
+    struct glint_povray_deviations dev;
+    struct glint_scene *s =
+        load("materials:\n"
+             "  glass: {refract: 1, ior: 1.5}\n"
+             "objects:\n"
+             "  - box: {min: [-1, 0, -0.5], max: [1, 0.5, 0.5],\n"
+             "          transform: [{rotate: [0, 90, 0]}, {translate: [1, 2, 3]}]}\n"
+             "    material: glass\n"
+             "  - {cylinder: {base: [4, 0, 0], apex: [4, 2, 0], radius: 0.5}, material: glass}\n");
+    char *t = export(s, &dev);
+    (void)state;
+    /* +90 about y takes z to x and x to -z: A = [[0, 0, 1], [0, 1, 0], [-1, 0, 0]] */
+    assert_contains(t, "box { <-1, 0, -0.5>, <1, 0.5, 0.5>\n"
+                       "  matrix <0, 0, -1, 0, 1, 0, 1, 0, 0, 1, 2, 3>\n  texture {");
+    assert_contains(t, "cylinder { <4, 0, 0>, <4, 2, 0>, 0.5\n  texture {");
+    /* apart: no overlap deviations */
+    assert_null(find_dev(&dev, "fresnel_nested"));
+    free(t);
+    glint_scene_destroy(s);
+}
+
 static void test_checker_plane_shell_fill(void **state)
 {
     struct glint_povray_deviations dev;
@@ -452,6 +478,7 @@ int main(void)
         cmocka_unit_test(test_material_formulas),
         cmocka_unit_test(test_schlick_and_colours_recorded),
         cmocka_unit_test(test_checker_plane_shell_fill),
+        cmocka_unit_test(test_box_cylinder),
         cmocka_unit_test(test_scene_deviations),
         cmocka_unit_test(test_exact_scene_has_no_deviation),
         cmocka_unit_test(test_ambient_ior_scales),

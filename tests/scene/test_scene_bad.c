@@ -48,8 +48,8 @@ static const struct bad_case cases[] = {
     {"unknown_key_object.yaml", GLINT_EINVALID, 5, 34,
      "unknown key 'radus' in sphere (expected center, radius)"},
     {"unknown_key_object_level.yaml", GLINT_EINVALID, 7, 5,
-     "unknown key 'colour' in objects[0] (expected sphere, plane, hollow_sphere, "
-     "sphere_field, material, fill)"},
+     "unknown key 'colour' in objects[0] (expected sphere, plane, hollow_sphere, box, "
+     "cylinder, sphere_field, material, fill)"},
     {"missing_camera.yaml", GLINT_EINVALID, 1, 1, "missing required key 'camera'"},
     {"missing_objects.yaml", GLINT_EINVALID, 1, 1, "missing required key 'objects'"},
     {"missing_radius.yaml", GLINT_EINVALID, 5, 14,
@@ -117,11 +117,30 @@ static const struct bad_case cases[] = {
     /* objects and references */
     {"empty_objects.yaml", GLINT_EINVALID, 4, 10, "objects is empty; a scene needs at least one object"},
     {"two_shapes.yaml", GLINT_EINVALID, 5, 46, "objects[0] has two shapes (sphere and plane); give exactly one of sphere, plane, "
-     "hollow_sphere, sphere_field."},
-    {"no_shape.yaml", GLINT_EINVALID, 5, 5, "objects[0] has no shape; give exactly one of sphere, plane, hollow_sphere, sphere_field."},
+     "hollow_sphere, box, cylinder, sphere_field."},
+    {"no_shape.yaml", GLINT_EINVALID, 5, 5, "objects[0] has no shape; give exactly one of sphere, plane, hollow_sphere, box, cylinder, sphere_field."},
     {"unknown_material.yaml", GLINT_EINVALID, 5, 56, "unknown material 'blue' (defined: red)"},
     {"unknown_fill.yaml", GLINT_EINVALID, 5, 92, "unknown fill material 'water' (defined: glass)"},
     {"fill_on_sphere.yaml", GLINT_EINVALID, 5, 69, "fill is only allowed on hollow_sphere objects"},
+    /* boxes, cylinders and their transforms */
+    {"box_flat.yaml", GLINT_EINVALID, 5, 35,
+     "box max must be greater than min on every axis, got max[1] = 0 and min[1] = 0 (y)"},
+    {"box_min_gt_max.yaml", GLINT_EINVALID, 5, 34,
+     "box max must be greater than min on every axis, got max[0] = -1 and min[0] = 1 (x)"},
+    {"cylinder_radius_zero.yaml", GLINT_EINVALID, 5, 59, "radius must be > 0, got 0."},
+    {"cylinder_radius_negative.yaml", GLINT_EINVALID, 5, 59, "radius must be > 0, got -0.5."},
+    {"cylinder_radius_inf.yaml", GLINT_EINVALID, 5, 59, "radius must be a finite number, got '.inf'."},
+    {"cylinder_base_is_apex.yaml", GLINT_EINVALID, 5, 40, "cylinder apex must differ from base"},
+    {"transform_singular.yaml", GLINT_EINVALID, 8, 18,
+     "transform is singular or nearly so (determinant 0)"},
+    {"transform_near_singular.yaml", GLINT_EINVALID, 8, 18,
+     "transform is singular or nearly so (determinant 9.99"},
+    {"transform_unknown_step.yaml", GLINT_EINVALID, 9, 44,
+     "unknown key 'shear' in transform[1] (expected translate, rotate, scale)."},
+    {"transform_two_steps.yaml", GLINT_EINVALID, 5, 58,
+     "transform[0] must be a mapping with exactly one step (translate, rotate or scale)"},
+    {"transform_not_list.yaml", GLINT_EINVALID, 5, 57, "transform must be a list of steps"},
+    {"transform_rotate_nan.yaml", GLINT_EINVALID, 5, 71, "rotate[1] must be a finite number, got '.nan'."},
 };
 
 /* Files that are not scene text: checked through glint_scene_load only. */

@@ -1,0 +1,5 @@
+camera: {position: [0, 1, -5], look_at: [0, 1, 0]}
+materials:
+  glass: {refract: 1, ior: 1.5}
+objects:
+  - {box: {min: [-1, 0, -1], max: [1, 1, 1], transform: [{translate: [0, 1, 0], scale: 2}]}, material: glass}

@@ -1,0 +1,537 @@
+/* Affine transforms, the box and the capped cylinder (geom/transform.h,
+ * geom/box.h, geom/cylinder.h) through the one shape interface: hits from
+ * outside and inside, rays along a face, through an edge and a corner, tangent
+ * to the side, parallel to the axis, after non-uniform scales and rotations
+ * (against answers worked out by hand), the tie rule, regions, bounds, and the
+ * media relations with spheres. */
+#include <setjmp.h>
+#include <stdarg.h>
+#include <stddef.h>
+#include <stdint.h>
+#include <stdio.h>
+#include <cmocka.h>
+#include <math.h>
+#include <string.h>
+
+#include "../common/glint_test.h"
+#include "geom/shape.h"
+#include "geom/transform.h"
+#include "scene/effects.h"
+#include "scene/scene.h"
+#include "util/vec3.h"
+
+/* A few roundings of numbers of order 1 (a matrix product, a division). */
+#define TIGHT 1e-15
+/* Chains of a few such operations on values up to ~10 (transformed rays). */
+#define LOOSE 1e-13
+
+static glint_vec3 v3(double x, double y, double z) { return glint_vec3_make(x, y, z); }
+
+static void assert_vec_near(glint_vec3 a, glint_vec3 b, double tol)
+{
+    glint_assert_near(a.x, b.x, tol);
+    glint_assert_near(a.y, b.y, tol);
+    glint_assert_near(a.z, b.z, tol);
+}
+
+static struct glint_shape box_of(glint_vec3 lo, glint_vec3 hi)
+{
+    struct glint_shape s;
+    memset(&s, 0, sizeof s);
+    s.kind = GLINT_SHAPE_BOX;
+    s.box.lo = lo;
+    s.box.hi = hi;
+    glint_transform_identity(&s.box.xf);
+    return s;
+}
+
+static struct glint_shape cylinder_of(glint_vec3 base, glint_vec3 apex, double r)
+{
+    struct glint_shape s;
+    memset(&s, 0, sizeof s);
+    s.kind = GLINT_SHAPE_CYLINDER;
+    s.cylinder.base = base;
+    s.cylinder.apex = apex;
+    s.cylinder.radius = r;
+    glint_transform_identity(&s.cylinder.xf);
+    return s;
+}
+
+/* The one span of a convex shape, asserting there is exactly one. */
+static struct glint_span one_span(const struct glint_shape *s, glint_vec3 o, glint_vec3 d)
+{
+    struct glint_span sp[GLINT_SPANS_MAX];
+    assert_int_equal(glint_shape_spans(s, o, d, sp), 1);
+    return sp[0];
+}
+
+static struct glint_hit nearest(const struct glint_shape *s, glint_vec3 o, glint_vec3 d,
+                                double t_min)
+{
+    struct glint_hit h;
+    glint_hit_clear(&h);
+    glint_shape_nearest(s, 0, o, d, t_min, INFINITY, &h);
+    return h;
+}
+
+/* ---- transforms ------------------------------------------------------------------ */
+
+static void test_rotations_exact(void **state)
+{
+    struct glint_transform xf;
+    double angles[] = {90, 180, 270, -90, 450, 720, -630};
+    size_t k;
+    int i, j;
+    (void)state;
+    for (k = 0; k < sizeof angles / sizeof angles[0]; k++) {
+        for (i = 0; i < 3; i++) {
+            glint_vec3 deg = v3(i == 0 ? angles[k] : 0, i == 1 ? angles[k] : 0,
+                                i == 2 ? angles[k] : 0);
+            glint_transform_identity(&xf);
+            glint_transform_rotate(&xf, deg);
+            /* every entry exactly 0 or +-1, m and inv both */
+            for (j = 0; j < 12; j++) {
+                double a = xf.m[j / 4][j % 4], b = xf.inv[j / 4][j % 4];
+                assert_true(a == 0.0 || a == 1.0 || a == -1.0);
+                assert_true(b == 0.0 || b == 1.0 || b == -1.0);
+            }
+        }
+    }
+    /* the left-hand rule (POV-Ray's rotate): +90 about x takes y to z, about y
+     * z to x, about z x to y; exactly */
+    glint_transform_identity(&xf);
+    glint_transform_rotate(&xf, v3(90, 0, 0));
+    assert_vec_near(glint_transform_point(&xf, v3(0, 1, 0)), v3(0, 0, 1), 0);
+    glint_transform_identity(&xf);
+    glint_transform_rotate(&xf, v3(0, 90, 0));
+    assert_vec_near(glint_transform_point(&xf, v3(0, 0, 1)), v3(1, 0, 0), 0);
+    glint_transform_identity(&xf);
+    glint_transform_rotate(&xf, v3(0, 0, 90));
+    assert_vec_near(glint_transform_point(&xf, v3(1, 0, 0)), v3(0, 1, 0), 0);
+    /* x first, then y: y -> z (about x) -> x (about y); the other order would
+     * leave y at y after the y turn and send it to z */
+    glint_transform_identity(&xf);
+    glint_transform_rotate(&xf, v3(90, 90, 0));
+    assert_vec_near(glint_transform_point(&xf, v3(0, 1, 0)), v3(1, 0, 0), 0);
+    /* a general angle: 30 degrees about z */
+    glint_transform_identity(&xf);
+    glint_transform_rotate(&xf, v3(0, 0, 30));
+    assert_vec_near(glint_transform_point(&xf, v3(1, 0, 0)), v3(sqrt(3) / 2, 0.5, 0), TIGHT);
+}
+
+static void test_composition_and_inverse(void **state)
+{
+    struct glint_transform a, b, ab, seq;
+    glint_vec3 p = v3(0.3, -1.7, 2.5), q;
+    int i, j, k;
+    (void)state;
+    glint_transform_identity(&a);
+    glint_transform_scale(&a, v3(2, 0.5, 3));
+    glint_transform_rotate(&a, v3(30, 45, 60));
+    glint_transform_identity(&b);
+    glint_transform_translate(&b, v3(1, -2, 3));
+    glint_transform_rotate(&b, v3(-20, 0, 10));
+    glint_transform_compose(&b, &a, &ab);
+    /* composing equals appending the same steps */
+    seq = a;
+    glint_transform_translate(&seq, v3(1, -2, 3));
+    glint_transform_rotate(&seq, v3(-20, 0, 10));
+    assert_vec_near(glint_transform_point(&ab, p), glint_transform_point(&seq, p), LOOSE);
+    assert_vec_near(glint_transform_point(&ab, p),
+                    glint_transform_point(&b, glint_transform_point(&a, p)), LOOSE);
+    /* round trips, and m inv = I */
+    q = glint_transform_inv_point(&ab, glint_transform_point(&ab, p));
+    assert_vec_near(q, p, LOOSE);
+    q = glint_transform_point(&ab, glint_transform_inv_point(&ab, p));
+    assert_vec_near(q, p, LOOSE);
+    for (i = 0; i < 3; i++)
+        for (j = 0; j < 3; j++) {
+            double sum = 0.0;
+            for (k = 0; k < 3; k++) sum += ab.m[i][k] * ab.inv[k][j];
+            glint_assert_near(sum, i == j ? 1.0 : 0.0, LOOSE);
+        }
+    /* the determinant is the product of the scales (rotations keep volume) */
+    glint_assert_near(glint_transform_det(&ab), 3.0, LOOSE);
+    assert_true(glint_transform_valid(&ab));
+    assert_false(glint_transform_is_identity(&ab));
+}
+
+static void test_scale_then_rotate_and_normals(void **state)
+{
+    struct glint_transform xf;
+    glint_vec3 n;
+    (void)state;
+    /* scale x by 2, then a quarter turn about z: (1, 0, 0) -> (2, 0, 0) -> (0, 2, 0) */
+    glint_transform_identity(&xf);
+    glint_transform_scale(&xf, v3(2, 1, 1));
+    glint_transform_rotate(&xf, v3(0, 0, 90));
+    assert_vec_near(glint_transform_point(&xf, v3(1, 0, 0)), v3(0, 2, 0), 0);
+    assert_vec_near(glint_transform_point(&xf, v3(0, 1, 0)), v3(-1, 0, 0), 0);
+    /* the plane x + y = 0 (normal (1, 1, 0)) under scale (2, 1, 1) becomes x/2 + y
+     * = 0, normal (1/2, 1, 0): the inverse transpose, not A itself */
+    glint_transform_identity(&xf);
+    glint_transform_scale(&xf, v3(2, 1, 1));
+    n = glint_transform_normal(&xf, v3(1, 1, 0));
+    assert_vec_near(n, glint_vec3_normalize(v3(0.5, 1, 0)), TIGHT);
+    /* a mirror keeps the normal outward: x -> -x maps the face x = 1 (normal +x)
+     * to x = -1, whose outside is -x */
+    glint_transform_identity(&xf);
+    glint_transform_scale(&xf, v3(-1, 1, 1));
+    assert_vec_near(glint_transform_normal(&xf, v3(1, 0, 0)), v3(-1, 0, 0), 0);
+    glint_assert_near(glint_transform_magnitude(&xf, 2.0), 2.0, 0);
+}
+
+static void test_singular_transforms(void **state)
+{
+    struct glint_transform xf;
+    (void)state;
+    glint_transform_identity(&xf);
+    glint_transform_scale(&xf, v3(1, 0, 1));
+    assert_false(glint_transform_valid(&xf)); /* inverse holds inf */
+    glint_transform_identity(&xf);
+    glint_transform_scale(&xf, v3(1e-7, 1e-7, 1e-7)); /* det 1e-21 < 1e-18 */
+    assert_false(glint_transform_valid(&xf));
+    glint_transform_identity(&xf);
+    glint_transform_scale(&xf, v3(1e-6, 1, 1)); /* det 1e-6: thin but fine */
+    assert_true(glint_transform_valid(&xf));
+    glint_transform_identity(&xf);
+    xf.m[0][3] = NAN;
+    assert_false(glint_transform_valid(&xf));
+    /* a shear flattening the columns into one plane: columns (1, 0, 0),
+     * (1, 1e-10, 0), (0, 0, 1) have Hadamard ratio 1e-10 */
+    glint_transform_identity(&xf);
+    xf.m[0][1] = 1.0;
+    xf.m[1][1] = 1e-10;
+    xf.inv[0][1] = -1e10;
+    xf.inv[1][1] = 1e10;
+    assert_false(glint_transform_valid(&xf));
+}
+
+/* ---- the box ------------------------------------------------------------------------ */
+
+static void test_box_outside_inside(void **state)
+{
+    struct glint_shape s = box_of(v3(-1, -1, -1), v3(1, 1, 1));
+    struct glint_span sp;
+    struct glint_hit h;
+    struct glint_surface_point pt;
+    (void)state;
+    sp = one_span(&s, v3(-5, 0.2, 0.3), v3(1, 0, 0));
+    glint_assert_near(sp.t_in, 4, 0);
+    glint_assert_near(sp.t_out, 6, 0);
+    assert_int_equal(sp.surface_in, 0);  /* -x */
+    assert_int_equal(sp.surface_out, 1); /* +x */
+    sp = one_span(&s, v3(0.1, 0.2, 9), v3(0, 0, -1));
+    assert_int_equal(sp.surface_in, 5);  /* +z */
+    assert_int_equal(sp.surface_out, 4); /* -z */
+    glint_assert_near(sp.t_in, 8, 0);
+    /* from inside: the exit only, ahead */
+    h = nearest(&s, v3(0, 0, 0), v3(0, 1, 0), 0.0);
+    assert_int_equal(h.object, 0);
+    glint_assert_near(h.t, 1, 0);
+    assert_int_equal(h.surface, 3);
+    glint_shape_surface(&s, h.surface, v3(0, 0, 0), v3(0, 1, 0), h.t, &pt);
+    assert_vec_near(pt.normal, v3(0, 1, 0), 0);
+    assert_vec_near(pt.point, v3(0, 1, 0), 0);
+    assert_int_equal(glint_shape_region_at(&s, v3(0, 0, 0)), GLINT_REGION_SOLID);
+    assert_int_equal(glint_shape_region_at(&s, v3(0, 1, 0)), GLINT_REGION_OUTSIDE);
+    /* misses: beside the box, and behind the origin only (t_min = 0) */
+    assert_int_equal(glint_shape_spans(&s, v3(-5, 1.5, 0), v3(1, 0, 0), &sp), 0);
+    h = nearest(&s, v3(5, 0, 0), v3(1, 0, 0), 0.0);
+    assert_int_equal(h.object, -1);
+    /* a NaN direction is a miss */
+    assert_int_equal(glint_shape_spans(&s, v3(-5, 0, 0), v3(NAN, 0, 0), &sp), 0);
+}
+
+static void test_box_face_edge_corner(void **state)
+{
+    struct glint_shape s = box_of(v3(-1, -1, -1), v3(1, 1, 1));
+    struct glint_span sp;
+    double r2 = 1.0 / sqrt(2.0), r3 = 1.0 / sqrt(3.0);
+    (void)state;
+    /* exactly along the top face (in its plane, d.y = 0): inside that slab, so it
+     * enters through -x and leaves through +x at the face's edges, no NaN */
+    sp = one_span(&s, v3(-5, 1, 0), v3(1, 0, 0));
+    glint_assert_near(sp.t_in, 4, 0);
+    glint_assert_near(sp.t_out, 6, 0);
+    assert_int_equal(sp.surface_in, 0);
+    assert_int_equal(sp.surface_out, 1);
+    /* just outside the face's plane: a miss */
+    assert_int_equal(glint_shape_spans(&s, v3(-5, 1 + 1e-15, 0), v3(1, 0, 0), &sp), 0);
+    /* through the edge x = y = -1: both slabs give the same entry, the lower
+     * axis wins (-x, surface 0); the exit edge x = y = 1 gives +x (1) */
+    sp = one_span(&s, v3(-5, -5, 0), v3(r2, r2, 0));
+    assert_true(sp.t_in == 4.0 / r2);
+    assert_int_equal(sp.surface_in, 0);
+    assert_int_equal(sp.surface_out, 1);
+    /* through the corners (-1, -1, -1) and (1, 1, 1) */
+    sp = one_span(&s, v3(-5, -5, -5), v3(r3, r3, r3));
+    assert_true(sp.t_in == 4.0 / r3);
+    assert_true(sp.t_out == 6.0 / r3);
+    assert_int_equal(sp.surface_in, 0);
+    assert_int_equal(sp.surface_out, 1);
+    /* touching only the edge x = 1, z = -1 (in the plane y = 0): one point */
+    sp = one_span(&s, v3(-1, 0, -3), v3(r2, 0, r2));
+    assert_true(sp.t_in == sp.t_out);
+    glint_assert_near(sp.t_in, 2.0 / r2, TIGHT);
+}
+
+static void test_box_transformed(void **state)
+{
+    struct glint_shape s = box_of(v3(0, 0, 0), v3(1, 1, 1));
+    struct glint_span sp;
+    struct glint_surface_point pt;
+    struct glint_bounds b;
+    (void)state;
+    /* scale x by 2, a quarter turn about z, up 5 in z: the world box is x in
+     * [-1, 0], y in [0, 2], z in [5, 6] (worked out by hand: (x, y) -> (-y, 2x)) */
+    glint_transform_scale(&s.box.xf, v3(2, 1, 1));
+    glint_transform_rotate(&s.box.xf, v3(0, 0, 90));
+    glint_transform_translate(&s.box.xf, v3(0, 0, 5));
+    assert_true(glint_shape_bounds(&s, &b));
+    assert_vec_near(b.lo, v3(-1, 0, 5), 0);
+    assert_vec_near(b.hi, v3(0, 2, 6), 0);
+    /* along z: the object's z faces */
+    sp = one_span(&s, v3(-0.5, 1, 0), v3(0, 0, 1));
+    glint_assert_near(sp.t_in, 5, 0);
+    glint_assert_near(sp.t_out, 6, 0);
+    assert_int_equal(sp.surface_in, 4);
+    /* along y: the world face y = 0 is the object's x = 0 (surface 0), and the
+     * distance is the world one although A^-1 d has length 1/2 */
+    sp = one_span(&s, v3(-0.5, -3, 5.5), v3(0, 1, 0));
+    glint_assert_near(sp.t_in, 3, 0);
+    glint_assert_near(sp.t_out, 5, 0);
+    assert_int_equal(sp.surface_in, 0);
+    assert_int_equal(sp.surface_out, 1);
+    glint_shape_surface(&s, sp.surface_in, v3(-0.5, -3, 5.5), v3(0, 1, 0), sp.t_in, &pt);
+    assert_vec_near(pt.normal, v3(0, -1, 0), 0);
+    assert_vec_near(pt.point, v3(-0.5, 0, 5.5), 0);
+    /* along -x: the world face x = 0 is the object's y = 0 (surface 2) */
+    sp = one_span(&s, v3(5, 1, 5.5), v3(-1, 0, 0));
+    glint_assert_near(sp.t_in, 5, 0);
+    glint_assert_near(sp.t_out, 6, 0);
+    assert_int_equal(sp.surface_in, 2);
+    assert_int_equal(sp.surface_out, 3);
+    glint_shape_surface(&s, 2, v3(5, 1, 5.5), v3(-1, 0, 0), 5, &pt);
+    assert_vec_near(pt.normal, v3(1, 0, 0), 0);
+    /* a box turned 45 degrees about y: the diagonal of its unit square lies
+     * along x, so a ray along x through the centre crosses sqrt(2) of glass */
+    s = box_of(v3(-0.5, -0.5, -0.5), v3(0.5, 0.5, 0.5));
+    glint_transform_rotate(&s.box.xf, v3(0, 45, 0));
+    sp = one_span(&s, v3(-3, 0, 0), v3(1, 0, 0));
+    glint_assert_near(sp.t_out - sp.t_in, sqrt(2.0), LOOSE);
+    glint_assert_near(sp.t_in, 3 - sqrt(0.5), LOOSE);
+}
+
+/* ---- the cylinder ------------------------------------------------------------------ */
+
+static void test_cylinder_basic(void **state)
+{
+    struct glint_shape s = cylinder_of(v3(0, 0, 0), v3(0, 0, 2), 1);
+    struct glint_span sp;
+    struct glint_hit h;
+    struct glint_surface_point pt;
+    (void)state;
+    /* across the side */
+    sp = one_span(&s, v3(-5, 0, 1), v3(1, 0, 0));
+    glint_assert_near(sp.t_in, 4, 0);
+    glint_assert_near(sp.t_out, 6, 0);
+    assert_int_equal(sp.surface_in, 0);
+    assert_int_equal(sp.surface_out, 0);
+    glint_shape_surface(&s, 0, v3(-5, 0, 1), v3(1, 0, 0), 4, &pt);
+    assert_vec_near(pt.normal, v3(-1, 0, 0), 0);
+    /* from inside */
+    h = nearest(&s, v3(0, 0, 1), v3(0, 1, 0), 0.0);
+    glint_assert_near(h.t, 1, 0);
+    assert_int_equal(h.surface, 0);
+    assert_int_equal(glint_shape_region_at(&s, v3(0, 0.5, 1)), GLINT_REGION_SOLID);
+    assert_int_equal(glint_shape_region_at(&s, v3(0, 0.5, 2.5)), GLINT_REGION_OUTSIDE);
+    /* parallel to the axis, through both caps: base (1) then apex (2) */
+    sp = one_span(&s, v3(0.5, 0, -3), v3(0, 0, 1));
+    glint_assert_near(sp.t_in, 3, 0);
+    glint_assert_near(sp.t_out, 5, 0);
+    assert_int_equal(sp.surface_in, 1);
+    assert_int_equal(sp.surface_out, 2);
+    glint_shape_surface(&s, 1, v3(0.5, 0, -3), v3(0, 0, 1), 3, &pt);
+    assert_vec_near(pt.normal, v3(0, 0, -1), 0);
+    assert_vec_near(pt.point, v3(0.5, 0, 0), 0);
+    /* the other way, and parallel outside the radius (a miss) */
+    sp = one_span(&s, v3(0.5, 0, 7), v3(0, 0, -1));
+    assert_int_equal(sp.surface_in, 2);
+    assert_int_equal(glint_shape_spans(&s, v3(1.5, 0, -3), v3(0, 0, 1), &sp), 0);
+    /* a ray in the apex cap's plane crosses the side only */
+    sp = one_span(&s, v3(-5, 0, 2), v3(1, 0, 0));
+    assert_int_equal(sp.surface_in, 0);
+    glint_assert_near(sp.t_in, 4, 0);
+    /* above the cylinder and a NaN ray: misses */
+    assert_int_equal(glint_shape_spans(&s, v3(-5, 0, 2.5), v3(1, 0, 0), &sp), 0);
+    assert_int_equal(glint_shape_spans(&s, v3(-5, 0, 1), v3(NAN, 0, 0), &sp), 0);
+}
+
+static void test_cylinder_tangent_and_far(void **state)
+{
+    struct glint_shape s = cylinder_of(v3(0, 0, 0), v3(0, 0, 2), 1);
+    struct glint_span sp;
+    struct glint_surface_point pt;
+    (void)state;
+    /* tangent to the side (the sphere's H9 in the plane across the axis): one
+     * point, t = 5, normal (0, 1, 0), no NaN */
+    sp = one_span(&s, v3(-5, 1, 1), v3(1, 0, 0));
+    assert_true(sp.t_in == 5.0 && sp.t_out == 5.0);
+    glint_shape_surface(&s, 0, v3(-5, 1, 1), v3(1, 0, 0), 5, &pt);
+    assert_vec_near(pt.normal, v3(0, 1, 0), TIGHT);
+    assert_int_equal(glint_shape_spans(&s, v3(-5, 1 + 1e-15, 1), v3(1, 0, 0), &sp), 0);
+    /* small and far (HARD_CASES H10 across the axis): t = 1e8 -+ sqrt(0.75);
+     * the naive quadratic gives 1e8 for both */
+    s = cylinder_of(v3(0, 0, 1e8), v3(1, 0, 1e8), 1);
+    sp = one_span(&s, v3(0.5, 0.5, 0), v3(0, 0, 1));
+    glint_assert_near(sp.t_in, 99999999.133974596216, 3e-8);
+    glint_assert_near(sp.t_out, 100000000.86602540378, 3e-8);
+}
+
+static void test_cylinder_transformed(void **state)
+{
+    struct glint_shape s = cylinder_of(v3(0, 0, 0), v3(0, 0, 1), 1);
+    struct glint_span sp;
+    struct glint_surface_point pt;
+    struct glint_bounds b;
+    double x;
+    (void)state;
+    /* stretch the axis to 3, then +90 about x: (x, y, z) -> (x, -z, y), so the
+     * axis runs from y = 0 down to y = -3, radius 1 in x and z */
+    glint_transform_scale(&s.cylinder.xf, v3(1, 1, 3));
+    glint_transform_rotate(&s.cylinder.xf, v3(90, 0, 0));
+    sp = one_span(&s, v3(-5, -1.5, 0), v3(1, 0, 0));
+    glint_assert_near(sp.t_in, 4, LOOSE);
+    glint_assert_near(sp.t_out, 6, LOOSE);
+    sp = one_span(&s, v3(0.5, 5, 0), v3(0, -1, 0));
+    glint_assert_near(sp.t_in, 5, LOOSE);
+    glint_assert_near(sp.t_out, 8, LOOSE);
+    assert_int_equal(sp.surface_in, 1);
+    assert_int_equal(sp.surface_out, 2);
+    glint_shape_surface(&s, 1, v3(0.5, 5, 0), v3(0, -1, 0), sp.t_in, &pt);
+    assert_vec_near(pt.normal, v3(0, 1, 0), TIGHT);
+    assert_true(glint_shape_bounds(&s, &b));
+    assert_vec_near(b.lo, v3(-1, -3, -1), LOOSE);
+    assert_vec_near(b.hi, v3(1, 0, 1), LOOSE);
+    /* an elliptic section: scale x by 2 gives x^2 / 4 + y^2 < 1; at y = 0.5 the
+     * side is at x = -+sqrt(3), normal along the gradient (x / 2, 2 y) */
+    s = cylinder_of(v3(0, 0, 0), v3(0, 0, 1), 1);
+    glint_transform_scale(&s.cylinder.xf, v3(2, 1, 1));
+    sp = one_span(&s, v3(-5, 0.5, 0.5), v3(1, 0, 0));
+    x = sqrt(3.0);
+    glint_assert_near(sp.t_in, 5 - x, LOOSE);
+    glint_assert_near(sp.t_out, 5 + x, LOOSE);
+    glint_shape_surface(&s, 0, v3(-5, 0.5, 0.5), v3(1, 0, 0), sp.t_in, &pt);
+    assert_vec_near(pt.normal, glint_vec3_normalize(v3(-x / 2, 1, 0)), LOOSE);
+    assert_vec_near(pt.point, v3(-x, 0.5, 0.5), LOOSE);
+}
+
+/* nearest agrees with the spans' ends under the tie rule, over a fan of rays
+ * through faces, edges, corners, rims and misses */
+static void test_nearest_matches_spans(void **state)
+{
+    struct glint_shape shapes[3];
+    int k, i, j;
+    (void)state;
+    shapes[0] = box_of(v3(-1, -1, -1), v3(1, 1, 1));
+    shapes[1] = cylinder_of(v3(0, -1, 0), v3(0, 1, 0), 1);
+    shapes[2] = box_of(v3(-1, -0.5, -2), v3(1, 0.5, 2));
+    glint_transform_rotate(&shapes[2].box.xf, v3(10, 20, 30));
+    glint_transform_scale(&shapes[2].box.xf, v3(1, 2, 0.5));
+    for (k = 0; k < 3; k++)
+        for (i = -8; i <= 8; i++)
+            for (j = -8; j <= 8; j++) {
+                glint_vec3 o = v3(-4, i * 0.25, j * 0.25);
+                glint_vec3 d = glint_vec3_normalize(v3(1, -i * 0.0625, -j * 0.03125));
+                struct glint_span sp[GLINT_SPANS_MAX];
+                struct glint_hit a, b;
+                int n = glint_shape_spans(&shapes[k], o, d, sp);
+                glint_hit_clear(&a);
+                glint_hit_clear(&b);
+                glint_shape_nearest(&shapes[k], 0, o, d, 0.0, INFINITY, &a);
+                glint_hit_consider_spans(&b, sp, n, 0.0, INFINITY, 0);
+                assert_true(a.object == b.object && a.t == b.t && a.surface == b.surface);
+            }
+}
+
+/* ---- media relations ------------------------------------------------------------ */
+
+static glint_status media_of(const char *objects, unsigned *effects)
+{
+    char text[2048];
+    struct glint_scene *s = NULL;
+    struct glint_error err;
+    glint_status st;
+    snprintf(text, sizeof text,
+             "camera: {position: [0, 1, -9], look_at: [0, 1, 0]}\n"
+             "materials:\n  glass: {refract: 1, ior: 1.5}\n  water: {refract: 1, ior: 1.33}\n"
+             "objects:\n%s",
+             objects);
+    st = glint_scene_load_string(text, strlen(text), "media.yaml", &s, &err);
+    assert_int_equal(st, GLINT_OK);
+    st = glint_effects_check_media(s, &err);
+    if (effects) *effects = glint_effects_analyze(s, &s->settings);
+    glint_scene_destroy(s);
+    return st;
+}
+
+static void test_media_relations(void **state)
+{
+    unsigned fx = 0;
+    (void)state;
+    /* a water sphere inside a glass cube: nested */
+    assert_int_equal(media_of("  - {box: {min: [-2, -1, -2], max: [2, 3, 2]}, material: glass}\n"
+                              "  - {sphere: {center: [0, 1, 0], radius: 1}, material: water}\n",
+                              &fx),
+                     GLINT_OK);
+    assert_true(fx & GLINT_EFFECT_NESTED_MEDIA);
+    /* a glass cube inside a water sphere: nested (its corners at sqrt(3) < 2) */
+    assert_int_equal(media_of("  - {sphere: {center: [0, 1, 0], radius: 2}, material: water}\n"
+                              "  - {box: {min: [-1, 0, -1], max: [1, 2, 1]}, material: glass}\n",
+                              &fx),
+                     GLINT_OK);
+    assert_true(fx & GLINT_EFFECT_NESTED_MEDIA);
+    /* a rod inside a water sphere (rim at sqrt(0.25 + 1) < 1.5) */
+    assert_int_equal(media_of("  - {sphere: {center: [0, 1, 0], radius: 1.5}, material: water}\n"
+                              "  - {cylinder: {base: [0, 0, 0], apex: [0, 2, 0], radius: 0.5},"
+                              " material: glass}\n",
+                              &fx),
+                     GLINT_OK);
+    assert_true(fx & GLINT_EFFECT_NESTED_MEDIA);
+    /* a sphere sticking out of a cube, and two separate solids */
+    assert_int_equal(media_of("  - {box: {min: [-1, 0, -1], max: [1, 2, 1]}, material: glass}\n"
+                              "  - {sphere: {center: [1, 1, 0], radius: 0.5}, material: water}\n",
+                              NULL),
+                     GLINT_EINVALID);
+    assert_int_equal(media_of("  - {box: {min: [-3, 0, -1], max: [-1, 2, 1]}, material: glass}\n"
+                              "  - {cylinder: {base: [2, 0, 0], apex: [2, 2, 0], radius: 0.5},"
+                              " material: glass}\n",
+                              &fx),
+                     GLINT_OK);
+    assert_false(fx & GLINT_EFFECT_NESTED_MEDIA);
+    /* a glass box crossing a water surface (plane y = 1) */
+    assert_int_equal(media_of("  - {plane: {normal: [0, 1, 0], offset: 1}, material: water}\n"
+                              "  - {box: {min: [-1, 0, -1], max: [1, 2, 1]}, material: glass}\n",
+                              NULL),
+                     GLINT_EINVALID);
+}
+
+int main(void)
+{
+    const struct CMUnitTest tests[] = {
+        cmocka_unit_test(test_rotations_exact),
+        cmocka_unit_test(test_composition_and_inverse),
+        cmocka_unit_test(test_scale_then_rotate_and_normals),
+        cmocka_unit_test(test_singular_transforms),
+        cmocka_unit_test(test_box_outside_inside),
+        cmocka_unit_test(test_box_face_edge_corner),
+        cmocka_unit_test(test_box_transformed),
+        cmocka_unit_test(test_cylinder_basic),
+        cmocka_unit_test(test_cylinder_tangent_and_far),
+        cmocka_unit_test(test_cylinder_transformed),
+        cmocka_unit_test(test_nearest_matches_spans),
+        cmocka_unit_test(test_media_relations),
+    };
+    return cmocka_run_group_tests(tests, NULL, NULL);
+}
