@@ -47,19 +47,6 @@ static double reach(const struct glint_shape *s, glint_vec3 c)
     return best;
 }
 
-static double extent(const struct glint_shape *s)
-{
-    return reach(s, centre(&s->box));
-}
-
-static int boundaries(const struct glint_shape *s, struct glint_boundary out[GLINT_BOUNDARIES_MAX])
-{
-    glint_vec3 c = centre(&s->box);
-    out[0] = glint_boundary_make(GLINT_BOUNDARY_SOLID, c, reach(s, c));
-    out[0].solid = s;
-    return 1;
-}
-
 /* max n.p = n.t + sum over axes of max(m_a lo_a, m_a hi_a), m = A^T n: a linear
  * function is largest at a corner, axis by axis. */
 static double support(const struct glint_shape *s, glint_vec3 n)
@@ -134,5 +121,6 @@ static enum glint_region region_around(const struct glint_shape *s,
 }
 
 const struct glint_shape_class glint_box_class = {
-    "box", false, bounds, extent, boundaries, region_around, support, reach, holds_ball, axes,
+    "box", false, bounds, glint_shape_solid_extent, glint_shape_solid_boundaries,
+    region_around, support, reach, holds_ball, axes,
 };

@@ -90,19 +90,6 @@ static double reach(const struct glint_shape *s, glint_vec3 p)
     return sqrt(best);
 }
 
-static double extent(const struct glint_shape *s)
-{
-    return reach(s, centre(&s->cylinder));
-}
-
-static int boundaries(const struct glint_shape *s, struct glint_boundary out[GLINT_BOUNDARIES_MAX])
-{
-    glint_vec3 c = centre(&s->cylinder);
-    out[0] = glint_boundary_make(GLINT_BOUNDARY_SOLID, c, reach(s, c));
-    out[0].solid = s;
-    return 1;
-}
-
 /* In object space the ball is the ellipsoid q + A^-1 (r u), |u| <= 1, whose
  * support along a unit v is v.q + r |A^-T v|. It lies in the slab iff its
  * support along a and -a does, and within the radius if |f_perp| + r sigma
@@ -139,6 +126,7 @@ static enum glint_region region_around(const struct glint_shape *s,
 }
 
 const struct glint_shape_class glint_cylinder_class = {
-    "cylinder", false, bounds, extent, boundaries, region_around,
+    "cylinder", false, bounds, glint_shape_solid_extent, glint_shape_solid_boundaries,
+    region_around,
     support,    reach, holds_ball, axes,
 };

@@ -74,6 +74,27 @@ bool glint_shape_holds_ball(const struct glint_shape *s, glint_vec3 p, double r)
     return c && c->holds_ball(s, p, r);
 }
 
+static glint_vec3 solid_centre(const struct glint_shape *s)
+{
+    struct glint_bounds bb;
+    if (!glint_shape_bounds(s, &bb)) return glint_vec3_make(0.0, 0.0, 0.0); /* not a solid */
+    return bb.centroid;
+}
+
+double glint_shape_solid_extent(const struct glint_shape *s)
+{
+    return glint_shape_reach(s, solid_centre(s));
+}
+
+int glint_shape_solid_boundaries(const struct glint_shape *s,
+                                 struct glint_boundary out[GLINT_BOUNDARIES_MAX])
+{
+    glint_vec3 c = solid_centre(s);
+    out[0] = glint_boundary_make(GLINT_BOUNDARY_SOLID, c, glint_shape_reach(s, c));
+    out[0].solid = s;
+    return 1;
+}
+
 /* The least n.p over the region bounded by b along the unit u: u.c - r for a
  * ball, the negated support along -u for a solid. */
 static double least_along(const struct glint_boundary *b, glint_vec3 u)

@@ -213,6 +213,13 @@ double glint_shape_reach(const struct glint_shape *s, glint_vec3 c);
  * unsure, and for other shapes). */
 bool glint_shape_holds_ball(const struct glint_shape *s, glint_vec3 c, double r);
 
+/* The extent and the boundary of a convex solid, shared by their classes: the
+ * reach from the centre of its bounds, and one GLINT_BOUNDARY_SOLID boundary
+ * with that centre and radius. */
+double glint_shape_solid_extent(const struct glint_shape *s);
+int glint_shape_solid_boundaries(const struct glint_shape *s,
+                                 struct glint_boundary out[GLINT_BOUNDARIES_MAX]);
+
 /* Whether the solid s and the region bounded by b (a ball, the half-space
  * dot(c, p) < r, or another solid) surely share no open volume: a separating
  * direction among the one between their centres and the solids' face normals

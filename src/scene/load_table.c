@@ -386,7 +386,11 @@ static const struct glint_field box_fields[] = {
 static const struct glint_section box_section = {
     "box", box_fields, COUNT(box_fields), check_box,
     "POV-Ray's `box { min, max }`: the points with min <= p <= max on every axis, then mapped "
-    "by `transform`. Its faces are surfaces 0 to 5: -x, +x, -y, +y, -z, +z."};
+    "by `transform`. Its faces are surfaces 0 to 5: -x, +x, -y, +y, -z, +z. As for every "
+    "transparent object, a transparent box or cylinder must be nested in or apart from the "
+    "other transparent objects: glint proves a box or cylinder inside a sphere or shell, a "
+    "sphere (or any box or cylinder) inside a box, and a sphere inside a cylinder, and refuses "
+    "a pair it cannot prove nested or apart (a solid against a plane is decided exactly)."};
 
 static const struct glint_field cylinder_fields[] = {
     VEC3("base", struct glint_object, shape.cylinder.base, 1, 0, 0, 0, GLINT_RANGE_COORD,

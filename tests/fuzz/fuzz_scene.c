@@ -119,6 +119,23 @@ static void check_scene(const struct glint_scene *s)
                 fabs(glint_vec3_length(o->shape.plane.normal) - 1.0) > 1e-12)
                 violation("bad plane", NULL);
             break;
+        case GLINT_SHAPE_BOX: {
+            const struct glint_box *b = &o->shape.box;
+            if (!finite3(b->lo) || !finite3(b->hi) || !(b->lo.x < b->hi.x) ||
+                !(b->lo.y < b->hi.y) || !(b->lo.z < b->hi.z))
+                violation("bad box", NULL);
+            if (!glint_transform_valid(&b->xf)) violation("box transform not valid", NULL);
+            break;
+        }
+        case GLINT_SHAPE_CYLINDER: {
+            const struct glint_cylinder *c = &o->shape.cylinder;
+            if (!finite3(c->base) || !finite3(c->apex) || !(c->radius > 0.0) ||
+                !isfinite(c->radius) ||
+                !(glint_vec3_length(glint_vec3_sub(c->apex, c->base)) > 0.0))
+                violation("bad cylinder", NULL);
+            if (!glint_transform_valid(&c->xf)) violation("cylinder transform not valid", NULL);
+            break;
+        }
         default: violation("unknown shape kind", NULL);
         }
     }

@@ -88,12 +88,21 @@ static glint_vec3 random_in_box(uint64_t *s, double half)
 }
 
 /* A point exactly on object k's surface (reprojected onto spheres; planes:
- * dot(n, p) == offset up to one rounding). */
+ * dot(n, p) == offset up to one rounding; boxes and cylinders: moved onto the
+ * face or side by the shape's own surface routine). */
 static glint_vec3 point_on(const struct glint_object *ob, uint64_t *s, int inner)
 {
     struct glint_boundary b[GLINT_BOUNDARIES_MAX];
     int n = glint_shape_boundaries(&ob->shape, b);
     const struct glint_boundary *sf = &b[inner && n > 1 ? 1 : 0];
+    if (sf->kind == GLINT_BOUNDARY_SOLID) { /* where a ray from the centre leaves it */
+        glint_vec3 d = random_dir(s);
+        struct glint_span sp[GLINT_SPANS_MAX];
+        struct glint_surface_point pt;
+        if (glint_shape_spans(&ob->shape, sf->c, d, sp) != 1) return sf->c;
+        glint_shape_surface(&ob->shape, sp[0].surface_out, sf->c, d, sp[0].t_out, &pt);
+        return pt.point;
+    }
     if (sf->kind == GLINT_BOUNDARY_PLANE) {
         glint_vec3 p = random_in_box(s, 10.0);
         double off = glint_vec3_dot(sf->c, p) - sf->r;
@@ -221,7 +230,8 @@ static struct glint_scene *load_course(void)
 }
 
 /* Share of the ray budget per family, in tenths: the course scene 4 + 3, thin
- * shells 1 (each of their rays spawns ~40 more), surfaces 2. */
+ * shells 1 (each of their rays spawns ~40 more), surfaces 2, and boxes and
+ * cylinders 1 on top of the 10^7. */
 static long long share(int parts)
 {
     return stress_rays * parts / 10;
@@ -316,6 +326,42 @@ static void surface_origins(void **state)
     glint_scene_destroy(s);
 }
 
+/* Boxes and cylinders: a rotated glass cube, a slab 1e-6 thick, a thin
+ * non-uniformly scaled rod, a cylinder standing exactly on the floor (a cap in
+ * the floor's plane), a tiny and a far box; rays of families 2 and 3 start on
+ * their faces, edges included. */
+static void boxes_and_cylinders(void **state)
+{
+    struct glint_scene *s = tsb_new(3, 8, 1);
+    int glass = tsb_material(s, "glass"), floor_m = tsb_material(s, "floor");
+    int mirror = tsb_material(s, "mirror"), k;
+    struct family_result r;
+    (void)state;
+    s->materials[glass].refract = 0.95;
+    s->materials[glass].reflect = 0.05;
+    s->materials[glass].ior = 1.5;
+    s->materials[glass].fresnel = GLINT_FRESNEL_EXACT;
+    s->materials[glass].absorption = glint_vec3_make(0.2, 0.0, 3.0);
+    s->materials[floor_m].has_checker = 1;
+    s->materials[mirror].reflect = 0.8;
+    tsb_plane(s, glint_vec3_make(0.0, 1.0, 0.0), -1.0, floor_m);
+    k = tsb_box(s, glint_vec3_make(-0.5, -0.5, -0.5), glint_vec3_make(0.5, 0.5, 0.5), glass);
+    glint_transform_rotate(&s->objects[k].shape.box.xf, glint_vec3_make(35.0, 45.0, 0.0));
+    k = tsb_box(s, glint_vec3_make(-1.0, -1.0, 0.0), glint_vec3_make(1.0, 1.0, 1e-6), glass);
+    glint_transform_translate(&s->objects[k].shape.box.xf, glint_vec3_make(0.0, 0.0, -2.0));
+    k = tsb_cylinder(s, glint_vec3_make(0, 0, 0), glint_vec3_make(0, 0, 1), 0.5, glass);
+    glint_transform_scale(&s->objects[k].shape.cylinder.xf, glint_vec3_make(0.01, 1.0, 4.0));
+    glint_transform_rotate(&s->objects[k].shape.cylinder.xf, glint_vec3_make(0.0, 90.0, 30.0));
+    glint_transform_translate(&s->objects[k].shape.cylinder.xf, glint_vec3_make(2.0, 0.0, 0.0));
+    tsb_cylinder(s, glint_vec3_make(-2.5, -1.0, 0.0), glint_vec3_make(-2.5, 1.0, 0.0), 0.7, glass);
+    tsb_box(s, glint_vec3_make(3.0, 3.0, 3.0), glint_vec3_make(3.0001, 3.0001, 3.0001), glass);
+    tsb_box(s, glint_vec3_make(1e6, -1.0, 0.0), glint_vec3_make(1e6 + 1.0, 1.0, 1.0), mirror);
+    tsb_light(s, glint_vec3_make(-3.0, 6.0, -5.0), glint_vec3_make(1.0, 1.0, 1.0));
+    s->settings.max_depth = 8;
+    stress_family("boxes and cylinders", s, share(1), 5, &r);
+    glint_scene_destroy(s);
+}
+
 /* A camera inside a glass sphere and a camera inside a thin shell's wall (between
  * radius 1 - 1e-6 and 1): whole renders, every pixel finite, nothing counted. */
 static void camera_inside(void **state)
@@ -394,6 +440,7 @@ int main(int argc, char **argv)
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(course_scene),   cmocka_unit_test(course_scene_fresnel_beer),
         cmocka_unit_test(thin_shell_scene), cmocka_unit_test(surface_origins),
+        cmocka_unit_test(boxes_and_cylinders),
         cmocka_unit_test(camera_inside),  cmocka_unit_test(nonfinite_is_counted),
     };
     const char *env = getenv("GLINT_STRESS_RAYS");

@@ -62,6 +62,34 @@ static inline int tsb_plane(struct glint_scene *s, glint_vec3 n, double offset, 
     return s->object_count++;
 }
 
+static inline int tsb_box(struct glint_scene *s, glint_vec3 lo, glint_vec3 hi, int material)
+{
+    struct glint_object *o = &s->objects[s->object_count];
+    memset(o, 0, sizeof *o);
+    o->shape.kind = GLINT_SHAPE_BOX;
+    o->shape.box.lo = lo;
+    o->shape.box.hi = hi;
+    glint_transform_identity(&o->shape.box.xf);
+    o->material = material;
+    o->fill_material = -1;
+    return s->object_count++;
+}
+
+static inline int tsb_cylinder(struct glint_scene *s, glint_vec3 base, glint_vec3 apex,
+                               double r, int material)
+{
+    struct glint_object *o = &s->objects[s->object_count];
+    memset(o, 0, sizeof *o);
+    o->shape.kind = GLINT_SHAPE_CYLINDER;
+    o->shape.cylinder.base = base;
+    o->shape.cylinder.apex = apex;
+    o->shape.cylinder.radius = r;
+    glint_transform_identity(&o->shape.cylinder.xf);
+    o->material = material;
+    o->fill_material = -1;
+    return s->object_count++;
+}
+
 static inline void tsb_light(struct glint_scene *s, glint_vec3 p, glint_vec3 c)
 {
     s->lights[s->light_count].position = p;
