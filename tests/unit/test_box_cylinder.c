@@ -14,7 +14,9 @@
 #include <string.h>
 
 #include "../common/glint_test.h"
+#include "geom/bvh.h"
 #include "geom/shape.h"
+#include "geom/shape_set.h"
 #include "geom/transform.h"
 #include "scene/effects.h"
 #include "scene/scene.h"
@@ -455,6 +457,78 @@ static void test_nearest_matches_spans(void **state)
             }
 }
 
+/* The flat set (boxes and cylinders in its "others" list) and the bounding
+ * hierarchy (beside its leaves' blocks) find the hit of the plain loop over the
+ * shapes in index order, bit for bit, and agree on occlusion; 48 shapes, so the
+ * hierarchy has many leaves, with duplicates at higher indices for exact ties. */
+static void test_set_and_hierarchy_match_loop(void **state)
+{
+    struct glint_shape shapes[48];
+    struct glint_shape_set set;
+    struct glint_bvh bvh;
+    struct glint_error err;
+    uint64_t x = 12345;
+    int k, n, hits = 0;
+    (void)state;
+    for (k = 0; k < 40; k++) {
+        double cx = (k % 8) * 1.5 - 5, cz = (k / 8) * 1.5;
+        if (k % 3 == 0) {
+            shapes[k] = box_of(v3(-0.5, 0, -0.4), v3(0.5, 0.8, 0.4));
+            glint_transform_rotate(&shapes[k].box.xf, v3(0, 15.0 * k, 0));
+        } else if (k % 3 == 1) {
+            shapes[k] = cylinder_of(v3(0, 0, 0), v3(0, 1, 0), 0.4);
+            glint_transform_scale(&shapes[k].cylinder.xf, v3(1, 1, 0.5));
+            glint_transform_rotate(&shapes[k].cylinder.xf, v3(30.0 * k, 0, 10));
+        } else {
+            memset(&shapes[k], 0, sizeof shapes[k]);
+            shapes[k].kind = GLINT_SHAPE_SPHERE;
+            shapes[k].sphere.center = v3(0, 0.5, 0);
+            shapes[k].sphere.radius = 0.45;
+        }
+        if (shapes[k].kind == GLINT_SHAPE_SPHERE)
+            shapes[k].sphere.center = v3(cx, 0.5, cz);
+        else if (shapes[k].kind == GLINT_SHAPE_BOX)
+            glint_transform_translate(&shapes[k].box.xf, v3(cx, 0, cz));
+        else
+            glint_transform_translate(&shapes[k].cylinder.xf, v3(cx, 0, cz));
+    }
+    for (k = 40; k < 48; k++) shapes[k] = shapes[(k * 7) % 40]; /* exact duplicates */
+    assert_int_equal(glint_shape_set_build(&set, shapes, sizeof shapes[0], 48, &err), GLINT_OK);
+    assert_int_equal(glint_bvh_build(&bvh, shapes, sizeof shapes[0], 48, &err), GLINT_OK);
+    assert_true(bvh.node_count > 1);
+    for (n = 0; n < 20000; n++) {
+        glint_vec3 o, d;
+        struct glint_hit a, b, c;
+        bool occ;
+        /* splitmix64 steps: rays from above and from the side, some axis-aligned */
+        double r[6];
+        for (k = 0; k < 6; k++) {
+            uint64_t z = (x += 0x9e3779b97f4a7c15ull);
+            z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ull;
+            z = (z ^ (z >> 27)) * 0x94d049bb133111ebull;
+            r[k] = (double)((z ^ (z >> 31)) >> 11) * (1.0 / 9007199254740992.0);
+        }
+        o = v3(-8 + 16 * r[0], -1 + 4 * r[1], -3 + 12 * r[2]);
+        d = n % 4 == 0 ? v3(n % 8 == 0 ? 1 : -1, 0, 0)
+                       : glint_vec3_normalize(v3(r[3] - 0.5, r[4] - 0.5, r[5] - 0.5));
+        glint_hit_clear(&c);
+        for (k = 0; k < 48; k++) glint_shape_nearest(&shapes[k], k, o, d, 0.0, INFINITY, &c);
+        (void)glint_shape_set_nearest(&set, o, d, 0.0, INFINITY, &a);
+        (void)glint_bvh_nearest(&bvh, o, d, 0.0, INFINITY, &b);
+        assert_true(a.object == c.object && a.surface == c.surface &&
+                    memcmp(&a.t, &c.t, sizeof a.t) == 0);
+        assert_true(b.object == c.object && b.surface == c.surface &&
+                    memcmp(&b.t, &c.t, sizeof b.t) == 0);
+        occ = c.object >= 0 && c.t < 5.0;
+        assert_int_equal(glint_shape_set_occluded(&set, o, d, 0.0, 5.0), occ);
+        assert_int_equal(glint_bvh_occluded(&bvh, o, d, 0.0, 5.0), occ);
+        hits += c.object >= 0;
+    }
+    assert_true(hits > 2000); /* the mix must hit, or it proves little */
+    glint_bvh_destroy(&bvh);
+    glint_shape_set_destroy(&set);
+}
+
 /* ---- media relations ------------------------------------------------------------ */
 
 static glint_status media_of(const char *objects, unsigned *effects)
@@ -531,6 +605,7 @@ int main(void)
         cmocka_unit_test(test_cylinder_tangent_and_far),
         cmocka_unit_test(test_cylinder_transformed),
         cmocka_unit_test(test_nearest_matches_spans),
+        cmocka_unit_test(test_set_and_hierarchy_match_loop),
         cmocka_unit_test(test_media_relations),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
