@@ -121,6 +121,11 @@ int glint_val_check_schlick(const struct glint_optics_impl *impl, struct glint_v
 int glint_val_check_beer(const struct glint_optics_impl *impl, struct glint_val_table *t,
                          const struct glint_val_opts *o);
 
+/* The experiments: measured through the tracer (its ray probe), so they take
+ * no implementation table (impl is unused); check_slab.c: the glass slab. */
+int glint_val_check_slab(const struct glint_optics_impl *impl, struct glint_val_table *t,
+                         const struct glint_val_opts *o);
+
 /* main() of a suite executable: runs one checker on src/optics with the full
  * sweep, prints the table, writes csv_name; exit status 0 iff every row passes. */
 typedef int (*glint_val_checker)(const struct glint_optics_impl *, struct glint_val_table *,
