@@ -66,7 +66,7 @@ expect_out "\[0, 64\]"
 expect_out "--spp N .*\[1, 4096\]"
 expect_out "--threads N .*"
 expect_out "\[1, 256\]"
-for c in render effects raytree fresnel curves export-pov compare report cost; do
+for c in render effects raytree trace-ray fresnel curves export-pov compare report cost; do
   expect_exit 0 "$GLINT" $c -h
   expect_out "^usage: glint $c"
   expect_out "^  -h, --help"

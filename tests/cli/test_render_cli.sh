@@ -4,7 +4,7 @@
 S="$ROOT/scenes/course-spheres.yaml"
 
 # every command answers --help with exit 0
-for c in render effects raytree fresnel curves export-pov compare report cost; do
+for c in render effects raytree trace-ray fresnel curves export-pov compare report cost; do
   expect_exit 0 "$GLINT" $c --help
 done
 expect_exit 0 "$GLINT" --help
@@ -65,6 +65,36 @@ expect_exit 2 "$GLINT" raytree "$S" --pixel 5000,10
 expect_err "outside"
 expect_exit 2 "$GLINT" raytree "$S" --pixel 1,2 --format xml
 expect_err "json or dot"
+
+# trace-ray: a ray along the axis of the course scene's hollow sphere (through its
+# centre, as the pixel above) shows the same four refractions; and a ray aimed
+# at a hit point of a pixel's tree, from that ray's own origin, gives the same
+# first hit to the bit
+expect_exit 0 "$GLINT" raytree "$S" --pixel 504,273 --format json
+cp "$TMP/out" "$TMP/pixel.json"
+read -r O D < <(python3 -c '
+import json, sys
+n = json.load(open(sys.argv[1]))["nodes"][0]
+print(",".join(repr(v) for v in n["origin"]), ",".join(repr(v) for v in n["direction"]))' "$TMP/pixel.json")
+expect_exit 0 "$GLINT" trace-ray "$S" --origin "$O" --dir "$D"
+python3 - "$TMP/out" "$TMP/pixel.json" <<'PY' && ok || fail "trace-ray JSON check"
+import json, sys
+t, p = json.load(open(sys.argv[1])), json.load(open(sys.argv[2]))
+assert t["ray"]["origin"] == p["nodes"][0]["origin"], (t["ray"], p["nodes"][0])
+assert [x["point"] for x in t["nodes"] if x.get("hit")] == [x["point"] for x in p["nodes"] if x.get("hit")]
+assert [x["weight"] for x in t["nodes"]] == [x["weight"] for x in p["nodes"]]
+refr = [x for x in t["nodes"] if x.get("hit") and x["shape"] == "hollow_sphere" and x["c_refract"] > 0]
+assert [(x["n_i"], x["n_t"]) for x in refr] == [(1, 1.5), (1.5, 1), (1, 1.5), (1.5, 1)], refr
+PY
+expect_exit 0 "$GLINT" trace-ray "$S" --origin 0,1,-5 --dir 0,0,2 --format dot
+expect_out "^digraph raytree"
+expect_out "ray from 0,1,-5 along 0,0,1"
+expect_exit 2 "$GLINT" trace-ray "$S" --origin 0,1,-5 --dir 0,0,0
+expect_err "finite non-zero length"
+expect_exit 2 "$GLINT" trace-ray "$S" --origin 0,1 --dir 0,0,1
+expect_err "\-\-origin expects three numbers"
+expect_exit 2 "$GLINT" trace-ray "$S" --dir 0,0,1
+expect_err "origin"
 
 # usage errors name the argument
 expect_exit 2 "$GLINT" render "$S" --depth -1
