@@ -226,7 +226,7 @@ int glint_val_check_slab(const struct glint_optics_impl *impl, struct glint_val_
                          const struct glint_val_opts *o)
 {
     static struct glint_raytree_node nodes[1 << 12];
-    struct glint_raytree tree = {nodes, (int)(sizeof nodes / sizeof nodes[0]), 0, 0};
+    struct glint_raytree tree = {.nodes = nodes, .capacity = (int)(sizeof nodes / sizeof nodes[0])};
     struct slab_rows rows;
     size_t m;
     (void)impl; /* an experiment traces through the renderer, not one function */

@@ -125,6 +125,9 @@ int glint_val_check_beer(const struct glint_optics_impl *impl, struct glint_val_
  * no implementation table (impl is unused); check_slab.c: the glass slab. */
 int glint_val_check_slab(const struct glint_optics_impl *impl, struct glint_val_table *t,
                          const struct glint_val_opts *o);
+/* check_furnace.c: the white furnace and the absorbing sphere. */
+int glint_val_check_furnace(const struct glint_optics_impl *impl, struct glint_val_table *t,
+                            const struct glint_val_opts *o);
 
 /* main() of a suite executable: runs one checker on src/optics with the full
  * sweep, prints the table, writes csv_name; exit status 0 iff every row passes. */

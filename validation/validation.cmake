@@ -12,7 +12,8 @@ add_library(glint_validation STATIC
   ${GLINT_VALIDATION_DIR}/check_fresnel.c
   ${GLINT_VALIDATION_DIR}/check_schlick.c
   ${GLINT_VALIDATION_DIR}/check_beer.c
-  ${GLINT_VALIDATION_DIR}/check_slab.c)
+  ${GLINT_VALIDATION_DIR}/check_slab.c
+  ${GLINT_VALIDATION_DIR}/check_furnace.c)
 target_include_directories(glint_validation PUBLIC ${GLINT_VALIDATION_DIR})
 target_link_libraries(glint_validation PUBLIC glintlib ${MPFR_LIBRARY} ${GMP_LIBRARY})
 glint_target_flags(glint_validation)
@@ -32,6 +33,7 @@ glint_add_validation_suite(fresnel)
 glint_add_validation_suite(schlick)
 glint_add_validation_suite(beer)
 glint_add_validation_suite(slab)
+glint_add_validation_suite(furnace)
 
 # (f) the checkers can fail: a naive implementation through the same checkers.
 glint_add_test(NAME validation_checker_fails LABELS validation

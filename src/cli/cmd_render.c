@@ -105,6 +105,11 @@ static void print_stats(FILE *out, const struct glint_stats *st, const struct gl
             (unsigned long long)st->beer_evals, (unsigned long long)st->medium_ops,
             (unsigned long long)st->nonfinite, (unsigned long long)total, st->max_depth_reached,
             s->max_depth, st->seconds, st->seconds > 0 ? (double)total / st->seconds * 1e-6 : 0.0);
+    if (st->depth_limited > 0 || st->saved > 0)
+        fprintf(out, "  Dropped weight    %.6g per pixel (depth limit %.6g, threshold %.6g)\n",
+                (st->dropped_depth + st->dropped_threshold) / ((double)s->width * s->height),
+                st->dropped_depth / ((double)s->width * s->height),
+                st->dropped_threshold / ((double)s->width * s->height));
     if (st->accel_nodes > 0)
         fprintf(out, "  Hierarchy         %d nodes over %d objects, %.1f MB (%.0f bytes per "
                      "object), built in %.3f s\n",

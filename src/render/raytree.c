@@ -27,6 +27,8 @@ glint_status glint_raytree_trace(const struct glint_scene *scene,
     tree->truncated = 0;
     ctx.tree = tree;
     (void)glint_tracer_pixel_sample(&tr, &ctx, x, y, 0.5, 0.5);
+    tree->dropped_depth = ctx.stats.dropped_depth;
+    tree->dropped_threshold = ctx.stats.dropped_threshold;
     glint_tracer_destroy(&tr);
     return GLINT_OK;
 }
@@ -49,6 +51,8 @@ glint_status glint_raytree_trace_ray(const struct glint_scene *scene,
     tree->truncated = 0;
     ctx.tree = tree;
     (void)glint_tracer_trace_ray(&tr, &ctx, origin, dir, &media);
+    tree->dropped_depth = ctx.stats.dropped_depth;
+    tree->dropped_threshold = ctx.stats.dropped_threshold;
     glint_tracer_destroy(&tr);
     return GLINT_OK;
 }
@@ -131,12 +135,16 @@ glint_status glint_raytree_write_json(FILE *out, const struct glint_scene *scene
     for (k = 0; k < tree->count && !bad; k++)
         bad = json_array_append_new(nodes, node_json(scene, &tree->nodes[k])) != 0;
     if (!bad && src->is_ray)
-        root = json_pack("{s:{s:o, s:o}, s:b, s:O}", "ray", "origin", vec_json(src->origin),
-                         "direction", vec_json(src->dir), "truncated", tree->truncated, "nodes",
-                         nodes);
+        root = json_pack("{s:{s:o, s:o}, s:b, s:{s:o, s:o}, s:O}", "ray", "origin",
+                         vec_json(src->origin), "direction", vec_json(src->dir), "truncated",
+                         tree->truncated, "dropped_weight", "depth_limit",
+                         glint_json_number(tree->dropped_depth), "threshold",
+                         glint_json_number(tree->dropped_threshold), "nodes", nodes);
     else if (!bad)
-        root = json_pack("{s:[i, i], s:b, s:O}", "pixel", src->x, src->y, "truncated",
-                         tree->truncated, "nodes", nodes);
+        root = json_pack("{s:[i, i], s:b, s:{s:o, s:o}, s:O}", "pixel", src->x, src->y,
+                         "truncated", tree->truncated, "dropped_weight", "depth_limit",
+                         glint_json_number(tree->dropped_depth), "threshold",
+                         glint_json_number(tree->dropped_threshold), "nodes", nodes);
     st = glint_json_write_stream(out, root, "the ray tree", err);
     json_decref(root);
     json_decref(nodes);

@@ -150,6 +150,7 @@ glint_status glint_render(const struct glint_scene *scene,
 {
     struct glint_tracer tr;
     struct padded_ctx *ctxs;
+    double *dropped; /* per tile: the weight cut by the depth limit, by the threshold */
     unsigned effects;
     int tiles_x, tiles_y, tile_count, threads, k;
     double t0;
@@ -183,6 +184,13 @@ glint_status glint_render(const struct glint_scene *scene,
     tiles_x = (s->width + GLINT_TILE_SIZE - 1) / GLINT_TILE_SIZE;
     tiles_y = (s->height + GLINT_TILE_SIZE - 1) / GLINT_TILE_SIZE;
     tile_count = tiles_x * tiles_y;
+    dropped = calloc(2 * (size_t)tile_count, sizeof *dropped);
+    if (dropped == NULL) {
+        free(ctxs);
+        glint_tracer_destroy(&tr);
+        glint_image_destroy(img);
+        return glint_error_set(err, GLINT_ENOMEM, "Not enough memory for %d tiles.", tile_count);
+    }
     t0 = glint_clock_now();
     glint_progress_init(&progress, "render", tile_count, opt->progress);
 
@@ -193,11 +201,15 @@ glint_status glint_render(const struct glint_scene *scene,
         int x1 = x0 + GLINT_TILE_SIZE < s->width ? x0 + GLINT_TILE_SIZE : s->width;
         int y1 = y0 + GLINT_TILE_SIZE < s->height ? y0 + GLINT_TILE_SIZE : s->height;
         int x, y;
+        ctx->stats.dropped_depth = ctx->stats.dropped_threshold = 0.0;
         for (y = y0; y < y1; y++) {
             for (x = x0; x < x1; x++) {
                 store_pixel(img, x, y, render_pixel(&tr, ctx, x, y), &ctx->stats);
             }
         }
+        dropped[2 * k] = ctx->stats.dropped_depth;
+        dropped[2 * k + 1] = ctx->stats.dropped_threshold;
+        ctx->stats.dropped_depth = ctx->stats.dropped_threshold = 0.0;
         glint_progress_add(&progress, 1);
     }
     glint_progress_finish(&progress);
@@ -205,6 +217,10 @@ glint_status glint_render(const struct glint_scene *scene,
     if (stats) {
         memset(stats, 0, sizeof *stats);
         for (k = 0; k < threads; k++) stats_add(stats, &ctxs[k].ctx.stats);
+        for (k = 0; k < tile_count; k++) { /* in tile order: any thread count, same sum */
+            stats->dropped_depth += dropped[2 * k] / (double)s->spp;
+            stats->dropped_threshold += dropped[2 * k + 1] / (double)s->spp;
+        }
         stats->seconds = glint_clock_now() - t0;
         stats->effects = effects;
         if (tr.use_bvh) {
@@ -214,6 +230,7 @@ glint_status glint_render(const struct glint_scene *scene,
             stats->accel_seconds = tr.bvh_seconds;
         }
     }
+    free(dropped);
     free(ctxs);
     glint_tracer_destroy(&tr);
     return GLINT_OK;

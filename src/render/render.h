@@ -23,6 +23,14 @@ struct glint_stats {
     uint64_t tir;             /* total internal reflections */
     uint64_t saved;           /* branches cut by the adaptive threshold */
     uint64_t depth_limited;   /* branches cut by the depth limit */
+    /* Weight of the branches cut (what they would have carried of their pixel,
+     * as the adaptive threshold weighs them: before Beer absorption), summed
+     * over pixels, each pixel the average over its samples; summed tile by tile
+     * in tile order, so the same for any thread count. Under a uniform
+     * background B with no local shading and no absorption, pixel + dropped B
+     * = B: the energy the limits cost. */
+    double dropped_depth;     /* ... by the depth limit */
+    double dropped_threshold; /* ... by the adaptive threshold */
     uint64_t fresnel_evals;   /* Fresnel factor evaluations */
     uint64_t beer_evals;      /* Beer attenuation evaluations */
     uint64_t medium_ops;      /* medium stack updates */

@@ -239,6 +239,7 @@ static glint_vec3 trace_child(const struct glint_tracer *tr, struct glint_trace_
     glint_vec3 c;
     if (tr->settings.threshold > 0.0 && weight < tr->settings.threshold) {
         ctx->stats.saved++;
+        ctx->stats.dropped_threshold += weight;
         return glint_vec3_make(0.0, 0.0, 0.0);
     }
     if (kind == GLINT_RAY_REFRACTED)
@@ -457,9 +458,12 @@ static glint_vec3 trace(const struct glint_tracer *tr, struct glint_trace_ctx *c
                           : glint_vec3_make(0.0, 0.0, 0.0);
     color = glint_vec3_scale(local, c_local > 0.0 ? c_local : 0.0);
     if (c_r > 0.0 || c_t > 0.0) {
-        if (depth >= tr->settings.max_depth)
+        if (depth >= tr->settings.max_depth) {
+            /* the children would share weight (c_r + c_t): Fresnel and total
+             * internal reflection move weight between them, never change it */
             ctx->stats.depth_limited++;
-        else
+            ctx->stats.dropped_depth += weight * (c_r + c_t);
+        } else
             color = secondary_rays(tr, ctx, m, &h, &f, d, media, depth, weight, c_r, c_t, color,
                                    node);
     }

@@ -45,6 +45,8 @@ struct glint_raytree {
     struct glint_raytree_node *nodes; /* caller-allocated, capacity entries */
     int capacity, count;
     int truncated;             /* more nodes than capacity */
+    double dropped_depth;      /* weight cut by the depth limit (glint_stats) */
+    double dropped_threshold;  /* ... by the adaptive threshold */
 };
 
 /* The tracer configuration: built once per render, read-only while tracing. */
