@@ -125,6 +125,9 @@ int glint_val_check_beer(const struct glint_optics_impl *impl, struct glint_val_
  * no implementation table (impl is unused); check_slab.c: the glass slab. */
 int glint_val_check_slab(const struct glint_optics_impl *impl, struct glint_val_table *t,
                          const struct glint_val_opts *o);
+/* check_tir_cube.c: total internal reflection in scenes/glass-cube.yaml. */
+int glint_val_check_tir_cube(const struct glint_optics_impl *impl, struct glint_val_table *t,
+                             const struct glint_val_opts *o);
 /* check_furnace.c: the white furnace and the absorbing sphere. */
 int glint_val_check_furnace(const struct glint_optics_impl *impl, struct glint_val_table *t,
                             const struct glint_val_opts *o);

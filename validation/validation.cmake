@@ -13,8 +13,11 @@ add_library(glint_validation STATIC
   ${GLINT_VALIDATION_DIR}/check_schlick.c
   ${GLINT_VALIDATION_DIR}/check_beer.c
   ${GLINT_VALIDATION_DIR}/check_slab.c
-  ${GLINT_VALIDATION_DIR}/check_furnace.c)
+  ${GLINT_VALIDATION_DIR}/check_furnace.c
+  ${GLINT_VALIDATION_DIR}/check_tir_cube.c)
 target_include_directories(glint_validation PUBLIC ${GLINT_VALIDATION_DIR})
+# the experiments read their scenes from the source tree's scenes/
+target_compile_definitions(glint_validation PRIVATE GLINT_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 target_link_libraries(glint_validation PUBLIC glintlib ${MPFR_LIBRARY} ${GMP_LIBRARY})
 glint_target_flags(glint_validation)
 
@@ -34,6 +37,7 @@ glint_add_validation_suite(schlick)
 glint_add_validation_suite(beer)
 glint_add_validation_suite(slab)
 glint_add_validation_suite(furnace)
+glint_add_validation_suite(tir_cube)
 
 # (f) the checkers can fail: a naive implementation through the same checkers.
 glint_add_test(NAME validation_checker_fails LABELS validation
