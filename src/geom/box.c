@@ -21,7 +21,7 @@ static glint_vec3 centre(const struct glint_box *b)
  * hull, so it is the tightest axis-aligned box. */
 static bool bounds(const struct glint_shape *s, struct glint_bounds *bb)
 {
-    const struct glint_box *b = &s->box;
+    const struct glint_box *b = s->box;
     int k;
     for (k = 0; k < 8; k++) {
         glint_vec3 p = glint_transform_point(&b->xf, corner(b, k));
@@ -41,7 +41,7 @@ static double reach(const struct glint_shape *s, glint_vec3 c)
     double best = 0.0;
     int k;
     for (k = 0; k < 8; k++) {
-        glint_vec3 p = glint_transform_point(&s->box.xf, corner(&s->box, k));
+        glint_vec3 p = glint_transform_point(&s->box->xf, corner(s->box, k));
         best = fmax(best, glint_vec3_length(glint_vec3_sub(p, c)));
     }
     return best;
@@ -51,7 +51,7 @@ static double reach(const struct glint_shape *s, glint_vec3 c)
  * function is largest at a corner, axis by axis. */
 static double support(const struct glint_shape *s, glint_vec3 n)
 {
-    const struct glint_box *b = &s->box;
+    const struct glint_box *b = s->box;
     const double(*m)[4] = b->xf.m;
     double sum = n.x * m[0][3] + n.y * m[1][3] + n.z * m[2][3];
     int a;
@@ -74,7 +74,7 @@ static double face_distance_scale(const struct glint_box *b, int a)
  * iff it lies in each, i.e. its centre is at least r inside every face (exact). */
 static bool holds_ball(const struct glint_shape *s, glint_vec3 c, double r)
 {
-    const struct glint_box *b = &s->box;
+    const struct glint_box *b = s->box;
     glint_vec3 q = glint_transform_inv_point(&b->xf, c);
     int a;
     for (a = 0; a < 3; a++) {
@@ -89,7 +89,7 @@ static int axes(const struct glint_shape *s, glint_vec3 out[3])
 {
     int a;
     for (a = 0; a < 3; a++) {
-        const double *g = s->box.xf.inv[a];
+        const double *g = s->box->xf.inv[a];
         out[a] = glint_vec3_normalize(glint_vec3_make(g[0], g[1], g[2]));
     }
     return 3;
@@ -102,7 +102,7 @@ static int axes(const struct glint_shape *s, glint_vec3 out[3])
 static enum glint_region region_around(const struct glint_shape *s,
                                        const struct glint_boundary *hull)
 {
-    const struct glint_box *b = &s->box;
+    const struct glint_box *b = s->box;
     glint_vec3 n[3];
     int a;
     if (hull->kind == GLINT_BOUNDARY_SPHERE)

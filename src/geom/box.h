@@ -27,9 +27,11 @@
 #include "geom/transform.h"
 #include "util/vec3.h"
 
+/* A box's parameters: 240 bytes, too many for the shape union, which holds a
+ * pointer to them (geom/shape.h: the scene owns them, scene/scene.h). */
 struct glint_box {
     glint_vec3 lo, hi; /* object space, lo < hi on every axis (the loader checks) */
-    struct glint_transform xf;
+    struct glint_transform xf; /* always set: the identity when the scene gives none */
 };
 
 static inline double glint_box_axis(glint_vec3 v, int a)

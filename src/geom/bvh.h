@@ -93,6 +93,8 @@ struct glint_bvh_leaf {
     int balls; /* lanes of the block in use */
 };
 
+/* A copy of a box or cylinder shape: it aliases the record the original points
+ * at (geom/shape.h), so the hierarchy must not outlive what holds the records. */
 struct glint_bvh_other {
     struct glint_shape shape;
     int object;

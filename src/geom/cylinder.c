@@ -46,7 +46,7 @@ static glint_vec3 centre(const struct glint_cylinder *c)
  * at a cap, the radial part on the rim). Exact for any affine map. */
 static double support(const struct glint_shape *s, glint_vec3 n)
 {
-    const struct glint_cylinder *c = &s->cylinder;
+    const struct glint_cylinder *c = s->cylinder;
     const double(*m)[4] = c->xf.m;
     struct axis_frame f = frame_of(c);
     glint_vec3 mm = glint_vec3_make(n.x * m[0][0] + n.y * m[1][0] + n.z * m[2][0],
@@ -65,7 +65,7 @@ static bool bounds(const struct glint_shape *s, struct glint_bounds *b)
     b->hi = glint_vec3_make(support(s, e[0]), support(s, e[1]), support(s, e[2]));
     b->lo = glint_vec3_make(-support(s, glint_vec3_neg(e[0])), -support(s, glint_vec3_neg(e[1])),
                             -support(s, glint_vec3_neg(e[2])));
-    b->centroid = centre(&s->cylinder);
+    b->centroid = centre(s->cylinder);
     b->magnitude = fmax(glint_vec3_max_abs(b->lo), glint_vec3_max_abs(b->hi));
     return true;
 }
@@ -76,7 +76,7 @@ static bool bounds(const struct glint_shape *s, struct glint_bounds *b)
  * orthogonal and of one length (a similarity), an upper bound otherwise. */
 static double reach(const struct glint_shape *s, glint_vec3 p)
 {
-    const struct glint_cylinder *c = &s->cylinder;
+    const struct glint_cylinder *c = s->cylinder;
     struct axis_frame f = frame_of(c);
     glint_vec3 u = glint_transform_vector(&c->xf, glint_vec3_scale(f.u1, c->radius));
     glint_vec3 v = glint_transform_vector(&c->xf, glint_vec3_scale(f.u2, c->radius));
@@ -97,7 +97,7 @@ static double reach(const struct glint_shape *s, glint_vec3 p)
  * stretch of A^-1 across the axis: exact for a similarity, sufficient always. */
 static bool holds_ball(const struct glint_shape *s, glint_vec3 p, double r)
 {
-    const struct glint_cylinder *c = &s->cylinder;
+    const struct glint_cylinder *c = s->cylinder;
     struct axis_frame f = frame_of(c);
     struct glint_cylinder_ray g = glint_cylinder_ray_at(
         c, glint_transform_inv_point(&c->xf, p), glint_vec3_make(0.0, 0.0, 0.0));
@@ -110,7 +110,7 @@ static bool holds_ball(const struct glint_shape *s, glint_vec3 p, double r)
 
 static int axes(const struct glint_shape *s, glint_vec3 out[3])
 {
-    out[0] = glint_transform_normal(&s->cylinder.xf, frame_of(&s->cylinder).a);
+    out[0] = glint_transform_normal(&s->cylinder->xf, frame_of(s->cylinder).a);
     return 1;
 }
 

@@ -31,10 +31,12 @@
 #include "geom/transform.h"
 #include "util/vec3.h"
 
+/* A cylinder's parameters: 248 bytes, too many for the shape union, which
+ * holds a pointer to them (geom/shape.h: the scene owns them, scene/scene.h). */
 struct glint_cylinder {
     glint_vec3 base, apex; /* object space, base != apex (the loader checks) */
     double radius;         /* > 0 */
-    struct glint_transform xf;
+    struct glint_transform xf; /* always set: the identity when the scene gives none */
 };
 
 /* The object-space ray relative to the axis: what the chord and the surface

@@ -18,7 +18,8 @@
  * one kind's parameters (the speed work) calls them directly.
  *
  * Adding a shape: its header (parameters and the hot operations) and .c file
- * (its class: the cold operations), a member of the union, a case in each hot
+ * (its class: the cold operations), a member of the union (a pointer to the
+ * parameters if they are larger than a shell's 40 bytes), a case in each hot
  * switch here and a row in shape.c's class table, a row in the loader's table,
  * a writer in povray/export.c. */
 #ifndef GLINT_SHAPE_H
@@ -44,14 +45,26 @@ enum glint_shape_kind {
 
 #define GLINT_SHAPE_KIND_COUNT 5
 
+/* A shape is small (48 bytes on x86-64: every scene object embeds one, so a
+ * million spheres take 64 MB of objects). A box's or cylinder's parameters,
+ * with their transform's two 3x4 matrices, are 240 and 248 bytes and would grow
+ * every member of the union to that, so the union holds a pointer to them.
+ * Ownership: a shape does not own its box or cylinder (nor so its transform);
+ * the scene does (glint_scene.boxes, .cylinders, freed by glint_scene_destroy),
+ * or the test that built the shape in code. Copies of a shape (the flat set's
+ * and the hierarchy's `others`) alias the same parameters, so whatever holds
+ * them must outlive every copy: the scene outlives the tracer. The pointer is
+ * never NULL for a box or cylinder shape, and its transform is always set (the
+ * identity is applied as a matrix like any other: a shortcut skipping it would
+ * change results where 0 * inf or -0 + 0 enter the product). */
 struct glint_shape {
     enum glint_shape_kind kind;
     union {
-        struct glint_sphere sphere;       /* GLINT_SHAPE_SPHERE */
-        struct glint_plane plane;         /* GLINT_SHAPE_PLANE */
-        struct glint_shell shell;         /* GLINT_SHAPE_HOLLOW_SPHERE */
-        struct glint_box box;             /* GLINT_SHAPE_BOX */
-        struct glint_cylinder cylinder;   /* GLINT_SHAPE_CYLINDER */
+        struct glint_sphere sphere;             /* GLINT_SHAPE_SPHERE */
+        struct glint_plane plane;               /* GLINT_SHAPE_PLANE */
+        struct glint_shell shell;               /* GLINT_SHAPE_HOLLOW_SPHERE */
+        const struct glint_box *box;            /* GLINT_SHAPE_BOX (not owned) */
+        const struct glint_cylinder *cylinder;  /* GLINT_SHAPE_CYLINDER (not owned) */
     };
 };
 
@@ -64,8 +77,8 @@ static inline int glint_shape_spans(const struct glint_shape *s, glint_vec3 o, g
     case GLINT_SHAPE_SPHERE: return glint_sphere_spans(&s->sphere, o, d, sp);
     case GLINT_SHAPE_PLANE: return glint_plane_spans(&s->plane, o, d, sp);
     case GLINT_SHAPE_HOLLOW_SPHERE: return glint_shell_spans(&s->shell, o, d, sp);
-    case GLINT_SHAPE_BOX: return glint_box_spans(&s->box, o, d, sp);
-    case GLINT_SHAPE_CYLINDER: return glint_cylinder_spans(&s->cylinder, o, d, sp);
+    case GLINT_SHAPE_BOX: return glint_box_spans(s->box, o, d, sp);
+    case GLINT_SHAPE_CYLINDER: return glint_cylinder_spans(s->cylinder, o, d, sp);
     }
     return 0;
 }
@@ -86,9 +99,9 @@ static inline void glint_shape_nearest(const struct glint_shape *s, int object, 
     case GLINT_SHAPE_HOLLOW_SPHERE:
         glint_shell_nearest(&s->shell, object, o, d, t_min, t_max, best);
         return;
-    case GLINT_SHAPE_BOX: glint_box_nearest(&s->box, object, o, d, t_min, t_max, best); return;
+    case GLINT_SHAPE_BOX: glint_box_nearest(s->box, object, o, d, t_min, t_max, best); return;
     case GLINT_SHAPE_CYLINDER:
-        glint_cylinder_nearest(&s->cylinder, object, o, d, t_min, t_max, best);
+        glint_cylinder_nearest(s->cylinder, object, o, d, t_min, t_max, best);
         return;
     }
 }
@@ -100,9 +113,9 @@ static inline void glint_shape_surface(const struct glint_shape *s, int surface,
     case GLINT_SHAPE_SPHERE: glint_sphere_surface(&s->sphere, surface, o, d, t, out); return;
     case GLINT_SHAPE_PLANE: glint_plane_surface(&s->plane, surface, o, d, t, out); return;
     case GLINT_SHAPE_HOLLOW_SPHERE: glint_shell_surface(&s->shell, surface, o, d, t, out); return;
-    case GLINT_SHAPE_BOX: glint_box_surface(&s->box, surface, o, d, t, out); return;
+    case GLINT_SHAPE_BOX: glint_box_surface(s->box, surface, o, d, t, out); return;
     case GLINT_SHAPE_CYLINDER:
-        glint_cylinder_surface(&s->cylinder, surface, o, d, t, out);
+        glint_cylinder_surface(s->cylinder, surface, o, d, t, out);
         return;
     }
     /* not a kind: the unmoved point, and a NaN normal the tracer counts */
@@ -119,8 +132,8 @@ static inline enum glint_region glint_shape_region_at(const struct glint_shape *
     case GLINT_SHAPE_SPHERE: return glint_sphere_region_at(&s->sphere, p);
     case GLINT_SHAPE_PLANE: return glint_plane_region_at(&s->plane, p);
     case GLINT_SHAPE_HOLLOW_SPHERE: return glint_shell_region_at(&s->shell, p);
-    case GLINT_SHAPE_BOX: return glint_box_region_at(&s->box, p);
-    case GLINT_SHAPE_CYLINDER: return glint_cylinder_region_at(&s->cylinder, p);
+    case GLINT_SHAPE_BOX: return glint_box_region_at(s->box, p);
+    case GLINT_SHAPE_CYLINDER: return glint_cylinder_region_at(s->cylinder, p);
     }
     return GLINT_REGION_OUTSIDE;
 }

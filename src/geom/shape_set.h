@@ -68,7 +68,9 @@ struct glint_set_plane {
 };
 
 /* A bounded shape that is not a ball, whole (its kind's hot operations through
- * the switches of geom/shape.h). */
+ * the switches of geom/shape.h). The copy points at the box's or cylinder's
+ * record as the original does, without owning it (geom/shape.h): the set must
+ * not outlive the scene, or the test's storage, that holds the records. */
 struct glint_set_other {
     struct glint_shape s;
     int object;

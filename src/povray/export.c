@@ -538,10 +538,10 @@ static void put_box(struct writer *w, const struct glint_scene *s, int i,
 {
     const struct glint_object *o = &s->objects[i];
     const struct glint_material *m = &s->materials[o->material];
-    put_key_vec(w, "box { ", o->shape.box.lo);
-    put_key_vec(w, ", ", o->shape.box.hi);
+    put_key_vec(w, "box { ", o->shape.box->lo);
+    put_key_vec(w, ", ", o->shape.box->hi);
     put(w, "\n");
-    put_transform(w, &o->shape.box.xf);
+    put_transform(w, &o->shape.box->xf);
     put_body(w, m, pm, m, s->ambient_ior);
 }
 
@@ -551,7 +551,7 @@ static void put_cylinder(struct writer *w, const struct glint_scene *s, int i,
                          const struct glint_povray_material *pm)
 {
     const struct glint_object *o = &s->objects[i];
-    const struct glint_cylinder *c = &o->shape.cylinder;
+    const struct glint_cylinder *c = o->shape.cylinder;
     const struct glint_material *m = &s->materials[o->material];
     put_key_vec(w, "cylinder { ", c->base);
     put_key_vec(w, ", ", c->apex);

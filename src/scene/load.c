@@ -20,9 +20,11 @@
 #include "util/fileio.h"
 
 /* Most objects in one scene, sphere fields expanded: an object is
- * sizeof(struct glint_object) bytes (272 on x86-64 since the shape union holds a
- * box's or cylinder's two 3x4 transform matrices; 64 before), so 1e7 objects
- * are 2.7 GB. */
+ * sizeof(struct glint_object) bytes (64 on x86-64; a box or cylinder points at
+ * its 240-byte record in the scene's boxes or cylinders, geom/shape.h), so 1e7
+ * objects are 640 MB. Boxes and cylinders are written out, at least 15 tree
+ * nodes each (an entry with min, max and material), so the tree's node limit
+ * (load_internal.h) keeps their records below 2^22 / 15 * 248 bytes = 70 MB. */
 #define OBJECTS_MAX 10000000
 
 /* ---- numbers ------------------------------------------------------------------------- */
@@ -467,6 +469,7 @@ static glint_status read_object(struct glint_load *ld, struct objects_ctx *oc, u
     const struct glint_field *shape;
     uint32_t value = 0, mat, fill;
     char disp[32];
+    void *base;
     glint_status st;
     memset(&o, 0, sizeof o);
     o.line = (int)glint_load_node(ld, node)->line + 1;
@@ -494,10 +497,38 @@ static glint_status read_object(struct glint_load *ld, struct objects_ctx *oc, u
         s->object_count += field.count;
         return GLINT_OK;
     }
-    glint_load_defaults(shape->sub, &o);
-    if ((st = glint_load_mapping(ld, value, shape->sub, &o, shape->key)) != GLINT_OK) return st;
+    /* a box's or cylinder's keys go to the scene's next record of its kind
+     * (room for every one was made before the first object: count_solids),
+     * the other shapes' to the object itself */
+    base = &o;
+    if (shape->kind == GLINT_SHAPE_BOX) base = &s->boxes[s->box_count];
+    if (shape->kind == GLINT_SHAPE_CYLINDER) base = &s->cylinders[s->cylinder_count];
+    glint_load_defaults(shape->sub, base);
+    if ((st = glint_load_mapping(ld, value, shape->sub, base, shape->key)) != GLINT_OK) return st;
     o.shape.kind = (enum glint_shape_kind)shape->kind;
+    if (shape->kind == GLINT_SHAPE_BOX) o.shape.box = &s->boxes[s->box_count++];
+    if (shape->kind == GLINT_SHAPE_CYLINDER) o.shape.cylinder = &s->cylinders[s->cylinder_count++];
     s->objects[s->object_count++] = o;
+    return GLINT_OK;
+}
+
+/* Allocates the scene's box and cylinder records at their final size before any
+ * object points into them, so no realloc moves them: one for each entry with a
+ * box (cylinder) key. An entry with two shapes is counted for both and refused
+ * later; the arrays are then only a little too long, and freed with the scene. */
+static glint_status count_solids(struct glint_load *ld, struct glint_scene *s, uint32_t node)
+{
+    size_t boxes = 0, cylinders = 0;
+    uint32_t c;
+    for (c = glint_load_node(ld, node)->first; c != 0; c = glint_load_node(ld, c)->next) {
+        if (glint_load_node(ld, c)->type != GLINT_TNODE_MAPPING) continue;
+        boxes += glint_load_map_get(ld, c, "box", NULL) != 0;
+        cylinders += glint_load_map_get(ld, c, "cylinder", NULL) != 0;
+    }
+    if (boxes > 0 && (s->boxes = calloc(boxes, sizeof *s->boxes)) == NULL)
+        return glint_load_nomem(ld, node, "loading the boxes");
+    if (cylinders > 0 && (s->cylinders = calloc(cylinders, sizeof *s->cylinders)) == NULL)
+        return glint_load_nomem(ld, node, "loading the cylinders");
     return GLINT_OK;
 }
 
@@ -516,6 +547,7 @@ glint_status glint_load_objects(struct glint_load *ld, uint32_t node, void *base
     }
     if (n->count == 0)
         return glint_load_fail(ld, node, "objects is empty; a scene needs at least one object.");
+    if ((st = count_solids(ld, oc.s, node)) != GLINT_OK) return st;
     if (oc.s->material_count > 0) {
         oc.names = malloc((size_t)oc.s->material_count * sizeof *oc.names);
         if (oc.names == NULL) return glint_load_nomem(ld, node, "loading the objects");

@@ -317,7 +317,11 @@ static const struct glint_section hollow_section = {"hollow_sphere", hollow_fiel
 
 /* ---- box and cylinder: object-space shapes with a transform ---------------------------- */
 
-/* transform: absent means the identity (the object's zeroed transform is not one) */
+/* Their rows and checks work on the scene's record the object will point at
+ * (struct glint_box, struct glint_cylinder: geom/shape.h), not on the object,
+ * which holds only the pointer (load.c's read_object chooses the base). */
+
+/* transform: absent means the identity (the record's zeroed transform is not one) */
 static glint_status read_transform_into(struct glint_load *ld, uint32_t node,
                                         struct glint_transform *xf)
 {
@@ -346,7 +350,7 @@ static glint_status read_later(struct glint_load *ld, uint32_t node, void *base)
 
 static glint_status check_box(struct glint_load *ld, uint32_t node, void *base)
 {
-    struct glint_box *b = &((struct glint_object *)base)->shape.box;
+    struct glint_box *b = base;
     uint32_t at = glint_load_map_get(ld, node, "max", NULL);
     const char *axis[3] = {"x", "y", "z"};
     int a;
@@ -363,7 +367,7 @@ static glint_status check_box(struct glint_load *ld, uint32_t node, void *base)
 
 static glint_status check_cylinder(struct glint_load *ld, uint32_t node, void *base)
 {
-    struct glint_cylinder *c = &((struct glint_object *)base)->shape.cylinder;
+    struct glint_cylinder *c = base;
     uint32_t at = glint_load_map_get(ld, node, "apex", NULL);
     /* the length exactly as the hot path computes it (cylinder.h): positive, and
      * its reciprocal finite, so the unit axis is finite */
@@ -377,9 +381,9 @@ static glint_status check_cylinder(struct glint_load *ld, uint32_t node, void *b
 }
 
 static const struct glint_field box_fields[] = {
-    VEC3("min", struct glint_object, shape.box.lo, 1, 0, 0, 0, GLINT_RANGE_COORD,
+    VEC3("min", struct glint_box, lo, 1, 0, 0, 0, GLINT_RANGE_COORD,
          "the corner with the least coordinates, in object space"),
-    VEC3("max", struct glint_object, shape.box.hi, 1, 0, 0, 0, GLINT_RANGE_COORD,
+    VEC3("max", struct glint_box, hi, 1, 0, 0, 0, GLINT_RANGE_COORD,
          "the opposite corner: greater than `min` on every axis"),
     TRANSFORM_ROW,
 };
@@ -393,12 +397,12 @@ static const struct glint_section box_section = {
     "a pair it cannot prove nested or apart (a solid against a plane is decided exactly)."};
 
 static const struct glint_field cylinder_fields[] = {
-    VEC3("base", struct glint_object, shape.cylinder.base, 1, 0, 0, 0, GLINT_RANGE_COORD,
+    VEC3("base", struct glint_cylinder, base, 1, 0, 0, 0, GLINT_RANGE_COORD,
          "the centre of one cap, in object space"),
-    VEC3("apex", struct glint_object, shape.cylinder.apex, 1, 0, 0, 0, GLINT_RANGE_COORD,
+    VEC3("apex", struct glint_cylinder, apex, 1, 0, 0, 0, GLINT_RANGE_COORD,
          "the centre of the other cap; must differ from `base`"),
     {.key = "radius", .type = GLINT_FIELD_NUMBER,
-     .offset = offsetof(struct glint_object, shape.cylinder.radius), .required = 1,
+     .offset = offsetof(struct glint_cylinder, radius), .required = 1,
      .range = RANGE(GLINT_RANGE_LENGTH), .size = 1, .doc = "the radius"},
     TRANSFORM_ROW,
 };

@@ -11,6 +11,8 @@ void glint_scene_destroy(struct glint_scene *scene)
     if (scene == NULL) return;
     free(scene->materials);
     free(scene->objects);
+    free(scene->boxes);
+    free(scene->cylinders);
     free(scene->lights);
     free(scene);
 }

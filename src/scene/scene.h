@@ -64,7 +64,8 @@ struct glint_material {
 
 /* An object is a shape (geom/shape.h: shape.kind, and shape.sphere.center,
  * .radius; shape.shell.center, .radius, .thickness; shape.plane.normal,
- * .offset) and the materials filling its regions. */
+ * .offset; shape.box and shape.cylinder point into the scene's boxes and
+ * cylinders) and the materials filling its regions. 64 bytes on x86-64. */
 struct glint_object {
     struct glint_shape shape;
     int material;        /* index into glint_scene.materials: the shape's solid */
@@ -106,6 +107,15 @@ struct glint_scene {
     int material_count;
     struct glint_object *objects;
     int object_count;
+    /* The parameters (and transforms) of the box and cylinder objects, which
+     * point at them (geom/shape.h): the scene owns them, each array allocated
+     * once at its final size before any object points into it (the loader
+     * counts the entries first), so no pointer is ever left dangling by a
+     * realloc; glint_scene_destroy frees them. NULL when there are none. */
+    struct glint_box *boxes;
+    int box_count;
+    struct glint_cylinder *cylinders;
+    int cylinder_count;
     struct glint_light *lights;
     int light_count;
 };

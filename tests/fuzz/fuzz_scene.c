@@ -65,7 +65,7 @@ static void check_message(const char *name, const char *msg)
 
 static void check_scene(const struct glint_scene *s)
 {
-    int k;
+    int k, boxes = 0, cylinders = 0;
     const struct glint_render_settings *st = &s->settings;
     if (st->width < 1 || st->height < 1) violation("empty image accepted", NULL);
     if (st->max_depth < 0 || st->spp < 1) violation("depth or spp out of range", NULL);
@@ -120,7 +120,10 @@ static void check_scene(const struct glint_scene *s)
                 violation("bad plane", NULL);
             break;
         case GLINT_SHAPE_BOX: {
-            const struct glint_box *b = &o->shape.box;
+            const struct glint_box *b = o->shape.box;
+            /* the scene's records, one per box object, in object order */
+            if (boxes >= s->box_count || b != &s->boxes[boxes++])
+                violation("box not held by the scene", NULL);
             if (!finite3(b->lo) || !finite3(b->hi) || !(b->lo.x < b->hi.x) ||
                 !(b->lo.y < b->hi.y) || !(b->lo.z < b->hi.z))
                 violation("bad box", NULL);
@@ -128,7 +131,9 @@ static void check_scene(const struct glint_scene *s)
             break;
         }
         case GLINT_SHAPE_CYLINDER: {
-            const struct glint_cylinder *c = &o->shape.cylinder;
+            const struct glint_cylinder *c = o->shape.cylinder;
+            if (cylinders >= s->cylinder_count || c != &s->cylinders[cylinders++])
+                violation("cylinder not held by the scene", NULL);
             if (!finite3(c->base) || !finite3(c->apex) || !(c->radius > 0.0) ||
                 !isfinite(c->radius) ||
                 !(glint_vec3_length(glint_vec3_sub(c->apex, c->base)) > 0.0))
@@ -139,6 +144,8 @@ static void check_scene(const struct glint_scene *s)
         default: violation("unknown shape kind", NULL);
         }
     }
+    if (boxes != s->box_count || cylinders != s->cylinder_count)
+        violation("box or cylinder records without an object", NULL);
     for (k = 0; k < s->light_count; k++)
         if (!finite3(s->lights[k].position) || !finite3(s->lights[k].color) ||
             !nonneg3(s->lights[k].color))

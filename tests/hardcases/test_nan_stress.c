@@ -346,13 +346,13 @@ static void boxes_and_cylinders(void **state)
     s->materials[mirror].reflect = 0.8;
     tsb_plane(s, glint_vec3_make(0.0, 1.0, 0.0), -1.0, floor_m);
     k = tsb_box(s, glint_vec3_make(-0.5, -0.5, -0.5), glint_vec3_make(0.5, 0.5, 0.5), glass);
-    glint_transform_rotate(&s->objects[k].shape.box.xf, glint_vec3_make(35.0, 45.0, 0.0));
+    glint_transform_rotate(tsb_xf(s, k), glint_vec3_make(35.0, 45.0, 0.0));
     k = tsb_box(s, glint_vec3_make(-1.0, -1.0, 0.0), glint_vec3_make(1.0, 1.0, 1e-6), glass);
-    glint_transform_translate(&s->objects[k].shape.box.xf, glint_vec3_make(0.0, 0.0, -2.0));
+    glint_transform_translate(tsb_xf(s, k), glint_vec3_make(0.0, 0.0, -2.0));
     k = tsb_cylinder(s, glint_vec3_make(0, 0, 0), glint_vec3_make(0, 0, 1), 0.5, glass);
-    glint_transform_scale(&s->objects[k].shape.cylinder.xf, glint_vec3_make(0.01, 1.0, 4.0));
-    glint_transform_rotate(&s->objects[k].shape.cylinder.xf, glint_vec3_make(0.0, 90.0, 30.0));
-    glint_transform_translate(&s->objects[k].shape.cylinder.xf, glint_vec3_make(2.0, 0.0, 0.0));
+    glint_transform_scale(tsb_xf(s, k), glint_vec3_make(0.01, 1.0, 4.0));
+    glint_transform_rotate(tsb_xf(s, k), glint_vec3_make(0.0, 90.0, 30.0));
+    glint_transform_translate(tsb_xf(s, k), glint_vec3_make(2.0, 0.0, 0.0));
     tsb_cylinder(s, glint_vec3_make(-2.5, -1.0, 0.0), glint_vec3_make(-2.5, 1.0, 0.0), 0.7, glass);
     tsb_box(s, glint_vec3_make(3.0, 3.0, 3.0), glint_vec3_make(3.0001, 3.0001, 3.0001), glass);
     tsb_box(s, glint_vec3_make(1e6, -1.0, 0.0), glint_vec3_make(1e6 + 1.0, 1.0, 1.0), mirror);

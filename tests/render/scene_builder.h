@@ -1,4 +1,7 @@
-/* Test helper: scenes built in code (no YAML), freed with glint_scene_destroy. */
+/* Test helper: scenes built in code (no YAML), freed with glint_scene_destroy.
+ * Boxes and cylinders take their records from the scene's boxes and cylinders
+ * (room for max_objects of each), as the loader's do; tsb_xf gives the
+ * transform of one to change. */
 #ifndef GLINT_TEST_SCENE_BUILDER_H
 #define GLINT_TEST_SCENE_BUILDER_H
 
@@ -13,6 +16,8 @@ static inline struct glint_scene *tsb_new(int max_materials, int max_objects, in
     glint_scene_defaults(s);
     s->materials = calloc((size_t)max_materials, sizeof *s->materials);
     s->objects = calloc((size_t)max_objects, sizeof *s->objects);
+    s->boxes = calloc((size_t)max_objects, sizeof *s->boxes);
+    s->cylinders = calloc((size_t)max_objects, sizeof *s->cylinders);
     s->lights = calloc((size_t)(max_lights > 0 ? max_lights : 1), sizeof *s->lights);
     return s;
 }
@@ -65,11 +70,13 @@ static inline int tsb_plane(struct glint_scene *s, glint_vec3 n, double offset, 
 static inline int tsb_box(struct glint_scene *s, glint_vec3 lo, glint_vec3 hi, int material)
 {
     struct glint_object *o = &s->objects[s->object_count];
+    struct glint_box *b = &s->boxes[s->box_count++];
     memset(o, 0, sizeof *o);
+    b->lo = lo;
+    b->hi = hi;
+    glint_transform_identity(&b->xf);
     o->shape.kind = GLINT_SHAPE_BOX;
-    o->shape.box.lo = lo;
-    o->shape.box.hi = hi;
-    glint_transform_identity(&o->shape.box.xf);
+    o->shape.box = b;
     o->material = material;
     o->fill_material = -1;
     return s->object_count++;
@@ -79,15 +86,26 @@ static inline int tsb_cylinder(struct glint_scene *s, glint_vec3 base, glint_vec
                                double r, int material)
 {
     struct glint_object *o = &s->objects[s->object_count];
+    struct glint_cylinder *c = &s->cylinders[s->cylinder_count++];
     memset(o, 0, sizeof *o);
+    c->base = base;
+    c->apex = apex;
+    c->radius = r;
+    glint_transform_identity(&c->xf);
     o->shape.kind = GLINT_SHAPE_CYLINDER;
-    o->shape.cylinder.base = base;
-    o->shape.cylinder.apex = apex;
-    o->shape.cylinder.radius = r;
-    glint_transform_identity(&o->shape.cylinder.xf);
+    o->shape.cylinder = c;
     o->material = material;
     o->fill_material = -1;
     return s->object_count++;
+}
+
+/* The transform of box or cylinder object k, to compose steps onto (the
+ * object's own pointer is const: shapes only read their records). */
+static inline struct glint_transform *tsb_xf(struct glint_scene *s, int k)
+{
+    const struct glint_shape *sh = &s->objects[k].shape;
+    if (sh->kind == GLINT_SHAPE_BOX) return &s->boxes[sh->box - s->boxes].xf;
+    return &s->cylinders[sh->cylinder - s->cylinders].xf;
 }
 
 static inline void tsb_light(struct glint_scene *s, glint_vec3 p, glint_vec3 c)

@@ -36,26 +36,32 @@ static void assert_vec_near(glint_vec3 a, glint_vec3 b, double tol)
     glint_assert_near(a.z, b.z, tol);
 }
 
-static struct glint_shape box_of(glint_vec3 lo, glint_vec3 hi)
+/* A box shape over the test's record b, whose transform starts as the identity:
+ * a shape points at its parameters and does not own them (geom/shape.h), so b
+ * must outlive the shape and its copies; steps composed onto b->xf move it. */
+static struct glint_shape box_of(struct glint_box *b, glint_vec3 lo, glint_vec3 hi)
 {
     struct glint_shape s;
     memset(&s, 0, sizeof s);
+    b->lo = lo;
+    b->hi = hi;
+    glint_transform_identity(&b->xf);
     s.kind = GLINT_SHAPE_BOX;
-    s.box.lo = lo;
-    s.box.hi = hi;
-    glint_transform_identity(&s.box.xf);
+    s.box = b;
     return s;
 }
 
-static struct glint_shape cylinder_of(glint_vec3 base, glint_vec3 apex, double r)
+static struct glint_shape cylinder_of(struct glint_cylinder *c, glint_vec3 base, glint_vec3 apex,
+                                      double r)
 {
     struct glint_shape s;
     memset(&s, 0, sizeof s);
+    c->base = base;
+    c->apex = apex;
+    c->radius = r;
+    glint_transform_identity(&c->xf);
     s.kind = GLINT_SHAPE_CYLINDER;
-    s.cylinder.base = base;
-    s.cylinder.apex = apex;
-    s.cylinder.radius = r;
-    glint_transform_identity(&s.cylinder.xf);
+    s.cylinder = c;
     return s;
 }
 
@@ -213,7 +219,8 @@ static void test_singular_transforms(void **state)
 
 static void test_box_outside_inside(void **state)
 {
-    struct glint_shape s = box_of(v3(-1, -1, -1), v3(1, 1, 1));
+    struct glint_box rec;
+    struct glint_shape s = box_of(&rec, v3(-1, -1, -1), v3(1, 1, 1));
     struct glint_span sp;
     struct glint_hit h;
     struct glint_surface_point pt;
@@ -247,7 +254,8 @@ static void test_box_outside_inside(void **state)
 
 static void test_box_face_edge_corner(void **state)
 {
-    struct glint_shape s = box_of(v3(-1, -1, -1), v3(1, 1, 1));
+    struct glint_box rec;
+    struct glint_shape s = box_of(&rec, v3(-1, -1, -1), v3(1, 1, 1));
     struct glint_span sp;
     double r2 = 1.0 / sqrt(2.0), r3 = 1.0 / sqrt(3.0);
     (void)state;
@@ -280,16 +288,17 @@ static void test_box_face_edge_corner(void **state)
 
 static void test_box_transformed(void **state)
 {
-    struct glint_shape s = box_of(v3(0, 0, 0), v3(1, 1, 1));
+    struct glint_box rec;
+    struct glint_shape s = box_of(&rec, v3(0, 0, 0), v3(1, 1, 1));
     struct glint_span sp;
     struct glint_surface_point pt;
     struct glint_bounds b;
     (void)state;
     /* scale x by 2, a quarter turn about z, up 5 in z: the world box is x in
      * [-1, 0], y in [0, 2], z in [5, 6] (worked out by hand: (x, y) -> (-y, 2x)) */
-    glint_transform_scale(&s.box.xf, v3(2, 1, 1));
-    glint_transform_rotate(&s.box.xf, v3(0, 0, 90));
-    glint_transform_translate(&s.box.xf, v3(0, 0, 5));
+    glint_transform_scale(&rec.xf, v3(2, 1, 1));
+    glint_transform_rotate(&rec.xf, v3(0, 0, 90));
+    glint_transform_translate(&rec.xf, v3(0, 0, 5));
     assert_true(glint_shape_bounds(&s, &b));
     assert_vec_near(b.lo, v3(-1, 0, 5), 0);
     assert_vec_near(b.hi, v3(0, 2, 6), 0);
@@ -318,8 +327,8 @@ static void test_box_transformed(void **state)
     assert_vec_near(pt.normal, v3(1, 0, 0), 0);
     /* a box turned 45 degrees about y: the diagonal of its unit square lies
      * along x, so a ray along x through the centre crosses sqrt(2) of glass */
-    s = box_of(v3(-0.5, -0.5, -0.5), v3(0.5, 0.5, 0.5));
-    glint_transform_rotate(&s.box.xf, v3(0, 45, 0));
+    s = box_of(&rec, v3(-0.5, -0.5, -0.5), v3(0.5, 0.5, 0.5));
+    glint_transform_rotate(&rec.xf, v3(0, 45, 0));
     sp = one_span(&s, v3(-3, 0, 0), v3(1, 0, 0));
     glint_assert_near(sp.t_out - sp.t_in, sqrt(2.0), LOOSE);
     glint_assert_near(sp.t_in, 3 - sqrt(0.5), LOOSE);
@@ -329,7 +338,8 @@ static void test_box_transformed(void **state)
 
 static void test_cylinder_basic(void **state)
 {
-    struct glint_shape s = cylinder_of(v3(0, 0, 0), v3(0, 0, 2), 1);
+    struct glint_cylinder rec;
+    struct glint_shape s = cylinder_of(&rec, v3(0, 0, 0), v3(0, 0, 2), 1);
     struct glint_span sp;
     struct glint_hit h;
     struct glint_surface_point pt;
@@ -372,7 +382,8 @@ static void test_cylinder_basic(void **state)
 
 static void test_cylinder_tangent_and_far(void **state)
 {
-    struct glint_shape s = cylinder_of(v3(0, 0, 0), v3(0, 0, 2), 1);
+    struct glint_cylinder rec;
+    struct glint_shape s = cylinder_of(&rec, v3(0, 0, 0), v3(0, 0, 2), 1);
     struct glint_span sp;
     struct glint_surface_point pt;
     (void)state;
@@ -385,7 +396,7 @@ static void test_cylinder_tangent_and_far(void **state)
     assert_int_equal(glint_shape_spans(&s, v3(-5, 1 + 1e-15, 1), v3(1, 0, 0), &sp), 0);
     /* small and far (HARD_CASES H10 across the axis): t = 1e8 -+ sqrt(0.75);
      * the naive quadratic gives 1e8 for both */
-    s = cylinder_of(v3(0, 0, 1e8), v3(1, 0, 1e8), 1);
+    s = cylinder_of(&rec, v3(0, 0, 1e8), v3(1, 0, 1e8), 1);
     sp = one_span(&s, v3(0.5, 0.5, 0), v3(0, 0, 1));
     glint_assert_near(sp.t_in, 99999999.133974596216, 3e-8);
     glint_assert_near(sp.t_out, 100000000.86602540378, 3e-8);
@@ -393,7 +404,8 @@ static void test_cylinder_tangent_and_far(void **state)
 
 static void test_cylinder_transformed(void **state)
 {
-    struct glint_shape s = cylinder_of(v3(0, 0, 0), v3(0, 0, 1), 1);
+    struct glint_cylinder rec;
+    struct glint_shape s = cylinder_of(&rec, v3(0, 0, 0), v3(0, 0, 1), 1);
     struct glint_span sp;
     struct glint_surface_point pt;
     struct glint_bounds b;
@@ -401,8 +413,8 @@ static void test_cylinder_transformed(void **state)
     (void)state;
     /* stretch the axis to 3, then +90 about x: (x, y, z) -> (x, -z, y), so the
      * axis runs from y = 0 down to y = -3, radius 1 in x and z */
-    glint_transform_scale(&s.cylinder.xf, v3(1, 1, 3));
-    glint_transform_rotate(&s.cylinder.xf, v3(90, 0, 0));
+    glint_transform_scale(&rec.xf, v3(1, 1, 3));
+    glint_transform_rotate(&rec.xf, v3(90, 0, 0));
     sp = one_span(&s, v3(-5, -1.5, 0), v3(1, 0, 0));
     glint_assert_near(sp.t_in, 4, LOOSE);
     glint_assert_near(sp.t_out, 6, LOOSE);
@@ -418,8 +430,8 @@ static void test_cylinder_transformed(void **state)
     assert_vec_near(b.hi, v3(1, 0, 1), LOOSE);
     /* an elliptic section: scale x by 2 gives x^2 / 4 + y^2 < 1; at y = 0.5 the
      * side is at x = -+sqrt(3), normal along the gradient (x / 2, 2 y) */
-    s = cylinder_of(v3(0, 0, 0), v3(0, 0, 1), 1);
-    glint_transform_scale(&s.cylinder.xf, v3(2, 1, 1));
+    s = cylinder_of(&rec, v3(0, 0, 0), v3(0, 0, 1), 1);
+    glint_transform_scale(&rec.xf, v3(2, 1, 1));
     sp = one_span(&s, v3(-5, 0.5, 0.5), v3(1, 0, 0));
     x = sqrt(3.0);
     glint_assert_near(sp.t_in, 5 - x, LOOSE);
@@ -434,13 +446,15 @@ static void test_cylinder_transformed(void **state)
 static void test_nearest_matches_spans(void **state)
 {
     struct glint_shape shapes[3];
+    struct glint_box boxes[2];
+    struct glint_cylinder cylinder;
     int k, i, j;
     (void)state;
-    shapes[0] = box_of(v3(-1, -1, -1), v3(1, 1, 1));
-    shapes[1] = cylinder_of(v3(0, -1, 0), v3(0, 1, 0), 1);
-    shapes[2] = box_of(v3(-1, -0.5, -2), v3(1, 0.5, 2));
-    glint_transform_rotate(&shapes[2].box.xf, v3(10, 20, 30));
-    glint_transform_scale(&shapes[2].box.xf, v3(1, 2, 0.5));
+    shapes[0] = box_of(&boxes[0], v3(-1, -1, -1), v3(1, 1, 1));
+    shapes[1] = cylinder_of(&cylinder, v3(0, -1, 0), v3(0, 1, 0), 1);
+    shapes[2] = box_of(&boxes[1], v3(-1, -0.5, -2), v3(1, 0.5, 2));
+    glint_transform_rotate(&boxes[1].xf, v3(10, 20, 30));
+    glint_transform_scale(&boxes[1].xf, v3(1, 2, 0.5));
     for (k = 0; k < 3; k++)
         for (i = -8; i <= 8; i++)
             for (j = -8; j <= 8; j++) {
@@ -464,6 +478,8 @@ static void test_nearest_matches_spans(void **state)
 static void test_set_and_hierarchy_match_loop(void **state)
 {
     struct glint_shape shapes[48];
+    struct glint_box boxes[40];           /* the records of shapes[k], k < 40 */
+    struct glint_cylinder cylinders[40];
     struct glint_shape_set set;
     struct glint_bvh bvh;
     struct glint_error err;
@@ -473,12 +489,12 @@ static void test_set_and_hierarchy_match_loop(void **state)
     for (k = 0; k < 40; k++) {
         double cx = (k % 8) * 1.5 - 5, cz = (k / 8) * 1.5;
         if (k % 3 == 0) {
-            shapes[k] = box_of(v3(-0.5, 0, -0.4), v3(0.5, 0.8, 0.4));
-            glint_transform_rotate(&shapes[k].box.xf, v3(0, 15.0 * k, 0));
+            shapes[k] = box_of(&boxes[k], v3(-0.5, 0, -0.4), v3(0.5, 0.8, 0.4));
+            glint_transform_rotate(&boxes[k].xf, v3(0, 15.0 * k, 0));
         } else if (k % 3 == 1) {
-            shapes[k] = cylinder_of(v3(0, 0, 0), v3(0, 1, 0), 0.4);
-            glint_transform_scale(&shapes[k].cylinder.xf, v3(1, 1, 0.5));
-            glint_transform_rotate(&shapes[k].cylinder.xf, v3(30.0 * k, 0, 10));
+            shapes[k] = cylinder_of(&cylinders[k], v3(0, 0, 0), v3(0, 1, 0), 0.4);
+            glint_transform_scale(&cylinders[k].xf, v3(1, 1, 0.5));
+            glint_transform_rotate(&cylinders[k].xf, v3(30.0 * k, 0, 10));
         } else {
             memset(&shapes[k], 0, sizeof shapes[k]);
             shapes[k].kind = GLINT_SHAPE_SPHERE;
@@ -488,11 +504,12 @@ static void test_set_and_hierarchy_match_loop(void **state)
         if (shapes[k].kind == GLINT_SHAPE_SPHERE)
             shapes[k].sphere.center = v3(cx, 0.5, cz);
         else if (shapes[k].kind == GLINT_SHAPE_BOX)
-            glint_transform_translate(&shapes[k].box.xf, v3(cx, 0, cz));
+            glint_transform_translate(&boxes[k].xf, v3(cx, 0, cz));
         else
-            glint_transform_translate(&shapes[k].cylinder.xf, v3(cx, 0, cz));
+            glint_transform_translate(&cylinders[k].xf, v3(cx, 0, cz));
     }
-    for (k = 40; k < 48; k++) shapes[k] = shapes[(k * 7) % 40]; /* exact duplicates */
+    /* exact duplicates, sharing their originals' records as copies of a shape do */
+    for (k = 40; k < 48; k++) shapes[k] = shapes[(k * 7) % 40];
     assert_int_equal(glint_shape_set_build(&set, shapes, sizeof shapes[0], 48, &err), GLINT_OK);
     assert_int_equal(glint_bvh_build(&bvh, shapes, sizeof shapes[0], 48, &err), GLINT_OK);
     assert_true(bvh.node_count > 1);
@@ -529,20 +546,113 @@ static void test_set_and_hierarchy_match_loop(void **state)
     glint_shape_set_destroy(&set);
 }
 
-/* ---- media relations ------------------------------------------------------------ */
+/* ---- who holds the records -------------------------------------------------------- */
 
-static glint_status media_of(const char *objects, unsigned *effects)
+/* The shape union is no bigger than its largest value member (the shell): box
+ * and cylinder hold pointers, so they do not grow every sphere of a scene. */
+static void test_shape_stays_small(void **state)
+{
+    struct values {
+        enum glint_shape_kind kind;
+        union {
+            struct glint_sphere sphere;
+            struct glint_plane plane;
+            struct glint_shell shell;
+        } u;
+    };
+    (void)state;
+    assert_int_equal(sizeof(struct glint_shape), sizeof(struct values));
+}
+
+/* Loads a scene of the given object entries, with the materials glass and
+ * water; *s is the scene (NULL on an error). */
+static glint_status load_objects(const char *objects, struct glint_scene **s)
 {
     char text[2048];
-    struct glint_scene *s = NULL;
     struct glint_error err;
-    glint_status st;
     snprintf(text, sizeof text,
              "camera: {position: [0, 1, -9], look_at: [0, 1, 0]}\n"
              "materials:\n  glass: {refract: 1, ior: 1.5}\n  water: {refract: 1, ior: 1.33}\n"
              "objects:\n%s",
              objects);
-    st = glint_scene_load_string(text, strlen(text), "media.yaml", &s, &err);
+    return glint_scene_load_string(text, strlen(text), "objects.yaml", s, &err);
+}
+
+/* The loader gives each box and cylinder object its own record in the scene's
+ * arrays, in object order (sphere fields in between take none), with the
+ * identity when no transform is given; the flat set's copies alias them. */
+static void test_loader_records(void **state)
+{
+    struct glint_scene *s = NULL;
+    struct glint_shape_set set;
+    struct glint_error err;
+    (void)state;
+    assert_int_equal(
+        load_objects("  - {box: {min: [0, 0, 0], max: [1, 2, 3]}, material: glass}\n"
+                     "  - {sphere_field: {count: 3, seed: 1, min: [-9, 5, -9], max: [9, 6, 9],"
+                     " radius: [0.1, 0.2]}, material: glass}\n"
+                     "  - {cylinder: {base: [0, 0, 0], apex: [0, 1, 0], radius: 0.5,"
+                     " transform: [{translate: [5, 0, 0]}]}, material: glass}\n"
+                     "  - {box: {min: [-1, -1, -1], max: [1, 1, 1], transform: [{scale: 2}]},"
+                     " material: glass}\n",
+                     &s),
+        GLINT_OK);
+    assert_int_equal(s->object_count, 6);
+    assert_int_equal(s->box_count, 2);
+    assert_int_equal(s->cylinder_count, 1);
+    assert_true(s->objects[0].shape.box == &s->boxes[0]);
+    assert_true(s->objects[4].shape.cylinder == &s->cylinders[0]);
+    assert_true(s->objects[5].shape.box == &s->boxes[1]);
+    assert_vec_near(s->boxes[0].hi, v3(1, 2, 3), 0);
+    assert_true(glint_transform_is_identity(&s->boxes[0].xf));
+    assert_vec_near(glint_transform_point(&s->cylinders[0].xf, v3(0, 0, 0)), v3(5, 0, 0), 0);
+    assert_vec_near(glint_transform_point(&s->boxes[1].xf, v3(1, 1, 1)), v3(2, 2, 2), 0);
+    assert_int_equal(glint_shape_set_build(&set, &s->objects[0].shape, sizeof s->objects[0],
+                                           s->object_count, &err),
+                     GLINT_OK);
+    assert_int_equal(set.other_count, 3);
+    assert_true(set.others[0].s.box == &s->boxes[0]);
+    assert_true(set.others[1].s.cylinder == &s->cylinders[0]);
+    glint_shape_set_destroy(&set);
+    glint_scene_destroy(s);
+}
+
+/* Loads that fail after the records were allocated (and some filled) free
+ * them: the sanitizer build's leak check is the assertion here. */
+static void test_loader_records_on_errors(void **state)
+{
+    static const char *const bad[] = {
+        /* a good box, then a cylinder whose transform is singular */
+        "  - {box: {min: [0, 0, 0], max: [1, 1, 1]}, material: glass}\n"
+        "  - {cylinder: {base: [0, 0, 0], apex: [0, 1, 0], radius: 1,"
+        " transform: [{scale: [1, 0, 1]}]}, material: glass}\n",
+        /* two shapes in one entry: counted for both, then refused */
+        "  - {box: {min: [0, 0, 0], max: [1, 1, 1]}, cylinder: {base: [0, 0, 0],"
+        " apex: [0, 1, 0], radius: 1}, material: glass}\n",
+        /* a good cylinder, then an unknown material */
+        "  - {cylinder: {base: [0, 0, 0], apex: [0, 1, 0], radius: 1}, material: glass}\n"
+        "  - {box: {min: [0, 0, 0], max: [1, 1, 1]}, material: nothing}\n",
+        /* a good box, then a box with an unknown key */
+        "  - {box: {min: [0, 0, 0], max: [1, 1, 1]}, material: glass}\n"
+        "  - {box: {min: [0, 0, 0], max: [1, 1, 1], transform: [{rotate: [0, 90, 0]}],"
+        " colour: 1}, material: glass}\n",
+    };
+    size_t i;
+    (void)state;
+    for (i = 0; i < sizeof bad / sizeof bad[0]; i++) {
+        struct glint_scene *s = NULL;
+        assert_int_equal(load_objects(bad[i], &s), GLINT_EINVALID);
+        assert_null(s);
+    }
+}
+
+/* ---- media relations ------------------------------------------------------------ */
+
+static glint_status media_of(const char *objects, unsigned *effects)
+{
+    struct glint_scene *s = NULL;
+    struct glint_error err;
+    glint_status st = load_objects(objects, &s);
     assert_int_equal(st, GLINT_OK);
     st = glint_effects_check_media(s, &err);
     if (effects) *effects = glint_effects_analyze(s, &s->settings);
@@ -606,6 +716,9 @@ int main(void)
         cmocka_unit_test(test_cylinder_transformed),
         cmocka_unit_test(test_nearest_matches_spans),
         cmocka_unit_test(test_set_and_hierarchy_match_loop),
+        cmocka_unit_test(test_shape_stays_small),
+        cmocka_unit_test(test_loader_records),
+        cmocka_unit_test(test_loader_records_on_errors),
         cmocka_unit_test(test_media_relations),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
