@@ -75,8 +75,9 @@ static inline bool glint_box_chord(const struct glint_box *b, glint_vec3 o, glin
 }
 
 /* The box's chord: 0 or 1 interval. */
-static inline int glint_box_spans(const struct glint_box *b, glint_vec3 o, glint_vec3 d,
-                                  struct glint_span sp[GLINT_SPANS_MAX])
+static GLINT_OUT_OF_LINE int
+glint_box_spans(const struct glint_box *b, glint_vec3 o, glint_vec3 d,
+                struct glint_span sp[GLINT_SPANS_MAX])
 {
     double t0, t1;
     int s0, s1;
@@ -85,9 +86,9 @@ static inline int glint_box_spans(const struct glint_box *b, glint_vec3 o, glint
     return 1;
 }
 
-static inline void glint_box_nearest(const struct glint_box *b, int object, glint_vec3 o,
-                                     glint_vec3 d, double t_min, double t_max,
-                                     struct glint_hit *best)
+static GLINT_OUT_OF_LINE void
+glint_box_nearest(const struct glint_box *b, int object, glint_vec3 o, glint_vec3 d, double t_min,
+                  double t_max, struct glint_hit *best)
 {
     double t0, t1;
     int s0, s1;
@@ -105,8 +106,9 @@ static inline double glint_box_object_magnitude(const struct glint_box *b)
 /* The hit o + t d moved onto its face (the face coordinate set exactly in
  * object space, then mapped back), the outward normal A^-T (+-e_a), and the
  * magnitude of the numbers in A p + t. */
-static inline void glint_box_surface(const struct glint_box *b, int surface, glint_vec3 o,
-                                     glint_vec3 d, double t, struct glint_surface_point *out)
+static GLINT_OUT_OF_LINE void
+glint_box_surface(const struct glint_box *b, int surface, glint_vec3 o, glint_vec3 d, double t,
+                  struct glint_surface_point *out)
 {
     int a = surface >= 0 && surface < 6 ? surface / 2 : 0, at_hi = surface & 1;
     glint_vec3 po = glint_transform_inv_point(&b->xf, glint_vec3_madd(o, d, t));
@@ -121,7 +123,8 @@ static inline void glint_box_surface(const struct glint_box *b, int surface, gli
 }
 
 /* Inside the open box: lo < p < hi on every axis, in object space. */
-static inline enum glint_region glint_box_region_at(const struct glint_box *b, glint_vec3 p)
+static GLINT_OUT_OF_LINE enum glint_region
+glint_box_region_at(const struct glint_box *b, glint_vec3 p)
 {
     glint_vec3 q = glint_transform_inv_point(&b->xf, p);
     bool in = q.x > b->lo.x && q.x < b->hi.x && q.y > b->lo.y && q.y < b->hi.y &&

@@ -110,8 +110,9 @@ static inline bool glint_cylinder_chord(const struct glint_cylinder *c, glint_ve
     return true;
 }
 
-static inline int glint_cylinder_spans(const struct glint_cylinder *c, glint_vec3 o,
-                                       glint_vec3 d, struct glint_span sp[GLINT_SPANS_MAX])
+static GLINT_OUT_OF_LINE int
+glint_cylinder_spans(const struct glint_cylinder *c, glint_vec3 o, glint_vec3 d,
+                     struct glint_span sp[GLINT_SPANS_MAX])
 {
     double t0, t1;
     int s0, s1;
@@ -120,9 +121,9 @@ static inline int glint_cylinder_spans(const struct glint_cylinder *c, glint_vec
     return 1;
 }
 
-static inline void glint_cylinder_nearest(const struct glint_cylinder *c, int object,
-                                          glint_vec3 o, glint_vec3 d, double t_min,
-                                          double t_max, struct glint_hit *best)
+static GLINT_OUT_OF_LINE void
+glint_cylinder_nearest(const struct glint_cylinder *c, int object, glint_vec3 o, glint_vec3 d,
+                       double t_min, double t_max, struct glint_hit *best)
 {
     double t0, t1;
     int s0, s1;
@@ -140,9 +141,9 @@ static inline glint_vec3 glint_cylinder_any_perp(glint_vec3 a)
 /* The hit moved onto its surface in object space (radially onto the side, along
  * the axis onto a cap) and mapped back; the outward normal A^-T n_o; the
  * magnitude of the numbers in A p + t. */
-static inline void glint_cylinder_surface(const struct glint_cylinder *c, int surface,
-                                          glint_vec3 o, glint_vec3 d, double t,
-                                          struct glint_surface_point *out)
+static GLINT_OUT_OF_LINE void
+glint_cylinder_surface(const struct glint_cylinder *c, int surface, glint_vec3 o, glint_vec3 d,
+                       double t, struct glint_surface_point *out)
 {
     glint_vec3 po = glint_transform_inv_point(&c->xf, glint_vec3_madd(o, d, t)), n;
     struct glint_cylinder_ray g = glint_cylinder_ray_at(c, po, glint_vec3_make(0, 0, 0));
@@ -163,8 +164,8 @@ static inline void glint_cylinder_surface(const struct glint_cylinder *c, int su
 }
 
 /* Inside the open solid: 0 < f.a < h and |f_perp| < radius, in object space. */
-static inline enum glint_region glint_cylinder_region_at(const struct glint_cylinder *c,
-                                                         glint_vec3 p)
+static GLINT_OUT_OF_LINE enum glint_region
+glint_cylinder_region_at(const struct glint_cylinder *c, glint_vec3 p)
 {
     struct glint_cylinder_ray g =
         glint_cylinder_ray_at(c, glint_transform_inv_point(&c->xf, p), glint_vec3_make(0, 0, 0));

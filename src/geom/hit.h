@@ -15,6 +15,14 @@
  * half-space). Real surfaces are numbered from 0 (the outer one) per shape. */
 #define GLINT_SURFACE_NONE (-1)
 
+/* For the hot operations of the heavier shapes (transformed boxes and
+ * cylinders): kept out of line, so that the switches of geom/shape.h that
+ * inline into the tracer's loop stay as small as the sphere's path needs. Inlined,
+ * they made the course scene (spheres and a plane only) trace 7 % slower
+ * (bench: 0.80 s against 0.75 s at 1920x1440 depth 10, medians of 7); a call
+ * costs a box or cylinder test little beside its ray transform. */
+#define GLINT_OUT_OF_LINE __attribute__((noinline))
+
 /* The most intervals one shape gives one ray: a shell's two walls. */
 #define GLINT_SPANS_MAX 2
 
