@@ -40,9 +40,20 @@ if [ -z "$check" ]; then
   cat "$tmp/hashes.txt"
   exit 0
 fi
-if diff -u "$check" "$tmp/hashes.txt"; then
+# every scene the repository ships is a golden case (cases.txt says so): a new
+# scene without a case would go unguarded
+missing=0
+for f in "$root"/scenes/*.yaml "$root"/scenes/hard/*.yaml; do
+  rel="${f#"$root"/}"
+  if ! grep -Eq "\|[[:space:]]*$rel[[:space:]]*\|" "$root/tests/golden/cases.txt"; then
+    echo "pixel-hashes: $rel has no case in tests/golden/cases.txt" >&2
+    missing=1
+  fi
+done
+if diff -u "$check" "$tmp/hashes.txt" && [ "$missing" -eq 0 ]; then
   echo "pixel-hashes: all $(wc -l < "$tmp/hashes.txt") cases match $check"
 else
-  echo "pixel-hashes: decoded pixels differ from $check (lines above: - recorded, + now)" >&2
+  [ "$missing" -eq 0 ] &&
+    echo "pixel-hashes: decoded pixels differ from $check (lines above: - recorded, + now)" >&2
   exit 1
 fi
