@@ -259,9 +259,19 @@ function(glint_add_test)
   set_tests_properties(${T_NAME} PROPERTIES LABELS "${T_LABELS}"
     ENVIRONMENT "GLINT_SOURCE_ROOT=${CMAKE_CURRENT_SOURCE_DIR};GLINT_EXE=$<TARGET_FILE:glint>")
   if(T_TIMEOUT)
+    # A script's TIMEOUT guards against a hang; its checks of speed are its own
+    # (badinput's QUICK_SECONDS per command). Under the sanitizers every glint
+    # process links OpenImageIO's tree at start-up (see the LeakSanitizer note
+    # above): `glint --version` takes 1.0 s there against 4 ms in Release, so a
+    # script that starts ~250 glint processes needs ~250 s before any load; the
+    # guard grows by GLINT_SANITIZE_TIMEOUT_FACTOR.
+    if(GLINT_SANITIZE)
+      math(EXPR T_TIMEOUT "${T_TIMEOUT} * ${GLINT_SANITIZE_TIMEOUT_FACTOR}")
+    endif()
     set_tests_properties(${T_NAME} PROPERTIES TIMEOUT ${T_TIMEOUT})
   endif()
 endfunction()
+set(GLINT_SANITIZE_TIMEOUT_FACTOR 3)
 # glint_add_script_test(NAME name LABELS l SCRIPT path [ARGS ...]): a bash test that
 # drives the glint executable (CLI contract, exit codes, files on disk).
 function(glint_add_script_test)
@@ -270,9 +280,19 @@ function(glint_add_script_test)
   set_tests_properties(${T_NAME} PROPERTIES LABELS "${T_LABELS}"
     ENVIRONMENT "GLINT_SOURCE_ROOT=${CMAKE_CURRENT_SOURCE_DIR};GLINT_EXE=$<TARGET_FILE:glint>;GLINT_BUILD_DIR=${CMAKE_BINARY_DIR}")
   if(T_TIMEOUT)
+    # A script's TIMEOUT guards against a hang; its checks of speed are its own
+    # (badinput's QUICK_SECONDS per command). Under the sanitizers every glint
+    # process links OpenImageIO's tree at start-up (see the LeakSanitizer note
+    # above): `glint --version` takes 1.0 s there against 4 ms in Release, so a
+    # script that starts ~250 glint processes needs ~250 s before any load; the
+    # guard grows by GLINT_SANITIZE_TIMEOUT_FACTOR.
+    if(GLINT_SANITIZE)
+      math(EXPR T_TIMEOUT "${T_TIMEOUT} * ${GLINT_SANITIZE_TIMEOUT_FACTOR}")
+    endif()
     set_tests_properties(${T_NAME} PROPERTIES TIMEOUT ${T_TIMEOUT})
   endif()
 endfunction()
+set(GLINT_SANITIZE_TIMEOUT_FACTOR 3)
 
 if(GLINT_BUILD_TESTS)
   include(tests/tests.cmake)
