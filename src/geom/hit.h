@@ -23,8 +23,11 @@
  * costs a box or cylinder test little beside its ray transform. */
 #define GLINT_OUT_OF_LINE __attribute__((noinline))
 
-/* The most intervals one shape gives one ray: a shell's two walls. */
-#define GLINT_SPANS_MAX 2
+/* The most intervals one shape gives one ray: a shell's two walls, or a CSG
+ * object's, at most one per leaf shape (geom/csg.h: GLINT_CSG_LEAVES_MAX). 16
+ * leaves make lenses, prisms and bitten solids; the arrays live on the stack
+ * of callers of glint_shape_spans (384 bytes), not on the hot nearest path. */
+#define GLINT_SPANS_MAX 16
 
 /* The most bounding surfaces one shape has: a shell's outer and inner sphere. */
 #define GLINT_BOUNDARIES_MAX 2

@@ -40,17 +40,19 @@ enum glint_shape_kind {
     GLINT_SHAPE_PLANE,
     GLINT_SHAPE_HOLLOW_SPHERE, /* a shell between radius and radius - thickness */
     GLINT_SHAPE_BOX,           /* a transformed box */
-    GLINT_SHAPE_CYLINDER       /* a transformed capped cylinder */
+    GLINT_SHAPE_CYLINDER,      /* a transformed capped cylinder */
+    GLINT_SHAPE_CSG            /* a boolean of closed shapes (geom/csg.h) */
 };
 
-#define GLINT_SHAPE_KIND_COUNT 5
+#define GLINT_SHAPE_KIND_COUNT 6
 
 /* A shape is small (48 bytes on x86-64: every scene object embeds one, so a
  * million spheres take 64 MB of objects). A box's or cylinder's parameters,
  * with their transform's two 3x4 matrices, are 240 and 248 bytes and would grow
  * every member of the union to that, so the union holds a pointer to them.
  * Ownership: a shape does not own its box or cylinder (nor so its transform);
- * the scene does (glint_scene.boxes, .cylinders, freed by glint_scene_destroy),
+ * the scene does (glint_scene.boxes, .cylinders, freed by glint_scene_destroy;
+ * a CSG shape's record likewise, glint_scene.csgs: geom/csg.h),
  * or the test that built the shape in code. Copies of a shape (the flat set's
  * and the hierarchy's `others`) alias the same parameters, so whatever holds
  * them must outlive every copy: the scene outlives the tracer. The pointer is
@@ -65,8 +67,21 @@ struct glint_shape {
         struct glint_shell shell;               /* GLINT_SHAPE_HOLLOW_SPHERE */
         const struct glint_box *box;            /* GLINT_SHAPE_BOX (not owned) */
         const struct glint_cylinder *cylinder;  /* GLINT_SHAPE_CYLINDER (not owned) */
+        const struct glint_csg *csg;            /* GLINT_SHAPE_CSG (not owned) */
     };
 };
+
+/* The CSG node's hot operations (geom/csg.h has the record): plain functions
+ * of geom/csg.c, out of line like the box's, since they recurse through the
+ * switches below. */
+struct glint_csg;
+int glint_csg_spans(const struct glint_csg *c, glint_vec3 o, glint_vec3 d,
+                    struct glint_span sp[GLINT_SPANS_MAX]);
+void glint_csg_nearest(const struct glint_csg *c, int object, glint_vec3 o, glint_vec3 d,
+                       double t_min, double t_max, struct glint_hit *best);
+void glint_csg_surface(const struct glint_csg *c, int surface, glint_vec3 o, glint_vec3 d,
+                       double t, struct glint_surface_point *out);
+enum glint_region glint_csg_region_at(const struct glint_csg *c, glint_vec3 p);
 
 /* ---- hot: per ray ---------------------------------------------------------- */
 
@@ -79,6 +94,7 @@ static inline int glint_shape_spans(const struct glint_shape *s, glint_vec3 o, g
     case GLINT_SHAPE_HOLLOW_SPHERE: return glint_shell_spans(&s->shell, o, d, sp);
     case GLINT_SHAPE_BOX: return glint_box_spans(s->box, o, d, sp);
     case GLINT_SHAPE_CYLINDER: return glint_cylinder_spans(s->cylinder, o, d, sp);
+    case GLINT_SHAPE_CSG: return glint_csg_spans(s->csg, o, d, sp);
     }
     return 0;
 }
@@ -103,6 +119,7 @@ static inline void glint_shape_nearest(const struct glint_shape *s, int object, 
     case GLINT_SHAPE_CYLINDER:
         glint_cylinder_nearest(s->cylinder, object, o, d, t_min, t_max, best);
         return;
+    case GLINT_SHAPE_CSG: glint_csg_nearest(s->csg, object, o, d, t_min, t_max, best); return;
     }
 }
 
@@ -117,6 +134,7 @@ static inline void glint_shape_surface(const struct glint_shape *s, int surface,
     case GLINT_SHAPE_CYLINDER:
         glint_cylinder_surface(s->cylinder, surface, o, d, t, out);
         return;
+    case GLINT_SHAPE_CSG: glint_csg_surface(s->csg, surface, o, d, t, out); return;
     }
     /* not a kind: the unmoved point, and a NaN normal the tracer counts */
     out->point = glint_vec3_madd(o, d, t);
@@ -134,6 +152,7 @@ static inline enum glint_region glint_shape_region_at(const struct glint_shape *
     case GLINT_SHAPE_HOLLOW_SPHERE: return glint_shell_region_at(&s->shell, p);
     case GLINT_SHAPE_BOX: return glint_box_region_at(s->box, p);
     case GLINT_SHAPE_CYLINDER: return glint_cylinder_region_at(s->cylinder, p);
+    case GLINT_SHAPE_CSG: return glint_csg_region_at(s->csg, p);
     }
     return GLINT_REGION_OUTSIDE;
 }
@@ -149,7 +168,8 @@ static inline enum glint_region glint_shape_region_beyond(const struct glint_sha
     case GLINT_SHAPE_SPHERE:
     case GLINT_SHAPE_PLANE:
     case GLINT_SHAPE_BOX:
-    case GLINT_SHAPE_CYLINDER: return GLINT_REGION_OUTSIDE;
+    case GLINT_SHAPE_CYLINDER:
+    case GLINT_SHAPE_CSG: return GLINT_REGION_OUTSIDE;
     case GLINT_SHAPE_HOLLOW_SPHERE: return glint_shell_region_leaving(surface);
     }
     return GLINT_REGION_OUTSIDE;
@@ -186,6 +206,7 @@ extern const struct glint_shape_class glint_plane_class;
 extern const struct glint_shape_class glint_shell_class;
 extern const struct glint_shape_class glint_box_class;
 extern const struct glint_shape_class glint_cylinder_class;
+extern const struct glint_shape_class glint_csg_class;
 
 /* The class of a kind, NULL for a value outside the enumeration. */
 const struct glint_shape_class *glint_shape_class_of(enum glint_shape_kind kind);

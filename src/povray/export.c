@@ -11,6 +11,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "geom/csg.h"
 #include "geom/frame.h"
 #include "geom/shape.h"
 
@@ -562,12 +563,77 @@ static void put_cylinder(struct writer *w, const struct glint_scene *s, int i,
     put_body(w, m, pm, m, s->ambient_ior);
 }
 
+/* One CSG member, without a body (the node's texture and interior apply to
+ * all of it): POV-Ray's own primitives, a plane being the same half-space
+ * (inside opposite the normal) in both. */
+static void put_csg_node(struct writer *w, const struct glint_csg *c, int depth);
+
+static void put_csg_member(struct writer *w, const struct glint_shape *m, int depth)
+{
+    put(w, "%*s", 2 * depth, "");
+    switch (m->kind) {
+    case GLINT_SHAPE_SPHERE:
+        put_ball(w, m->sphere.center, m->sphere.radius);
+        put(w, " }\n");
+        return;
+    case GLINT_SHAPE_PLANE:
+        put(w, "plane { ");
+        put_vec(w, glint_vec3_normalize(m->plane.normal));
+        put(w, ", ");
+        put_num(w, m->plane.offset);
+        put(w, " }\n");
+        return;
+    case GLINT_SHAPE_BOX:
+        put_key_vec(w, "box { ", m->box->lo);
+        put_key_vec(w, ", ", m->box->hi);
+        put(w, "\n");
+        put_transform(w, &m->box->xf);
+        put(w, "%*s}\n", 2 * depth, "");
+        return;
+    case GLINT_SHAPE_CYLINDER:
+        put_key_vec(w, "cylinder { ", m->cylinder->base);
+        put_key_vec(w, ", ", m->cylinder->apex);
+        put(w, ", ");
+        put_num(w, m->cylinder->radius);
+        put(w, "\n");
+        put_transform(w, &m->cylinder->xf);
+        put(w, "%*s}\n", 2 * depth, "");
+        return;
+    case GLINT_SHAPE_CSG:
+        put_csg_node(w, m->csg, depth);
+        put(w, "%*s}\n", 2 * depth, "");
+        return;
+    default: put(w, "// not a CSG member\n"); return;
+    }
+}
+
+/* union is POV-Ray's merge (one solid, no inner surfaces); the node's
+ * transform follows its members, as a box's follows its corners. The caller
+ * closes the brace (after the body, for the object's own node). */
+static void put_csg_node(struct writer *w, const struct glint_csg *c, int depth)
+{
+    int k;
+    put(w, "%s {\n", c->op == GLINT_CSG_UNION ? "merge" : glint_csg_op_name(c->op));
+    for (k = 0; k < c->count; k++) put_csg_member(w, &c->members[k], depth + 1);
+    if (c->has_xf) put_transform(w, &c->xf);
+}
+
+static void put_csg(struct writer *w, const struct glint_scene *s, int i,
+                    const struct glint_povray_material *pm)
+{
+    const struct glint_object *o = &s->objects[i];
+    const struct glint_material *m = &s->materials[o->material];
+    put_csg_node(w, o->shape.csg, 0);
+    put_body(w, m, pm, m, s->ambient_ior);
+}
+
 static const shape_writer shape_writers[GLINT_SHAPE_KIND_COUNT] = {
     [GLINT_SHAPE_SPHERE] = put_sphere,
     [GLINT_SHAPE_PLANE] = put_plane,
     [GLINT_SHAPE_HOLLOW_SPHERE] = put_shell,
     [GLINT_SHAPE_BOX] = put_box,
     [GLINT_SHAPE_CYLINDER] = put_cylinder,
+    [GLINT_SHAPE_CSG] = put_csg,
 };
 
 /* ---- deviations that depend on the whole scene ---------------------------- */

@@ -414,31 +414,34 @@ static glint_status resolve(struct glint_load *ld, const struct objects_ctx *oc,
     return GLINT_OK;
 }
 
-/* The one shape row of an object's mapping, refusing none or two. */
-static glint_status find_shape(struct glint_load *ld, uint32_t node, unsigned idx,
-                               const struct glint_field **shape, uint32_t *value)
+glint_status glint_load_shaped_mapping(struct glint_load *ld, uint32_t node,
+                                       const struct glint_section *sec, void *base,
+                                       const char *disp, const char *give,
+                                       const struct glint_field **shape, uint32_t *key,
+                                       uint32_t *value)
 {
-    static const char give[] = "give exactly one of sphere, plane, hollow_sphere, box, cylinder, "
-                                "sphere_field.";
     uint32_t k;
     size_t i;
+    glint_status st = glint_load_mapping(ld, node, sec, base, disp);
     *shape = NULL;
+    if (st != GLINT_OK) return st;
     for (k = glint_load_node(ld, node)->first; k != 0;
          k = glint_load_node(ld, glint_load_node(ld, k)->next)->next) {
         const struct glint_tnode *kn = glint_load_node(ld, k);
-        for (i = 0; i < glint_load_object.count; i++) {
-            const struct glint_field *f = &glint_load_object.fields[i];
+        for (i = 0; i < sec->count; i++) {
+            const struct glint_field *f = &sec->fields[i];
             if (f->type != GLINT_FIELD_SHAPE || strlen(f->key) != kn->len ||
                 memcmp(f->key, glint_load_text(ld, k), kn->len) != 0)
                 continue;
             if (*shape != NULL)
-                return glint_load_fail(ld, k, "objects[%u] has two shapes (%s and %s); %s", idx,
+                return glint_load_fail(ld, k, "%s has two shapes (%s and %s); %s", disp,
                                        (*shape)->key, f->key, give);
             *shape = f;
+            *key = k;
             *value = kn->next;
         }
     }
-    if (*shape == NULL) return glint_load_fail(ld, node, "objects[%u] has no shape; %s", idx, give);
+    if (*shape == NULL) return glint_load_fail(ld, node, "%s has no shape; %s", disp, give);
     return GLINT_OK;
 }
 
@@ -467,7 +470,7 @@ static glint_status read_object(struct glint_load *ld, struct objects_ctx *oc, u
     struct glint_object o;
     struct glint_sphere_field field;
     const struct glint_field *shape;
-    uint32_t value = 0, mat, fill;
+    uint32_t value = 0, key = 0, mat, fill, xf;
     char disp[32];
     void *base;
     glint_status st;
@@ -476,8 +479,11 @@ static glint_status read_object(struct glint_load *ld, struct objects_ctx *oc, u
     o.col = (int)glint_load_node(ld, node)->col + 1;
     o.fill_material = -1;
     snprintf(disp, sizeof disp, "objects[%u]", idx);
-    if ((st = glint_load_mapping(ld, node, &glint_load_object, &o, disp)) != GLINT_OK) return st;
-    if ((st = find_shape(ld, node, idx, &shape, &value)) != GLINT_OK) return st;
+    st = glint_load_shaped_mapping(ld, node, &glint_load_object, &o, disp,
+                                   "give exactly one of sphere, plane, hollow_sphere, box, "
+                                   "cylinder, sphere_field, intersection, difference, union.",
+                                   &shape, &key, &value);
+    if (st != GLINT_OK) return st;
     mat = glint_load_map_get(ld, node, "material", NULL);
     if ((st = resolve(ld, oc, mat, "material", "material", &o.material)) != GLINT_OK) return st;
     if ((fill = glint_load_map_get(ld, node, "fill", NULL)) != 0) {
@@ -495,6 +501,21 @@ static glint_status read_object(struct glint_load *ld, struct objects_ctx *oc, u
         if (st != GLINT_OK) return st;
         glint_load_field_generate(&field, o.material, o.line, o.col, s->objects + s->object_count);
         s->object_count += field.count;
+        return GLINT_OK;
+    }
+    /* transform: beside the shape is the CSG node's (a box or cylinder has its own) */
+    if ((xf = glint_load_map_get(ld, node, "transform", NULL)) != 0 &&
+        shape->kind != GLINT_SHAPE_CSG)
+        return glint_load_fail(ld, xf,
+                               "transform beside the shape is for CSG objects (intersection, "
+                               "difference, union), not a %s; a box or cylinder takes transform: "
+                               "inside its own mapping.",
+                               shape->key);
+    if (shape->kind == GLINT_SHAPE_CSG) {
+        o.shape.kind = GLINT_SHAPE_CSG;
+        st = glint_load_csg(ld, s, key, value, xf, &o.shape.csg);
+        if (st != GLINT_OK) return st;
+        s->objects[s->object_count++] = o;
         return GLINT_OK;
     }
     /* a box's or cylinder's keys go to the scene's next record of its kind

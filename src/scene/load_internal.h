@@ -152,6 +152,8 @@ extern const struct glint_section glint_load_top;
 extern const struct glint_section glint_load_material;
 extern const struct glint_section glint_load_light;
 extern const struct glint_section glint_load_object;
+/* The members of a CSG node (load_table.c), read by load_csg.c. */
+extern const struct glint_section glint_load_csg_member;
 /* The ranges of load_table.c, by name. */
 enum glint_range_id {
     GLINT_RANGE_COORD, GLINT_RANGE_DIRECTION, GLINT_RANGE_LENGTH, GLINT_RANGE_COLOUR,
@@ -187,6 +189,24 @@ struct glint_transform;
 glint_status glint_load_transform(struct glint_load *ld, uint32_t node,
                                   struct glint_transform *xf);
 extern const struct glint_section glint_load_transform_steps;
+
+/* Reads mapping node through sec into base (glint_load_mapping), then finds
+ * its one shape row (GLINT_FIELD_SHAPE of sec), refusing none or two ("DISP
+ * has no shape; GIVE"); *key and *value get that row's key and value nodes
+ * (load.c). */
+glint_status glint_load_shaped_mapping(struct glint_load *ld, uint32_t node,
+                                       const struct glint_section *sec, void *base,
+                                       const char *disp, const char *give,
+                                       const struct glint_field **shape, uint32_t *key,
+                                       uint32_t *value);
+
+/* Reads the CSG node of an object (load_csg.c): key is its `union`,
+ * `intersection` or `difference` key, value the member list, transform the
+ * object's `transform:` value or 0. The records go to scene->csgs; *out the
+ * node's. */
+struct glint_csg;
+glint_status glint_load_csg(struct glint_load *ld, struct glint_scene *s, uint32_t key,
+                            uint32_t value, uint32_t transform, const struct glint_csg **out);
 
 /* Writes every field's default into base (a required field's is 0; a nested
  * section's defaults are those the model holds while the section is absent). */

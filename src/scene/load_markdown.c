@@ -117,8 +117,8 @@ static const char *type_name(const struct glint_field *f, char *buf, size_t size
         for (i = 0; f->names[i] != NULL; i++)
             o += (size_t)snprintf(buf + o, size - o, "%s`%s`", i ? ", " : "one of ", f->names[i]);
         return buf;
-    case GLINT_FIELD_SECTION:
-    case GLINT_FIELD_SHAPE: return "mapping";
+    case GLINT_FIELD_SECTION: return "mapping";
+    case GLINT_FIELD_SHAPE: return f->label ? f->label : "mapping";
     case GLINT_FIELD_NAME: return "name";
     case GLINT_FIELD_CUSTOM: return f->label ? f->label : ""; /* a reader's own form */
     default: return "";

@@ -343,10 +343,13 @@ static glint_status read_later(struct glint_load *ld, uint32_t node, void *base)
     return GLINT_OK;
 }
 
-#define TRANSFORM_ROW                                                                   \
-    {.key = "transform", .type = GLINT_FIELD_CUSTOM, .read = read_later,               \
-     .sub = &glint_load_transform_steps, .label = "list",                               \
-     .doc = "steps from object space to the world (below); default none (the identity)"}
+#define TRANSFORM_ROW_AS(steps, text)                                                  \
+    {.key = "transform", .type = GLINT_FIELD_CUSTOM, .read = read_later, .sub = steps,   \
+     .label = "list", .doc = text}
+#define TRANSFORM_ROW                                                                    \
+    TRANSFORM_ROW_AS(&glint_load_transform_steps,                                        \
+                     "steps from object space to the world (below); default none (the "  \
+                     "identity)")
 
 static glint_status check_box(struct glint_load *ld, uint32_t node, void *base)
 {
@@ -414,6 +417,42 @@ static const struct glint_section cylinder_section = {
 #define SHAPE(k, section, shape_kind, text) \
     {.key = k, .type = GLINT_FIELD_SHAPE, .sub = section, .kind = shape_kind, .doc = text}
 #define NAME(k, req, text) {.key = k, .type = GLINT_FIELD_NAME, .required = req, .doc = text}
+/* A CSG row: its value is a list of members (scene/load_csg.c reads it); only
+ * intersection's row carries the members' table, so the docs print it once. */
+#define CSG(k, section, text)                                                          \
+    {.key = k, .type = GLINT_FIELD_SHAPE, .sub = section, .kind = GLINT_SHAPE_CSG,     \
+     .label = "list", .doc = text}
+
+/* ---- CSG: the members of union, intersection and difference ---------------------------- */
+
+static const struct glint_field csg_member_fields[] = {
+    SHAPE("sphere", NULL, GLINT_SHAPE_SPHERE, "a solid sphere (keys as `objects.sphere`)"),
+    SHAPE("box", NULL, GLINT_SHAPE_BOX, "a box (keys as `objects.box`, its own `transform` inside it)"),
+    SHAPE("cylinder", NULL, GLINT_SHAPE_CYLINDER, "a capped cylinder (keys as `objects.cylinder`)"),
+    SHAPE("plane", NULL, GLINT_SHAPE_PLANE,
+          "intersection and difference only: the half-space dot(normal, p) < offset, the side "
+          "opposite the normal (keys as `objects.plane`)"),
+    CSG("intersection", NULL, "a nested CSG node (the same list)"),
+    CSG("difference", NULL, "a nested CSG node"),
+    CSG("union", NULL, "a nested CSG node"),
+    TRANSFORM_ROW_AS(NULL, "nested CSG nodes only: steps from the node's object space to its "
+                           "parent's (as `objects.transform`); default none"),
+};
+const struct glint_section glint_load_csg_member = {
+    "CSG member", csg_member_fields, COUNT(csg_member_fields), NULL,
+    "Each member of `union`, `intersection` or `difference` is a mapping with exactly one "
+    "shape key (read by the objects' own tables), and for a nested node an optional "
+    "`transform` (its members are then in its object space). Members have no `material` or "
+    "`fill`: the CSG object is one solid of the object's material. `union` is inside any "
+    "member (POV-Ray's merge: no inner surfaces), `intersection` inside every member, "
+    "`difference` inside the first member and outside all the others (a subtracted member's "
+    "surface faces into it). A plane member is a half-space; a union may not hold one, and "
+    "every node must be bounded (an intersection needs a bounded member, a difference a "
+    "bounded first member). At most 8 members a node, nesting 4 deep and 16 shapes in all "
+    "(geom/csg.h). Where surfaces of several members coincide along a ray, the surface of "
+    "the member listed first is the one hit. Transparent CSG objects are related to other "
+    "media through their bounding box: glint proves one apart from or inside what its box is "
+    "apart from or inside, and refuses a transparent object inside a transparent CSG one."};
 
 static const struct glint_field object_fields[] = {
     SHAPE("sphere", &sphere_section, GLINT_SHAPE_SPHERE, "a solid sphere"),
@@ -425,6 +464,13 @@ static const struct glint_field object_fields[] = {
           "a capped cylinder, optionally transformed (a rod, a fibre)"),
     SHAPE("sphere_field", &glint_load_sphere_field, GLINT_SHAPE_FIELD,
           "`count` spheres drawn from a seeded generator (below)"),
+    CSG("intersection", &glint_load_csg_member,
+        "the common part of its members (a lens: two spheres; a prism: a box and planes)"),
+    CSG("difference", NULL, "the first member minus the others (members as for intersection)"),
+    CSG("union", NULL, "the part inside any member, without inner surfaces (POV-Ray's merge)"),
+    TRANSFORM_ROW_AS(&glint_load_transform_steps,
+                     "CSG objects only (a box or cylinder has its own); steps from the CSG's "
+                     "object space to the world, as for boxes; default none"),
     NAME("material", 1,
          "required; the name of a material defined under `materials` (the order of the "
          "sections does not matter)"),
@@ -434,8 +480,9 @@ static const struct glint_field object_fields[] = {
 };
 const struct glint_section glint_load_object = {
     "objects", object_fields, COUNT(object_fields), NULL,
-    "A list; each entry has exactly one shape key, a `material`, and for hollow spheres an "
-    "optional `fill`."};
+    "A list; each entry has exactly one shape key, a `material`, for hollow spheres an "
+    "optional `fill`, and for CSG objects (`intersection`, `difference`, `union`) an optional "
+    "`transform`."};
 
 /* ---- the top level ----------------------------------------------------------------------------- */
 

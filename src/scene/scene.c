@@ -8,7 +8,10 @@
 
 void glint_scene_destroy(struct glint_scene *scene)
 {
+    int k;
     if (scene == NULL) return;
+    for (k = 0; k < scene->csg_count; k++) free(scene->csgs[k]);
+    free(scene->csgs);
     free(scene->materials);
     free(scene->objects);
     free(scene->boxes);

@@ -116,6 +116,11 @@ struct glint_scene {
     int box_count;
     struct glint_cylinder *cylinders;
     int cylinder_count;
+    /* The CSG records (geom/csg.h), the objects' and their nested nodes', each
+     * allocated on its own so that growing this array of pointers moves none
+     * of them; glint_scene_destroy frees each and the array. */
+    struct glint_csg **csgs;
+    int csg_count, csg_cap;
     struct glint_light *lights;
     int light_count;
 };

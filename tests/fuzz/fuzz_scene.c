@@ -17,6 +17,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "geom/csg.h"
 #include "povray/export.h"
 #include "render/render.h"
 #include "scene/effects.h"
@@ -61,6 +62,43 @@ static void check_message(const char *name, const char *msg)
     col = strtol(p, &end, 10);
     if (end == p || *end != ':' || col < 1) violation("message without a column", msg);
     if (end[1] != ' ' || end[2] == '\0') violation("message without text", msg);
+}
+
+/* A CSG node as the loader may leave it (geom/csg.h): 2..8 members of closed
+ * kinds (planes outside unions), each nested node held by the scene, within
+ * the depth limit, transforms valid. */
+static void check_csg(const struct glint_scene *s, const struct glint_csg *c, int depth)
+{
+    int k, i, held;
+    if (depth > GLINT_CSG_DEPTH_MAX) violation("CSG nested too deep", NULL);
+    if (c->count < 2 || c->count > GLINT_CSG_MEMBERS_MAX) violation("CSG member count", NULL);
+    if (c->has_xf && !glint_transform_valid(&c->xf)) violation("CSG transform not valid", NULL);
+    for (k = 0; k < c->count; k++) {
+        const struct glint_shape *m = &c->members[k];
+        switch (m->kind) {
+        case GLINT_SHAPE_SPHERE:
+            if (!(m->sphere.radius > 0.0) || !finite3(m->sphere.center))
+                violation("bad CSG sphere", NULL);
+            break;
+        case GLINT_SHAPE_PLANE:
+            if (c->op == GLINT_CSG_UNION) violation("plane in a CSG union", NULL);
+            break;
+        case GLINT_SHAPE_BOX:
+            if (m->box != &c->store[k].box || !glint_transform_valid(&m->box->xf))
+                violation("bad CSG box", NULL);
+            break;
+        case GLINT_SHAPE_CYLINDER:
+            if (m->cylinder != &c->store[k].cylinder || !glint_transform_valid(&m->cylinder->xf))
+                violation("bad CSG cylinder", NULL);
+            break;
+        case GLINT_SHAPE_CSG:
+            for (i = 0, held = 0; i < s->csg_count; i++) held |= s->csgs[i] == m->csg;
+            if (!held) violation("nested CSG record not held by the scene", NULL);
+            check_csg(s, m->csg, depth + 1);
+            break;
+        default: violation("open shape in a CSG node", NULL);
+        }
+    }
 }
 
 static void check_scene(const struct glint_scene *s)
@@ -139,6 +177,15 @@ static void check_scene(const struct glint_scene *s)
                 !(glint_vec3_length(glint_vec3_sub(c->apex, c->base)) > 0.0))
                 violation("bad cylinder", NULL);
             if (!glint_transform_valid(&c->xf)) violation("cylinder transform not valid", NULL);
+            break;
+        }
+        case GLINT_SHAPE_CSG: {
+            struct glint_bounds bb;
+            int i, held = 0;
+            for (i = 0; i < s->csg_count; i++) held |= s->csgs[i] == o->shape.csg;
+            if (!held) violation("CSG record not held by the scene", NULL);
+            check_csg(s, o->shape.csg, 1);
+            if (!glint_shape_bounds(&o->shape, &bb)) violation("unbounded CSG object", NULL);
             break;
         }
         default: violation("unknown shape kind", NULL);

@@ -4,6 +4,8 @@
  *     Fresnel and absorption switched on for its glass,
  *   - thin glass shells (inner radius 1 - 1e-6), empty and filled, nested,
  *   - rays starting exactly on a surface (sphere, shell wall, plane),
+ *   - boxes and cylinders, and CSG objects (a lens, a bitten sphere, a thin
+ *     prism of half-spaces, a union with coincident surfaces),
  * with every effect enabled, and renders a camera inside a sphere and inside a
  * thin shell's wall; asserts stats.nonfinite == 0 (the tracer counts non-finite
  * hit points, normals, weights, directions and colours) and that every returned
@@ -231,7 +233,7 @@ static struct glint_scene *load_course(void)
 
 /* Share of the ray budget per family, in tenths: the course scene 4 + 3, thin
  * shells 1 (each of their rays spawns ~40 more), surfaces 2, and boxes and
- * cylinders 1 on top of the 10^7. */
+ * cylinders 1 and CSG objects 1 on top of the 10^7. */
 static long long share(int parts)
 {
     return stress_rays * parts / 10;
@@ -362,6 +364,56 @@ static void boxes_and_cylinders(void **state)
     glint_scene_destroy(s);
 }
 
+/* CSG objects: a biconvex lens, a sphere with a slot bitten out (difference
+ * with a box whose faces meet the sphere at grazing angles), a transformed
+ * prism (a box cut by two half-spaces), a union of overlapping spheres with
+ * coincident surfaces, and a nested node; rays of families 2 and 3 start on
+ * their surfaces (where a ray from the bounds' centre leaves them). */
+static void csg_objects(void **state)
+{
+    static const char yaml[] =
+        "camera: {position: [0, 1, -6], look_at: [0, 0.5, 0]}\n"
+        "lights: [{position: [-3, 6, -4]}]\n"
+        "materials:\n"
+        "  glass: {refract: 0.95, reflect: 0.05, ior: 1.5, fresnel: exact, absorption: [0.2, 0, 3]}\n"
+        "  floor: {checker: {a: [1, 1, 1], b: [0, 0, 0], size: 1}}\n"
+        "objects:\n"
+        "  - {plane: {normal: [0, 1, 0], offset: -1}, material: floor}\n"
+        "  - intersection:\n"
+        "      - {sphere: {center: [0, 0, -1.7], radius: 2}}\n"
+        "      - {sphere: {center: [0, 0, 1.7], radius: 2}}\n"
+        "    transform: [{rotate: [10, 20, 0]}]\n"
+        "    material: glass\n"
+        "  - difference:\n"
+        "      - {sphere: {center: [3, 0, 0], radius: 1}}\n"
+        "      - {box: {min: [3.5, -0.25, -2], max: [4.5, 0.25, 2]}}\n"
+        "      - {box: {min: [2, 1 , -1], max: [4, 2, 1]}}\n"
+        "    material: glass\n"
+        "  - intersection:\n"
+        "      - {box: {min: [-1, -1, -1], max: [1, 1, 1]}}\n"
+        "      - {plane: {normal: [1, 1, 0], offset: 0.5}}\n"
+        "      - {plane: {normal: [-1, 1, 0], offset: 0.5}}\n"
+        "    transform: [{scale: [1, 1e-3, 2]}, {rotate: [0, 45, 0]}, {translate: [-3, 0, 0]}]\n"
+        "    material: glass\n"
+        "  - union:\n"
+        "      - {sphere: {center: [-0.5, 0, 4], radius: 1}}\n"
+        "      - {sphere: {center: [0.5, 0, 4], radius: 1}}\n"
+        "      - {sphere: {center: [0.5, 0, 4], radius: 1}}\n"
+        "      - difference:\n"
+        "          - {cylinder: {base: [0, -1, 4], apex: [0, 1, 4], radius: 0.3}}\n"
+        "          - {box: {min: [-0.3, -1, 3.7], max: [0.3, 1, 4.3]}}\n"
+        "    material: glass\n";
+    struct glint_scene *s = NULL;
+    struct glint_error err;
+    struct family_result r;
+    (void)state;
+    if (glint_scene_load_string(yaml, sizeof yaml - 1, "csg.yaml", &s, &err) != GLINT_OK)
+        fail_msg("%s", err.message);
+    s->settings.max_depth = 8;
+    stress_family("csg objects", s, share(1), 6, &r);
+    glint_scene_destroy(s);
+}
+
 /* A camera inside a glass sphere and a camera inside a thin shell's wall (between
  * radius 1 - 1e-6 and 1): whole renders, every pixel finite, nothing counted. */
 static void camera_inside(void **state)
@@ -441,6 +493,7 @@ int main(int argc, char **argv)
         cmocka_unit_test(course_scene),   cmocka_unit_test(course_scene_fresnel_beer),
         cmocka_unit_test(thin_shell_scene), cmocka_unit_test(surface_origins),
         cmocka_unit_test(boxes_and_cylinders),
+        cmocka_unit_test(csg_objects),
         cmocka_unit_test(camera_inside),  cmocka_unit_test(nonfinite_is_counted),
     };
     const char *env = getenv("GLINT_STRESS_RAYS");

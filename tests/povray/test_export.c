@@ -365,6 +365,39 @@ static void test_box_cylinder(void **state)
     glint_scene_destroy(s);
 }
 
+/* CSG: intersection and difference keep POV-Ray's names, union is merge (one
+ * solid without inner surfaces), members without bodies, a nested node inside
+ * its parent, the node's transform after its members, one body for it all */
+static void test_csg(void **state)
+{
+    struct glint_povray_deviations dev;
+    struct glint_scene *s =
+        load("materials:\n"
+             "  glass: {refract: 1, ior: 1.5}\n"
+             "objects:\n"
+             "  - intersection:\n"
+             "      - {sphere: {center: [0, 0, -0.8], radius: 1}}\n"
+             "      - {sphere: {center: [0, 0, 0.8], radius: 1}}\n"
+             "    transform: [{translate: [1, 2, 3]}]\n"
+             "    material: glass\n"
+             "  - difference:\n"
+             "      - {box: {min: [4, 0, 0], max: [6, 2, 2]}}\n"
+             "      - {plane: {normal: [0, 2, 0], offset: 1}}\n"
+             "      - union:\n"
+             "          - {sphere: {center: [5, 2, 1], radius: 0.5}}\n"
+             "          - {cylinder: {base: [5, 0, 1], apex: [5, 2, 1], radius: 0.1}}\n"
+             "    material: glass\n");
+    char *t = export(s, &dev);
+    (void)state;
+    assert_contains(t, "intersection {\n  sphere { <0, 0, -0.8>, 1 }\n  sphere { <0, 0, 0.8>, 1 }\n"
+                       "  matrix <1, 0, 0, 0, 1, 0, 0, 0, 1, 1, 2, 3>\n  texture {");
+    assert_contains(t, "difference {\n  box { <4, 0, 0>, <6, 2, 2>\n  }\n"
+                       "  plane { <0, 1, 0>, 1 }\n  merge {\n    sphere { <5, 2, 1>, 0.5 }\n"
+                       "    cylinder { <5, 0, 1>, <5, 2, 1>, 0.1\n    }\n  }\n  texture {");
+    free(t);
+    glint_scene_destroy(s);
+}
+
 static void test_checker_plane_shell_fill(void **state)
 {
     struct glint_povray_deviations dev;
@@ -479,6 +512,7 @@ int main(void)
         cmocka_unit_test(test_schlick_and_colours_recorded),
         cmocka_unit_test(test_checker_plane_shell_fill),
         cmocka_unit_test(test_box_cylinder),
+        cmocka_unit_test(test_csg),
         cmocka_unit_test(test_scene_deviations),
         cmocka_unit_test(test_exact_scene_has_no_deviation),
         cmocka_unit_test(test_ambient_ior_scales),

@@ -49,7 +49,7 @@ static const struct bad_case cases[] = {
      "unknown key 'radus' in sphere (expected center, radius)"},
     {"unknown_key_object_level.yaml", GLINT_EINVALID, 7, 5,
      "unknown key 'colour' in objects[0] (expected sphere, plane, hollow_sphere, box, "
-     "cylinder, sphere_field, material, fill)"},
+     "cylinder, sphere_field, intersection, difference, union, transform, material, fill)"},
     {"missing_camera.yaml", GLINT_EINVALID, 1, 1, "missing required key 'camera'"},
     {"missing_objects.yaml", GLINT_EINVALID, 1, 1, "missing required key 'objects'"},
     {"missing_radius.yaml", GLINT_EINVALID, 5, 14,
@@ -117,8 +117,8 @@ static const struct bad_case cases[] = {
     /* objects and references */
     {"empty_objects.yaml", GLINT_EINVALID, 4, 10, "objects is empty; a scene needs at least one object"},
     {"two_shapes.yaml", GLINT_EINVALID, 5, 46, "objects[0] has two shapes (sphere and plane); give exactly one of sphere, plane, "
-     "hollow_sphere, box, cylinder, sphere_field."},
-    {"no_shape.yaml", GLINT_EINVALID, 5, 5, "objects[0] has no shape; give exactly one of sphere, plane, hollow_sphere, box, cylinder, sphere_field."},
+     "hollow_sphere, box, cylinder, sphere_field, intersection, difference, union."},
+    {"no_shape.yaml", GLINT_EINVALID, 5, 5, "objects[0] has no shape; give exactly one of sphere, plane, hollow_sphere, box, cylinder, sphere_field, intersection, difference, union."},
     {"unknown_material.yaml", GLINT_EINVALID, 5, 56, "unknown material 'blue' (defined: red)"},
     {"unknown_fill.yaml", GLINT_EINVALID, 5, 92, "unknown fill material 'water' (defined: glass)"},
     {"fill_on_sphere.yaml", GLINT_EINVALID, 5, 69, "fill is only allowed on hollow_sphere objects"},
@@ -141,6 +141,28 @@ static const struct bad_case cases[] = {
      "transform[0] must be a mapping with exactly one step (translate, rotate or scale)"},
     {"transform_not_list.yaml", GLINT_EINVALID, 5, 57, "transform must be a list of steps"},
     {"transform_rotate_nan.yaml", GLINT_EINVALID, 5, 71, "rotate[1] must be a finite number, got '.nan'."},
+    /* CSG: at the list, the member, or the op's key for the whole node */
+    {"csg_empty.yaml", GLINT_EINVALID, 5, 20, "intersection has no members; give at least two"},
+    {"csg_one_member.yaml", GLINT_EINVALID, 6, 7, "intersection has only one member"},
+    {"csg_not_list.yaml", GLINT_EINVALID, 5, 20,
+     "intersection must be a list of member shapes, got a mapping."},
+    {"csg_member_material.yaml", GLINT_EINVALID, 7, 50,
+     "intersection[1] has a material of its own"},
+    {"csg_open_member.yaml", GLINT_EINVALID, 7, 10,
+     "union[1] is a hollow_sphere, which is not a CSG member"},
+    {"csg_union_plane.yaml", GLINT_EINVALID, 7, 10,
+     "union[1] is a plane, an unbounded half-space"},
+    {"csg_unbounded.yaml", GLINT_EINVALID, 5, 5,
+     "this intersection is unbounded: it holds only plane half-spaces"},
+    {"csg_difference_unbounded.yaml", GLINT_EINVALID, 5, 5,
+     "this difference is unbounded: its first member is a half-space"},
+    {"csg_transform_on_sphere.yaml", GLINT_EINVALID, 5, 57,
+     "transform beside the shape is for CSG objects"},
+    {"csg_too_deep.yaml", GLINT_EINVALID, 13, 21, "CSG nodes are nested more than 4 deep"},
+    {"csg_too_many_members.yaml", GLINT_EINVALID, 6, 7,
+     "union has 9 members, more than the 8 of one CSG node"},
+    {"csg_too_many_shapes.yaml", GLINT_EINVALID, 5, 5,
+     "this CSG object has 18 shapes in all, more than the 16"},
 };
 
 /* Files that are not scene text: checked through glint_scene_load only. */

@@ -1,0 +1,8 @@
+camera: {position: [0, 1, -5], look_at: [0, 1, 0]}
+materials:
+  glass: {refract: 1, ior: 1.5}
+objects:
+  - union:
+      - {sphere: {center: [0, 0, 0], radius: 1}}
+      - {hollow_sphere: {center: [0, 0, 1], radius: 1, thickness: 0.1}}
+    material: glass

@@ -1,0 +1,5 @@
+camera: {position: [0, 1, -5], look_at: [0, 1, 0]}
+materials:
+  glass: {refract: 1, ior: 1.5}
+objects:
+  - {sphere: {center: [0, 0, 0], radius: 1}, transform: [{rotate: [0, 30, 0]}], material: glass}
