@@ -196,9 +196,15 @@ static void key_list(const struct glint_section *sec, int required_only, char *b
 static glint_status read_field(struct glint_load *ld, uint32_t node, const struct glint_field *f,
                                void *base)
 {
-    char *p = (char *)base + f->offset;
+    /* the field's storage, for the types that store into base; a section read
+     * only for its shape keys (a CSG member's) passes no base, and NULL + offset
+     * is undefined */
+    char *p = base ? (char *)base + f->offset : NULL;
     glint_status st;
     double v;
+    if (!base && f->type != GLINT_FIELD_SHAPE && f->type != GLINT_FIELD_NAME &&
+        f->type != GLINT_FIELD_CUSTOM && f->type != GLINT_FIELD_SECTION)
+        return GLINT_OK;
     switch (f->type) {
     case GLINT_FIELD_INT: return read_int(ld, node, f, (int *)(void *)p);
     case GLINT_FIELD_NUMBER:
