@@ -97,8 +97,9 @@ static int axes(const struct glint_shape *s, glint_vec3 out[3])
 
 /* What holds all of a shape bounded by hull: a ball (holds_ball), or a solid
  * whose support along each face's outward normal stays within that face
- * (exact: the box is the intersection of its face half-spaces). No half-space
- * fits in a box. */
+ * (exact: the box is the intersection of its face half-spaces), strictly: a
+ * face of the solid in the plane of the box's face is a shared surface, where a
+ * ray could not tell which medium it enters. No half-space fits in a box. */
 static enum glint_region region_around(const struct glint_shape *s,
                                        const struct glint_boundary *hull)
 {
@@ -113,8 +114,8 @@ static enum glint_region region_around(const struct glint_shape *s,
         /* the face planes along the unit normal n_a: n_a.p = (x_a - g_3) / |g| */
         double k = face_distance_scale(b, a), g3 = b->xf.inv[a][3];
         double hi = (glint_box_axis(b->hi, a) - g3) / k, lo = (glint_box_axis(b->lo, a) - g3) / k;
-        if (glint_shape_support(hull->solid, n[a]) > hi ||
-            -glint_shape_support(hull->solid, glint_vec3_neg(n[a])) < lo)
+        if (glint_shape_support(hull->solid, n[a]) >= hi ||
+            -glint_shape_support(hull->solid, glint_vec3_neg(n[a])) <= lo)
             return GLINT_REGION_OUTSIDE;
     }
     return GLINT_REGION_SOLID;

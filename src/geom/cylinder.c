@@ -114,13 +114,53 @@ static int axes(const struct glint_shape *s, glint_vec3 out[3])
     return 1;
 }
 
-/* A ball it surely holds; no solid or half-space is claimed (the media check
- * refuses solids it cannot separate, so a solid around which this would be
- * asked is apart from it). */
+/* Sides of the regular polygon inscribed in the cylinder's cross-section that
+ * stands in for the circle when a solid is tested against the side: a convex
+ * solid whose projection lies in the polygon lies in the circle. Its sides are
+ * R cos(pi / n) from the axis, so a solid within 0.9988 R of the axis passes
+ * (a fibre's core inside its cladding, a rod inside a tube); one further out,
+ * but inside, is refused as unsure, never accepted wrongly. */
+#define GLINT_CYLINDER_HOLD_SIDES 64
+
+/* max m.q over the hull's solid in the cylinder's object space, q = A^-1 (p - t):
+ * m.q = (A^-T m).p - (A^-T m).t, the world support along the covector. */
+static double hull_support_obj(const struct glint_cylinder *c, const struct glint_boundary *hull,
+                               glint_vec3 m)
+{
+    glint_vec3 w = glint_transform_covector(&c->xf, m);
+    glint_vec3 t = glint_vec3_make(c->xf.m[0][3], c->xf.m[1][3], c->xf.m[2][3]);
+    return glint_shape_support(hull->solid, w) - glint_vec3_dot(w, t);
+}
+
+/* Whether the closed convex solid of hull lies in the closed cylinder: in
+ * object space its support along the axis stays between the caps and along
+ * each outward normal of the inscribed polygon within that side. Sufficient,
+ * exact for the slab; any affine map, since the test runs in object space.
+ * Strictly inside along the axis: a cap in the plane of the solid's face is a
+ * shared surface, where a ray could not tell which medium it enters. */
+static bool holds_solid(const struct glint_cylinder *c, const struct glint_boundary *hull)
+{
+    struct axis_frame f = frame_of(c);
+    double side = c->radius * cos(GLINT_PI / GLINT_CYLINDER_HOLD_SIDES);
+    int k;
+    if (hull_support_obj(c, hull, f.a) >= glint_vec3_dot(f.a, c->apex) ||
+        -hull_support_obj(c, hull, glint_vec3_neg(f.a)) <= glint_vec3_dot(f.a, c->base))
+        return false;
+    for (k = 0; k < GLINT_CYLINDER_HOLD_SIDES; k++) {
+        double th = (2.0 * GLINT_PI / GLINT_CYLINDER_HOLD_SIDES) * k;
+        glint_vec3 u = glint_vec3_add(glint_vec3_scale(f.u1, cos(th)), glint_vec3_scale(f.u2, sin(th)));
+        if (hull_support_obj(c, hull, u) - glint_vec3_dot(u, c->base) > side) return false;
+    }
+    return true;
+}
+
+/* A ball or a convex solid it surely holds; no half-space fits in a cylinder. */
 static enum glint_region region_around(const struct glint_shape *s,
                                        const struct glint_boundary *hull)
 {
     if (hull->kind == GLINT_BOUNDARY_SPHERE && holds_ball(s, hull->c, hull->r))
+        return GLINT_REGION_SOLID;
+    if (hull->kind == GLINT_BOUNDARY_SOLID && holds_solid(s->cylinder, hull))
         return GLINT_REGION_SOLID;
     return GLINT_REGION_OUTSIDE;
 }

@@ -701,6 +701,54 @@ static void test_media_relations(void **state)
                      GLINT_EINVALID);
 }
 
+/* A fibre: a core inside its cladding, the core's caps set in by a gap (caps
+ * in one plane would be a shared surface). Also turned and scaled, a box core,
+ * and the cases that must be refused: caps flush, a core touching the side, a
+ * core sticking out of a cap, a core off the axis far enough to cross. */
+static void test_cylinder_holds_solids(void **state)
+{
+    unsigned fx = 0;
+    (void)state;
+    assert_int_equal(media_of("  - {cylinder: {base: [-5, 0, 0], apex: [5, 0, 0], radius: 0.6}, material: glass}\n"
+                              "  - {cylinder: {base: [-4.99, 0, 0], apex: [4.99, 0, 0], radius: 0.4},"
+                              " material: water}\n",
+                              &fx),
+                     GLINT_OK);
+    assert_true(fx & GLINT_EFFECT_NESTED_MEDIA);
+    assert_int_equal(media_of("  - {cylinder: {base: [0, 0, 0], apex: [0, 4, 0], radius: 1,"
+                              " transform: [{scale: [1, 2, 1]}, {rotate: [0, 0, 30]}]}, material: glass}\n"
+                              "  - {box: {min: [-0.6, 1, -0.6], max: [0.6, 7, 0.6],"
+                              " transform: [{rotate: [0, 0, 30]}]}, material: water}\n",
+                              &fx),
+                     GLINT_OK);
+    assert_true(fx & GLINT_EFFECT_NESTED_MEDIA);
+    assert_int_equal(media_of("  - {cylinder: {base: [-5, 0, 0], apex: [5, 0, 0], radius: 0.6}, material: glass}\n"
+                              "  - {cylinder: {base: [-5, 0, 0], apex: [5, 0, 0], radius: 0.4},"
+                              " material: water}\n",
+                              NULL),
+                     GLINT_EINVALID);
+    assert_int_equal(media_of("  - {cylinder: {base: [-5, 0, 0], apex: [5, 0, 0], radius: 0.6}, material: glass}\n"
+                              "  - {cylinder: {base: [-4, 0.2, 0], apex: [4, 0.2, 0], radius: 0.4},"
+                              " material: water}\n",
+                              NULL),
+                     GLINT_EINVALID);
+    assert_int_equal(media_of("  - {cylinder: {base: [-5, 0, 0], apex: [5, 0, 0], radius: 0.6}, material: glass}\n"
+                              "  - {cylinder: {base: [-4, 0, 0], apex: [6, 0, 0], radius: 0.4},"
+                              " material: water}\n",
+                              NULL),
+                     GLINT_EINVALID);
+    /* a box inside a box sharing the face x = -1 */
+    assert_int_equal(media_of("  - {box: {min: [-1, -1, -1], max: [1, 1, 1]}, material: glass}\n"
+                              "  - {box: {min: [-1, -0.5, -0.5], max: [0.5, 0.5, 0.5]}, material: water}\n",
+                              NULL),
+                     GLINT_EINVALID);
+    /* the 1x1x1 cube's corners reach sqrt(0.5) = 0.707 from the axis > 0.6 */
+    assert_int_equal(media_of("  - {cylinder: {base: [-5, 0, 0], apex: [5, 0, 0], radius: 0.6}, material: glass}\n"
+                              "  - {box: {min: [-1, -0.5, -0.5], max: [0, 0.5, 0.5]}, material: water}\n",
+                              NULL),
+                     GLINT_EINVALID);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -720,6 +768,7 @@ int main(void)
         cmocka_unit_test(test_loader_records),
         cmocka_unit_test(test_loader_records_on_errors),
         cmocka_unit_test(test_media_relations),
+        cmocka_unit_test(test_cylinder_holds_solids),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }
