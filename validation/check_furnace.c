@@ -23,6 +23,7 @@
 #include <string.h>
 
 #include "checker.h"
+#include "probe.h"
 #include "glint/scene.h"
 #include "ref_mpfr.h"
 #include "render/tracer.h"
@@ -83,17 +84,6 @@ static const struct furnace_case furnace_cases[] = {
     {0, 0}, {1, 0}, {2, 0}, {4, 0}, {8, 0}, {12, 0},
     {16, 1e-2}, {16, 1e-4}, {16, 1e-6}, {32, 1e-4}, {32, 1e-6}, {64, 1e-6},
 };
-
-static struct glint_scene *load(const char *text, const char *name)
-{
-    struct glint_scene *s = NULL;
-    struct glint_error err;
-    if (glint_scene_load_string(text, strlen(text), name, &s, &err) != GLINT_OK) {
-        fprintf(stderr, "furnace: %s\n", err.message);
-        return NULL;
-    }
-    return s;
-}
 
 /* One depth and threshold over every pixel: the balance of each, and the mean
  * deficit written to the CSV. */
@@ -178,7 +168,7 @@ static double sphere_series(double r_fresnel, double t_fresnel, double sigma, do
 /* (b) at impact parameters b = 0, 0.05, ..., 0.95 and 0.99 of the radius. */
 static void furnace_sphere(struct glint_val_table *t, int row, FILE *csv)
 {
-    struct glint_scene *s = load(furnace_absorbing, "furnace-absorbing");
+    struct glint_scene *s = glint_val_scene(furnace_absorbing, "furnace-absorbing");
     struct glint_tracer tr;
     struct glint_trace_ctx ctx;
     struct glint_medium_stack outside = {0};
@@ -220,7 +210,7 @@ static void furnace_sphere(struct glint_val_table *t, int row, FILE *csv)
 int glint_val_check_furnace(const struct glint_optics_impl *impl, struct glint_val_table *t,
                             const struct glint_val_opts *o)
 {
-    struct glint_scene *s = load(furnace_scene, "furnace");
+    struct glint_scene *s = glint_val_scene(furnace_scene, "furnace");
     int balance, control, sphere;
     size_t k;
     (void)impl; /* an experiment traces through the renderer, not one function */

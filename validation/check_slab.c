@@ -22,6 +22,7 @@
 #include <string.h>
 
 #include "checker.h"
+#include "probe.h"
 #include "ref_mpfr.h"
 #include "render/raytree.h"
 #include "scene/scene.h"
@@ -75,8 +76,6 @@ static const double slab_n[] = {1.33, 1.5, 2.42};
 static struct glint_scene *slab_scene(double n)
 {
     char text[1024];
-    struct glint_scene *s = NULL;
-    struct glint_error err;
     snprintf(text, sizeof text,
              "render: {max_depth: %d, threshold: 0}\n"
              "camera: {position: [0, 5, -10], look_at: [0, 0, 0], up: [0, 1, 0], fov_deg: 40}\n"
@@ -85,11 +84,7 @@ static struct glint_scene *slab_scene(double n)
              "materials:\n  glass: {refract: 1, ior: %.17g, fresnel: exact}\n"
              "objects:\n  - {box: {min: [%g, %g, %g], max: [%g, %g, %g]}, material: glass}\n",
              SLAB_DEPTH, n, -SLAB_HALF, -SLAB_T / 2, -SLAB_HALF, SLAB_HALF, SLAB_T / 2, SLAB_HALF);
-    if (glint_scene_load_string(text, strlen(text), "slab", &s, &err) != GLINT_OK) {
-        fprintf(stderr, "slab: %s\n", err.message);
-        return NULL;
-    }
-    return s;
+    return glint_val_scene(text, "slab");
 }
 
 /* Closed forms at theta_i (radians) for index n, in MPFR: d, and R at the
@@ -131,18 +126,11 @@ static void slab_reference(double n, double theta_i, struct slab_ref *out)
 static const struct glint_raytree_node *exit_ray(const struct glint_raytree *tree, int k)
 {
     enum glint_ray_kind want[2 * SLAB_GHOSTS + 2];
-    int steps = 0, at = 0, s, j;
+    int steps = 0, j;
     want[steps++] = GLINT_RAY_REFRACTED;
     for (j = 0; j < 2 * k; j++) want[steps++] = GLINT_RAY_REFLECTED;
     want[steps++] = GLINT_RAY_REFRACTED;
-    for (s = 0; s < steps; s++) {
-        int next = -1;
-        for (j = 0; j < tree->count && next < 0; j++)
-            if (tree->nodes[j].parent == at && tree->nodes[j].kind == want[s]) next = j;
-        if (next < 0) return NULL;
-        at = next;
-    }
-    return &tree->nodes[at];
+    return glint_val_follow(tree, want, steps);
 }
 
 /* Distance of point p from the line o + s d (d unit). */
@@ -225,8 +213,7 @@ static void slab_one(struct glint_val_table *t, const struct slab_rows *rows, FI
 int glint_val_check_slab(const struct glint_optics_impl *impl, struct glint_val_table *t,
                          const struct glint_val_opts *o)
 {
-    static struct glint_raytree_node nodes[1 << 12];
-    struct glint_raytree tree = {.nodes = nodes, .capacity = (int)(sizeof nodes / sizeof nodes[0])};
+    struct glint_raytree tree = glint_val_tree();
     struct slab_rows rows;
     size_t m;
     (void)impl; /* an experiment traces through the renderer, not one function */

@@ -125,6 +125,12 @@ int glint_val_check_beer(const struct glint_optics_impl *impl, struct glint_val_
  * no implementation table (impl is unused); check_slab.c: the glass slab. */
 int glint_val_check_slab(const struct glint_optics_impl *impl, struct glint_val_table *t,
                          const struct glint_val_opts *o);
+/* check_prism.c: deviation, minimum deviation and the right-angle prism. */
+int glint_val_check_prism(const struct glint_optics_impl *impl, struct glint_val_table *t,
+                          const struct glint_val_opts *o);
+/* check_lens.c: the thick lens's back focal distance and its aberration curve. */
+int glint_val_check_lens(const struct glint_optics_impl *impl, struct glint_val_table *t,
+                         const struct glint_val_opts *o);
 /* check_tir_cube.c: total internal reflection in scenes/glass-cube.yaml. */
 int glint_val_check_tir_cube(const struct glint_optics_impl *impl, struct glint_val_table *t,
                              const struct glint_val_opts *o);

@@ -7,12 +7,15 @@ set(GLINT_VALIDATION_DIR ${CMAKE_CURRENT_LIST_DIR})
 add_library(glint_validation STATIC
   ${GLINT_VALIDATION_DIR}/ref_mpfr.c
   ${GLINT_VALIDATION_DIR}/checker_common.c
+  ${GLINT_VALIDATION_DIR}/probe.c
   ${GLINT_VALIDATION_DIR}/check_snell.c
   ${GLINT_VALIDATION_DIR}/check_critical.c
   ${GLINT_VALIDATION_DIR}/check_fresnel.c
   ${GLINT_VALIDATION_DIR}/check_schlick.c
   ${GLINT_VALIDATION_DIR}/check_beer.c
   ${GLINT_VALIDATION_DIR}/check_slab.c
+  ${GLINT_VALIDATION_DIR}/check_prism.c
+  ${GLINT_VALIDATION_DIR}/check_lens.c
   ${GLINT_VALIDATION_DIR}/check_furnace.c
   ${GLINT_VALIDATION_DIR}/check_tir_cube.c)
 target_include_directories(glint_validation PUBLIC ${GLINT_VALIDATION_DIR})
@@ -36,6 +39,8 @@ glint_add_validation_suite(fresnel)
 glint_add_validation_suite(schlick)
 glint_add_validation_suite(beer)
 glint_add_validation_suite(slab)
+glint_add_validation_suite(prism)
+glint_add_validation_suite(lens)
 glint_add_validation_suite(furnace)
 glint_add_validation_suite(tir_cube)
 
