@@ -131,6 +131,9 @@ int glint_val_check_prism(const struct glint_optics_impl *impl, struct glint_val
 /* check_lens.c: the thick lens's back focal distance and its aberration curve. */
 int glint_val_check_lens(const struct glint_optics_impl *impl, struct glint_val_table *t,
                          const struct glint_val_opts *o);
+/* check_fibre.c: the optical fibre's acceptance, reflection count and skew rays. */
+int glint_val_check_fibre(const struct glint_optics_impl *impl, struct glint_val_table *t,
+                          const struct glint_val_opts *o);
 /* check_tir_cube.c: total internal reflection in scenes/glass-cube.yaml. */
 int glint_val_check_tir_cube(const struct glint_optics_impl *impl, struct glint_val_table *t,
                              const struct glint_val_opts *o);

@@ -16,6 +16,7 @@ add_library(glint_validation STATIC
   ${GLINT_VALIDATION_DIR}/check_slab.c
   ${GLINT_VALIDATION_DIR}/check_prism.c
   ${GLINT_VALIDATION_DIR}/check_lens.c
+  ${GLINT_VALIDATION_DIR}/check_fibre.c
   ${GLINT_VALIDATION_DIR}/check_furnace.c
   ${GLINT_VALIDATION_DIR}/check_tir_cube.c)
 target_include_directories(glint_validation PUBLIC ${GLINT_VALIDATION_DIR})
@@ -41,6 +42,7 @@ glint_add_validation_suite(beer)
 glint_add_validation_suite(slab)
 glint_add_validation_suite(prism)
 glint_add_validation_suite(lens)
+glint_add_validation_suite(fibre)
 glint_add_validation_suite(furnace)
 glint_add_validation_suite(tir_cube)
 

@@ -21,7 +21,7 @@ static struct axis_frame frame_of(const struct glint_cylinder *c)
     struct axis_frame f;
     glint_vec3 w = glint_vec3_sub(c->apex, c->base);
     f.h = glint_vec3_length(w);
-    f.a = glint_vec3_scale(w, 1.0 / f.h);
+    f.a = glint_vec3_make(w.x / f.h, w.y / f.h, w.z / f.h); /* as glint_cylinder_ray_at */
     f.u1 = glint_cylinder_any_perp(f.a);
     f.u2 = glint_vec3_cross(f.a, f.u1);
     return f;

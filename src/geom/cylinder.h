@@ -54,7 +54,10 @@ static inline struct glint_cylinder_ray glint_cylinder_ray_at(const struct glint
     struct glint_cylinder_ray g;
     glint_vec3 w = glint_vec3_sub(c->apex, c->base), f = glint_vec3_sub(o_obj, c->base);
     g.height = glint_vec3_length(w);
-    g.axis = glint_vec3_scale(w, 1.0 / g.height);
+    /* divided, not scaled by 1 / h: an axis along a coordinate direction is
+     * then exactly unit, so f_perp has no axial part and a ray reflected
+     * along a fibre keeps its axial direction bit for bit */
+    g.axis = glint_vec3_make(w.x / g.height, w.y / g.height, w.z / g.height);
     g.f_par = glint_vec3_dot(f, g.axis);
     g.d_par = glint_vec3_dot(d_obj, g.axis);
     g.f_perp = glint_vec3_madd(f, g.axis, -g.f_par);
