@@ -44,23 +44,25 @@
 #define FURNACE_W 32
 #define FURNACE_H 24
 
-/* (a): dielectrics apart from one another: glass, water, diamond spheres and
- * a glass slab, in front of a camera that sees all of them. */
-static const char furnace_scene[] =
-    "image: {width: 32, height: 24}\n"
-    "render: {max_depth: 4, threshold: 0}\n"
-    "camera: {position: [0, 1.5, -6], look_at: [0, 0.5, 0], up: [0, 1, 0], fov_deg: 50}\n"
-    "background: [0.5, 0.5, 0.5]\n"
-    "lights: []\n"
-    "materials:\n"
-    "  glass: {refract: 1, ior: 1.5, fresnel: exact}\n"
-    "  water: {refract: 1, ior: 1.33, fresnel: exact}\n"
-    "  diamond: {refract: 1, ior: 2.42, fresnel: exact}\n"
-    "objects:\n"
-    "  - {sphere: {center: [-1.6, 0.8, 0], radius: 0.8}, material: glass}\n"
-    "  - {sphere: {center: [0, 0.8, 0.5], radius: 0.7}, material: water}\n"
-    "  - {sphere: {center: [1.6, 0.8, 0], radius: 0.8}, material: diamond}\n"
-    "  - {box: {min: [-2.5, -0.6, -1], max: [2.5, -0.2, 2]}, material: glass}\n";
+/* (a): scenes/white-furnace.yaml: glass, water and diamond spheres over a
+ * glass slab, apart from one another, rendered at FURNACE_W x FURNACE_H. */
+#ifndef GLINT_SOURCE_DIR
+#define GLINT_SOURCE_DIR "."
+#endif
+#define FURNACE_SCENE GLINT_SOURCE_DIR "/scenes/white-furnace.yaml"
+
+static struct glint_scene *furnace_load(void)
+{
+    struct glint_scene *s = NULL;
+    struct glint_error err;
+    if (glint_scene_load(FURNACE_SCENE, &s, &err) != GLINT_OK) {
+        fprintf(stderr, "furnace: %s\n", err.message);
+        return NULL;
+    }
+    s->settings.width = FURNACE_W;
+    s->settings.height = FURNACE_H;
+    return s;
+}
 
 /* (b): one absorbing glass sphere of radius 1 at the origin. */
 static const char furnace_absorbing[] =
@@ -210,7 +212,7 @@ static void furnace_sphere(struct glint_val_table *t, int row, FILE *csv)
 int glint_val_check_furnace(const struct glint_optics_impl *impl, struct glint_val_table *t,
                             const struct glint_val_opts *o)
 {
-    struct glint_scene *s = glint_val_scene(furnace_scene, "furnace");
+    struct glint_scene *s = furnace_load();
     int balance, control, sphere;
     size_t k;
     (void)impl; /* an experiment traces through the renderer, not one function */
