@@ -676,12 +676,17 @@ glint_status glint_report_run(const struct glint_report_options *opt,
                  "The validation suites were not run (no build directory given).");
     }
 
-    /* curves */
+    /* curves, and the experiments' curves from the suites' CSVs */
     {
         struct glint_error ce;
         glint_error_clear(&ce);
         if (glint_report_write_curves(&r, opt->out_dir, &ce) != GLINT_OK) {
             snprintf(r.curves_error, sizeof r.curves_error, "%s", ce.message);
+            outcome->worst_error = worse(outcome->worst_error, GLINT_EIO);
+        }
+        glint_error_clear(&ce);
+        if (glint_report_write_experiments(&r, opt->out_dir, &ce) != GLINT_OK) {
+            snprintf(r.experiments_error, sizeof r.experiments_error, "%s", ce.message);
             outcome->worst_error = worse(outcome->worst_error, GLINT_EIO);
         }
     }

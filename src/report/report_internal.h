@@ -107,6 +107,9 @@ struct glint_report {
     int ncurves;
     struct glint_report_curve curves[GLINT_REPORT_CURVES_MAX];
     char curves_error[GLINT_ERROR_MESSAGE_MAX];
+    int nexperiments;
+    struct glint_report_curve experiments[GLINT_REPORT_CURVES_MAX];
+    char experiments_error[GLINT_ERROR_MESSAGE_MAX];
     double seconds;
     char started[64]; /* local time the report started, for the page header */
 };
@@ -134,6 +137,12 @@ void glint_report_run_validation(struct glint_report *r, const char *dir, const 
 
 /* Parses a suite's printed table into s->check (exposed for the tests). */
 void glint_report_parse_suite_table(const char *text, struct glint_report_suite *s);
+
+/* experiments.c: OUT/experiments/ID.csv and ID.svg for each experiment whose
+ * validation suite wrote its sweep into OUT/validation/ (closed form against
+ * traced values); the suites must have run first. */
+glint_status glint_report_write_experiments(struct glint_report *r, const char *out_dir,
+                                            struct glint_error *err);
 
 /* curves.c: writes OUT/curves/ID.csv and ID.svg for the Fresnel, Snell and Beer
  * curves, computed by the same optics functions as the renderer. */

@@ -188,11 +188,12 @@ static json_t *suite_json(const struct glint_report_suite *s)
                      "summary", s->summary, "table", table, "results", results);
 }
 
-static json_t *curve_json(const struct glint_report_curve *c)
+/* A figure of the report, its files under dir ("curves" or "experiments"). */
+static json_t *figure_json(const struct glint_report_curve *c, const char *dir)
 {
     return json_pack("{s:s, s:s, s:o, s:o, s:s}", "id", c->id, "title", c->title, "csv",
-                     json_sprintf("curves/%s.csv", c->id), "svg",
-                     json_sprintf("curves/%s.svg", c->id), "note", c->note);
+                     json_sprintf("%s/%s.csv", dir, c->id), "svg",
+                     json_sprintf("%s/%s.svg", dir, c->id), "note", c->note);
 }
 
 /* An array of n items made by one of the functions above (NULL if any failed). */
@@ -210,7 +211,8 @@ static json_t *array_of(const void *items, size_t size, int n, json_t *(*one)(co
 
 static json_t *one_scene(const void *p) { return scene_json(p); }
 static json_t *one_suite(const void *p) { return suite_json(p); }
-static json_t *one_curve(const void *p) { return curve_json(p); }
+static json_t *one_curve(const void *p) { return figure_json(p, "curves"); }
+static json_t *one_experiment(const void *p) { return figure_json(p, "experiments"); }
 
 glint_status glint_report_write_json(const struct glint_report *r, struct glint_error *err)
 {
@@ -225,6 +227,13 @@ glint_status glint_report_write_json(const struct glint_report *r, struct glint_
         r->validation_note, "suites", array_of(r->suites, sizeof *r->suites, r->nsuites, one_suite),
         "curves", array_of(r->curves, sizeof *r->curves, r->ncurves, one_curve));
     glint_status st;
+    if (root != NULL &&
+        json_object_set_new(root, "experiments",
+                            array_of(r->experiments, sizeof *r->experiments, r->nexperiments,
+                                     one_experiment)) != 0) {
+        json_decref(root);
+        root = NULL;
+    }
     if (root != NULL && r->curves_error[0] &&
         json_object_set_new(root, "curves_error", json_string(r->curves_error)) != 0) {
         json_decref(root);

@@ -704,28 +704,51 @@ static void html_validation(struct glint_textbuf *b, const struct glint_report *
     for (i = 0; i < r->nsuites; i++) html_suite(b, r, &r->suites[i], i);
 }
 
-static void html_curves(struct glint_textbuf *b, const struct glint_report *r)
+/* A row of figures: each curves entry's DIR/ID.svg with its note and links. */
+static void html_figures(struct glint_textbuf *b, const char *dir,
+                         const struct glint_report_curve *curves, int n)
 {
     int i;
+    glint_textbuf_puts(b, "<div class=\"row curves\">\n");
+    for (i = 0; i < n; i++) {
+        const struct glint_report_curve *c = &curves[i];
+        glint_textbuf_printf(b, "<figure><img src=\"%s", dir);
+        glint_report_url_segment(b, c->id);
+        escaped(b, ".svg\" alt=\"", c->title, "\"><figcaption>");
+        glint_textbuf_html(b, c->note);
+        glint_textbuf_puts(b, " ");
+        segment_link(b, dir, c->id, ".csv", "CSV");
+        glint_textbuf_puts(b, " &middot; ");
+        segment_link(b, dir, c->id, ".svg", "SVG");
+        glint_textbuf_puts(b, "</figcaption></figure>\n");
+    }
+    glint_textbuf_puts(b, "</div>\n");
+}
+
+static void html_curves(struct glint_textbuf *b, const struct glint_report *r)
+{
     section_head(b, "curves", "Optics curves",
                  "Computed by the functions of src/optics/ that the renderer calls (exact "
                  "Fresnel, Schlick, Snell, Beer). Numbers in the CSVs are printed with %.17g.");
     if (r->curves_error[0])
         escaped(b, "<p><b>The curves could not be written:</b> ", r->curves_error, "</p>\n");
-    glint_textbuf_puts(b, "<div class=\"row curves\">\n");
-    for (i = 0; i < r->ncurves; i++) {
-        const struct glint_report_curve *c = &r->curves[i];
-        glint_textbuf_puts(b, "<figure><img src=\"curves/");
-        glint_report_url_segment(b, c->id);
-        escaped(b, ".svg\" alt=\"", c->title, "\"><figcaption>");
-        glint_textbuf_html(b, c->note);
-        glint_textbuf_puts(b, " ");
-        segment_link(b, "curves/", c->id, ".csv", "CSV");
-        glint_textbuf_puts(b, " &middot; ");
-        segment_link(b, "curves/", c->id, ".svg", "SVG");
-        glint_textbuf_puts(b, "</figcaption></figure>\n");
-    }
-    glint_textbuf_puts(b, "</div>\n");
+    html_figures(b, "curves/", r->curves, r->ncurves);
+}
+
+static void html_experiments(struct glint_textbuf *b, const struct glint_report *r)
+{
+    section_head(b, "experiments", "Optics experiments",
+                 "Each experiment's rays are traced through the renderer (the probe of "
+                 "<code>glint trace-ray</code>) and set beside the closed form; the "
+                 "validation suite of the same name checks them to the stated tolerances. "
+                 "Numbers in the CSVs are printed with %.17g.");
+    if (r->experiments_error[0])
+        escaped(b, "<p><b>The experiments could not be drawn:</b> ", r->experiments_error,
+                "</p>\n");
+    if (r->nexperiments == 0)
+        glint_textbuf_puts(b, "<p>No experiment suite wrote its sweep (the validation suites "
+                              "were not run).</p>\n");
+    html_figures(b, "experiments/", r->experiments, r->nexperiments);
 }
 
 glint_status glint_report_write_html(const struct glint_report *r, struct glint_error *err)
@@ -772,7 +795,8 @@ glint_status glint_report_write_html(const struct glint_report *r, struct glint_
                            "its measured size is the error over the pixels whose ray tree reaches "
                            "that object. See docs/report.md.</p>\n");
     glint_textbuf_puts(&b, "<p><a href=\"#overview\">Scenes</a> &middot; <a href=\"#validation\">"
-                           "Validation</a> &middot; <a href=\"#curves\">Curves</a>");
+                           "Validation</a> &middot; <a href=\"#experiments\">Experiments</a> &middot; "
+                           "<a href=\"#curves\">Curves</a>");
     if (have_cost(r))
         glint_textbuf_puts(&b, " &middot; <a href=\"#cost\">Cost</a>");
     else
@@ -783,6 +807,7 @@ glint_status glint_report_write_html(const struct glint_report *r, struct glint_
     html_overview(&b, r);
     for (i = 0; i < r->nscenes; i++) html_scene(&b, &r->scenes[i], i);
     html_validation(&b, r);
+    html_experiments(&b, r);
     html_curves(&b, r);
     if (have_cost(r)) html_cost(&b, r);
     glint_textbuf_puts(&b, "<div id=\"selfcheck\" data-ok=\"pending\">Page self-check has not run "

@@ -46,6 +46,8 @@ objects:
   - {sphere: {center: [0, 1, 0], radius: 1.2}, material: liquid}
 YAML
 ln -s "$BUILD/validation_critical" "$T/vdir/validation_critical"
+# an experiment suite: its sweep becomes a figure of the experiments section
+ln -s "$BUILD/validation_prism" "$T/vdir/validation_prism"
 
 # --- usage and error exit codes ---
 run 0 "--help" "$G" report --help
@@ -63,7 +65,7 @@ run 0 "report on two tiny scenes" "$G" report --scenes "$T/scenes" --out "$T/rep
 [[ -s "$T/err" ]] && { echo "FAIL: progress or messages on stderr although it is not a terminal"; cat "$T/err"; fail=1; }
 for f in index.html summary.json summary.csv curves/fresnel-air-glass.svg curves/fresnel-glass-air.csv \
          curves/snell-air-water.svg curves/snell-water-air.csv curves/beer.svg curves/beer.csv \
-         validation/critical.txt; do
+         validation/critical.txt experiments/prism.svg experiments/prism.csv; do
   [[ -s "$T/rep/$f" ]] || { echo "FAIL: $f missing"; fail=1; }
 done
 for s in a-glass b-beer; do
@@ -110,10 +112,11 @@ need("refraction" in a["effects"] and "reflection" in a["effects"] and "texture"
 need("absorption" in s["scenes"][1]["effects"], "b-beer effects")
 need(s["all_passed"] is True, "all_passed")
 v = s["validation"]["suites"]
-need(len(v) == 1 and v[0]["suite"] == "critical", "one validation suite: %r" % [x["suite"] for x in v])
+need([x["suite"] for x in v] == ["critical", "prism"], "two validation suites: %r" % [x["suite"] for x in v])
 need(v and v[0]["checks"] > 0 and len(v[0]["results"]) == v[0]["checks"], "suite table parsed")
 need(v and v[0]["passed"] is (v[0]["failed"] == 0 and v[0]["exit_code"] == 0), "suite verdict")
 need(len(s["curves"]) == 5, "five curves")
+need([e["id"] for e in s["experiments"]] == ["prism"], "one experiment figure, the prism's")
 rows = list(csv.DictReader(open(sys.argv[2])))
 need([r["scene"] for r in rows] == names, "summary.csv rows")
 need(all(float(r["max_error"]) == x["max_error"] for r, x in zip(rows, s["scenes"])),
