@@ -19,7 +19,7 @@
 struct render_opts {
     struct glint_cli_overrides ov;
     const char *outputs[GLINT_RENDER_MAX_OUTPUTS];
-    int n_out, threads, stats, quiet, all_effects;
+    int n_out, threads, stats, quiet, all_effects, dropped_weight;
 };
 
 /* -o may be given once per output file. */
@@ -42,6 +42,10 @@ static const struct glint_opt render_opts[] = {
     GLINT_CLI_THREADS_OPT(struct render_opts, threads),
     {.name = "stats", .kind = GLINT_OPT_FLAG, .offset = offsetof(struct render_opts, stats),
      .help = "print ray statistics (like POV-Ray's render statistics)"},
+    {.name = "dropped-weight", .kind = GLINT_OPT_FLAG,
+     .offset = offsetof(struct render_opts, dropped_weight),
+     .help = "add the EXR channel weight.dropped: per pixel the weight the depth limit and "
+             "the threshold cut"},
     {.name = "all-effects", .kind = GLINT_OPT_FLAG,
      .offset = offsetof(struct render_opts, all_effects),
      .help = "trace with every effect enabled (for checking the analysis)"},
@@ -52,7 +56,7 @@ static const struct glint_cmd_spec render_spec = {
     .name = "render",
     .synopsis = "usage: glint render SCENE [-o OUT.exr] [-o OUT.png] [--width W --height H]\n"
                 "                    [--depth N] [--threshold T] [--spp N] [--threads N]\n"
-                "                    [--stats] [--quiet] [--all-effects]\n",
+                "                    [--stats] [--quiet] [--dropped-weight] [--all-effects]\n",
     .about = "Renders SCENE (YAML). Outputs by extension: .exr is scene-linear float with the\n"
              "scene, settings and ray statistics as metadata; .png is display-referred sRGB\n"
              "through OpenColorIO ($OCIO or the config in ocio/). Without -o, writes\n"
@@ -241,6 +245,7 @@ glint_status glint_cmd_render(int argc, char **argv)
     opt.threads = o.threads;
     opt.progress = !o.quiet;
     opt.force_all_effects = o.all_effects;
+    opt.dropped_channel = o.dropped_weight;
     glint_error_clear(&err);
     st = glint_render(scene, &opt, &img, &stats, &err);
     if (st != GLINT_OK) {

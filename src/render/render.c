@@ -151,6 +151,7 @@ glint_status glint_render(const struct glint_scene *scene,
     struct glint_tracer tr;
     struct padded_ctx *ctxs;
     double *dropped; /* per tile: the weight cut by the depth limit, by the threshold */
+    float *cut_px = NULL; /* the weight.dropped channel, when asked for */
     unsigned effects;
     int tiles_x, tiles_y, tile_count, threads, k;
     double t0;
@@ -167,8 +168,11 @@ glint_status glint_render(const struct glint_scene *scene,
                            err);
     if (st != GLINT_OK) return st;
     st = glint_image_create(img, s->width, s->height, err);
+    if (st == GLINT_OK && opt->dropped_channel)
+        st = glint_image_add_channel(img, "weight.dropped", &cut_px, err);
     if (st != GLINT_OK) {
         glint_tracer_destroy(&tr);
+        glint_image_destroy(img);
         return st;
     }
 
@@ -201,14 +205,22 @@ glint_status glint_render(const struct glint_scene *scene,
         int x1 = x0 + GLINT_TILE_SIZE < s->width ? x0 + GLINT_TILE_SIZE : s->width;
         int y1 = y0 + GLINT_TILE_SIZE < s->height ? y0 + GLINT_TILE_SIZE : s->height;
         int x, y;
-        ctx->stats.dropped_depth = ctx->stats.dropped_threshold = 0.0;
+        double cut_depth = 0.0, cut_threshold = 0.0;
         for (y = y0; y < y1; y++) {
             for (x = x0; x < x1; x++) {
+                /* each pixel's cut counted from zero, then added to its tile's */
+                ctx->stats.dropped_depth = ctx->stats.dropped_threshold = 0.0;
                 store_pixel(img, x, y, render_pixel(&tr, ctx, x, y), &ctx->stats);
+                cut_depth += ctx->stats.dropped_depth;
+                cut_threshold += ctx->stats.dropped_threshold;
+                if (cut_px)
+                    cut_px[(size_t)y * (size_t)s->width + (size_t)x] =
+                        (float)((ctx->stats.dropped_depth + ctx->stats.dropped_threshold) /
+                                (double)s->spp);
             }
         }
-        dropped[2 * k] = ctx->stats.dropped_depth;
-        dropped[2 * k + 1] = ctx->stats.dropped_threshold;
+        dropped[2 * k] = cut_depth;
+        dropped[2 * k + 1] = cut_threshold;
         ctx->stats.dropped_depth = ctx->stats.dropped_threshold = 0.0;
         glint_progress_add(&progress, 1);
     }

@@ -52,6 +52,9 @@ struct glint_render_options {
     int no_acceleration;  /* test every object on every ray, no bounding hierarchy (the
                              hierarchy's equivalence test and benchmark) */
     int progress;         /* draw a progress bar on stderr */
+    int dropped_channel;  /* add the channel "weight.dropped" (docs/aov.md): per pixel
+                             the weight cut by the depth limit and the threshold,
+                             over the samples and divided by spp */
 };
 
 /* Fills options from the scene's own settings, threads 0, no forcing. */

@@ -9,6 +9,7 @@
 #include <math.h>
 
 #include "geom/sphere.h"
+#include "glint/scene.h"
 #include "optics/snell.h"
 #include "render/camera.h"
 #include "render/raytree.h"
@@ -287,6 +288,51 @@ static void test_thread_count_bit_identical(void **state)
     glint_scene_destroy(s);
 }
 
+/* The channel weight.dropped: in the white furnace (dielectrics under a uniform
+ * background B, nothing absorbed) each pixel plus its dropped weight times B is B,
+ * and the channel sums to the statistics' totals. Both sides are floats in the
+ * image, each rounded to 2^-24 relative; the sums are over 3072 pixels. */
+#define DROPPED_PIXEL_TOL 1e-6
+#define DROPPED_SUM_REL_TOL 1e-5
+static void test_dropped_weight_channel(void **state)
+{
+    struct glint_scene *s = NULL;
+    struct glint_render_options opt;
+    struct glint_image img, plain;
+    struct glint_stats st;
+    struct glint_error err;
+    const float *cut;
+    double sum = 0.0, b, worst = 0.0, cut_max = 0.0;
+    int k, n = 64 * 48;
+    (void)state;
+    assert_int_equal(glint_scene_load(GLINT_SOURCE_ROOT "/scenes/white-furnace.yaml", &s, &err),
+                     GLINT_OK);
+    b = s->background.x;
+    glint_render_options_init(&opt, s);
+    opt.settings.width = 64, opt.settings.height = 48, opt.settings.max_depth = 3;
+    opt.settings.threshold = 1e-3;
+    assert_int_equal(glint_render(s, &opt, &plain, NULL, &err), GLINT_OK);
+    assert_null(glint_image_find_channel(&plain, "weight.dropped"));
+    opt.dropped_channel = 1;
+    assert_int_equal(glint_render(s, &opt, &img, &st, &err), GLINT_OK);
+    cut = glint_image_find_channel(&img, "weight.dropped");
+    assert_non_null(cut);
+    /* the channel changes no pixel */
+    assert_memory_equal(img.rgb, plain.rgb, (size_t)n * 3 * sizeof(float));
+    for (k = 0; k < n; k++) {
+        worst = fmax(worst, fabs((double)img.rgb[3 * k] + (double)cut[k] * b - b) / b);
+        cut_max = fmax(cut_max, (double)cut[k]);
+        sum += (double)cut[k];
+    }
+    assert_true(worst <= DROPPED_PIXEL_TOL);
+    assert_true(cut_max > 0.01); /* depth 3 cuts visibly: the check has something to see */
+    assert_true(fabs(sum - (st.dropped_depth + st.dropped_threshold)) <=
+                DROPPED_SUM_REL_TOL * sum);
+    glint_image_destroy(&img);
+    glint_image_destroy(&plain);
+    glint_scene_destroy(s);
+}
+
 /* A diffuse-only scene spawns no secondary rays and never touches the medium stack;
  * the forced-all-effects render is bit-identical. */
 static void test_diffuse_scene_skips_absent_effects(void **state)
@@ -389,6 +435,7 @@ int main(void)
         cmocka_unit_test(test_diffuse_scene_skips_absent_effects),
         cmocka_unit_test(test_depth_limit_returns_local_only),
         cmocka_unit_test(test_adaptive_threshold_saves_rays),
+        cmocka_unit_test(test_dropped_weight_channel),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }
