@@ -121,17 +121,17 @@ static bool fibre_trace(const struct glint_scene *s, int depth, glint_vec3 o, gl
     p->tir = 0, p->leaked = false, p->out = NULL;
     if (glint_raytree_trace_ray(s, &st, o, d, tree, &e) != GLINT_OK || tree->truncated)
         return false;
-    at = glint_val_follow(tree, in, 2); /* the ray in the core */
+    at = glint_experiment_follow(tree, in, 2); /* the ray in the core */
     if (!at || !at->hit) return false;
-    while ((next = glint_val_child(tree, at->id, GLINT_RAY_TIR)) != NULL) {
+    while ((next = glint_experiment_child(tree, at->id, GLINT_RAY_TIR)) != NULL) {
         p->tir++;
         at = next;
     }
-    next = glint_val_child(tree, at->id, GLINT_RAY_REFRACTED);
+    next = glint_experiment_child(tree, at->id, GLINT_RAY_REFRACTED);
     if (!next) return false;
     /* through a wall (into the cladding, far from the end) or the core's end face */
     p->leaked = fabs(at->point.x) < FIBRE_HALF - 2.0 * FIBRE_GAP;
-    end = p->leaked ? NULL : glint_val_child(tree, next->id, GLINT_RAY_REFRACTED);
+    end = p->leaked ? NULL : glint_experiment_child(tree, next->id, GLINT_RAY_REFRACTED);
     p->out = end; /* it escapes, or meets the water box around the fibre */
     return true;
 }

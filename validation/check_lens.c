@@ -38,59 +38,15 @@
 #define LENS_CURVE_POINTS 64
 #define LENS_DEPTH 4
 
-struct lens_case {
-    double r1, r2, d, n;
-};
-static const struct lens_case lens_cases[] = {
+static const struct glint_experiment_lens lens_cases[] = {
     {10.0, -10.0, 2.0, 1.5}, {5.0, -20.0, 1.5, 1.7}, {8.0, -12.0, 2.5, 1.33}};
 
-static struct glint_scene *lens_scene(const struct lens_case *lc)
+static struct glint_scene *lens_scene(const struct glint_experiment_lens *lc)
 {
-    char text[1024];
-    snprintf(text, sizeof text,
-             "render: {max_depth: %d, threshold: 0}\n"
-             "camera: {position: [0, 0, -30], look_at: [0, 0, 0], up: [0, 1, 0], fov_deg: 20}\n"
-             "background: [0, 0, 0]\nlights: []\n"
-             "materials:\n  glass: {refract: 1, ior: %.17g, fresnel: exact}\n"
-             "objects:\n  - intersection:\n"
-             "      - {sphere: {center: [0, 0, %.17g], radius: %.17g}}\n"
-             "      - {sphere: {center: [0, 0, %.17g], radius: %.17g}}\n"
-             "    material: glass\n",
-             LENS_DEPTH, lc->n, lc->r1, lc->r1, lc->d + lc->r2, -lc->r2);
-    return glint_val_scene(text, "lens");
-}
-
-/* The paraxial back focal distance of the lens with index n. */
-static double lens_bfd(const struct lens_case *lc, double n)
-{
-    double inv_f = (n - 1.0) * (1.0 / lc->r1 - 1.0 / lc->r2 +
-                                (n - 1.0) * lc->d / (n * lc->r1 * lc->r2));
-    return (1.0 - (n - 1.0) * lc->d / (n * lc->r1)) / inv_f;
-}
-
-/* The height of the rim, where the two spheres meet: the marginal ray. */
-static double lens_rim(const struct lens_case *lc)
-{
-    /* spheres about z = r1 and z = c2 = d + r2: the rim plane from
-     * r1^2 - (z - r1)^2 = r2^2 - (z - c2)^2 */
-    double c2 = lc->d + lc->r2;
-    double z = (c2 * c2 - lc->r2 * lc->r2) / (2.0 * (c2 - lc->r1));
-    return sqrt(lc->r1 * lc->r1 - (z - lc->r1) * (z - lc->r1));
-}
-
-/* The traced axis crossing of the ray parallel to the axis at height h,
- * behind the back vertex; NAN when no ray leaves the back surface. */
-static double lens_focus(const struct glint_scene *s, const struct lens_case *lc, double h,
-                         struct glint_raytree *tree)
-{
-    static const enum glint_ray_kind path[2] = {GLINT_RAY_REFRACTED, GLINT_RAY_REFRACTED};
-    const struct glint_raytree_node *x;
-    struct glint_error e;
-    glint_vec3 o = glint_vec3_make(0.0, h, -1.0), d = glint_vec3_make(0.0, 0.0, 1.0);
-    if (glint_raytree_trace_ray(s, &s->settings, o, d, tree, &e) != GLINT_OK) return NAN;
-    x = glint_val_follow(tree, path, 2);
-    if (!x || x->hit || !(x->dir.y < 0.0)) return NAN;
-    return x->origin.z - x->origin.y * (x->dir.z / x->dir.y) - lc->d;
+    struct glint_error err;
+    struct glint_scene *s = glint_experiment_lens_scene(lc, LENS_DEPTH, &err);
+    if (!s) fprintf(stderr, "lens: %s\n", err.message);
+    return s;
 }
 
 /* Least squares of f(h) = sum_j a_j h^(2j), j < LENS_FIT_TERMS, by the normal
@@ -124,7 +80,7 @@ struct lens_rows {
 };
 
 static void lens_one(struct glint_val_table *t, const struct lens_rows *r, FILE *csv,
-                     const struct lens_case *lc, struct glint_raytree *tree)
+                     const struct glint_experiment_lens *lc, struct glint_raytree *tree)
 {
     struct glint_scene *s = lens_scene(lc);
     double h[LENS_FIT_RAYS], f[LENS_FIT_RAYS], h_max, bfd, fit, rim;
@@ -136,22 +92,22 @@ static void lens_one(struct glint_val_table *t, const struct lens_rows *r, FILE 
     h_max = LENS_FIT_REACH * fmin(fabs(lc->r1), fabs(lc->r2));
     for (k = 0; k < LENS_FIT_RAYS; k++) {
         h[k] = h_max * (k + 1) / LENS_FIT_RAYS;
-        f[k] = lens_focus(s, lc, h[k], tree);
+        f[k] = glint_experiment_lens_focus(s, lc, h[k], tree);
         glint_val_row_note(t, r->missing, isnan(f[k]) ? 1 : 0, "R1=%g R2=%g h=%g", lc->r1, lc->r2,
                            h[k]);
     }
-    bfd = lens_bfd(lc, lc->n);
+    bfd = glint_experiment_lens_bfd(lc, lc->n);
     fit = lens_fit(h, f, LENS_FIT_RAYS, h_max);
     glint_val_row_note(t, r->bfd, fabs(fit - bfd) / bfd, "R1=%g R2=%g d=%g n=%g: %.17g vs %.17g",
                        lc->r1, lc->r2, lc->d, lc->n, fit, bfd);
     glint_val_row_note(t, r->control,
-                       fabs(fit - lens_bfd(lc, lc->n + LENS_CONTROL_DN)) <=
+                       fabs(fit - glint_experiment_lens_bfd(lc, lc->n + LENS_CONTROL_DN)) <=
                                LENS_REL_TOL * bfd ? 1 : 0,
                        "R1=%g R2=%g", lc->r1, lc->r2);
-    rim = lens_rim(lc);
+    rim = glint_experiment_lens_rim(lc);
     for (k = 1; k <= LENS_CURVE_POINTS; k++) {
         /* to just inside the rim, where the marginal ray still meets both faces */
-        double hk = rim * (1.0 - 1e-6) * k / LENS_CURVE_POINTS, fk = lens_focus(s, lc, hk, tree);
+        double hk = rim * (1.0 - 1e-6) * k / LENS_CURVE_POINTS, fk = glint_experiment_lens_focus(s, lc, hk, tree);
         glint_val_row_note(t, r->curve, isnan(fk) ? 1 : 0, "R1=%g R2=%g h=%g", lc->r1, lc->r2, hk);
         if (csv)
             fprintf(csv, "%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g\n", lc->r1, lc->r2,

@@ -66,11 +66,6 @@
 /* The retro-reflected ray is -d up to the rounding of four direction changes. */
 #define PRISM_RETRO_ULPS 16.0
 
-/* The prism: faces through the apex (0, H, 0), base y = 0, ends z = +-2. The
- * ray enters the first face at height PRISM_ENTRY_Y, from which every ray,
- * emergent or not, reaches the second face above the base. */
-#define PRISM_H 2.0
-#define PRISM_ENTRY_Y 1.2
 #define PRISM_DEPTH 6
 
 struct prism_case {
@@ -79,22 +74,14 @@ struct prism_case {
 /* Diamond's critical angle (24.4 deg) needs a narrow prism to let any ray out. */
 static const struct prism_case prism_cases[] = {{60, 1.33}, {60, 1.5}, {60, 1.7}, {30, 2.42}};
 
+/* The prism of study/experiment.h: a box and the two faces' half-spaces, the
+ * ray entering the first face at a height from which it reaches the second. */
 static struct glint_scene *prism_scene(double apex, double n)
 {
-    char text[1536];
-    double c = cos(apex / 2), s = sin(apex / 2);
-    snprintf(text, sizeof text,
-             "render: {max_depth: %d, threshold: 0}\n"
-             "camera: {position: [0, 1, -10], look_at: [0, 1, 0], up: [0, 1, 0], fov_deg: 40}\n"
-             "background: [0, 0, 0]\nlights: []\n"
-             "materials:\n  glass: {refract: 1, ior: %.17g, fresnel: exact}\n"
-             "objects:\n  - intersection:\n"
-             "      - {plane: {normal: [%.17g, %.17g, 0], offset: %.17g}}\n"
-             "      - {plane: {normal: [%.17g, %.17g, 0], offset: %.17g}}\n"
-             "      - {box: {min: [-3, 0, -2], max: [3, %.17g, 2]}}\n"
-             "    material: glass\n",
-             PRISM_DEPTH, n, -c, s, s * PRISM_H, c, s, s * PRISM_H, PRISM_H + 1.0);
-    return glint_val_scene(text, "prism");
+    struct glint_error err;
+    struct glint_scene *s = glint_experiment_prism_scene(apex, n, PRISM_DEPTH, &err);
+    if (!s) fprintf(stderr, "prism: %s\n", err.message);
+    return s;
 }
 
 /* The closed form at theta_i for apex A and index n, in MPFR; false when the
@@ -136,39 +123,6 @@ static double prism_conditioning(double apex, double n, double theta_i)
     return fabs(d_i) + fabs(d_a);
 }
 
-/* The incident ray at theta_i: it meets the first face at height
- * PRISM_ENTRY_Y, travelling along cos theta_i (-n1) + sin theta_i t1, with n1
- * the face's outward normal and t1 the face's direction towards the apex. */
-static void prism_ray(double apex, double theta_i, glint_vec3 *o, glint_vec3 *d)
-{
-    double c = cos(apex / 2), s = sin(apex / 2);
-    glint_vec3 into = glint_vec3_make(c, -s, 0.0), up = glint_vec3_make(s, c, 0.0);
-    glint_vec3 p = glint_vec3_make(-s / c * (PRISM_H - PRISM_ENTRY_Y), PRISM_ENTRY_Y, 0.0);
-    *d = glint_vec3_normalize(
-        glint_vec3_add(glint_vec3_scale(into, cos(theta_i)), glint_vec3_scale(up, sin(theta_i))));
-    *o = glint_vec3_madd(p, *d, -1.0);
-}
-
-/* The traced deviation at theta_i (towards the base, positive), or NAN when
- * no ray emerges from the second face; *tir: the second face reflected it. */
-static double prism_traced(const struct glint_scene *s, double apex, double theta_i,
-                           struct glint_raytree *tree, bool *tir)
-{
-    static const enum glint_ray_kind path[2] = {GLINT_RAY_REFRACTED, GLINT_RAY_REFRACTED};
-    const struct glint_raytree_node *inside, *x;
-    glint_vec3 o, d, cr;
-    struct glint_error e;
-    prism_ray(apex, theta_i, &o, &d);
-    *tir = false;
-    if (glint_raytree_trace_ray(s, &s->settings, o, d, tree, &e) != GLINT_OK) return NAN;
-    inside = glint_val_follow(tree, path, 1);
-    *tir = inside && glint_val_child(tree, inside->id, GLINT_RAY_TIR) != NULL;
-    x = glint_val_follow(tree, path, 2);
-    if (!x) return NAN;
-    cr = glint_vec3_cross(d, x->dir);
-    return atan2(-cr.z, glint_vec3_dot(d, x->dir));
-}
-
 struct prism_rows {
     int dev, emerge, missing, n_rec, theta_min, control;
 };
@@ -199,7 +153,7 @@ static void prism_sweep(struct glint_val_table *t, const struct prism_rows *r, F
     for (deg = 1; deg <= 89; deg++) {
         double th = deg * (GLINT_PI / 180.0), ref = 0.0, x, got;
         bool tir, out = prism_delta(apex, pc->n, th, &ref, &x);
-        got = prism_traced(s, apex, th, tree, &tir);
+        got = glint_experiment_prism_deviation(s, apex, th, tree, &tir);
         if (fabs(x) > PRISM_TIR_MARGIN)
             glint_val_row_note(t, r->emerge, out == tir ? 1 : 0, "A=%g n=%g theta_i=%d deg",
                                pc->apex_deg, pc->n, deg);
@@ -227,16 +181,16 @@ static double prism_min(const struct glint_scene *s, double apex, double lo, dou
     const double g = 0.5 * (sqrt(5.0) - 1.0);
     double a = lo, b = hi, c = b - g * (b - a), d = a + g * (b - a);
     bool tir;
-    double fc = prism_traced(s, apex, c, tree, &tir), fd = prism_traced(s, apex, d, tree, &tir);
+    double fc = glint_experiment_prism_deviation(s, apex, c, tree, &tir), fd = glint_experiment_prism_deviation(s, apex, d, tree, &tir);
     while (b - a > PRISM_SEARCH_TOL) {
         if (fc < fd) {
             b = d, d = c, fd = fc;
             c = b - g * (b - a);
-            fc = prism_traced(s, apex, c, tree, &tir);
+            fc = glint_experiment_prism_deviation(s, apex, c, tree, &tir);
         } else {
             a = c, c = d, fc = fd;
             d = a + g * (b - a);
-            fd = prism_traced(s, apex, d, tree, &tir);
+            fd = glint_experiment_prism_deviation(s, apex, d, tree, &tir);
         }
     }
     *at = fc < fd ? c : d;
@@ -316,8 +270,8 @@ static void right_one(struct glint_val_table *t, const struct right_rows *r, FIL
         glint_scene_destroy(s);
         return;
     }
-    x = glint_val_follow(tree, rc->guided ? guided : leak, rc->guided ? 4 : 2);
-    other = glint_val_follow(tree, rc->guided ? leak : guided, rc->guided ? 2 : 4);
+    x = glint_experiment_follow(tree, rc->guided ? guided : leak, rc->guided ? 4 : 2);
+    other = glint_experiment_follow(tree, rc->guided ? leak : guided, rc->guided ? 2 : 4);
     glint_val_row_note(t, r->path, !x || other ? 1 : 0, "n=%.17g (%s)", rc->n,
                        rc->guided ? "guided" : "leaking");
     glint_ref_fresnel(1.0, rc->n, 1.0, &f0);

@@ -130,7 +130,7 @@ static const struct glint_raytree_node *exit_ray(const struct glint_raytree *tre
     want[steps++] = GLINT_RAY_REFRACTED;
     for (j = 0; j < 2 * k; j++) want[steps++] = GLINT_RAY_REFLECTED;
     want[steps++] = GLINT_RAY_REFRACTED;
-    return glint_val_follow(tree, want, steps);
+    return glint_experiment_follow(tree, want, steps);
 }
 
 /* Distance of point p from the line o + s d (d unit). */

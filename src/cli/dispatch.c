@@ -20,6 +20,7 @@ static const struct command commands[] = {
     {"compare", glint_cmd_compare, "compare two images (exit 0 pass, 1 fail)"},
     {"report", glint_cmd_report, "render every scene with glint and POV-Ray, compare, report"},
     {"cost", glint_cmd_cost, "accuracy against time for each accuracy knob"},
+    {"experiment", glint_cmd_experiment, "an optics experiment's sweep through the renderer, as CSV"},
 };
 
 static void usage(FILE *out)
