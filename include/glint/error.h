@@ -19,14 +19,18 @@ typedef enum glint_status {
     GLINT_EUSAGE = 2,   /* bad command line */
     GLINT_EINVALID = 3, /* invalid input: scene file, values, sizes */
     GLINT_EIO = 4,      /* a file could not be read or written */
-    GLINT_ENOMEM = 5    /* out of memory: the one status for a failed allocation,
+    GLINT_ENOMEM = 5,   /* out of memory: the one status for a failed allocation,
                            reported as an I/O-class failure (exit code 4) by
                            glint_status_exit_code, as DESIGN.md has no code of its own
                            for it */
+    GLINT_EINTERRUPTED = 6 /* stopped by SIGINT or SIGTERM (util/interrupt.h): glint's
+                              main() exits 128 + the signal, 130 or 143 */
 } glint_status;
 
 /* The process exit code of a status (DESIGN.md: 0 success, 1 comparison failed,
- * 2 usage, 3 invalid input, 4 I/O or resources). Only main() calls it. */
+ * 2 usage, 3 invalid input, 4 I/O or resources; GLINT_EINTERRUPTED gives 130, the
+ * code of SIGINT, and glint's main() the code of the signal actually received).
+ * Only main() calls it. */
 int glint_status_exit_code(glint_status status);
 
 #define GLINT_ERROR_MESSAGE_MAX 2048

@@ -11,6 +11,7 @@
 #include "render/render.h"
 #include "scene/effects.h"
 #include "util/fileio.h"
+#include "util/interrupt.h"
 
 /* Outputs one render writes: one EXR and one PNG is the usual case; eight
  * leave room for copies in several places without an unbounded list. */
@@ -202,6 +203,9 @@ static glint_status write_outputs(const struct render_opts *o, const struct glin
         else
             n_staged++;
     }
+    /* a signal while the files were written: none of them replaces its target */
+    if (st == GLINT_OK && (st = glint_interrupt_check("writing the outputs", &err)) != GLINT_OK)
+        glint_cli_fail(st, &err);
     for (i = 0; i < n_staged; i++) {
         glint_status commit;
         if (st != GLINT_OK) {

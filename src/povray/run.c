@@ -26,6 +26,38 @@ void glint_povray_run_options_init(struct glint_povray_run_options *opt, int wid
     opt->height = height;
     opt->threads = 0;
     opt->executable = NULL;
+    opt->timeout_seconds = 0.0; /* 0: $GLINT_POVRAY_TIMEOUT or the default, read at the run */
+}
+
+/* The timeout of a run: the option, else $GLINT_POVRAY_TIMEOUT, else the default. */
+static glint_status povray_timeout(const struct glint_povray_run_options *opt, double *seconds,
+                                   struct glint_error *err)
+{
+    const char *env = getenv("GLINT_POVRAY_TIMEOUT");
+    char *end;
+    *seconds = opt->timeout_seconds > 0.0 ? opt->timeout_seconds : GLINT_POVRAY_TIMEOUT_DEFAULT;
+    if (opt->timeout_seconds > 0.0 || env == NULL || env[0] == '\0') return GLINT_OK;
+    *seconds = strtod(env, &end);
+    if (*end != '\0' || !(*seconds > 0.0) || !(*seconds < 1e9))
+        return glint_error_set(err, GLINT_EINVALID,
+                               "GLINT_POVRAY_TIMEOUT='%s' is not a number of seconds > 0.", env);
+    return GLINT_OK;
+}
+
+/* Why POV-Ray gave no image: a crash, the timeout, or its exit status. */
+static void failure_reason(const struct glint_process_result *pr, double timeout, char *buf,
+                           size_t size)
+{
+    if (pr->timed_out)
+        snprintf(buf, size, "POV-Ray did not finish within %g s and was stopped "
+                            "(GLINT_POVRAY_TIMEOUT sets the limit)", timeout);
+    else if (pr->signal != 0)
+        snprintf(buf, size, "POV-Ray crashed (killed by signal %d, %s)", pr->signal,
+                 strsignal(pr->signal));
+    else if (pr->exit_code != 0)
+        snprintf(buf, size, "POV-Ray failed on the exported scene (status %d)", pr->exit_code);
+    else
+        snprintf(buf, size, "POV-Ray exited without writing its image");
 }
 
 static void remove_tree(const char *dir)
@@ -148,13 +180,15 @@ glint_status glint_povray_run_sdl(const char *sdl, size_t length,
     const char *text;
     struct glint_process_options po;
     struct glint_process_result pr;
-    char not_found[GLINT_ERROR_MESSAGE_MAX];
+    char not_found[GLINT_ERROR_MESSAGE_MAX], why[256];
+    double timeout;
     glint_status st;
 
     memset(run, 0, sizeof *run);
     if (opt->width <= 0 || opt->height <= 0)
         return glint_error_set(err, GLINT_EINVALID, "The POV-Ray image size %dx%d is invalid.",
                                opt->width, opt->height);
+    if ((st = povray_timeout(opt, &timeout, err)) != GLINT_OK) return st;
     if (exe == NULL) exe = getenv("GLINT_POVRAY");
     if (exe == NULL || exe[0] == '\0') exe = "povray";
 
@@ -183,6 +217,7 @@ glint_status glint_povray_run_sdl(const char *sdl, size_t length,
     snprintf(not_found, sizeof not_found,
              "Cannot run '%s': is POV-Ray 3.7 installed (or $GLINT_POVRAY set)?", exe);
     po.not_found = not_found;
+    po.timeout_seconds = timeout;
     if ((st = glint_process_run(&po, &pr, err)) != GLINT_OK) {
         glint_process_result_free(&pr);
         glint_povray_run_cleanup(run);
@@ -194,10 +229,8 @@ glint_status glint_povray_run_sdl(const char *sdl, size_t length,
         const char *tail = text ? text : "";
         size_t tl = strlen(tail);
         if (tl > ERROR_TAIL_CHARS) tail += tl - ERROR_TAIL_CHARS;
-        st = glint_error_set(err, GLINT_EIO,
-                             "POV-Ray failed on the exported scene (status %d); its last "
-                             "messages:\n%s",
-                             pr.exit_code, tail);
+        failure_reason(&pr, timeout, why, sizeof why);
+        st = glint_error_set(err, GLINT_EIO, "%s; its last messages:\n%s", why, tail);
         glint_process_result_free(&pr);
         glint_povray_run_cleanup(run);
         return st;

@@ -19,7 +19,14 @@ struct glint_povray_run_options {
     int width, height;
     int threads;            /* +WTn; 0 = POV-Ray's default (all online CPUs) */
     const char *executable; /* NULL: $GLINT_POVRAY, else "povray" from PATH */
+    double timeout_seconds; /* POV-Ray is stopped after this long: $GLINT_POVRAY_TIMEOUT,
+                               else GLINT_POVRAY_TIMEOUT_DEFAULT */
 };
+
+/* Seconds a POV-Ray render may take before glint stops it as hung: the scenes of
+ * scenes/ render in a few seconds each on a 2-core machine, so ten minutes is a
+ * hang, not a slow scene; $GLINT_POVRAY_TIMEOUT (seconds > 0) changes it. */
+#define GLINT_POVRAY_TIMEOUT_DEFAULT 600.0
 
 /* POV-Ray's own statistics (its "Render Statistics" block on stderr); a field
  * POV-Ray did not print stays 0 (times: -1). */
@@ -52,8 +59,10 @@ void glint_povray_run_options_init(struct glint_povray_run_options *opt, int wid
  *   povray +Iscene.pov +Oscene.png +W<w> +H<h> -D -A +FN16 File_Gamma=1.0 +WT<n>
  * (util/process.h: no shell; stdout to /dev/null, stderr captured and parsed).
  * On success run->image_path exists. On failure (POV-Ray missing: GLINT_EIO;
- * POV-Ray failed: GLINT_EIO with the tail of its messages) the directory is
- * already removed. Always call glint_povray_run_cleanup after success. */
+ * POV-Ray failed, crashed or ran past opt->timeout_seconds: GLINT_EIO with the
+ * reason and the tail of its messages; $GLINT_POVRAY_TIMEOUT not a number of
+ * seconds > 0: GLINT_EINVALID; glint interrupted: GLINT_EINTERRUPTED) the
+ * directory is already removed. Always call glint_povray_run_cleanup after success. */
 glint_status glint_povray_run_sdl(const char *sdl, size_t length,
                                   const struct glint_povray_run_options *opt,
                                   struct glint_povray_run *run, struct glint_error *err);

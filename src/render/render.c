@@ -15,6 +15,7 @@
 #include "render/tracer.h"
 #include "scene/effects.h"
 #include "util/clock.h"
+#include "util/interrupt.h"
 #include "util/progress.h"
 
 /* Square tiles like POV-Ray's render blocks: 32 x 32 keeps ~1000 primary rays per
@@ -202,7 +203,9 @@ glint_status glint_render(const struct glint_scene *scene,
         int y1 = y0 + GLINT_TILE_SIZE < s->height ? y0 + GLINT_TILE_SIZE : s->height;
         int x, y;
         ctx->stats.dropped_depth = ctx->stats.dropped_threshold = 0.0;
-        for (y = y0; y < y1; y++) {
+        /* after SIGINT/SIGTERM the remaining rows and tiles are skipped (an OpenMP
+         * loop cannot break); a row of a tile is at most 32 pixels' work */
+        for (y = y0; y < y1 && glint_interrupt_signal() == 0; y++) {
             for (x = x0; x < x1; x++) {
                 store_pixel(img, x, y, render_pixel(&tr, ctx, x, y), &ctx->stats);
             }
@@ -213,6 +216,14 @@ glint_status glint_render(const struct glint_scene *scene,
         glint_progress_add(&progress, 1);
     }
     glint_progress_finish(&progress);
+    st = glint_interrupt_check("the render", err);
+    if (st != GLINT_OK) {
+        free(dropped);
+        free(ctxs);
+        glint_tracer_destroy(&tr);
+        glint_image_destroy(img);
+        return st;
+    }
 
     if (stats) {
         memset(stats, 0, sizeof *stats);

@@ -59,7 +59,9 @@ void glint_render_options_init(struct glint_render_options *opt,
                                const struct glint_scene *scene);
 
 /* Renders the scene into img (created here; the caller destroys it). stats may be
- * NULL. The image is bit-identical for every thread count. */
+ * NULL. The image is bit-identical for every thread count. After SIGINT or
+ * SIGTERM (util/interrupt.h) it stops within a tile row and returns
+ * GLINT_EINTERRUPTED with img empty. */
 glint_status glint_render(const struct glint_scene *scene,
                           const struct glint_render_options *opt,
                           struct glint_image *img, struct glint_stats *stats,

@@ -7,6 +7,8 @@
 #define _POSIX_C_SOURCE 200809L
 #include "report/report.h"
 
+#include <dirent.h>
+#include <errno.h>
 #include <glob.h>
 #include <math.h>
 #include <stdio.h>
@@ -28,6 +30,7 @@
 #include "study/cost.h"
 #include "util/clock.h"
 #include "util/fileio.h"
+#include "util/interrupt.h"
 #include "util/json.h"
 #include "util/progress.h"
 
@@ -292,6 +295,31 @@ static void run_cost(struct glint_report_scene *s, const struct glint_scene *sce
     free(res);
 }
 
+/* The report is built in a staging directory (see glint_report_run): a cost
+ * study in the published OUT/scenes/NAME/cost (an earlier `glint report --cost`,
+ * or `glint cost SCENE --out` pointed there) is carried over into dir as hard
+ * links (a copy where links fail), so publishing the new report keeps it. */
+static void keep_cost(const char *out_dir, const char *name, const char *dir)
+{
+    char from[GLINT_REPORT_PATH_MAX + 300], src[GLINT_REPORT_PATH_MAX + 600],
+        dst[GLINT_REPORT_PATH_MAX + 600];
+    struct glint_error err;
+    struct dirent *e;
+    DIR *d;
+    snprintf(from, sizeof from, "%s/scenes/%s/cost", out_dir, name);
+    if ((d = opendir(from)) == NULL) return;
+    if (glint_fileio_mkdirs(dir, &err) == GLINT_OK) {
+        while ((e = readdir(d)) != NULL) {
+            struct stat st;
+            snprintf(src, sizeof src, "%s/%s", from, e->d_name);
+            snprintf(dst, sizeof dst, "%s/%s", dir, e->d_name);
+            if (stat(src, &st) != 0 || !S_ISREG(st.st_mode)) continue;
+            if (link(src, dst) != 0) copy_file(src, dst, &err);
+        }
+    }
+    closedir(d);
+}
+
 /* A cost study already in dir (an earlier `glint report --cost`, or `glint cost
  * SCENE --out` pointed there): the report links it and says so. */
 static void find_cost(struct glint_report_scene *s, const char *dir)
@@ -445,6 +473,16 @@ static glint_status glint_images(struct glint_report_scene *s, struct scene_work
     return st;
 }
 
+/* Says that POV-Ray's failure (missing, crashed, timed out) leaves the scene
+ * uncompared, keeping POV-Ray's own reason. */
+static glint_status pov_failed(glint_status st, struct glint_error *err)
+{
+    char why[GLINT_ERROR_MESSAGE_MAX];
+    snprintf(why, sizeof why, "%s", err->message);
+    return glint_error_set(err, st, "POV-Ray gave no image, so the scene could not be "
+                                    "compared: %.1900s", why);
+}
+
 /* POV-Ray: export (with the deviations), then render or take the committed
  * reference, and show it through the same display transform as glint.png. */
 static glint_status povray_images(struct glint_report *r, struct glint_report_scene *s,
@@ -464,6 +502,7 @@ static glint_status povray_images(struct glint_report *r, struct glint_report_sc
     st = glint_fileio_write_atomic(work_path(w, "scene.pov"), sdl, sdl_len, err);
     snprintf(pov_png, sizeof pov_png, "%s", work_path(w, "povray-linear16.png"));
     if (st == GLINT_OK) st = povray_image(r, s, sdl, sdl_len, &w->ro.settings, pov_png, err);
+    if (st != GLINT_OK && st != GLINT_EINTERRUPTED) st = pov_failed(st, err);
     free(sdl);
     if (st == GLINT_OK) st = glint_image_read(pov_png, &w->pov, err);
     if (st == GLINT_OK && (w->pov.width != w->img.width || w->pov.height != w->img.height))
@@ -530,6 +569,7 @@ static glint_status process_scene(struct glint_report *r, struct glint_report_sc
         free(e);
         work_path(&w, "cost");
         if (r->opt->cost) run_cost(s, w.scene, r->opt, w.path);
+        else keep_cost(r->opt->out_dir, s->name, w.path);
         find_cost(s, w.path);
         s->done = 1;
     }
@@ -617,40 +657,33 @@ static glint_status worse(glint_status a, glint_status b)
     return (int)b > (int)a ? b : a;
 }
 
-glint_status glint_report_run(const struct glint_report_options *opt,
-                              struct glint_report_outcome *outcome, struct glint_error *err)
+/* The scenes, the suites, the curves and the three documents, into out_dir. */
+static glint_status build_report(struct glint_report *r, const char *out_dir,
+                                 struct glint_report_outcome *outcome, struct glint_error *err)
 {
-    struct glint_report r;
+    const struct glint_report_options *opt = r->opt;
     struct glint_progress progress;
+    char path[GLINT_REPORT_PATH_MAX + 64];
     glint_status st;
-    char path[GLINT_REPORT_PATH_MAX + 32];
-    double t0 = glint_clock_now();
     int i;
-    time_t now = time(NULL);
-    struct tm tmv;
 
-    memset(outcome, 0, sizeof *outcome);
-    memset(&r, 0, sizeof r);
-    r.opt = opt;
-    if (localtime_r(&now, &tmv) != NULL) strftime(r.started, sizeof r.started, "%Y-%m-%d %H:%M:%S", &tmv);
-    resolve_dirs(&r, opt);
-    if ((st = glint_fileio_mkdirs(opt->out_dir, err)) != GLINT_OK) return st;
-    snprintf(path, sizeof path, "%s/scenes", opt->out_dir);
+    snprintf(path, sizeof path, "%s/scenes", out_dir);
     if ((st = glint_fileio_mkdirs(path, err)) != GLINT_OK) return st;
-    if ((st = list_scenes(&r, err)) != GLINT_OK) return st;
 
     /* scenes */
-    glint_progress_init(&progress, "report", r.nscenes, opt->progress);
-    for (i = 0; i < r.nscenes; i++) {
-        struct glint_report_scene *s = &r.scenes[i];
+    glint_progress_init(&progress, "report", r->nscenes, opt->progress);
+    for (i = 0; i < r->nscenes && glint_interrupt_signal() == 0; i++) {
+        struct glint_report_scene *s = &r->scenes[i];
         struct glint_error se;
         glint_error_clear(&se);
         glint_progress_note(&progress, "%s", s->name);
         s->seconds = glint_clock_now();
-        s->status = process_scene(&r, s, opt->out_dir, &se);
+        s->status = process_scene(r, s, out_dir, &se);
         s->seconds = glint_clock_now() - s->seconds;
         glint_progress_add(&progress, 1);
-        if (s->status != GLINT_OK) {
+        if (s->status == GLINT_EINTERRUPTED) {
+            break;
+        } else if (s->status != GLINT_OK) {
             snprintf(s->error, sizeof s->error, "%s", se.message);
             outcome->scenes_error++;
             outcome->worst_error = worse(outcome->worst_error,
@@ -662,17 +695,18 @@ glint_status glint_report_run(const struct glint_report_options *opt,
         }
     }
     glint_progress_finish(&progress);
-    outcome->scenes = r.nscenes;
+    outcome->scenes = r->nscenes;
+    if ((st = glint_interrupt_check("the report", err)) != GLINT_OK) return st;
 
     /* validation suites */
     if (opt->validation_dir != NULL) {
-        glint_report_run_validation(&r, opt->validation_dir, opt->out_dir);
-        for (i = 0; i < r.nsuites; i++)
-            if (r.suites[i].exit_code != 0 || (r.suites[i].is_suite && r.suites[i].failed > 0))
+        glint_report_run_validation(r, opt->validation_dir, out_dir);
+        for (i = 0; i < r->nsuites; i++)
+            if (r->suites[i].exit_code != 0 || (r->suites[i].is_suite && r->suites[i].failed > 0))
                 outcome->suites_failed++;
-        outcome->suites = r.nsuites;
+        outcome->suites = r->nsuites;
     } else {
-        snprintf(r.validation_note, sizeof r.validation_note,
+        snprintf(r->validation_note, sizeof r->validation_note,
                  "The validation suites were not run (no build directory given).");
     }
 
@@ -680,18 +714,84 @@ glint_status glint_report_run(const struct glint_report_options *opt,
     {
         struct glint_error ce;
         glint_error_clear(&ce);
-        if (glint_report_write_curves(&r, opt->out_dir, &ce) != GLINT_OK) {
-            snprintf(r.curves_error, sizeof r.curves_error, "%s", ce.message);
+        if (glint_report_write_curves(r, out_dir, &ce) != GLINT_OK) {
+            snprintf(r->curves_error, sizeof r->curves_error, "%s", ce.message);
             outcome->worst_error = worse(outcome->worst_error, GLINT_EIO);
         }
     }
+    if ((st = glint_interrupt_check("the report", err)) != GLINT_OK) return st;
 
     /* documents */
-    r.seconds = glint_clock_now() - t0;
-    outcome->seconds = r.seconds;
-    st = glint_report_write_json(&r, err);
-    if (st == GLINT_OK) st = glint_report_write_csv(&r, err);
-    if (st == GLINT_OK) st = glint_report_write_html(&r, err);
+    r->seconds = glint_clock_now() - r->seconds;
+    outcome->seconds = r->seconds;
+    st = glint_report_write_json(r, err);
+    if (st == GLINT_OK) st = glint_report_write_csv(r, err);
+    if (st == GLINT_OK) st = glint_report_write_html(r, err);
+    return st;
+}
+
+/* In OUT: the lock that keeps a second report out while this one runs, and the
+ * prefix of the staging directory the report is built in. */
+#define REPORT_LOCK_NAME ".glint-report.lock"
+#define REPORT_STAGING_PREFIX ".glint-report-"
+
+/* Removes the staging directories a killed run (SIGKILL, a power cut) left in
+ * out_dir. Called with the lock held, so none belongs to a running report. */
+static void remove_stale_staging(const char *out_dir)
+{
+    char pattern[GLINT_REPORT_PATH_MAX + 32];
+    struct glint_error ignored;
+    glob_t g;
+    size_t i;
+    snprintf(pattern, sizeof pattern, "%s/" REPORT_STAGING_PREFIX "*", out_dir);
+    if (glob(pattern, GLOB_PERIOD, NULL, &g) != 0) return;
+    for (i = 0; i < g.gl_pathc; i++)
+        if (is_dir(g.gl_pathv[i])) glint_fileio_remove_tree(g.gl_pathv[i], &ignored);
+    globfree(&g);
+}
+
+/* The report is built in OUT/.glint-report-XXXXXX and its entries are moved into
+ * OUT only when it is complete (util/fileio.h: files renamed, directories
+ * exchanged in one step), under a lock (OUT/.glint-report.lock) that refuses a
+ * second report into the same OUT. A report that fails or is interrupted
+ * removes its staging directory and leaves OUT as it was. */
+glint_status glint_report_run(const struct glint_report_options *opt,
+                              struct glint_report_outcome *outcome, struct glint_error *err)
+{
+    struct glint_report r;
+    struct glint_error ignored;
+    char path[GLINT_REPORT_PATH_MAX + 32], staging[GLINT_REPORT_PATH_MAX + 32];
+    int lock = -1;
+    glint_status st;
+    time_t now = time(NULL);
+    struct tm tmv;
+
+    memset(outcome, 0, sizeof *outcome);
+    memset(&r, 0, sizeof r);
+    r.opt = opt;
+    r.seconds = glint_clock_now();
+    if (localtime_r(&now, &tmv) != NULL) strftime(r.started, sizeof r.started, "%Y-%m-%d %H:%M:%S", &tmv);
+    resolve_dirs(&r, opt);
+    if ((st = glint_fileio_mkdirs(opt->out_dir, err)) != GLINT_OK) return st;
+    if ((st = list_scenes(&r, err)) != GLINT_OK) return st;
+    snprintf(path, sizeof path, "%s/" REPORT_LOCK_NAME, opt->out_dir);
+    if ((st = glint_fileio_lock(path, &lock, err)) != GLINT_OK) {
+        free(r.scenes);
+        return st;
+    }
+    remove_stale_staging(opt->out_dir);
+    snprintf(staging, sizeof staging, "%s/" REPORT_STAGING_PREFIX "XXXXXX", opt->out_dir);
+    if (mkdtemp(staging) == NULL) {
+        st = glint_error_set(err, GLINT_EIO, "%s: cannot create a directory in it (%s).",
+                             opt->out_dir, strerror(errno));
+    } else {
+        r.out_dir = staging;
+        st = build_report(&r, staging, outcome, err);
+        if (st == GLINT_OK) st = glint_interrupt_check("the report", err);
+        if (st == GLINT_OK) st = glint_fileio_move_entries(staging, opt->out_dir, err);
+        glint_fileio_remove_tree(staging, &ignored);
+    }
+    glint_fileio_unlock(lock);
     free(r.scenes);
     free(r.suites);
     return st;

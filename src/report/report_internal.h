@@ -96,6 +96,8 @@ struct glint_report_curve {
 
 struct glint_report {
     const struct glint_report_options *opt;
+    const char *out_dir; /* where the files are written: the staging directory in
+                            opt->out_dir that is moved into place when complete */
     char scenes_dir[GLINT_REPORT_PATH_MAX];
     char refs_dir[GLINT_REPORT_PATH_MAX + 64];
     char thresholds[GLINT_REPORT_PATH_MAX + 96];

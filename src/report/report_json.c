@@ -230,7 +230,7 @@ glint_status glint_report_write_json(const struct glint_report *r, struct glint_
         json_decref(root);
         root = NULL;
     }
-    snprintf(path, sizeof path, "%s/summary.json", r->opt->out_dir);
+    snprintf(path, sizeof path, "%s/summary.json", r->out_dir);
     st = glint_json_write_file(path, root, err);
     json_decref(root);
     return st;

@@ -79,7 +79,7 @@ static glint_status write_doc(struct glint_textbuf *b, const struct glint_report
 {
     char path[GLINT_REPORT_PATH_MAX + 32];
     glint_status st;
-    snprintf(path, sizeof path, "%s/%s", r->opt->out_dir, file);
+    snprintf(path, sizeof path, "%s/%s", r->out_dir, file);
     st = glint_textbuf_write(b, path, err);
     glint_textbuf_free(b);
     return st;
@@ -577,7 +577,7 @@ static void cost_conclusions(struct glint_textbuf *b, const struct glint_report 
     char *text = NULL;
     size_t len = 0;
     struct glint_error err;
-    snprintf(path, sizeof path, "%s/scenes/%s/cost/conclusions.txt", r->opt->out_dir, s->name);
+    snprintf(path, sizeof path, "%s/scenes/%s/cost/conclusions.txt", r->out_dir, s->name);
     if (glint_fileio_read_all(path, &text, &len, &err) == GLINT_OK) {
         escaped(b, "<pre>", text, "</pre>\n");
         free(text);
@@ -601,7 +601,7 @@ static void html_cost(struct glint_textbuf *b, const struct glint_report *r)
         glob_t g;
         escaped(b, "<h3>", s->name, "</h3>\n");
         escaped(b, "<p class=\"note\">", s->cost_note[0] ? s->cost_note : "not run", "</p>\n");
-        snprintf(pattern, sizeof pattern, "%s/scenes/%s/cost/*", r->opt->out_dir, s->name);
+        snprintf(pattern, sizeof pattern, "%s/scenes/%s/cost/*", r->out_dir, s->name);
         if (glob(pattern, 0, NULL, &g) != 0) continue;
         glint_textbuf_puts(b, "<div class=\"row curves\">\n");
         cost_files(b, s, &g, plots, 1);
@@ -649,7 +649,7 @@ static void html_suite(struct glint_textbuf *b, const struct glint_report *r,
         glint_textbuf_printf(b, "<p>%d more checks are in the printed table below (the page's "
                                 "table holds %d).</p>\n",
                              s->checks_dropped, GLINT_REPORT_CHECKS_MAX);
-    snprintf(path, sizeof path, "%s/validation/%s.txt", r->opt->out_dir, s->name);
+    snprintf(path, sizeof path, "%s/validation/%s.txt", r->out_dir, s->name);
     if (glint_fileio_read_all(path, &text, &len, &err) == GLINT_OK) {
         escaped(b, "<details><summary>printed table</summary><pre>", text, "</pre></details>\n");
         free(text);

@@ -15,6 +15,7 @@
 #include "report/report_internal.h"
 #include "util/clock.h"
 #include "util/fileio.h"
+#include "util/interrupt.h"
 #include "util/process.h"
 #include "util/progress.h"
 
@@ -264,6 +265,7 @@ void glint_report_run_validation(struct glint_report *r, const char *dir, const 
         size_t len = 0;
         double t0;
         glint_progress_add(&progress, 1);
+        if (glint_interrupt_signal() != 0) break; /* the report stops (report.c) */
         if (!is_suite(g.gl_pathv[i])) continue;
         s = &r->suites[r->nsuites++];
         base = strrchr(g.gl_pathv[i], '/') + 1;

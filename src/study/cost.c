@@ -4,6 +4,7 @@
 #define _POSIX_C_SOURCE 200809L
 #include "study/cost.h"
 
+#include <errno.h>
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -13,6 +14,7 @@
 #include "study/cost_internal.h"
 #include "util/clock.h"
 #include "util/fileio.h"
+#include "util/interrupt.h"
 #include "util/names.h"
 #include "util/progress.h"
 
@@ -280,6 +282,28 @@ static glint_status study_knob(struct cost_run *cr, enum glint_cost_knob knob,
 
 /* ---- the study ----------------------------------------------------------------- */
 
+/* The files are written into a staging directory in out_dir and renamed into
+ * out_dir only when all of them are there, so a study that fails or is
+ * interrupted (SIGINT, SIGTERM) while gnuplot draws leaves the previous files
+ * as they were. */
+static glint_status write_files(const char *out_dir, const struct glint_scene *scene,
+                                unsigned knobs, struct glint_cost_results *res,
+                                struct glint_error *err)
+{
+    char staging[GLINT_PATH_MAX + 32];
+    struct glint_error ignored;
+    glint_status st;
+    snprintf(staging, sizeof staging, "%s/.glint-cost-XXXXXX", out_dir);
+    if (mkdtemp(staging) == NULL)
+        return glint_error_set(err, GLINT_EIO, "%s: cannot create a directory in it (%s).",
+                               out_dir, strerror(errno));
+    st = glint_cost_write_files(staging, scene, knobs, res, err);
+    if (st == GLINT_OK) st = glint_interrupt_check("the cost study", err);
+    if (st == GLINT_OK) st = glint_fileio_move_entries(staging, out_dir, err);
+    glint_fileio_remove_tree(staging, &ignored);
+    return st;
+}
+
 glint_status glint_cost_study(const struct glint_scene *scene,
                               const struct glint_cost_options *opt, const char *out_dir,
                               struct glint_cost_results *res, struct glint_error *err)
@@ -330,5 +354,5 @@ glint_status glint_cost_study(const struct glint_scene *scene,
     glint_progress_finish(&cr.progress);
     glint_cost_conclude(res);
     if (out_dir == NULL) return GLINT_OK;
-    return glint_cost_write_files(out_dir, scene, o.knobs, res, err);
+    return write_files(out_dir, scene, o.knobs, res, err);
 }

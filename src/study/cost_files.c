@@ -169,9 +169,12 @@ static glint_status write_plot(const char *dir, enum glint_cost_knob knob,
     if (st != GLINT_OK) return st;
 
     snprintf(path, sizeof path, "%s/%s", dir, svg);
-    if (glint_plot_write_svg(path, &p, &plot_err) != GLINT_OK)
-        snprintf(res->warning, sizeof res->warning, "%.1500s The script is %.400s/cost_%s.gp.",
-                 plot_err.message, dir, glint_cost_knob_name(knob));
+    st = glint_plot_write_svg(path, &p, &plot_err);
+    if (st == GLINT_EINTERRUPTED) return glint_error_set(err, st, "%s", plot_err.message);
+    /* dir may be a staging directory: the script is named by its place beside the plot */
+    if (st != GLINT_OK)
+        snprintf(res->warning, sizeof res->warning, "%.1500s The script cost_%s.gp beside "
+                 "cost.csv draws it.", plot_err.message, glint_cost_knob_name(knob));
     return GLINT_OK;
 }
 

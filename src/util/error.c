@@ -25,5 +25,7 @@ glint_status glint_error_set(struct glint_error *err, glint_status status,
 
 int glint_status_exit_code(glint_status status)
 {
+    /* 128 + SIGINT (2), as a shell reports a run stopped by Ctrl-C */
+    if (status == GLINT_EINTERRUPTED) return 130;
     return status == GLINT_ENOMEM ? (int)GLINT_EIO : (int)status;
 }

@@ -1,13 +1,16 @@
-#define _POSIX_C_SOURCE 200809L
+#define _GNU_SOURCE /* nftw's FTW_PHYS, renameat2 */
 #include "util/fileio.h"
 
 #include <ctype.h>
+#include <dirent.h>
 #include <errno.h>
 #include <fcntl.h>
+#include <ftw.h>
 #include <stdatomic.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <sys/file.h>
 #include <sys/stat.h>
 #include <unistd.h>
 
@@ -241,5 +244,98 @@ glint_status glint_fileio_mkdirs(const char *path, struct glint_error *err)
         buf[i] = c;
     }
     free(buf);
+    return st;
+}
+
+/* nftw's callback: removes each entry, children before their directory. */
+static int remove_entry(const char *path, const struct stat *sb, int flag, struct FTW *ftw)
+{
+    (void)sb;
+    (void)flag;
+    (void)ftw;
+    return remove(path) != 0 && errno != ENOENT ? -1 : 0;
+}
+
+/* Open directories nftw may hold at once: trees glint writes are 3 levels deep. */
+#define GLINT_FILEIO_TREE_FDS 16
+
+glint_status glint_fileio_remove_tree(const char *path, struct glint_error *err)
+{
+    struct stat sb;
+    if (lstat(path, &sb) != 0) return GLINT_OK; /* nothing there */
+    /* FTW_PHYS: a symbolic link is removed, never followed */
+    if (nftw(path, remove_entry, GLINT_FILEIO_TREE_FDS, FTW_DEPTH | FTW_PHYS) != 0)
+        return glint_error_set(err, GLINT_EIO, "%s: cannot remove it (%s).", path,
+                               strerror(errno));
+    return GLINT_OK;
+}
+
+glint_status glint_fileio_lock(const char *path, int *fd, struct glint_error *err)
+{
+    *fd = open(path, O_RDWR | O_CREAT | O_CLOEXEC, 0644);
+    if (*fd < 0)
+        return glint_error_set(err, GLINT_EIO, "%s: cannot create the lock file (%s).", path,
+                               strerror(errno));
+    if (flock(*fd, LOCK_EX | LOCK_NB) == 0) return GLINT_OK;
+    close(*fd);
+    *fd = -1;
+    if (errno == EWOULDBLOCK)
+        return glint_error_set(err, GLINT_EIO,
+                               "%s is held by another glint run writing into the same directory; "
+                               "wait for it to finish or choose another output directory.",
+                               path);
+    return glint_error_set(err, GLINT_EIO, "%s: cannot lock it (%s).", path, strerror(errno));
+}
+
+void glint_fileio_unlock(int fd)
+{
+    if (fd >= 0) close(fd); /* closing the descriptor releases the flock */
+}
+
+/* Puts from (a directory) at to, where a directory already is: the two are
+ * exchanged in one step (renameat2 RENAME_EXCHANGE), then the old one, now at
+ * from, is removed. */
+static glint_status exchange_dir(const char *from, const char *to, struct glint_error *err)
+{
+    if (renameat2(AT_FDCWD, from, AT_FDCWD, to, RENAME_EXCHANGE) != 0)
+        return glint_error_set(err, GLINT_EIO, "%s: cannot replace it with %s (%s).", to, from,
+                               strerror(errno));
+    return glint_fileio_remove_tree(from, err);
+}
+
+/* Moves one entry name of from_dir to to_dir (see glint_fileio_move_entries). */
+static glint_status move_entry(const char *from_dir, const char *to_dir, const char *name,
+                               struct glint_error *err)
+{
+    char from[GLINT_FILEIO_TEMP_MAX], to[GLINT_FILEIO_TEMP_MAX];
+    struct stat sf, st;
+    snprintf(from, sizeof from, "%s/%s", from_dir, name);
+    snprintf(to, sizeof to, "%s/%s", to_dir, name);
+    if (lstat(from, &sf) != 0)
+        return glint_error_set(err, GLINT_EIO, "%s: %s.", from, strerror(errno));
+    if (lstat(to, &st) == 0 && S_ISDIR(sf.st_mode) != S_ISDIR(st.st_mode))
+        return glint_error_set(err, GLINT_EIO, "%s exists and is %s; it is left as it is.", to,
+                               S_ISDIR(st.st_mode) ? "a directory" : "not a directory");
+    if (lstat(to, &st) == 0 && S_ISDIR(st.st_mode)) return exchange_dir(from, to, err);
+    if (rename(from, to) != 0) /* a new entry, or a file replacing a file */
+        return glint_error_set(err, GLINT_EIO, "%s: cannot move it into place (%s).", to,
+                               strerror(errno));
+    return GLINT_OK;
+}
+
+glint_status glint_fileio_move_entries(const char *from_dir, const char *to_dir,
+                                       struct glint_error *err)
+{
+    DIR *d = opendir(from_dir);
+    struct dirent *e;
+    glint_status st = GLINT_OK;
+    if (d == NULL)
+        return glint_error_set(err, GLINT_EIO, "%s: cannot open the directory (%s).", from_dir,
+                               strerror(errno));
+    while (st == GLINT_OK && (e = readdir(d)) != NULL) {
+        if (strcmp(e->d_name, ".") == 0 || strcmp(e->d_name, "..") == 0) continue;
+        st = move_entry(from_dir, to_dir, e->d_name, err);
+    }
+    closedir(d);
     return st;
 }

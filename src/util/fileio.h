@@ -50,6 +50,28 @@ glint_status glint_fileio_read_all(const char *path, char **data, size_t *len,
  * part cannot be created or exists and is not a directory. */
 glint_status glint_fileio_mkdirs(const char *path, struct glint_error *err);
 
+/* Removes path and, when it is a directory, everything below it (symbolic
+ * links are removed, never followed). GLINT_OK when nothing is left (also when
+ * nothing was there); GLINT_EIO otherwise. */
+glint_status glint_fileio_remove_tree(const char *path, struct glint_error *err);
+
+/* Takes an exclusive lock on the file path (created if missing; flock, so it is
+ * released when the process ends, however it ends) and puts its descriptor in
+ * *fd. GLINT_EIO naming path when another process holds it. */
+glint_status glint_fileio_lock(const char *path, int *fd, struct glint_error *err);
+
+/* Releases a lock of glint_fileio_lock (fd < 0: nothing). */
+void glint_fileio_unlock(int fd);
+
+/* Moves every entry of from_dir into to_dir (same file system): a file replaces
+ * its namesake atomically (rename); a directory is exchanged with its namesake
+ * in one step (renameat2 RENAME_EXCHANGE) and the old one removed, so a reader
+ * of to_dir sees each entry either old or new, never half-written. An entry
+ * whose namesake is of the other kind (a file where a directory comes) stops
+ * the move with GLINT_EIO; the entries moved before it stay moved. */
+glint_status glint_fileio_move_entries(const char *from_dir, const char *to_dir,
+                                       struct glint_error *err);
+
 /* Returns the extension of path in lower case ("exr", "png"), or "" if none.
  * The result is written into ext (at least 16 bytes). */
 void glint_fileio_extension(const char *path, char *ext, size_t ext_size);

@@ -20,12 +20,23 @@
 #include <unistd.h>
 
 #include "util/clock.h"
+#include "util/interrupt.h"
 
 extern char **environ;
 
-/* How often a child with a timeout but no captured output is checked: 10 ms is
- * invisible next to the programs glint runs (a suite, a plot) and costs nothing. */
+/* How often a running child is checked (its deadline, a signal to glint): 10 ms
+ * is invisible next to the programs glint runs (a suite, a plot, POV-Ray) and
+ * costs nothing, and keeps an interrupted glint well inside its one second. */
 #define PROCESS_POLL_MS 10
+
+/* After SIGTERM, how long an interrupted glint waits for its child's group
+ * before SIGKILL: POV-Ray and gnuplot exit at once on SIGTERM; 0.3 s leaves the
+ * rest of glint's one second for its own cleanup. */
+#define PROCESS_STOP_GRACE_SECONDS 0.3
+
+/* Reads of the capture pipe after the child ended: 64 of 4 KiB is the capture's
+ * default size, and a bound if something the child left behind keeps writing. */
+#define PROCESS_DRAIN_READS 64
 
 void glint_process_options_init(struct glint_process_options *opt, const char *const *argv)
 {
@@ -123,44 +134,77 @@ static void keep(struct glint_process_result *res, size_t *cap, size_t max, cons
     res->output[res->output_len] = '\0';
 }
 
-/* Reads the capture pipe (fd >= 0) and reaps the child, killing it at the
- * deadline (deadline <= 0: none). Returns the wait status. */
+/* Sends sig to the child's process group (the child leads it: see child()), so
+ * a program it started itself (a shell script's children) gets it too. */
+static void signal_group(pid_t pid, int sig)
+{
+    if (kill(-pid, sig) != 0) kill(pid, sig);
+}
+
+/* Reads what the capture pipe has (fd >= 0), waiting at most ms. Returns the fd,
+ * or -1 once the child closed its end. */
+static int read_capture(int fd, int ms, size_t *cap, size_t max, struct glint_process_result *res)
+{
+    struct pollfd pfd = {fd, POLLIN, 0};
+    char buf[4096];
+    int rc = poll(&pfd, 1, ms);
+    ssize_t n;
+    if (rc <= 0) return fd; /* nothing yet, or a signal (checked by the caller) */
+    n = read(fd, buf, sizeof buf);
+    if (n < 0) return errno == EINTR || errno == EAGAIN ? fd : -1;
+    if (n == 0) return -1;
+    keep(res, cap, max, buf, (size_t)n);
+    return fd;
+}
+
+/* What the wait does to the child now: at the deadline it is killed (timeout);
+ * when glint itself is interrupted its group gets SIGTERM, and SIGKILL after
+ * PROCESS_STOP_GRACE_SECONDS if it is still there. */
+static void police_child(pid_t pid, double deadline, double *kill_at,
+                         struct glint_process_result *res)
+{
+    double now = glint_clock_now();
+    if (!res->interrupted && glint_interrupt_signal() != 0) {
+        signal_group(pid, SIGTERM);
+        res->interrupted = 1;
+        *kill_at = now + PROCESS_STOP_GRACE_SECONDS;
+    } else if (res->interrupted && *kill_at > 0.0 && now >= *kill_at) {
+        signal_group(pid, SIGKILL);
+        *kill_at = 0.0;
+    }
+    if (deadline > 0.0 && now >= deadline && !res->timed_out && !res->interrupted) {
+        signal_group(pid, SIGKILL);
+        res->timed_out = 1;
+    }
+}
+
+/* Reads the capture pipe (fd >= 0) and reaps the child, checking every
+ * PROCESS_POLL_MS for the deadline (deadline <= 0: none) and for a signal to
+ * glint. Returns the wait status. */
 static int wait_child(pid_t pid, int fd, double deadline, size_t max,
                       struct glint_process_result *res)
 {
     size_t cap = 0;
     int status = 0;
+    double kill_at = 0.0;
     for (;;) {
-        double left = deadline > 0.0 ? deadline - glint_clock_now() : 0.0;
-        int ms = deadline > 0.0 ? (left > 0.0 ? (int)(left * 1000.0) + 1 : 0) : -1;
-        if (deadline > 0.0 && left <= 0.0 && !res->timed_out) {
-            kill(pid, SIGKILL);
-            res->timed_out = 1;
-        }
-        if (fd >= 0) {
-            struct pollfd pfd = {fd, POLLIN, 0};
-            char buf[4096];
-            int rc = poll(&pfd, 1, res->timed_out ? -1 : ms);
-            if (rc < 0 && errno == EINTR) continue;
-            if (rc > 0) {
-                ssize_t n = read(fd, buf, sizeof buf);
-                if (n < 0 && errno == EINTR) continue;
-                if (n > 0) {
-                    keep(res, &cap, max, buf, (size_t)n);
-                    continue;
-                }
-                fd = -1; /* end of file: the child closed its stderr */
+        pid_t w;
+        police_child(pid, deadline, &kill_at, res);
+        if (fd >= 0) fd = read_capture(fd, PROCESS_POLL_MS, &cap, max, res);
+        w = waitpid(pid, &status, WNOHANG);
+        if (w == pid || (w < 0 && errno != EINTR)) {
+            /* what the child wrote before it ended: only what is there now (its
+             * own children may hold the pipe open, and write on) */
+            int reads = 0;
+            while (fd >= 0 && reads++ < PROCESS_DRAIN_READS) {
+                struct pollfd pfd = {fd, POLLIN, 0};
+                if (poll(&pfd, 1, 0) <= 0) break;
+                fd = read_capture(fd, 0, &cap, max, res);
             }
-            continue;
+            return status;
         }
-        if (deadline <= 0.0 || res->timed_out) {
-            if (waitpid(pid, &status, 0) >= 0 || errno != EINTR) return status;
-            continue;
-        }
-        {
-            pid_t w = waitpid(pid, &status, WNOHANG);
+        if (fd < 0) {
             struct timespec ts = {0, PROCESS_POLL_MS * 1000000L};
-            if (w == pid || (w < 0 && errno != EINTR)) return status;
             nanosleep(&ts, NULL);
         }
     }
@@ -171,6 +215,8 @@ static void child(int out, int errfd, int report, const char *cwd, const char *e
                   char *const *argv, char *const *envp)
 {
     int in = open("/dev/null", O_RDONLY), e;
+    /* a process group of its own, so glint can stop it with everything it started */
+    setpgid(0, 0);
     if (in >= 0) dup2(in, STDIN_FILENO);
     dup2(out, STDOUT_FILENO);
     dup2(errfd, STDERR_FILENO);
@@ -250,7 +296,9 @@ static glint_status run(const struct glint_process_options *opt,
     }
     if (pid == 0) child(out, errfd, report[1], opt->cwd, exe, (char *const *)opt->argv, envp);
 
-    /* the parent: the child's ends closed, so end of file means it is done */
+    /* the parent: the child's ends closed, so end of file means it is done; the
+     * group is set here too, so a signal right after fork finds it */
+    setpgid(pid, pid);
     close(report[1]);
     report[1] = -1;
     if (opt->capture_stderr) {
@@ -267,6 +315,10 @@ static glint_status run(const struct glint_process_options *opt,
     if (got == (ssize_t)sizeof e) {
         res->start_errno = e;
         st = glint_error_set(err, GLINT_EIO, "Cannot run '%s': %s.", exe, strerror(e));
+    } else if (res->interrupted) {
+        char what[256];
+        snprintf(what, sizeof what, "'%s' was", opt->argv[0]);
+        st = glint_interrupt_check(what, err);
     }
 done:
     if (out >= 0) close(out);

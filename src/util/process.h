@@ -3,7 +3,9 @@
  * path is ever interpreted; the executable is looked up in PATH by the parent, so
  * "not installed" is told apart from "failed". Standard input is /dev/null;
  * standard output and error go to files, to /dev/null, or (stderr) into memory.
- * An optional timeout kills the child (SIGKILL) when it is still running then. */
+ * The child leads a process group of its own: an optional timeout kills that
+ * group (SIGKILL) when the child is still running then, and a SIGINT or SIGTERM
+ * to glint (util/interrupt.h) stops it (SIGTERM, then SIGKILL). */
 #ifndef GLINT_PROCESS_H
 #define GLINT_PROCESS_H
 
@@ -35,6 +37,7 @@ struct glint_process_result {
     int exit_code;     /* the exit status; -1 when a signal ended it */
     int signal;        /* the signal that ended it, 0 when it exited */
     int timed_out;     /* 1: killed by the timeout */
+    int interrupted;   /* 1: stopped because glint received SIGINT/SIGTERM */
     int start_errno;   /* why it could not start (ENOENT: not found), 0 if it did */
     double seconds;    /* wall time from start to exit */
     char *output;      /* captured stderr, NUL-terminated (malloc'd), or NULL */
@@ -48,7 +51,8 @@ void glint_process_options_init(struct glint_process_options *opt, const char *c
  * its exit status (see res); GLINT_EIO when it could not be started (res->start_errno
  * says why; ENOENT: not installed or not on PATH, and err says opt->not_found
  * when set) or an output file cannot be
- * opened; GLINT_ENOMEM. res is always filled; free it with glint_process_result_free. */
+ * opened; GLINT_ENOMEM; GLINT_EINTERRUPTED when glint received a signal while it
+ * ran (the child is stopped and reaped). res is always filled; free it with glint_process_result_free. */
 glint_status glint_process_run(const struct glint_process_options *opt,
                                struct glint_process_result *res, struct glint_error *err);
 

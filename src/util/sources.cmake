@@ -1,5 +1,5 @@
 # util: status and errors, files and atomic writes, the image type, the clock,
-# processes, JSON, names of enum values, the progress line, text buffers and
-# gnuplot plots.
+# processes, interruption by signals, JSON, names of enum values, the progress
+# line, text buffers and gnuplot plots.
 glint_module_sources(GLINT_UTIL_SOURCES util error.c fileio.c image.c clock.c names.c process.c
-  progress.c json.c textbuf.c plot.c)
+  interrupt.c progress.c json.c textbuf.c plot.c)

@@ -4,7 +4,7 @@
  * Containment, so that no input can write outside a scratch directory or start a
  * long render:
  *   - the process works in a fresh temporary directory holding two tiny scenes
- *     (a.yaml, 8 x 6 pixels; bad.yaml, invalid) and an image (a.exr); inputs with
+ *     (a.yaml, 8 x 6 pixels; bad.yaml, invalid) and an image (a.exr), removed at exit; inputs with
  *     an argument containing '/' are skipped, so every file a command reads or
  *     writes is in that directory, and every file a run leaves there is removed
  *     after it;
@@ -66,20 +66,39 @@ static void write_file(const char *name, const char *text)
 
 int LLVMFuzzerInitialize(int *argc, char ***argv);
 
+/* The scratch directory ($TMPDIR or /tmp), removed when the process exits (the
+ * replay driver returns from main; libFuzzer calls exit at the end of its run). */
+static char scratch_dir[4096];
+
+static void remove_scratch(void)
+{
+    size_t k;
+    if (scratch_dir[0] == '\0' || chdir("/") != 0) return;
+    for (k = 0; k < sizeof kept_files / sizeof kept_files[0]; k++) {
+        char path[4200];
+        snprintf(path, sizeof path, "%s/%s", scratch_dir, kept_files[k]);
+        remove(path);
+    }
+    rmdir(scratch_dir); /* the inputs' own files went after each run (clean_scratch) */
+}
+
 int LLVMFuzzerInitialize(int *argc, char ***argv)
 {
-    char dir[] = "/tmp/glint-fuzz-cli.XXXXXX";
+    const char *tmp = getenv("TMPDIR");
     char *args[] = {"glint", "render", "a.yaml", "-o", "a.exr", "--quiet", NULL};
     (void)argc;
     (void)argv;
-    if (mkdtemp(dir) == NULL || chdir(dir) != 0) {
+    snprintf(scratch_dir, sizeof scratch_dir, "%s/glint-fuzz-cli.XXXXXX",
+             tmp != NULL && tmp[0] != '\0' ? tmp : "/tmp");
+    if (mkdtemp(scratch_dir) == NULL || chdir(scratch_dir) != 0) {
         perror("glint fuzz_cli: scratch directory");
         abort();
     }
+    atexit(remove_scratch);
     write_file("a.yaml", scene_a);
     write_file("bad.yaml", scene_bad);
     if (glint_cli_main(6, args) != GLINT_OK) {
-        fprintf(stderr, "glint fuzz_cli: cannot render a.exr in %s\n", dir);
+        fprintf(stderr, "glint fuzz_cli: cannot render a.exr in %s\n", scratch_dir);
         abort();
     }
     return 0;
