@@ -159,9 +159,11 @@ glint_status glint_cmd_fresnel(int argc, char **argv)
         free(m.data);
         return GLINT_ENOMEM;
     }
-    fwrite(m.data, 1, m.len, stdout);
+    /* a write larger than stdout's buffer fails in fwrite itself, and the flush
+     * of the (then empty) buffer succeeds: both are checked */
+    bad = fwrite(m.data, 1, m.len, stdout) != m.len;
     free(m.data);
-    if (fflush(stdout) == 0) return GLINT_OK;
+    if (fflush(stdout) == 0 && !bad) return GLINT_OK;
     fprintf(stderr, "glint: fresnel: writing the row to stdout failed.\n");
     return GLINT_EIO;
 }
@@ -262,8 +264,10 @@ static glint_status emit(const struct curves_opts *o,
     if (st == GLINT_OK && o->out) {
         st = glint_fileio_write_atomic(o->out, m.data, m.len, &err);
     } else if (st == GLINT_OK) {
-        fwrite(m.data, 1, m.len, stdout);
-        if (fflush(stdout) != 0)
+        /* fwrite fails by itself when the CSV is larger than stdout's buffer
+         * (the flush of the empty buffer then succeeds): both are checked */
+        int short_write = fwrite(m.data, 1, m.len, stdout) != m.len;
+        if (fflush(stdout) != 0 || short_write)
             st = glint_error_set(&err, GLINT_EIO, "writing the CSV to stdout failed.");
     }
     if (st != GLINT_OK) fprintf(stderr, "glint: curves: %s\n", err.message);

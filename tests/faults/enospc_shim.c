@@ -181,11 +181,14 @@ static ssize_t cookie_read(void *c, char *buf, size_t n)
 
 static ssize_t cookie_write(void *c, const char *buf, size_t n)
 {
-    /* fopencookie treats a short count as an error: write everything or fail */
+    /* a short count marks the stream in error, as a failed write(2) does for an
+     * ordinary stream. Never -1, although fopencookie(3) allows it: glibc 2.36
+     * hands the -1 on to its buffer arithmetic as a count, and fwrite then
+     * overruns memory (seen as a crash in the first version of this shim) */
     size_t done = 0;
     while (done < n) {
         ssize_t w = write((int)(intptr_t)c, buf + done, n - done);
-        if (w <= 0) return done > 0 ? (ssize_t)done : -1;
+        if (w <= 0) break;
         done += (size_t)w;
     }
     return (ssize_t)done;
