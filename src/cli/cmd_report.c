@@ -62,7 +62,9 @@ static const struct glint_cmd_spec report_spec = {
              "OUT/summary.csv, with the images under OUT/scenes/NAME/.\n",
     .epilogue = "exit codes: 0 everything passed, 1 a scene failed its thresholds or a suite\n"
                 "failed (the report is still written), 2 usage error, 3 invalid scene,\n"
-                "4 I/O error (including POV-Ray missing)\n",
+                "4 I/O error, or a scene could not be compared (POV-Ray missing, crashed or\n"
+                "past $GLINT_POVRAY_TIMEOUT seconds, default 600), or another glint report\n"
+                "is writing into DIR; 130 SIGINT, 143 SIGTERM (DIR is left as it was)\n",
     GLINT_OPTS_TABLE(report_opts),
     .operands = "no operands", .min_operands = 0, .max_operands = 0,
 };
