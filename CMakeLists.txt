@@ -18,6 +18,7 @@ endif()
 option(GLINT_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(GLINT_BUILD_TESTS "Build the test and validation suites" ON)
 option(GLINT_FUZZ "Build the libFuzzer harnesses (needs clang)" OFF)
+option(GLINT_COVERAGE "Build with gcc --coverage for scripts/coverage.sh (use with Debug)" OFF)
 
 # The compensated optics (src/optics/ddouble.h) use error-free products: one fma
 # instruction with -mfma, Dekker's splitting without. Both are exact, so the results
@@ -88,6 +89,15 @@ function(glint_target_flags target)
   if(GLINT_SANITIZE)
     target_compile_options(${target} PRIVATE -fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
     target_link_options(${target} PRIVATE -fsanitize=address,undefined)
+  endif()
+  if(GLINT_COVERAGE)
+    # -O0: every line keeps its own code, so a count means that line ran. The
+    # counters are plain (not -fprofile-update=atomic): two render threads may
+    # lose an increment of a shared counter, which changes a count but never
+    # makes a line that ran read 0, and atomic counters made the stress tests
+    # 25x slower (hardcases_nan_stress: 13 s in Release, > 300 s atomic at -O0)
+    target_compile_options(${target} PRIVATE --coverage -O0)
+    target_link_options(${target} PRIVATE --coverage)
   endif()
 endfunction()
 
@@ -188,6 +198,11 @@ if(GLINT_SANITIZE)
   target_link_options(glintlib INTERFACE -fsanitize=address,undefined)
   set(GLINT_PC_SANITIZE "-fsanitize=address,undefined")
 endif()
+if(GLINT_COVERAGE)
+  # an instrumented libglint.a needs libgcov in whatever links it
+  target_link_options(glintlib INTERFACE --coverage)
+  set(GLINT_PC_SANITIZE "${GLINT_PC_SANITIZE} --coverage")
+endif()
 install(TARGETS glintlib glint_image glint_display EXPORT glintTargets
   ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
   LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
@@ -267,11 +282,17 @@ function(glint_add_test)
     # guard grows by GLINT_SANITIZE_TIMEOUT_FACTOR.
     if(GLINT_SANITIZE)
       math(EXPR T_TIMEOUT "${T_TIMEOUT} * ${GLINT_SANITIZE_TIMEOUT_FACTOR}")
+    elseif(GLINT_COVERAGE)
+      math(EXPR T_TIMEOUT "${T_TIMEOUT} * ${GLINT_COVERAGE_TIMEOUT_FACTOR}")
     endif()
     set_tests_properties(${T_NAME} PROPERTIES TIMEOUT ${T_TIMEOUT})
   endif()
 endfunction()
 set(GLINT_SANITIZE_TIMEOUT_FACTOR 3)
+# The coverage build (-O0, counters on every line) runs the compute-heavy tests
+# ~5x slower than Release (hardcases_nan_stress: 13 s against ~70 s): their
+# guards grow by this factor there.
+set(GLINT_COVERAGE_TIMEOUT_FACTOR 5)
 # glint_add_script_test(NAME name LABELS l SCRIPT path [ARGS ...]): a bash test that
 # drives the glint executable (CLI contract, exit codes, files on disk).
 function(glint_add_script_test)
@@ -288,6 +309,8 @@ function(glint_add_script_test)
     # guard grows by GLINT_SANITIZE_TIMEOUT_FACTOR.
     if(GLINT_SANITIZE)
       math(EXPR T_TIMEOUT "${T_TIMEOUT} * ${GLINT_SANITIZE_TIMEOUT_FACTOR}")
+    elseif(GLINT_COVERAGE)
+      math(EXPR T_TIMEOUT "${T_TIMEOUT} * ${GLINT_COVERAGE_TIMEOUT_FACTOR}")
     endif()
     set_tests_properties(${T_NAME} PROPERTIES TIMEOUT ${T_TIMEOUT})
   endif()

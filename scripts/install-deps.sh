@@ -23,6 +23,7 @@ packages=(
   fonts-dejavu-core                      # labels in heat-map legends
   python3                                # small helpers in tests
   universal-ctags                        # scripts/longest-functions.sh
+  gcovr                                  # scripts/coverage.sh
 )
 
 if [ "${1:-}" = "--bench" ]; then

@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # The test command: installs what glint needs, builds, and runs every ctest suite
-# (unit, cli, validation, reference, hardcases, badinput, fuzz), then the whole
-# suite again under AddressSanitizer + UndefinedBehaviorSanitizer.
+# (unit, cli, validation, reference, hardcases, badinput, faults, fuzz), then the
+# whole suite again under AddressSanitizer + UndefinedBehaviorSanitizer, the
+# libFuzzer harnesses and a five-minute sample of the mutation tests.
 # Usage: scripts/test.sh [--quick]   (--quick: release build only, no sanitizers)
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -24,4 +25,9 @@ if [ "$quick" -eq 0 ]; then
     -DGLINT_FUZZ=ON >/dev/null
   cmake --build build/fuzz --target fuzz_scene fuzz_cli -j2
   ctest --test-dir build/fuzz -L fuzz --output-on-failure
+
+  # mutation testing: five minutes of mutants of src/optics, src/geom and the
+  # tracer, in the fixed seed's order (the full run, about an hour, is
+  # scripts/mutate.sh); its CSV goes to out/mutation/sample.csv
+  scripts/mutate.sh --sample 300
 fi
