@@ -8,6 +8,10 @@
 #   --no-build  use build/coverage as it is; --no-tests  report the counts there
 # Exit status: 0, or ctest's status when a test failed (the figures are still
 # printed: they are those of the tests that ran).
+# The coverage test preset runs hardcases_nan_stress with 2 * 10^6 rays (its
+# sanitizer-build count, GLINT_STRESS_RAYS) instead of 10^7: at -O0 the full count
+# takes over ten minutes, and a fifth of it already sends hundreds of thousands
+# of rays down every path the stress has.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 build=1 tests=1

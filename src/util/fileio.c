@@ -323,19 +323,48 @@ static glint_status move_entry(const char *from_dir, const char *to_dir, const c
     return GLINT_OK;
 }
 
+/* The names in dir (not . and ..), malloc'd one after the other with their NULs,
+ * ending with an empty name; NULL when dir cannot be read (errno set). Read
+ * whole before anything is moved: readdir may or may not list an entry that
+ * changed while it reads. */
+static char *list_names(const char *dir)
+{
+    DIR *d = opendir(dir);
+    struct dirent *e;
+    char *names = NULL;
+    size_t len = 0;
+    if (d == NULL) return NULL;
+    while ((e = readdir(d)) != NULL) {
+        size_t n = strlen(e->d_name) + 1;
+        char *more;
+        if (strcmp(e->d_name, ".") == 0 || strcmp(e->d_name, "..") == 0) continue;
+        if ((more = realloc(names, len + n + 1)) == NULL) {
+            free(names);
+            closedir(d);
+            errno = ENOMEM;
+            return NULL;
+        }
+        names = more;
+        memcpy(names + len, e->d_name, n);
+        len += n;
+    }
+    closedir(d);
+    if (names == NULL && (names = malloc(1)) == NULL) return NULL;
+    names[len] = '\0';
+    return names;
+}
+
 glint_status glint_fileio_move_entries(const char *from_dir, const char *to_dir,
                                        struct glint_error *err)
 {
-    DIR *d = opendir(from_dir);
-    struct dirent *e;
+    char *names = list_names(from_dir);
+    const char *name;
     glint_status st = GLINT_OK;
-    if (d == NULL)
-        return glint_error_set(err, GLINT_EIO, "%s: cannot open the directory (%s).", from_dir,
+    if (names == NULL)
+        return glint_error_set(err, GLINT_EIO, "%s: cannot read the directory (%s).", from_dir,
                                strerror(errno));
-    while (st == GLINT_OK && (e = readdir(d)) != NULL) {
-        if (strcmp(e->d_name, ".") == 0 || strcmp(e->d_name, "..") == 0) continue;
-        st = move_entry(from_dir, to_dir, e->d_name, err);
-    }
-    closedir(d);
+    for (name = names; st == GLINT_OK && *name; name += strlen(name) + 1)
+        st = move_entry(from_dir, to_dir, name, err);
+    free(names);
     return st;
 }

@@ -9,16 +9,24 @@ source "$(dirname "$0")/lib.sh"
 
 # The contract: a stopped glint is gone within one second of the signal.
 STOP_SECONDS=1
-# How long render and cost run before the signal: past start-up (1 s under the
-# sanitizers, where every glint loads OpenImageIO's libraries) and well inside
-# their work, which is sized to take far longer (a render of 1600 x 1200 at 16
+# How long glint may take to start (to install its signal handler): 1 s under
+# the sanitizers, where every glint loads OpenImageIO's libraries first.
+READY_SECONDS=30
+# How long render and cost run after that before the signal: well inside their
+# work, which is sized to take far longer (a render of 1600 x 1200 at 16
 # samples per pixel; a cost study of every knob at 10 runs each).
-START_SECONDS=1.5
+WORK_SECONDS=0.5
 # How long the report may take to reach POV-Ray (its first scene is 32 x 24).
 REACH_SECONDS=30
 
 scene="$TMP/s.yaml"
 tiny_scene "$scene" 32 24
+
+# started WHAT: $pid has its handler, and has worked WORK_SECONDS since
+started() {
+  wait_handler "$pid" "$READY_SECONDS" && ok || fail "$1: no signal handler after $READY_SECONDS s"
+  sleep "$WORK_SECONDS"
+}
 
 # stop SIG CODE WHAT: sends SIG to $pid, waits, checks code, time and message
 stop() {
@@ -48,7 +56,7 @@ for sig in INT TERM; do
   "$GLINT" render "$scene" -o "$out/a.exr" -o "$out/a.png" --width 1600 --height 1200 \
     --spp 16 --quiet >"$TMP/out" 2>"$TMP/err" &
   pid=$!
-  sleep "$START_SECONDS"
+  started "render SIG$sig"
   stop "SIG$sig" "$code" "render SIG$sig"
   expect_same "$out/a.exr" "$h_exr" "render SIG$sig"
   expect_same "$out/a.png" "$h_png" "render SIG$sig"
@@ -88,7 +96,7 @@ for sig in INT TERM; do
   "$GLINT" cost "$scene" --out "$cst" --width 160 --height 120 --runs 10 --quiet \
     >"$TMP/out" 2>"$TMP/err" &
   pid=$!
-  sleep "$START_SECONDS"
+  started "cost SIG$sig"
   stop "SIG$sig" "$code" "cost SIG$sig (rendering)"
   expect_same "$cst/cost.csv" "$h_csv" "cost SIG$sig (rendering)"
   expect_no_leftovers "$cst" "cost SIG$sig (rendering)"

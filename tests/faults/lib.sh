@@ -63,6 +63,21 @@ wait_for_file() {
   return 0
 }
 
+# wait_handler PID SECONDS: waits until process PID catches SIGINT and SIGTERM
+# (its /proc status lists them in SigCgt: glint's main() has installed its
+# handler); 1 if it never did. A signal before that would kill glint outright.
+wait_handler() {
+  local n=0 mask
+  while :; do
+    mask=$(sed -n 's/^SigCgt:\t*//p' "/proc/$1/status" 2>/dev/null)
+    # bit 1 is SIGINT (2), bit 14 SIGTERM (15)
+    [ -n "$mask" ] && [ $(( 0x$mask & 0x4002 )) -eq $((0x4002)) ] && return 0
+    n=$((n + 1))
+    [ "$n" -gt $(($2 * 20)) ] && return 1
+    sleep 0.05
+  done
+}
+
 # A process that was sent SIGTERM or SIGKILL is gone once the kernel has run
 # its exit: a grandchild of glint's (reparented when its parent died) may take
 # a few scheduler ticks more than glint's own exit; 0.5 s (10 looks 0.05 s
