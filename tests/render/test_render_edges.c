@@ -1,7 +1,8 @@
-/* The renderer's refusals and the medium stack's edges: settings glint_render
- * must refuse before it allocates (each with its own message), a camera that
- * cannot look anywhere, the media around a camera inside nested objects listed
- * innermost first, and a push onto a full medium stack. */
+/* The renderer's edges: settings glint_render must refuse before it allocates
+ * (each with its own message), a colour too large for a float, shadow rays
+ * through the bounding hierarchy, a camera that cannot look anywhere, the media
+ * around a camera inside nested objects listed innermost first, and a push onto
+ * a full medium stack. */
 #include <setjmp.h>
 #include <stdarg.h>
 #include <stddef.h>
@@ -9,8 +10,10 @@
 #include <stdio.h>
 #include <string.h>
 #include <cmocka.h>
+#include <float.h>
 #include <math.h>
 
+#include "geom/bvh.h"
 #include "render/camera.h"
 #include "render/media.h"
 #include "render/render.h"
@@ -78,6 +81,74 @@ static void test_render_refuses_bad_settings(void **state)
     bad.settings.width = GLINT_IMAGE_MAX_SIDE;
     bad.settings.height = (int)(GLINT_IMAGE_MAX_PIXELS / GLINT_IMAGE_MAX_SIDE) + 1;
     expect_refused(s, &bad, "larger than glint's limit");
+    glint_scene_destroy(s);
+}
+
+/* A finite colour beyond what a float holds (a background of 1e51) is stored as
+ * FLT_MAX, never as the Inf a plain conversion gives, and counted. */
+static void test_huge_colour_saturates(void **state)
+{
+    struct glint_scene *s = one_sphere();
+    struct glint_render_options opt;
+    struct glint_image img;
+    struct glint_stats st;
+    struct glint_error err;
+    size_t k, n;
+    long long background = 0;
+    (void)state;
+    s->background = v3(1e51, -1e51, 0.5);
+    glint_render_options_init(&opt, s);
+    opt.settings.width = 16;
+    opt.settings.height = 12;
+    opt.threads = 2;
+    assert_int_equal(glint_render(s, &opt, &img, &st, &err), GLINT_OK);
+    n = (size_t)16 * 12;
+    for (k = 0; k < n; k++) {
+        const float *px = &img.rgb[3 * k];
+        assert_true(isfinite(px[0]) && isfinite(px[1]) && isfinite(px[2]));
+        if (px[2] == 0.5f) { /* a background pixel: the sphere covers the rest */
+            assert_true(px[0] == FLT_MAX && px[1] == -FLT_MAX);
+            background++;
+        }
+    }
+    assert_true(background > 0);
+    assert_int_equal(st.nonfinite, background);
+    glint_image_destroy(&img);
+    glint_scene_destroy(s);
+}
+
+/* Enough spheres for the bounding hierarchy, lit, so that shadow rays go through
+ * it: the image is bit-identical with the one of the plain loop over objects. */
+static void test_hierarchy_shadows_match_the_loop(void **state)
+{
+    struct glint_scene *s = tsb_new(2, 2 * GLINT_BVH_MIN_OBJECTS + 1, 1);
+    struct glint_render_options opt;
+    struct glint_image a, b;
+    struct glint_stats sa, sb;
+    struct glint_error err;
+    int k, m;
+    (void)state;
+    m = tsb_material(s, "white");
+    s->camera.position = v3(0, 6, -12);
+    s->camera.look_at = v3(0, 0, 0);
+    tsb_light(s, v3(-4, 12, -6), v3(1, 1, 1));
+    tsb_plane(s, v3(0, 1, 0), 0, m);
+    for (k = 0; k < 2 * GLINT_BVH_MIN_OBJECTS; k++) /* a grid of spheres on the floor */
+        tsb_sphere(s, v3(-5.0 + 1.5 * (double)(k % 8), 0.5, -2.0 + 1.5 * (double)(k / 8)), 0.5, m);
+    glint_render_options_init(&opt, s);
+    opt.settings.width = 64;
+    opt.settings.height = 48;
+    opt.threads = 2;
+    assert_int_equal(glint_render(s, &opt, &a, &sa, &err), GLINT_OK);
+    opt.no_acceleration = 1;
+    assert_int_equal(glint_render(s, &opt, &b, &sb, &err), GLINT_OK);
+    assert_true(sa.accel_nodes > 0);
+    assert_int_equal(sb.accel_nodes, 0);
+    assert_true(sa.shadow > 0);
+    assert_int_equal(sa.shadow, sb.shadow);
+    assert_memory_equal(a.rgb, b.rgb, (size_t)64 * 48 * 3 * sizeof(float));
+    glint_image_destroy(&a);
+    glint_image_destroy(&b);
     glint_scene_destroy(s);
 }
 
@@ -154,6 +225,8 @@ int main(void)
 {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_render_refuses_bad_settings),
+        cmocka_unit_test(test_huge_colour_saturates),
+        cmocka_unit_test(test_hierarchy_shadows_match_the_loop),
         cmocka_unit_test(test_camera_without_direction),
         cmocka_unit_test(test_media_at_sorts_outermost_first),
         cmocka_unit_test(test_media_cross_full_stack),
