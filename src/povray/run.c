@@ -17,6 +17,10 @@
 #include "util/fileio.h"
 #include "util/process.h"
 
+/* The largest $GLINT_POVRAY_TIMEOUT taken, in seconds: 10^9 s is 31 years, so a
+ * larger value is a typing error, not a limit (and inf or 1e400 is no number). */
+#define POVRAY_TIMEOUT_MAX 1e9
+
 /* How many bytes of POV-Ray's messages an error report quotes. */
 #define ERROR_TAIL_CHARS 600
 
@@ -38,7 +42,7 @@ static glint_status povray_timeout(const struct glint_povray_run_options *opt, d
     *seconds = opt->timeout_seconds > 0.0 ? opt->timeout_seconds : GLINT_POVRAY_TIMEOUT_DEFAULT;
     if (opt->timeout_seconds > 0.0 || env == NULL || env[0] == '\0') return GLINT_OK;
     *seconds = strtod(env, &end);
-    if (*end != '\0' || !(*seconds > 0.0) || !(*seconds < 1e9))
+    if (*end != '\0' || !(*seconds > 0.0) || !(*seconds <= POVRAY_TIMEOUT_MAX))
         return glint_error_set(err, GLINT_EINVALID,
                                "GLINT_POVRAY_TIMEOUT='%s' is not a number of seconds > 0.", env);
     return GLINT_OK;

@@ -1,8 +1,9 @@
 #!/usr/bin/env bash
 # Two glint report runs into the same --out at once: the second is refused
 # while the first holds OUT/.glint-report.lock (exit 4, a message naming the
-# lock), the first finishes with complete documents, and the staging directory
-# a killed run left behind is removed by the next run.
+# lock), the first finishes with complete documents; the staging directory a
+# killed run left behind is removed by the next run, and a cost study already
+# in OUT is kept when the new report is moved into place.
 source "$(dirname "$0")/lib.sh"
 need_povray
 
@@ -19,6 +20,11 @@ fake_povray "$bin" "/bin/sleep $HOLD_SECONDS; exec \"$REAL_POVRAY\" \"\$@\""
 out="$TMP/out-dir"
 mkdir -p "$out/.glint-report-stale01/scenes"   # what a killed run leaves
 echo junk >"$out/.glint-report-stale01/scenes/x"
+# a cost study `glint cost --out OUT/scenes/a/cost` left there: the published
+# report keeps it and links it
+mkdir -p "$out/scenes/a/cost"
+echo "knob,value" >"$out/scenes/a/cost/cost.csv"
+h_cost=$(hash_of "$out/scenes/a/cost/cost.csv")
 
 # documents_complete WHAT: summary.json parses and names the scene, index.html ends
 documents_complete() {
@@ -38,6 +44,9 @@ rc=$?
 [ "$rc" -eq 0 ] && ok || fail "the first report exited $rc: $(head -c 300 "$TMP/a.err")"
 documents_complete "one after the other"
 expect_no_leftovers "$out" "one after the other"
+expect_same "$out/scenes/a/cost/cost.csv" "$h_cost" "the earlier cost study"
+grep -q "From an earlier run of the cost study" "$out/index.html" && ok ||
+  fail "index.html does not link the earlier cost study"
 
 # both at the same moment: exactly one runs, the other is refused
 PATH="$bin" "$GLINT" report --scenes "$TMP/scenes" --out "$out" --no-validation >/dev/null 2>"$TMP/a.err" &
