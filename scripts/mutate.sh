@@ -57,21 +57,17 @@ out=out/mutation
 mkdir -p "$out" build/mutation
 csv="$out/$out_name"
 
-# --- the copy of the tree (what git tracks and what it does not ignore) and its build
+# --- the copy of the tree (what git tracks and what it does not ignore) and its
+# build; the copies keep their times, so a second run rebuilds only what changed
 rm -rf "$tree"
 mkdir -p "$tree"
-git ls-files -z --cached --others --exclude-standard | (cd "$root" && xargs -0 cp --parents -t "$tree")
-cmake -S "$tree" -B "$build" -DCMAKE_BUILD_TYPE=Release -DGLINT_LTO=OFF >/dev/null
+git ls-files -z --cached --others --exclude-standard | (cd "$root" && xargs -0 cp -p --parents -t "$tree")
+cmake -S "$tree" -B "$build" -DCMAKE_BUILD_TYPE=Release -DGLINT_LTO=OFF >"$out/configure.log" 2>&1
 
-# the targets the labels' tests need: the test executables and glint
-all_labels='unit|hardcases|validation'
-mapfile -t tests < <(ctest --test-dir "$build" -N -L "$all_labels" | sed -n 's/^ *Test *#[0-9]*: //p')
-mapfile -t known < <(cmake --build "$build" --target help | sed -n 's/^\.\.\. \([^ ]*\).*/\1/p')
-targets=(glint)
-for t in "${tests[@]}"; do
-  for k in "${known[@]}"; do [ "$t" = "$k" ] && targets+=("$t"); done
-done
-cmake --build "$build" -j2 --target "${targets[@]}" >/dev/null
+# every target: the labels' tests run programs that are not tests themselves
+# (scene_format_doc, glint); a non-LTO relink of all of them is seconds
+cmake --build "$build" -j2 >"$out/build.log" 2>&1 ||
+  { echo "mutate: the unmutated tree does not build (see $out/build.log)" >&2; exit 1; }
 
 # --- the unmutated tree must pass: a failing test cannot judge a mutant
 declare -A limit
@@ -84,19 +80,29 @@ for labels in $(for f in "${files[@]}"; do labels_of "$f"; done | sort -u); do
   limit[$labels]=$(( ($(date +%s) - t0 + 1) * TEST_TIME_FACTOR ))
 done
 
-# --- the mutants, in the seed's order, files in turn
+# --- the mutants, in the seed's order: the modules in turn, their files in turn
 python3 "$tree/tests/mutation/mutants.py" list "${files[@]/#/$tree/}" | sed "s|^$tree/||" |
   python3 -c '
 import random, sys
 rows = [l.rstrip("\n") for l in sys.stdin if l.strip()]
 random.seed(int(sys.argv[1]))
 random.shuffle(rows)
-by_file = {}
-for r in rows: by_file.setdefault(r.split("\t")[0], []).append(r)
-queues = [by_file[f] for f in sorted(by_file)]
-while any(queues):
-    for q in queues:
-        if q: print(q.pop(0))
+# modules in turn (optics, geom, the tracer), and each module's files in turn
+by_module = {}
+for r in rows:
+    f = r.split("\t")[0]
+    by_module.setdefault(f.rsplit("/", 1)[0], {}).setdefault(f, []).append(r)
+def module_order(files):
+    queues = [files[f] for f in sorted(files)]
+    while any(queues):
+        for q in queues:
+            if q: yield q.pop(0)
+streams = [module_order(by_module[m]) for m in sorted(by_module)]
+while streams:
+    for s in list(streams):
+        row = next(s, None)
+        if row is None: streams.remove(s)
+        else: print(row)
 ' "$seed" >"$out/order.tsv"
 
 restore() { [ -n "${current:-}" ] && cp "$root/$current" "$tree/$current"; current=""; }
@@ -112,7 +118,7 @@ while IFS=$'\t' read -r file line op col from to; do
   current=$file
   python3 "$tree/tests/mutation/mutants.py" apply "$root/$file" "$tree/$file" "$line" "$col" "$from" "$to"
   failed=""
-  if ! timeout "$BUILD_SECONDS" cmake --build "$build" -j2 --target "${targets[@]}" >"$out/last-build.log" 2>&1; then
+  if ! timeout "$BUILD_SECONDS" cmake --build "$build" -j2 >"$out/last-build.log" 2>&1; then
     result=invalid
   else
     labels=$(labels_of "$file")
@@ -130,7 +136,7 @@ while IFS=$'\t' read -r file line op col from to; do
   echo "mutant $id: $file:$line $op '$from' -> '$to': $result"
 done <"$out/order.tsv"
 # the tree as it was, rebuilt, so the next run starts from it
-cmake --build "$build" -j2 --target "${targets[@]}" >/dev/null
+cmake --build "$build" -j2 >"$out/build.log" 2>&1
 
 # --- the score per module
 python3 - "$csv" <<'PY'
