@@ -87,7 +87,7 @@ import random, sys
 rows = [l.rstrip("\n") for l in sys.stdin if l.strip()]
 random.seed(int(sys.argv[1]))
 random.shuffle(rows)
-# modules in turn (optics, geom, the tracer), and each module's files in turn
+# modules in turn (optics, geom, the tracer), and the files of each module in turn
 by_module = {}
 for r in rows:
     f = r.split("\t")[0]
