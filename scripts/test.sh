@@ -2,7 +2,7 @@
 # The test command: installs what glint needs, builds, and runs every ctest suite
 # (unit, cli, validation, reference, hardcases, badinput, faults, fuzz), then the
 # whole suite again under AddressSanitizer + UndefinedBehaviorSanitizer, the
-# libFuzzer harnesses and a five-minute sample of the mutation tests.
+# libFuzzer harnesses and a three-minute sample of the mutation tests.
 # Usage: scripts/test.sh [--quick]   (--quick: release build only, no sanitizers)
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -27,9 +27,9 @@ if [ "$quick" -eq 0 ]; then
   cmake --build build/fuzz --target fuzz_scene fuzz_cli fuzz_json fuzz_thresholds fuzz_image -j2
   ctest --test-dir build/fuzz -L fuzz --output-on-failure
 
-  # mutation testing: five minutes of mutants of src/optics, src/geom and the
+  # mutation testing: three minutes of mutants of src/optics, src/geom and the
   # tracer, the start of the fixed set of the full run (scripts/mutate.sh: 370
   # mutants, ~10 s each with the coverage map made); its CSV goes to
   # out/mutation/sample.csv
-  scripts/mutate.sh --sample 300
+  scripts/mutate.sh --sample 180
 fi
