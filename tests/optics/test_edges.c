@@ -8,7 +8,11 @@
  *   - energy and total internal reflection in the exact Fresnel forms: the
  *     textbook (plain) T is 1 - R to the last bit (the compensated form
  *     computes T on its own, for its accuracy near grazing), and past the
- *     critical angle cos(theta_t) is exactly 0 with R = 1, T = 0 in both. */
+ *     critical angle cos(theta_t) is exactly 0 with R = 1, T = 0 in both;
+ *   - refraction's sidedness at the limits of N.D: the smallest positive N.D
+ *     (a denormal) still puts the normal on the far side, so the refracted
+ *     ray crosses to the side d goes to, and |N.D| one rounding above 1
+ *     reports cos(theta_t) = 1 exactly. */
 #include <setjmp.h>
 #include <stdarg.h>
 #include <stddef.h>
@@ -129,6 +133,28 @@ static void test_fresnel_energy_and_tir_exact(void **state)
     assert_true(f.r == 1.0 && f.t == 0.0);
 }
 
+static void test_refract_side_and_clamp_at_the_limits(void **state)
+{
+    const glint_vec3 n = {1.0, 0.0, 0.0};
+    glint_vec3 d = {4.9406564584124654e-324, 0.0, 1.0}, t;
+    double ct = -1.0;
+    (void)state;
+    /* N.D = 5e-324 > 0: d goes through the surface along +n, and so does the
+     * refracted ray (t.x = cos_t ~ 0.745 into glass of 1.5), while with the
+     * normal left facing d it would turn back (t.x ~ -0.745) */
+    assert_true(glint_vec3_dot(d, n) > 0.0);
+    assert_true(glint_refract(d, n, 1.0 / 1.5, &t, &ct));
+    assert_true(t.x > 0.7 && ct > 0.7);
+    d.x = -d.x; /* and the mirror case, N.D = -5e-324 */
+    assert_true(glint_refract(d, n, 1.0 / 1.5, &t, &ct));
+    assert_true(t.x < -0.7 && ct > 0.7);
+    /* matched indices return d itself and |N.D| clamped to 1: here N.D is one
+     * rounding above 1 (d a rounding longer than a unit vector) */
+    d = (glint_vec3){nextafter(1.0, 2.0), 0.0, 0.0};
+    assert_true(glint_refract(d, n, 1.0, &t, &ct));
+    assert_true(ct == 1.0 && t.x == d.x);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -137,6 +163,7 @@ int main(void)
         cmocka_unit_test(test_sweep_row_limit),
         cmocka_unit_test(test_exact_sum_edges),
         cmocka_unit_test(test_degree_helpers_at_and_near_the_ends),
+        cmocka_unit_test(test_refract_side_and_clamp_at_the_limits),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }
