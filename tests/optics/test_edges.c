@@ -12,7 +12,10 @@
  *   - refraction's sidedness at the limits of N.D: the smallest positive N.D
  *     (a denormal) still puts the normal on the far side, so the refracted
  *     ray crosses to the side d goes to, and |N.D| one rounding above 1
- *     reports cos(theta_t) = 1 exactly. */
+ *     reports cos(theta_t) = 1 exactly;
+ *   - the curve rows record the indices and angle they were evaluated at
+ *     (the CSV's first columns), and a stream that refuses the header fails
+ *     with the curve's name in the message. */
 #include <setjmp.h>
 #include <stdarg.h>
 #include <stddef.h>
@@ -20,6 +23,7 @@
 #include <stdio.h>
 #include <cmocka.h>
 #include <math.h>
+#include <string.h>
 
 #include "optics/curves.h"
 #include "optics/ddouble.h"
@@ -155,6 +159,32 @@ static void test_refract_side_and_clamp_at_the_limits(void **state)
     assert_true(ct == 1.0 && t.x == d.x);
 }
 
+static void test_curve_rows_and_write_failure(void **state)
+{
+    struct glint_curves_fresnel_row fr;
+    struct glint_curves_snell_row sr;
+    struct glint_error err;
+    FILE *ro;
+    (void)state;
+    memset(&fr, 0xff, sizeof fr); /* every field NaN until written */
+    glint_curves_fresnel_eval(1.25, 1.5, 30.0, cos(30.0 * GLINT_PI / 180.0),
+                              sin(30.0 * GLINT_PI / 180.0), &fr);
+    assert_true(fr.n1 == 1.25 && fr.n2 == 1.5 && fr.theta_i_deg == 30.0);
+    memset(&sr, 0xff, sizeof sr);
+    glint_curves_snell_eval(1.25, 1.5, 30.0, &sr);
+    assert_true(sr.n1 == 1.25 && sr.n2 == 1.5 && sr.theta_i_deg == 30.0);
+    /* a stream open for reading refuses the header at once */
+    ro = fopen("/dev/null", "r");
+    assert_non_null(ro);
+    glint_error_clear(&err);
+    assert_int_equal(glint_curves_fresnel_csv(ro, 1.0, 1.5, 1.0, &err), GLINT_EIO);
+    assert_non_null(strstr(err.message, "Fresnel"));
+    glint_error_clear(&err);
+    assert_int_equal(glint_curves_snell_csv(ro, 1.0, 1.5, 1.0, &err), GLINT_EIO);
+    assert_non_null(strstr(err.message, "Snell"));
+    fclose(ro);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -164,6 +194,7 @@ int main(void)
         cmocka_unit_test(test_exact_sum_edges),
         cmocka_unit_test(test_degree_helpers_at_and_near_the_ends),
         cmocka_unit_test(test_refract_side_and_clamp_at_the_limits),
+        cmocka_unit_test(test_curve_rows_and_write_failure),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }
