@@ -18,20 +18,24 @@ failures=0
 checks=0
 fail() { echo "FAIL: $*"; failures=$((failures + 1)); }
 
-# Seconds a refused command may take: parsing and, at most, loading a small scene
-# (~10 ms); 5 s only guards against a command that starts the work it should refuse.
+# CPU seconds (user + system) a refused command may take: parsing and, at most,
+# loading a small scene (~10 ms) and OpenImageIO's libraries (~0.5 s); 5 s only
+# guards against a command that starts the work it should refuse. CPU time, not
+# wall time: on a loaded machine loading OpenImageIO's ~260 libraries alone took
+# 8-15 s of wall time, which says nothing of the command. The wall clock is
+# bounded by the timeout (4x) against a command that hangs.
 QUICK_SECONDS=5
 
 # bad CODE PATTERN CMD...: CMD (run in run/, which must stay empty) exits with CODE
-# within QUICK_SECONDS, and its stderr matches PATTERN (grep -E, case-insensitive).
+# within QUICK_SECONDS of CPU, and its stderr matches PATTERN (grep -E, case-insensitive).
 bad() {
   local want=$1 pattern=$2
   shift 2
-  local t0 t1 got
-  t0=$(date +%s.%N)
-  (cd run && timeout $((QUICK_SECONDS * 4)) "$@" >"$W/out" 2>"$W/err")
+  local cpu got TIMEFORMAT='%3U %3S'
+  # bash's time of the subshell: its children's user and system CPU seconds
+  { time (cd run && timeout $((QUICK_SECONDS * 4)) "$@" >"$W/out" 2>"$W/err"); } 2>"$W/time"
   got=$?
-  t1=$(date +%s.%N)
+  cpu=$(awk '{ print $1 + $2 }' "$W/time")
   checks=$((checks + 1))
   if [ "$got" -ne "$want" ]; then
     fail "exit $got (want $want): $* -- $(head -c 300 "$W/err")"
@@ -40,8 +44,8 @@ bad() {
   if ! grep -Eiq -- "$pattern" "$W/err"; then
     fail "stderr of '$*' does not name /$pattern/: $(head -c 300 "$W/err")"
   fi
-  if [ "$(awk -v a="$t0" -v b="$t1" 'BEGIN { print (b - a > '"$QUICK_SECONDS"') }')" = 1 ]; then
-    fail "'$*' took $(awk -v a="$t0" -v b="$t1" 'BEGIN { print b - a }') s to refuse"
+  if [ "$(awk -v c="$cpu" 'BEGIN { print (c > '"$QUICK_SECONDS"') }')" = 1 ]; then
+    fail "'$*' took $cpu s of CPU to refuse"
   fi
   if [ -n "$(ls -A run)" ]; then
     fail "'$*' left files behind: $(ls -A run | tr '\n' ' ')"
