@@ -9,15 +9,35 @@ cd "$(dirname "$0")/.."
 quick=0
 [ "${1:-}" = "--quick" ] && quick=1
 
+# each phase's wall time, printed at the end (CI's budget is ~20 minutes on 2 cores)
+phases=()
+t_phase=$(date +%s)
+phase() {
+  local now
+  now=$(date +%s)
+  phases+=("$(printf '%5d s  %s' $((now - t_phase)) "$1")")
+  t_phase=$now
+}
+report_phases() {
+  printf 'test.sh: phase times\n'
+  printf '  %s\n' "${phases[@]}"
+}
+trap report_phases EXIT
+
 scripts/install-deps.sh
+phase "install"
 scripts/build.sh release
+phase "release build"
 ctest --preset release
+phase "release ctest"
 
 if [ "$quick" -eq 0 ]; then
   scripts/build.sh asan
+  phase "asan build"
   # leak checking needs ptrace-free LSan; halt on the first UBSan report
   ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
     ctest --preset asan -LE 'fuzz|bench|golden'
+  phase "asan ctest"
 
   # libFuzzer harnesses (clang 14): a bounded run of each (tests/fuzz/tests.cmake),
   # failing on a crash, a sanitizer report, a leak or a slow input; 24 s each,
@@ -25,11 +45,14 @@ if [ "$quick" -eq 0 ]; then
   CC=clang CXX=clang++ cmake -S . -B build/fuzz -DCMAKE_BUILD_TYPE=RelWithDebInfo \
     -DGLINT_FUZZ=ON -DGLINT_FUZZ_SECONDS=24 >/dev/null
   cmake --build build/fuzz --target fuzz_scene fuzz_cli fuzz_json fuzz_thresholds fuzz_image -j2
+  phase "fuzz build"
   ctest --test-dir build/fuzz -L fuzz --output-on-failure
+  phase "fuzz"
 
   # mutation testing: three minutes of mutants of src/optics, src/geom and the
   # tracer, the start of the fixed set of the full run (scripts/mutate.sh: 370
   # mutants, ~10 s each with the coverage map made); its CSV goes to
   # out/mutation/sample.csv
   scripts/mutate.sh --sample 180
+  phase "mutation sample"
 fi
