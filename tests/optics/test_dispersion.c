@@ -61,7 +61,11 @@ static void cauchy_and_constant(void **state)
     struct glint_ior_model k = {.kind = GLINT_IOR_CONSTANT, .n = 1.5};
     struct glint_ior_model flat = {.kind = GLINT_IOR_CAUCHY, .cauchy = {1.5, 0.0, 0.0}};
     (void)state;
+    struct glint_ior_model c3 = {.kind = GLINT_IOR_CAUCHY, .cauchy = {1.5, 0.004, 0.0002}};
     assert_true(fabs(glint_ior_at(&c, 0.5) - (1.5 + 0.004 / 0.25)) < 1e-15);
+    /* the C term is C / lambda^4: 1.5 + 0.016 + 0.0032 at 0.5 um, summed in that
+     * order as the formula (each quotient exact but 0.004 / 0.25's rounding) */
+    assert_true(glint_ior_at(&c3, 0.5) == 1.5 + 0.004 / 0.25 + 0.0002 / 0.0625);
     assert_true(glint_ior_at(&k, 0.4) == 1.5 && glint_ior_at(&k, 0.7) == 1.5);
     assert_true(isinf(glint_abbe_number(&k)));
     /* B = C = 0: the constant index, exactly, at every wavelength */
