@@ -423,6 +423,41 @@ static void test_adaptive_threshold_saves_rays(void **state)
     glint_scene_destroy(s);
 }
 
+/* A ray exactly tangent to a shell's inner sphere (d.n == 0 to the bit: from
+ * (-0.7, 0.5, 0) inside the glass along +x, the inner sphere of radius 0.5 is
+ * touched at (0, 0.5, 0) with discriminant 0.25 - 0.25 = 0) lies outside the
+ * sphere it touches: it stays in the glass, so the hit is not an entry into
+ * the cavity, and its normal is the inner sphere's outward one (+y), facing
+ * away from the cavity. */
+static void test_tangent_to_the_inner_wall_stays_outside(void **state)
+{
+    struct glint_scene *s = tsb_new(2, 2, 1);
+    struct glint_render_settings st;
+    struct glint_raytree tree;
+    struct glint_raytree_node nodes[64];
+    struct glint_error err;
+    int glass, k, found = 0;
+    (void)state;
+    glass = tsb_material(s, "glass");
+    s->materials[glass].refract = 1.0;
+    s->materials[glass].ior = 1.5;
+    tsb_hollow(s, v3(0, 0, 0), 1.0, 0.5, glass, -1);
+    st = settings_of(s, 8, 8, 2);
+    tree.nodes = nodes;
+    tree.capacity = 64;
+    assert_int_equal(glint_raytree_trace_ray(s, &st, v3(-0.7, 0.5, 0), v3(1, 0, 0), &tree, &err),
+                     GLINT_OK);
+    for (k = 0; k < tree.count; k++) {
+        if (nodes[k].hit && nodes[k].point.x == 0.0 && nodes[k].point.y == 0.5) {
+            assert_int_equal(nodes[k].entering, 0);
+            glint_assert_near(nodes[k].cos_theta_i, 0.0, 0.0);
+            found = 1;
+        }
+    }
+    assert_true(found);
+    glint_scene_destroy(s);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -436,6 +471,7 @@ int main(void)
         cmocka_unit_test(test_depth_limit_returns_local_only),
         cmocka_unit_test(test_adaptive_threshold_saves_rays),
         cmocka_unit_test(test_dropped_weight_channel),
+        cmocka_unit_test(test_tangent_to_the_inner_wall_stays_outside),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }
