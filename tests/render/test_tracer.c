@@ -458,6 +458,38 @@ static void test_tangent_to_the_inner_wall_stays_outside(void **state)
     glint_scene_destroy(s);
 }
 
+/* Filtered shadows let through cT of the light at every crossing, however
+ * small cT is: a light inside a sphere of cT = 5e-324 (the smallest denormal,
+ * which the loader accepts) reaches the floor scaled by 5e-324 after the one
+ * crossing, not blocked as by an opaque object (cT = 0). */
+static void test_smallest_refract_still_filters(void **state)
+{
+    struct glint_scene *s = tsb_new(2, 3, 1);
+    struct glint_render_settings st;
+    struct glint_raytree tree;
+    struct glint_raytree_node nodes[64];
+    struct glint_error err;
+    int floor_m, veil;
+    (void)state;
+    floor_m = tsb_material(s, "floor");
+    veil = tsb_material(s, "veil");
+    s->materials[veil].refract = 4.9406564584124654e-324;
+    s->materials[veil].ior = 1.0;
+    tsb_plane(s, v3(0, 1, 0), 0.0, floor_m);
+    tsb_sphere(s, v3(0, 5, 0), 1.0, veil);
+    tsb_light(s, v3(0, 5, 0), v3(1, 1, 1));
+    st = settings_of(s, 8, 8, 0);
+    st.shadows = GLINT_SHADOW_FILTERED;
+    tree.nodes = nodes;
+    tree.capacity = 64;
+    assert_int_equal(glint_raytree_trace_ray(s, &st, v3(0, 1, -3), glint_vec3_normalize(v3(0, -1, 3)),
+                                             &tree, &err),
+                     GLINT_OK);
+    assert_true(tree.count >= 1 && nodes[0].hit && nodes[0].object == 0);
+    assert_true(nodes[0].light_transmission[0].x == 4.9406564584124654e-324);
+    glint_scene_destroy(s);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -472,6 +504,7 @@ int main(void)
         cmocka_unit_test(test_adaptive_threshold_saves_rays),
         cmocka_unit_test(test_dropped_weight_channel),
         cmocka_unit_test(test_tangent_to_the_inner_wall_stays_outside),
+        cmocka_unit_test(test_smallest_refract_still_filters),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }
