@@ -185,6 +185,20 @@ add_executable(glint ${GLINT_CLI_MAIN_SOURCES})
 target_link_libraries(glint PRIVATE glintlib)
 glint_target_flags(glint)
 
+# glint-mpi: render (and later cost and report) over MPI ranks (docs/cluster.md). A
+# separate executable, so that glint itself never links or loads MPI (measured in
+# docs/cluster.md). On by default where an MPI is found (Debian: libopenmpi-dev);
+# without one the build goes on and the `mpi` tests say why they skip.
+find_package(MPI COMPONENTS C QUIET)
+option(GLINT_MPI "Build glint-mpi (needs MPI: libopenmpi-dev)" ${MPI_C_FOUND})
+if(GLINT_MPI)
+  find_package(MPI REQUIRED COMPONENTS C)
+  add_executable(glint-mpi ${GLINT_CLI_MPI_SOURCES})
+  target_link_libraries(glint-mpi PRIVATE glintlib MPI::MPI_C)
+  glint_target_flags(glint-mpi)
+  message(STATUS "glint: building glint-mpi with MPI ${MPI_C_VERSION}")
+endif()
+
 # ---- install: cmake --install BUILD [--prefix DIR] --------------------------------
 # lib/libglint.a (static: every program gets the tested code, no ABI to keep),
 # lib/libglint_image.so and lib/libglint_display.so (loaded at run time by the image

@@ -7,21 +7,12 @@
 
 #include "cli/commands.h"
 #include "cli/common.h"
+#include "cli/render_cmd.h"
 #include "image/image_io.h"
 #include "render/render.h"
 #include "scene/effects.h"
 #include "util/fileio.h"
 #include "util/interrupt.h"
-
-/* Outputs one render writes: one EXR and one PNG is the usual case; eight
- * leave room for copies in several places without an unbounded list. */
-#define GLINT_RENDER_MAX_OUTPUTS 8
-
-struct render_opts {
-    struct glint_cli_overrides ov;
-    const char *outputs[GLINT_RENDER_MAX_OUTPUTS];
-    int n_out, threads, stats, quiet, all_effects, dropped_weight;
-};
 
 /* -o may be given once per output file. */
 static glint_status add_output(const char *cmd, const struct glint_opt *opt, const char *value,
@@ -233,46 +224,76 @@ static glint_status write_outputs(const struct render_opts *o, const struct glin
     return st;
 }
 
+glint_status glint_render_cmd_setup(int argc, char **argv, int check,
+                                   struct glint_render_cmd *c, int *done)
+{
+    struct render_opts *o = &c->o;
+    struct glint_opts_result args;
+    glint_status st;
+
+    memset(c, 0, sizeof *c);
+    *done = 1;
+    glint_cli_overrides_init(&o->ov);
+    st = glint_opts_parse(&render_spec, argc, argv, o, &args);
+    if (st != GLINT_OK || args.help) return st;
+    c->scene_path = args.operands[0];
+    if (o->n_out == 0) {
+        default_output(c->scene_path, c->default_out, sizeof c->default_out);
+        o->outputs[o->n_out++] = c->default_out;
+    }
+    if (check && (st = check_outputs(o)) != GLINT_OK) return st;
+
+    if ((st = glint_cli_load_scene(c->scene_path, &c->scene)) != GLINT_OK) return st;
+    glint_render_options_init(&c->opt, c->scene);
+    glint_cli_apply_overrides(c->scene, &o->ov, &c->opt.settings);
+    c->opt.threads = o->threads;
+    c->opt.progress = !o->quiet;
+    c->opt.force_all_effects = o->all_effects;
+    c->opt.dropped_channel = o->dropped_weight;
+    *done = 0;
+    return GLINT_OK;
+}
+
+glint_status glint_render_cmd_output(const struct glint_render_cmd *c,
+                                     const struct glint_image *img,
+                                     const struct glint_stats *stats)
+{
+    struct render_attrs attrs;
+    glint_status st;
+    make_attrs(c->scene_path, &c->opt.settings, stats, &attrs);
+    st = write_outputs(&c->o, img, &attrs);
+    if (c->o.stats) print_stats(stdout, stats, &c->opt.settings);
+    return st;
+}
+
+void glint_render_cmd_destroy(struct glint_render_cmd *c)
+{
+    glint_scene_destroy(c->scene);
+    c->scene = NULL;
+}
+
 glint_status glint_cmd_render(int argc, char **argv)
 {
-    struct render_opts o = {.n_out = 0};
-    struct glint_opts_result args;
-    struct glint_render_options opt;
-    struct glint_scene *scene = NULL;
+    struct glint_render_cmd c;
     struct glint_image img = {0};
     struct glint_stats stats;
     struct glint_error err;
-    struct render_attrs attrs;
-    char default_out[GLINT_PATH_MAX];
     glint_status st;
+    int done;
 
-    glint_cli_overrides_init(&o.ov);
-    st = glint_opts_parse(&render_spec, argc, argv, &o, &args);
-    if (st != GLINT_OK || args.help) return st;
-    if (o.n_out == 0) {
-        default_output(args.operands[0], default_out, sizeof default_out);
-        o.outputs[o.n_out++] = default_out;
-    }
-    if ((st = check_outputs(&o)) != GLINT_OK) return st;
-
-    if ((st = glint_cli_load_scene(args.operands[0], &scene)) != GLINT_OK) return st;
-    glint_render_options_init(&opt, scene);
-    glint_cli_apply_overrides(scene, &o.ov, &opt.settings);
-    opt.threads = o.threads;
-    opt.progress = !o.quiet;
-    opt.force_all_effects = o.all_effects;
-    opt.dropped_channel = o.dropped_weight;
-    glint_error_clear(&err);
-    st = glint_render(scene, &opt, &img, &stats, &err);
-    if (st != GLINT_OK) {
-        fprintf(stderr, "glint: %s: %s\n", args.operands[0], err.message);
-        glint_scene_destroy(scene);
+    st = glint_render_cmd_setup(argc, argv, 1, &c, &done);
+    if (st != GLINT_OK || done) {
+        glint_render_cmd_destroy(&c);
         return st;
     }
-    make_attrs(args.operands[0], &opt.settings, &stats, &attrs);
-    st = write_outputs(&o, &img, &attrs);
-    if (o.stats) print_stats(stdout, &stats, &opt.settings);
-    glint_image_destroy(&img);
-    glint_scene_destroy(scene);
+    glint_error_clear(&err);
+    st = glint_render(c.scene, &c.opt, &img, &stats, &err);
+    if (st != GLINT_OK) {
+        fprintf(stderr, "glint: %s: %s\n", c.scene_path, err.message);
+    } else {
+        st = glint_render_cmd_output(&c, &img, &stats);
+        glint_image_destroy(&img);
+    }
+    glint_render_cmd_destroy(&c);
     return st;
 }

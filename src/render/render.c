@@ -81,7 +81,7 @@ static glint_vec3 render_pixel(const struct glint_tracer *tr, struct glint_trace
     return glint_vec3_scale(sum, 1.0 / (double)spp);
 }
 
-static void stats_add(struct glint_stats *a, const struct glint_stats *b)
+void glint_render_stats_merge(struct glint_stats *a, const struct glint_stats *b)
 {
     a->primary += b->primary;
     a->shadow += b->shadow;
@@ -144,119 +144,279 @@ static glint_status check_settings(const struct glint_render_settings *s,
     return GLINT_OK;
 }
 
+/* A render in tiles: the tracer, each thread's counters, the image and each tile's
+ * cut weight. glint_render runs all of it in this process; a driver that spreads
+ * tiles over processes (glint-mpi) renders some tiles in each and moves the others'
+ * pixels in with glint_render_job_unpack_tile. */
+struct glint_render_job {
+    struct glint_render_settings s;
+    struct glint_tracer tr;
+    struct padded_ctx *ctxs;
+    double *dropped;      /* per tile: the weight cut by the depth limit, by the threshold */
+    struct glint_image img;
+    unsigned effects;
+    int tiles_x, tiles_y, tile_count, threads, progress;
+    double t0;
+};
+
+void glint_render_job_destroy(struct glint_render_job *job)
+{
+    if (job == NULL) return;
+    free(job->dropped);
+    free(job->ctxs);
+    glint_tracer_destroy(&job->tr);
+    glint_image_destroy(&job->img);
+    free(job);
+}
+
+/* The image, its channels and the per-thread and per-tile buffers. */
+static glint_status job_allocate(struct glint_render_job *job, const struct glint_render_options *opt,
+                                 struct glint_error *err)
+{
+    const struct glint_render_settings *s = &job->s;
+    glint_status st = glint_image_create(&job->img, s->width, s->height, err);
+    if (st == GLINT_OK && opt->dropped_channel)
+        st = glint_image_add_channel(&job->img, "weight.dropped", NULL, err);
+    if (st != GLINT_OK) return st;
+    job->threads = opt->threads > 0 ? opt->threads : omp_get_num_procs();
+    if (job->threads > GLINT_MAX_THREADS) job->threads = GLINT_MAX_THREADS;
+    job->ctxs = aligned_alloc(GLINT_CTX_ALIGN, (size_t)job->threads * sizeof *job->ctxs);
+    if (job->ctxs == NULL)
+        return glint_error_set(err, GLINT_ENOMEM, "Not enough memory for %d threads.",
+                               job->threads);
+    memset(job->ctxs, 0, (size_t)job->threads * sizeof *job->ctxs);
+    job->tiles_x = (s->width + GLINT_TILE_SIZE - 1) / GLINT_TILE_SIZE;
+    job->tiles_y = (s->height + GLINT_TILE_SIZE - 1) / GLINT_TILE_SIZE;
+    job->tile_count = job->tiles_x * job->tiles_y;
+    job->dropped = calloc(2 * (size_t)job->tile_count, sizeof *job->dropped);
+    if (job->dropped == NULL)
+        return glint_error_set(err, GLINT_ENOMEM, "Not enough memory for %d tiles.",
+                               job->tile_count);
+    return GLINT_OK;
+}
+
+glint_status glint_render_job_create(const struct glint_scene *scene,
+                                     const struct glint_render_options *opt,
+                                     struct glint_render_job **out, struct glint_error *err)
+{
+    struct glint_render_job *job;
+    glint_status st;
+
+    *out = NULL;
+    st = check_settings(&opt->settings, err);
+    if (st != GLINT_OK) return st;
+    job = calloc(1, sizeof *job);
+    if (job == NULL) return glint_error_set(err, GLINT_ENOMEM, "Not enough memory for a render.");
+    job->s = opt->settings;
+    job->progress = opt->progress;
+    job->effects = opt->force_all_effects ? GLINT_EFFECT_ALL
+                                          : glint_effects_analyze(scene, &job->s);
+    st = glint_tracer_init(&job->tr, scene, &job->s, job->effects,
+                           opt->no_acceleration ? GLINT_TRACER_ACCEL_NONE
+                                                : GLINT_TRACER_ACCEL_AUTO,
+                           err);
+    if (st != GLINT_OK) {
+        free(job);
+        return st;
+    }
+    st = job_allocate(job, opt, err);
+    if (st != GLINT_OK) {
+        glint_render_job_destroy(job);
+        return st;
+    }
+    job->t0 = glint_clock_now();
+    *out = job;
+    return GLINT_OK;
+}
+
+int glint_render_job_tile_count(const struct glint_render_job *job)
+{
+    return job->tile_count;
+}
+
+/* The pixel rectangle [x0, x1) x [y0, y1) of tile k (row-major over the tiles). */
+static void tile_rect(const struct glint_render_job *job, int k, int *x0, int *y0, int *x1,
+                      int *y1)
+{
+    *x0 = (k % job->tiles_x) * GLINT_TILE_SIZE;
+    *y0 = (k / job->tiles_x) * GLINT_TILE_SIZE;
+    *x1 = *x0 + GLINT_TILE_SIZE < job->s.width ? *x0 + GLINT_TILE_SIZE : job->s.width;
+    *y1 = *y0 + GLINT_TILE_SIZE < job->s.height ? *y0 + GLINT_TILE_SIZE : job->s.height;
+}
+
+/* Renders tile k with the counters of ctx; the weight.dropped channel, if any, is
+ * the image's first extra channel. */
+static void render_tile(struct glint_render_job *job, struct glint_trace_ctx *ctx, int k)
+{
+    const struct glint_render_settings *s = &job->s;
+    float *cut_px = job->img.channel_count > 0 ? job->img.channels[0].data : NULL;
+    int x0, y0, x1, y1, x, y;
+    double cut_depth = 0.0, cut_threshold = 0.0;
+    tile_rect(job, k, &x0, &y0, &x1, &y1);
+    /* after SIGINT/SIGTERM the remaining rows and tiles are skipped (an OpenMP
+     * loop cannot break); a row of a tile is at most 32 pixels' work */
+    for (y = y0; y < y1 && glint_interrupt_signal() == 0; y++) {
+        for (x = x0; x < x1; x++) {
+            /* each pixel's cut counted from zero, then added to its tile's */
+            ctx->stats.dropped_depth = ctx->stats.dropped_threshold = 0.0;
+            store_pixel(&job->img, x, y, render_pixel(&job->tr, ctx, x, y), &ctx->stats);
+            cut_depth += ctx->stats.dropped_depth;
+            cut_threshold += ctx->stats.dropped_threshold;
+            if (cut_px)
+                cut_px[(size_t)y * (size_t)s->width + (size_t)x] =
+                    (float)((ctx->stats.dropped_depth + ctx->stats.dropped_threshold) /
+                            (double)s->spp);
+        }
+    }
+    job->dropped[2 * k] = cut_depth;
+    job->dropped[2 * k + 1] = cut_threshold;
+    ctx->stats.dropped_depth = ctx->stats.dropped_threshold = 0.0;
+}
+
+glint_status glint_render_job_run(struct glint_render_job *job,
+                                  const struct glint_tile_source *src, struct glint_error *err)
+{
+    struct glint_progress progress;
+    glint_progress_init(&progress, "render", job->tile_count, job->progress);
+    /* each thread takes the next tile from the source until it has none left: the
+     * dynamic schedule of one tile at a time, whoever else takes tiles from it */
+#pragma omp parallel num_threads(job->threads)
+    {
+        struct glint_trace_ctx *ctx = &job->ctxs[omp_get_thread_num()].ctx;
+        int k;
+        while ((k = src->next(src->user)) >= 0 && glint_interrupt_signal() == 0) {
+            render_tile(job, ctx, k);
+            glint_progress_add(&progress, 1);
+        }
+    }
+    glint_progress_finish(&progress);
+    return glint_interrupt_check("the render", err);
+}
+
+/* Floats per pixel in a packed tile: the beauty's three, then one per extra channel. */
+static size_t job_pixel_floats(const struct glint_render_job *job)
+{
+    return 3u + (size_t)job->img.channel_count;
+}
+
+size_t glint_render_job_tile_floats(const struct glint_render_job *job, int k)
+{
+    int x0, y0, x1, y1;
+    tile_rect(job, k, &x0, &y0, &x1, &y1);
+    return (size_t)(x1 - x0) * (size_t)(y1 - y0) * job_pixel_floats(job);
+}
+
+/* Copies tile k between the image and a packed buffer, row by row: the beauty's
+ * rows, then each extra channel's. to_image picks the direction. */
+static void tile_copy(struct glint_render_job *job, int k, float *packed, int to_image)
+{
+    struct glint_image *img = &job->img;
+    int x0, y0, x1, y1, y, c;
+    size_t w, row = 0;
+    tile_rect(job, k, &x0, &y0, &x1, &y1);
+    w = (size_t)(x1 - x0);
+    for (y = y0; y < y1; y++, row++) {
+        float *px = &img->rgb[((size_t)y * (size_t)img->width + (size_t)x0) * 3u];
+        float *pk = packed + row * w * 3u;
+        if (to_image) memcpy(px, pk, w * 3u * sizeof *px);
+        else memcpy(pk, px, w * 3u * sizeof *px);
+    }
+    packed += w * (size_t)(y1 - y0) * 3u;
+    for (c = 0; c < img->channel_count; c++) {
+        for (y = y0, row = 0; y < y1; y++, row++) {
+            float *px = &img->channels[c].data[(size_t)y * (size_t)img->width + (size_t)x0];
+            if (to_image) memcpy(px, packed + row * w, w * sizeof *px);
+            else memcpy(packed + row * w, px, w * sizeof *px);
+        }
+        packed += w * (size_t)(y1 - y0);
+    }
+}
+
+void glint_render_job_pack_tile(const struct glint_render_job *job, int k, float *pixels,
+                                double dropped[2])
+{
+    /* tile_copy only reads the image in this direction */
+    tile_copy((struct glint_render_job *)job, k, pixels, 0);
+    dropped[0] = job->dropped[2 * k];
+    dropped[1] = job->dropped[2 * k + 1];
+}
+
+void glint_render_job_unpack_tile(struct glint_render_job *job, int k, const float *pixels,
+                                  const double dropped[2])
+{
+    /* tile_copy only reads the buffer in this direction */
+    tile_copy(job, k, (float *)pixels, 1);
+    job->dropped[2 * k] = dropped[0];
+    job->dropped[2 * k + 1] = dropped[1];
+}
+
+void glint_render_job_counts(const struct glint_render_job *job, struct glint_stats *stats)
+{
+    int k;
+    memset(stats, 0, sizeof *stats);
+    for (k = 0; k < job->threads; k++) glint_render_stats_merge(stats, &job->ctxs[k].ctx.stats);
+}
+
+void glint_render_job_finish(struct glint_render_job *job, const struct glint_stats *counts,
+                             struct glint_image *img, struct glint_stats *stats)
+{
+    int k;
+    if (stats) {
+        *stats = *counts;
+        stats->dropped_depth = stats->dropped_threshold = 0.0;
+        for (k = 0; k < job->tile_count; k++) { /* in tile order: any thread count, same sum */
+            stats->dropped_depth += job->dropped[2 * k] / (double)job->s.spp;
+            stats->dropped_threshold += job->dropped[2 * k + 1] / (double)job->s.spp;
+        }
+        stats->seconds = glint_clock_now() - job->t0;
+        stats->effects = job->effects;
+        if (job->tr.use_bvh) {
+            stats->accel_nodes = job->tr.bvh.node_count;
+            stats->accel_objects = job->tr.bvh.object_count - job->tr.bvh.plane_count;
+            stats->accel_bytes = glint_bvh_bytes(&job->tr.bvh);
+            stats->accel_seconds = job->tr.bvh_seconds;
+        }
+    }
+    *img = job->img; /* the caller owns the pixels now */
+    memset(&job->img, 0, sizeof job->img);
+}
+
+/* The tile source of a render in one process: tiles 0, 1, 2, ... */
+struct tile_range {
+    int next, count;
+};
+
+static int next_local_tile(void *user)
+{
+    struct tile_range *range = user;
+    int k;
+#pragma omp atomic capture
+    k = range->next++;
+    return k < range->count ? k : -1;
+}
+
 glint_status glint_render(const struct glint_scene *scene,
                           const struct glint_render_options *opt,
                           struct glint_image *img, struct glint_stats *stats,
                           struct glint_error *err)
 {
-    struct glint_tracer tr;
-    struct padded_ctx *ctxs;
-    double *dropped; /* per tile: the weight cut by the depth limit, by the threshold */
-    float *cut_px = NULL; /* the weight.dropped channel, when asked for */
-    unsigned effects;
-    int tiles_x, tiles_y, tile_count, threads, k;
-    double t0;
+    struct glint_render_job *job;
+    struct glint_stats counts;
+    struct tile_range range = {0, 0};
+    struct glint_tile_source src = {next_local_tile, &range};
     glint_status st;
-    const struct glint_render_settings *s = &opt->settings;
-    struct glint_progress progress;
 
     memset(img, 0, sizeof *img); /* empty on every failure, so destroying it is safe */
-    st = check_settings(s, err);
+    st = glint_render_job_create(scene, opt, &job, err);
     if (st != GLINT_OK) return st;
-    effects = opt->force_all_effects ? GLINT_EFFECT_ALL : glint_effects_analyze(scene, s);
-    st = glint_tracer_init(&tr, scene, s, effects,
-                           opt->no_acceleration ? GLINT_TRACER_ACCEL_NONE : GLINT_TRACER_ACCEL_AUTO,
-                           err);
-    if (st != GLINT_OK) return st;
-    st = glint_image_create(img, s->width, s->height, err);
-    if (st == GLINT_OK && opt->dropped_channel)
-        st = glint_image_add_channel(img, "weight.dropped", &cut_px, err);
-    if (st != GLINT_OK) {
-        glint_tracer_destroy(&tr);
-        glint_image_destroy(img);
-        return st;
+    range.count = job->tile_count;
+    st = glint_render_job_run(job, &src, err);
+    if (st == GLINT_OK) {
+        glint_render_job_counts(job, &counts);
+        glint_render_job_finish(job, &counts, img, stats);
     }
-
-    threads = opt->threads > 0 ? opt->threads : omp_get_num_procs();
-    if (threads > GLINT_MAX_THREADS) threads = GLINT_MAX_THREADS;
-    ctxs = aligned_alloc(GLINT_CTX_ALIGN, (size_t)threads * sizeof *ctxs);
-    if (ctxs) memset(ctxs, 0, (size_t)threads * sizeof *ctxs);
-    if (ctxs == NULL) {
-        glint_tracer_destroy(&tr);
-        glint_image_destroy(img);
-        return glint_error_set(err, GLINT_ENOMEM, "Not enough memory for %d threads.", threads);
-    }
-    tiles_x = (s->width + GLINT_TILE_SIZE - 1) / GLINT_TILE_SIZE;
-    tiles_y = (s->height + GLINT_TILE_SIZE - 1) / GLINT_TILE_SIZE;
-    tile_count = tiles_x * tiles_y;
-    dropped = calloc(2 * (size_t)tile_count, sizeof *dropped);
-    if (dropped == NULL) {
-        free(ctxs);
-        glint_tracer_destroy(&tr);
-        glint_image_destroy(img);
-        return glint_error_set(err, GLINT_ENOMEM, "Not enough memory for %d tiles.", tile_count);
-    }
-    t0 = glint_clock_now();
-    glint_progress_init(&progress, "render", tile_count, opt->progress);
-
-#pragma omp parallel for num_threads(threads) schedule(dynamic, 1)
-    for (k = 0; k < tile_count; k++) {
-        struct glint_trace_ctx *ctx = &ctxs[omp_get_thread_num()].ctx;
-        int x0 = (k % tiles_x) * GLINT_TILE_SIZE, y0 = (k / tiles_x) * GLINT_TILE_SIZE;
-        int x1 = x0 + GLINT_TILE_SIZE < s->width ? x0 + GLINT_TILE_SIZE : s->width;
-        int y1 = y0 + GLINT_TILE_SIZE < s->height ? y0 + GLINT_TILE_SIZE : s->height;
-        int x, y;
-        double cut_depth = 0.0, cut_threshold = 0.0;
-        /* after SIGINT/SIGTERM the remaining rows and tiles are skipped (an OpenMP
-         * loop cannot break); a row of a tile is at most 32 pixels' work */
-        for (y = y0; y < y1 && glint_interrupt_signal() == 0; y++) {
-            for (x = x0; x < x1; x++) {
-                /* each pixel's cut counted from zero, then added to its tile's */
-                ctx->stats.dropped_depth = ctx->stats.dropped_threshold = 0.0;
-                store_pixel(img, x, y, render_pixel(&tr, ctx, x, y), &ctx->stats);
-                cut_depth += ctx->stats.dropped_depth;
-                cut_threshold += ctx->stats.dropped_threshold;
-                if (cut_px)
-                    cut_px[(size_t)y * (size_t)s->width + (size_t)x] =
-                        (float)((ctx->stats.dropped_depth + ctx->stats.dropped_threshold) /
-                                (double)s->spp);
-            }
-        }
-        dropped[2 * k] = cut_depth;
-        dropped[2 * k + 1] = cut_threshold;
-        ctx->stats.dropped_depth = ctx->stats.dropped_threshold = 0.0;
-        glint_progress_add(&progress, 1);
-    }
-    glint_progress_finish(&progress);
-    st = glint_interrupt_check("the render", err);
-    if (st != GLINT_OK) {
-        free(dropped);
-        free(ctxs);
-        glint_tracer_destroy(&tr);
-        glint_image_destroy(img);
-        return st;
-    }
-
-    if (stats) {
-        memset(stats, 0, sizeof *stats);
-        for (k = 0; k < threads; k++) stats_add(stats, &ctxs[k].ctx.stats);
-        for (k = 0; k < tile_count; k++) { /* in tile order: any thread count, same sum */
-            stats->dropped_depth += dropped[2 * k] / (double)s->spp;
-            stats->dropped_threshold += dropped[2 * k + 1] / (double)s->spp;
-        }
-        stats->seconds = glint_clock_now() - t0;
-        stats->effects = effects;
-        if (tr.use_bvh) {
-            stats->accel_nodes = tr.bvh.node_count;
-            stats->accel_objects = tr.bvh.object_count - tr.bvh.plane_count;
-            stats->accel_bytes = glint_bvh_bytes(&tr.bvh);
-            stats->accel_seconds = tr.bvh_seconds;
-        }
-    }
-    free(dropped);
-    free(ctxs);
-    glint_tracer_destroy(&tr);
-    return GLINT_OK;
+    glint_render_job_destroy(job);
+    return st;
 }
 
 glint_status glint_render_scene(const struct glint_scene *scene, int threads,

@@ -70,6 +70,64 @@ glint_status glint_render(const struct glint_scene *scene,
                           struct glint_image *img, struct glint_stats *stats,
                           struct glint_error *err);
 
+/* Adds b's counters to a (sums, and the larger max_depth_reached): the counts of
+ * threads or processes that rendered parts of one image. Integer sums, so any order
+ * gives the same total; the cut weights (doubles) are summed per tile in tile order
+ * by glint_render_job_finish instead, and the times and the hierarchy's figures
+ * are not counters: a's stay. */
+void glint_render_stats_merge(struct glint_stats *a, const struct glint_stats *b);
+
+/* ---- a render in tiles, for drivers that spread tiles over processes ----------
+ * glint_render is create, run (every tile), counts, finish, destroy. glint-mpi
+ * (src/cli/mpi_render.c) runs the same job in every process, each rendering the
+ * tiles its source hands it; the tiles rendered elsewhere arrive packed (pack_tile
+ * there, unpack_tile here) with their cut weights, so the image and the tile-order
+ * sums are those of one process. Every pixel depends only on its coordinates. */
+struct glint_render_job;
+
+/* Hands out tile indices (0 .. tile_count - 1, row-major over 32 x 32 tiles), each
+ * once: next returns the next tile, or -1 when there are none left. The render's
+ * threads call it concurrently: it must be thread-safe. */
+struct glint_tile_source {
+    int (*next)(void *user);
+    void *user;
+};
+
+/* Checks the settings, builds the tracer and allocates the image (zeroed) and its
+ * buffers. *job is NULL on failure; glint_render_job_destroy frees it. */
+glint_status glint_render_job_create(const struct glint_scene *scene,
+                                     const struct glint_render_options *opt,
+                                     struct glint_render_job **job, struct glint_error *err);
+void glint_render_job_destroy(struct glint_render_job *job);
+
+int glint_render_job_tile_count(const struct glint_render_job *job);
+
+/* Renders the tiles src hands out on the job's threads (OpenMP), until it has none
+ * left; may be called again with another source. GLINT_EINTERRUPTED after SIGINT
+ * or SIGTERM (util/interrupt.h). */
+glint_status glint_render_job_run(struct glint_render_job *job,
+                                  const struct glint_tile_source *src, struct glint_error *err);
+
+/* Floats of tile k packed: its pixels' R, G, B (row by row), then each extra
+ * channel's value (row by row, in channel order). */
+size_t glint_render_job_tile_floats(const struct glint_render_job *job, int k);
+
+/* Copies tile k out of the image into pixels (tile_floats floats) with its two cut
+ * weights (depth limit, threshold), and back in. */
+void glint_render_job_pack_tile(const struct glint_render_job *job, int k, float *pixels,
+                                double dropped[2]);
+void glint_render_job_unpack_tile(struct glint_render_job *job, int k, const float *pixels,
+                                  const double dropped[2]);
+
+/* The counters this process's threads gathered (merge other processes' into it). */
+void glint_render_job_counts(const struct glint_render_job *job, struct glint_stats *counts);
+
+/* Moves the image into img (the caller destroys it) and, if stats is not NULL,
+ * fills it: the counters of counts, the cut weights summed in tile order, the wall
+ * time since create, the effects and the hierarchy's figures. */
+void glint_render_job_finish(struct glint_render_job *job, const struct glint_stats *counts,
+                             struct glint_image *img, struct glint_stats *stats);
+
 #ifdef __cplusplus
 }
 #endif

@@ -1,0 +1,409 @@
+/* mpirun -n N glint-mpi render SCENE ...: the tiles of one render over N ranks.
+ *
+ * Every rank loads the scene and builds the same render job (render/render.h).
+ * Rank 0 keeps the tiles not yet handed out. Its main thread serves the workers:
+ * a worker sends the tiles it rendered (pixels and cut weights) and gets its next
+ * batch in reply, guided (a share of what is left, so the batches shrink towards
+ * the end and the ranks finish together). Rank 0 renders too, on a second thread,
+ * taking one tile at a time from the same pool: with 2 ranks on 2 cores a rank
+ * that only served would leave a core idle, and serving costs it a few
+ * microseconds per batch. A worker that has its "no more tiles" reply sends its
+ * counters and is done. Rank 0 then has every tile and every counter; it sums
+ * the cut weights in tile order (glint_render_job_finish), so the image and
+ * --stats are those of glint render for any rank and thread count, and writes
+ * the outputs with glint render's writers (all staged, then renamed), only then.
+ * A rank that dies ends the job (mpirun's default), before anything is written. */
+#define _POSIX_C_SOURCE 200809L
+#include <mpi.h>
+#include <pthread.h>
+#include <stdint.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <time.h>
+
+#include "cli/mpi_cmd.h"
+#include "cli/render_cmd.h"
+#include "util/interrupt.h"
+
+enum { TAG_RESULT = 1, TAG_BATCH = 2, TAG_COUNTS = 3 };
+
+/* How often rank 0's main thread looks for a worker's message while its other
+ * thread renders: a worker waits at most this long for its next batch (a batch is
+ * >= 1 tile, ~1 ms of the course scene at 1920 x 1440 on one core), and 10^4 idle
+ * wake-ups a second cost rank 0 well under 1 % of a core. A blocking receive
+ * would spin (OpenMPI polls) and take the core rank 0 renders on. */
+#define GLINT_MPI_POLL_NS 100000L
+
+/* A worker's batch is the tiles left over GLINT_MPI_BATCH_SHARE x ranks (guided
+ * scheduling), at most GLINT_MPI_BATCH_MAX: large early batches keep the messages
+ * few, the cap keeps one message ~0.8 MB (64 tiles of 12 KB), and the last
+ * batches are single tiles so no rank waits long for another at the end. */
+#define GLINT_MPI_BATCH_SHARE 4
+#define GLINT_MPI_BATCH_MAX 64
+
+/* The tiles not handed out yet (rank 0), shared by its two threads. */
+struct tile_pool {
+    pthread_mutex_t lock;
+    int next, count, ranks;
+    int taken_by_rank0;
+};
+
+/* Takes up to want tiles; returns how many (0: none left) and the first in *first. */
+static int pool_take(struct tile_pool *p, int want, int *first)
+{
+    int n;
+    pthread_mutex_lock(&p->lock);
+    n = p->count - p->next < want ? p->count - p->next : want;
+    *first = p->next;
+    p->next += n;
+    pthread_mutex_unlock(&p->lock);
+    return n;
+}
+
+/* A worker's next batch size: guided, between 1 and GLINT_MPI_BATCH_MAX. */
+static int pool_batch_size(struct tile_pool *p)
+{
+    int left, want;
+    pthread_mutex_lock(&p->lock);
+    left = p->count - p->next;
+    pthread_mutex_unlock(&p->lock);
+    want = left / (GLINT_MPI_BATCH_SHARE * p->ranks);
+    return want < 1 ? 1 : want > GLINT_MPI_BATCH_MAX ? GLINT_MPI_BATCH_MAX : want;
+}
+
+/* Rank 0's tile source: one tile at a time from the pool. */
+static int next_pool_tile(void *user)
+{
+    struct tile_pool *p = user;
+    int k;
+    if (pool_take(p, 1, &k) == 0) return -1;
+    pthread_mutex_lock(&p->lock);
+    p->taken_by_rank0++;
+    pthread_mutex_unlock(&p->lock);
+    return k;
+}
+
+/* A worker's tile source: the tiles of its batch, first .. first + count - 1. */
+struct batch {
+    int next, end;
+};
+
+static int next_batch_tile(void *user)
+{
+    struct batch *b = user;
+    int k;
+#pragma omp atomic capture
+    k = b->next++;
+    return k < b->end ? k : -1;
+}
+
+/* ---- the result message: one record per tile, each int32 tile, double dropped[2]
+ * (the cut weights), then the tile's floats as glint_render_job_pack_tile packs
+ * them. Ranks run the same executable on the same kind of machine (docs/
+ * cluster.md), so the bytes are sent as they are in memory. ------------------- */
+
+struct message {
+    unsigned char *data;
+    size_t size, capacity;
+    float *tile;             /* one packed tile */
+};
+
+static void message_free(struct message *m)
+{
+    free(m->data);
+    free(m->tile);
+    memset(m, 0, sizeof *m);
+}
+
+static glint_status message_reserve(struct message *m, size_t size)
+{
+    unsigned char *grown;
+    if (size <= m->capacity) return GLINT_OK;
+    grown = realloc(m->data, size);
+    if (grown == NULL) return GLINT_ENOMEM;
+    m->data = grown;
+    m->capacity = size;
+    return GLINT_OK;
+}
+
+/* Bytes of the record of tile k. */
+static size_t record_size(const struct glint_render_job *job, int k)
+{
+    return sizeof(int32_t) + 2 * sizeof(double) +
+           glint_render_job_tile_floats(job, k) * sizeof(float);
+}
+
+/* Packs tiles first .. first + n - 1 of job into m (n = 0: an empty message). */
+static glint_status result_pack(const struct glint_render_job *job, int first, int n,
+                                struct message *m)
+{
+    size_t size = 0, floats = glint_render_job_tile_floats(job, 0); /* tile 0 is the largest */
+    unsigned char *p;
+    int k;
+    for (k = first; k < first + n; k++) size += record_size(job, k);
+    if (message_reserve(m, size > 0 ? size : 1) != GLINT_OK) return GLINT_ENOMEM;
+    if (m->tile == NULL && (m->tile = malloc(floats * sizeof *m->tile)) == NULL) return GLINT_ENOMEM;
+    for (k = first, p = m->data; k < first + n; k++) {
+        int32_t tile = k;
+        double dropped[2];
+        size_t bytes = glint_render_job_tile_floats(job, k) * sizeof(float);
+        glint_render_job_pack_tile(job, k, m->tile, dropped);
+        memcpy(p, &tile, sizeof tile);
+        memcpy(p + sizeof tile, dropped, sizeof dropped);
+        memcpy(p + sizeof tile + sizeof dropped, m->tile, bytes);
+        p += sizeof tile + sizeof dropped + bytes;
+    }
+    m->size = size;
+    return GLINT_OK;
+}
+
+/* Unpacks a worker's records into job; *tiles counts them. A record naming a tile
+ * out of range or one already in, or bytes that do not add up, is refused. */
+static glint_status result_unpack(struct glint_render_job *job, const struct message *m,
+                                  unsigned char *have, int *tiles, struct glint_error *err)
+{
+    const unsigned char *p = m->data, *end = m->data + m->size;
+    while (p < end) {
+        int32_t tile;
+        double dropped[2];
+        size_t bytes;
+        if ((size_t)(end - p) < sizeof tile + sizeof dropped) break;
+        memcpy(&tile, p, sizeof tile);
+        if (tile < 0 || tile >= glint_render_job_tile_count(job) || have[tile]) break;
+        bytes = glint_render_job_tile_floats(job, tile) * sizeof(float);
+        if ((size_t)(end - p) < record_size(job, tile)) break;
+        memcpy(dropped, p + sizeof tile, sizeof dropped);
+        memcpy(m->tile, p + sizeof tile + sizeof dropped, bytes);
+        glint_render_job_unpack_tile(job, tile, m->tile, dropped);
+        have[tile] = 1;
+        (*tiles)++;
+        p += record_size(job, tile);
+    }
+    if (p != end)
+        return glint_error_set(err, GLINT_EIO,
+                               "A worker's message of %zu bytes does not hold whole tiles of "
+                               "this render (a rank running another glint-mpi?).",
+                               m->size);
+    return GLINT_OK;
+}
+
+/* ---- rank 0 ------------------------------------------------------------------- */
+
+struct render_thread {
+    struct glint_render_job *job;
+    struct glint_tile_source src;
+    glint_status st;
+    struct glint_error err;
+};
+
+static void *render_thread_main(void *arg)
+{
+    struct render_thread *t = arg;
+    glint_error_clear(&t->err);
+    t->st = glint_render_job_run(t->job, &t->src, &t->err);
+    return NULL;
+}
+
+/* Waits for the next message of any worker, polling so the render thread keeps
+ * its core; GLINT_EINTERRUPTED after SIGINT or SIGTERM. */
+static glint_status wait_message(MPI_Status *status, struct glint_error *err)
+{
+    const struct timespec pause = {0, GLINT_MPI_POLL_NS};
+    int flag = 0;
+    for (;;) {
+        MPI_Iprobe(MPI_ANY_SOURCE, MPI_ANY_TAG, MPI_COMM_WORLD, &flag, status);
+        if (flag) return GLINT_OK;
+        if (glint_interrupt_signal()) return glint_interrupt_check("the render", err);
+        nanosleep(&pause, NULL);
+    }
+}
+
+/* Rank 0's side of the protocol: serves every worker until each sent its
+ * counters, merging them into counts. */
+struct serve {
+    struct glint_render_job *job;
+    struct tile_pool *pool;
+    struct glint_stats *counts;
+    unsigned char *have;      /* per tile: received from a worker */
+    int received;             /* tiles received from workers */
+};
+
+static glint_status serve_result(struct serve *sv, const MPI_Status *status, struct message *m,
+                                 struct glint_error *err)
+{
+    int bytes = 0, reply[2];
+    glint_status st;
+    MPI_Get_count(status, MPI_BYTE, &bytes);
+    if (message_reserve(m, bytes > 0 ? (size_t)bytes : 1) != GLINT_OK)
+        return glint_error_set(err, GLINT_ENOMEM, "Not enough memory for a worker's tiles.");
+    MPI_Recv(m->data, bytes, MPI_BYTE, status->MPI_SOURCE, TAG_RESULT, MPI_COMM_WORLD,
+             MPI_STATUS_IGNORE);
+    m->size = (size_t)bytes;
+    st = result_unpack(sv->job, m, sv->have, &sv->received, err);
+    if (st != GLINT_OK) return st;
+    reply[1] = pool_take(sv->pool, pool_batch_size(sv->pool), &reply[0]);
+    MPI_Send(reply, 2, MPI_INT, status->MPI_SOURCE, TAG_BATCH, MPI_COMM_WORLD);
+    return GLINT_OK;
+}
+
+static glint_status serve_workers(struct serve *sv, int workers, struct glint_error *err)
+{
+    struct message m = {0};
+    glint_status st = GLINT_OK;
+    size_t floats = glint_render_job_tile_floats(sv->job, 0);
+    if ((m.tile = malloc(floats * sizeof *m.tile)) == NULL)
+        return glint_error_set(err, GLINT_ENOMEM, "Not enough memory for a tile.");
+    while (workers > 0 && st == GLINT_OK) {
+        MPI_Status status;
+        st = wait_message(&status, err);
+        if (st != GLINT_OK) break;
+        if (status.MPI_TAG == TAG_RESULT) {
+            st = serve_result(sv, &status, &m, err);
+        } else {
+            struct glint_stats worker;
+            MPI_Recv(&worker, (int)sizeof worker, MPI_BYTE, status.MPI_SOURCE, TAG_COUNTS,
+                     MPI_COMM_WORLD, MPI_STATUS_IGNORE);
+            glint_render_stats_merge(sv->counts, &worker);
+            workers--;
+        }
+    }
+    message_free(&m);
+    return st;
+}
+
+/* Renders on a second thread while the main thread serves the workers; fills
+ * counts with every rank's counters. */
+static glint_status render_rank0(struct glint_render_job *job, int ranks,
+                                 struct glint_stats *counts, struct glint_error *err)
+{
+    struct tile_pool pool = {.next = 0, .ranks = ranks};
+    struct render_thread t = {.job = job, .src = {next_pool_tile, &pool}};
+    struct serve sv = {.job = job, .pool = &pool, .counts = counts};
+    pthread_t thread;
+    glint_status st;
+
+    pool.count = glint_render_job_tile_count(job);
+    sv.have = calloc((size_t)pool.count, 1);
+    if (sv.have == NULL)
+        return glint_error_set(err, GLINT_ENOMEM, "Not enough memory for %d tiles.", pool.count);
+    pthread_mutex_init(&pool.lock, NULL);
+    if (pthread_create(&thread, NULL, render_thread_main, &t) != 0) {
+        free(sv.have);
+        pthread_mutex_destroy(&pool.lock);
+        return glint_error_set(err, GLINT_ENOMEM, "Cannot start rank 0's render thread.");
+    }
+    memset(counts, 0, sizeof *counts);
+    st = serve_workers(&sv, ranks - 1, err);
+    if (st != GLINT_OK) pool_take(&pool, pool.count, &(int){0}); /* stop the render thread */
+    pthread_join(thread, NULL);
+    if (st == GLINT_OK && t.st != GLINT_OK) {
+        st = t.st;
+        *err = t.err;
+    }
+    /* every tile came from rank 0's thread or a worker: anything else is a bug */
+    if (st == GLINT_OK && sv.received + pool.taken_by_rank0 != pool.count)
+        st = glint_error_set(err, GLINT_EIO, "Only %d of the %d tiles were rendered.",
+                             sv.received + pool.taken_by_rank0, pool.count);
+    if (st == GLINT_OK) {
+        struct glint_stats own;
+        glint_render_job_counts(job, &own);
+        glint_render_stats_merge(counts, &own);
+    }
+    free(sv.have);
+    pthread_mutex_destroy(&pool.lock);
+    return st;
+}
+
+/* ---- a worker ----------------------------------------------------------------- */
+
+/* Asks for batches until there are none, sending each batch's tiles with the next
+ * request, then sends its counters. A failure here is seen by no other rank: it
+ * ends the job (glint_mpi_abort). */
+static void render_worker(struct glint_render_job *job)
+{
+    struct message m = {0};
+    struct glint_stats counts;
+    struct glint_error err;
+    int batch[2] = {0, 0};
+    glint_status st;
+    glint_error_clear(&err);
+    for (;;) {
+        struct batch b;
+        struct glint_tile_source src = {next_batch_tile, &b};
+        if (result_pack(job, batch[0], batch[1], &m) != GLINT_OK)
+            glint_mpi_abort(GLINT_ENOMEM, "not enough memory for a message of tiles.");
+        MPI_Send(m.data, (int)m.size, MPI_BYTE, 0, TAG_RESULT, MPI_COMM_WORLD);
+        MPI_Recv(batch, 2, MPI_INT, 0, TAG_BATCH, MPI_COMM_WORLD, MPI_STATUS_IGNORE);
+        if (batch[1] == 0) break;
+        b.next = batch[0];
+        b.end = batch[0] + batch[1];
+        st = glint_render_job_run(job, &src, &err);
+        if (st != GLINT_OK) glint_mpi_abort(st, err.message);
+    }
+    message_free(&m);
+    glint_render_job_counts(job, &counts);
+    MPI_Send(&counts, (int)sizeof counts, MPI_BYTE, 0, TAG_COUNTS, MPI_COMM_WORLD);
+}
+
+/* ---- the command -------------------------------------------------------------- */
+
+/* Every rank parses the options; rank 0 first (it checks the outputs), and the
+ * others only when it succeeded, so a usage error is printed once. */
+static glint_status setup_all(int argc, char **argv, int rank, struct glint_render_cmd *c,
+                              int *done)
+{
+    glint_status st = GLINT_OK, own;
+    if (rank == 0) st = glint_render_cmd_setup(argc, argv, 1, c, done);
+    st = glint_mpi_agree(st, done);
+    if (rank == 0 || st != GLINT_OK || *done) return st;
+    own = glint_render_cmd_setup(argc, argv, 0, c, done);
+    if (own != GLINT_OK) glint_mpi_abort(own, "cannot load the scene rank 0 loaded.");
+    return own;
+}
+
+glint_status glint_mpi_render(int argc, char **argv)
+{
+    struct glint_render_cmd c;
+    struct glint_render_job *job = NULL;
+    struct glint_error err;
+    glint_status st, own;
+    int rank = 0, ranks = 1, done = 0;
+
+    MPI_Comm_rank(MPI_COMM_WORLD, &rank);
+    MPI_Comm_size(MPI_COMM_WORLD, &ranks);
+    st = setup_all(argc, argv, rank, &c, &done);
+    if (st != GLINT_OK || done) {
+        glint_render_cmd_destroy(&c);
+        return st;
+    }
+    c.opt.progress = 0; /* rank 0 sees only its own tiles done */
+    glint_error_clear(&err);
+    /* the settings are checked the same way on every rank: rank 0's verdict is all */
+    own = glint_render_job_create(c.scene, &c.opt, &job, &err);
+    done = 0;
+    st = glint_mpi_agree(own, &done);
+    if (st != GLINT_OK) {
+        if (rank == 0) fprintf(stderr, "glint-mpi: %s: %s\n", c.scene_path, err.message);
+    } else if (own != GLINT_OK) {
+        glint_mpi_abort(own, err.message);
+    } else if (rank != 0) {
+        render_worker(job);
+    } else {
+        struct glint_stats counts, stats;
+        struct glint_image img = {0};
+        st = render_rank0(job, ranks, &counts, &err);
+        if (st != GLINT_OK) { /* the workers may wait for rank 0: end the job */
+            fprintf(stderr, "glint-mpi: %s: %s\n", c.scene_path, err.message);
+            glint_mpi_abort(st, "the render stopped before every tile was in; no output "
+                                "was written.");
+        } else {
+            glint_render_job_finish(job, &counts, &img, &stats);
+            st = glint_render_cmd_output(&c, &img, &stats);
+            glint_image_destroy(&img);
+        }
+    }
+    glint_render_job_destroy(job);
+    glint_render_cmd_destroy(&c);
+    return st;
+}
