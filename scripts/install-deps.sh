@@ -24,6 +24,7 @@ packages=(
   python3                                # small helpers in tests
   universal-ctags                        # scripts/longest-functions.sh
   gcovr                                  # scripts/coverage.sh
+  libopenmpi-dev openmpi-bin             # glint-mpi (render over MPI ranks) and its tests
 )
 
 if [ "${1:-}" = "--bench" ]; then

@@ -275,7 +275,8 @@ static glint_status serve_workers(struct serve *sv, int workers, struct glint_er
 /* Renders on a second thread while the main thread serves the workers; fills
  * counts with every rank's counters. */
 static glint_status render_rank0(struct glint_render_job *job, int ranks,
-                                 struct glint_stats *counts, struct glint_error *err)
+                                 struct glint_stats *counts, int *own_tiles,
+                                 struct glint_error *err)
 {
     struct tile_pool pool = {.next = 0, .ranks = ranks};
     struct render_thread t = {.job = job, .src = {next_pool_tile, &pool}};
@@ -310,6 +311,7 @@ static glint_status render_rank0(struct glint_render_job *job, int ranks,
         glint_render_job_counts(job, &own);
         glint_render_stats_merge(counts, &own);
     }
+    *own_tiles = pool.taken_by_rank0;
     free(sv.have);
     pthread_mutex_destroy(&pool.lock);
     return st;
@@ -354,6 +356,7 @@ static glint_status setup_all(int argc, char **argv, int rank, struct glint_rend
                               int *done)
 {
     glint_status st = GLINT_OK, own;
+    memset(c, 0, sizeof *c); /* destroyable on every rank, whoever stops first */
     if (rank == 0) st = glint_render_cmd_setup(argc, argv, 1, c, done);
     st = glint_mpi_agree(st, done);
     if (rank == 0 || st != GLINT_OK || *done) return st;
@@ -392,7 +395,8 @@ glint_status glint_mpi_render(int argc, char **argv)
     } else {
         struct glint_stats counts, stats;
         struct glint_image img = {0};
-        st = render_rank0(job, ranks, &counts, &err);
+        int own_tiles = 0;
+        st = render_rank0(job, ranks, &counts, &own_tiles, &err);
         if (st != GLINT_OK) { /* the workers may wait for rank 0: end the job */
             fprintf(stderr, "glint-mpi: %s: %s\n", c.scene_path, err.message);
             glint_mpi_abort(st, "the render stopped before every tile was in; no output "
@@ -400,6 +404,12 @@ glint_status glint_mpi_render(int argc, char **argv)
         } else {
             glint_render_job_finish(job, &counts, &img, &stats);
             st = glint_render_cmd_output(&c, &img, &stats);
+            /* on stderr, so stdout's statistics stay glint render's */
+            if (c.o.stats)
+                fprintf(stderr, "glint-mpi: %d ranks: rank 0 rendered %d of the %d tiles, "
+                                "the other ranks %d\n",
+                        ranks, own_tiles, glint_render_job_tile_count(job),
+                        glint_render_job_tile_count(job) - own_tiles);
             glint_image_destroy(&img);
         }
     }

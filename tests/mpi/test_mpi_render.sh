@@ -1,0 +1,57 @@
+#!/usr/bin/env bash
+# glint-mpi render on 1, 2 and 3 ranks (1 and 2 threads per rank) against glint
+# render: the same decoded pixels in EXR (every channel) and PNG, the same --stats
+# counters, and tiles rendered on more than one rank.
+. "$(dirname "$0")/lib.sh"
+
+# check_case NAME RANKS THREADS ARGS...: one glint-mpi run against $TMP/NAME-ref.*
+check_case() {
+  local name=$1 n=$2 threads=$3; shift 3
+  local out="$TMP/$name-$n-$threads"
+  if ! glint_mpi "$n" render "$COURSE" "$@" --threads "$threads" --stats --quiet \
+       -o "$out.exr" -o "$out.png" >"$out.stats" 2>"$out.err"; then
+    fail "$name on $n ranks x $threads threads: exit $? -- $(head -c 400 "$out.err")"
+    return
+  fi
+  ok
+  [ "$(pixels "$out.exr")" = "$(pixels "$TMP/$name-ref.exr")" ] && ok ||
+    fail "$name on $n ranks x $threads threads: EXR pixels differ from glint render's"
+  [ "$(pixels "$out.png")" = "$(pixels "$TMP/$name-ref.png")" ] && ok ||
+    fail "$name on $n ranks x $threads threads: PNG pixels differ from glint render's"
+  diff <(counters "$TMP/$name-ref.stats") <(counters "$out.stats") >"$out.diff" && ok ||
+    fail "$name on $n ranks x $threads threads: --stats differ: $(head -c 400 "$out.diff")"
+  # the tiles really were spread: with 2 or more ranks the others rendered some
+  if [ "$n" -gt 1 ]; then
+    grep -Eq "the other ranks [1-9]" "$out.err" && ok ||
+      fail "$name on $n ranks: no tile was rendered off rank 0: $(head -c 300 "$out.err")"
+  fi
+}
+
+# reference NAME ARGS...: glint render's outputs and --stats, $TMP/NAME-ref.*
+reference() {
+  local name=$1; shift
+  "$GLINT" render "$COURSE" "$@" --stats --quiet -o "$TMP/$name-ref.exr" \
+    -o "$TMP/$name-ref.png" >"$TMP/$name-ref.stats" 2>"$TMP/err" ||
+    fail "glint render $name: $(head -c 300 "$TMP/err")"
+}
+
+# the course scene as it is (the fixed depth limit cuts weight), at a small size
+# with partial edge tiles (170 = 5 x 32 + 10, 122 = 3 x 32 + 26): 24 tiles
+COURSE_ARGS=(--width 170 --height 122)
+reference course "${COURSE_ARGS[@]}"
+for ranks_threads in "1 1" "2 1" "3 1" "2 2"; do
+  # shellcheck disable=SC2086
+  check_case course $ranks_threads "${COURSE_ARGS[@]}"
+done
+# jittered samples, the adaptive threshold (rays saved) and the extra EXR channel
+# weight.dropped, packed and moved with the beauty
+ADAPTIVE_ARGS=(--width 100 --height 70 --spp 4 --threshold 0.05 --dropped-weight)
+reference adaptive "${ADAPTIVE_ARGS[@]}"
+check_case adaptive 3 1 "${ADAPTIVE_ARGS[@]}"
+
+# a usage error is reported once (by rank 0), with glint's exit code
+expect_exit 2 glint_mpi 2 render "$COURSE" --spp 0
+[ "$(grep -c 'spp' "$TMP/err")" -le 2 ] && ok || fail "the usage error was printed by every rank"
+# a missing scene: exit 4 (an I/O error), as glint render says
+expect_exit 4 glint_mpi 2 render "$TMP/missing.yaml" -o "$TMP/missing.png"
+finish
