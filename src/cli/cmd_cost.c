@@ -5,17 +5,12 @@
 
 #include "cli/commands.h"
 #include "cli/common.h"
+#include "cli/cost_cmd.h"
 #include "study/cost.h"
 
 /* Timed renders per setting: the median of 64 runs is stable to well under a
  * percent; more only lengthens a study that already renders ~40 settings. */
 #define COST_RUNS_MAX 64
-
-struct cost_opts {
-    struct glint_cost_options study;
-    const char *out;
-    int quiet;
-};
 
 static glint_status parse_knobs(const char *cmd, const struct glint_opt *opt, const char *text,
                                 void *values);
@@ -85,31 +80,52 @@ static glint_status parse_knobs(const char *cmd, const struct glint_opt *opt, co
     return GLINT_OK;
 }
 
+glint_status glint_cost_cmd_setup(int argc, char **argv, struct glint_cost_cmd *c, int *done)
+{
+    struct glint_opts_result args;
+    glint_status st;
+
+    memset(c, 0, sizeof *c);
+    *done = 1;
+    glint_cost_options_init(&c->o.study);
+    st = glint_opts_parse(&cost_spec, argc, argv, &c->o, &args);
+    if (st != GLINT_OK || args.help) return st;
+    c->o.study.progress = !c->o.quiet;
+    if ((st = glint_cli_load_scene(args.operands[0], &c->scene)) != GLINT_OK) return st;
+    *done = 0;
+    return GLINT_OK;
+}
+
+void glint_cost_cmd_print(const struct glint_cost_results *res)
+{
+    int k;
+    if (res->warning[0]) fprintf(stderr, "glint: warning: %s\n", res->warning);
+    for (k = 0; k < GLINT_COST_KNOB_COUNT; k++)
+        if (res->conclusions[k][0])
+            printf("%s: %s\n", glint_cost_knob_name((enum glint_cost_knob)k), res->conclusions[k]);
+}
+
+void glint_cost_cmd_destroy(struct glint_cost_cmd *c)
+{
+    glint_scene_destroy(c->scene);
+    c->scene = NULL;
+}
+
 glint_status glint_cmd_cost(int argc, char **argv)
 {
-    struct cost_opts o = {.out = NULL};
-    struct glint_opts_result args;
+    struct glint_cost_cmd c;
     struct glint_cost_results res;
-    struct glint_scene *scene = NULL;
     struct glint_error err;
     glint_status st;
-    int k;
+    int done;
 
-    glint_cost_options_init(&o.study);
-    st = glint_opts_parse(&cost_spec, argc, argv, &o, &args);
-    if (st != GLINT_OK || args.help) return st;
-    o.study.progress = !o.quiet;
-    if ((st = glint_cli_load_scene(args.operands[0], &scene)) != GLINT_OK) return st;
-    glint_error_clear(&err);
-    st = glint_cost_study(scene, &o.study, o.out, &res, &err);
-    glint_scene_destroy(scene);
-    if (st != GLINT_OK) {
-        fprintf(stderr, "glint: cost: %s\n", err.message);
-        return st;
+    st = glint_cost_cmd_setup(argc, argv, &c, &done);
+    if (st == GLINT_OK && !done) {
+        glint_error_clear(&err);
+        st = glint_cost_study(c.scene, &c.o.study, c.o.out, &res, &err);
+        if (st != GLINT_OK) fprintf(stderr, "glint: cost: %s\n", err.message);
+        else glint_cost_cmd_print(&res);
     }
-    if (res.warning[0]) fprintf(stderr, "glint: warning: %s\n", res.warning);
-    for (k = 0; k < GLINT_COST_KNOB_COUNT; k++)
-        if (res.conclusions[k][0])
-            printf("%s: %s\n", glint_cost_knob_name((enum glint_cost_knob)k), res.conclusions[k]);
-    return GLINT_OK;
+    glint_cost_cmd_destroy(&c);
+    return st;
 }

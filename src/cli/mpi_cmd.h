@@ -5,10 +5,37 @@
 #ifndef GLINT_CLI_MPI_CMD_H
 #define GLINT_CLI_MPI_CMD_H
 
+#include <mpi.h>
+
 #include "util/error.h"
+
+/* How often rank 0's main thread looks for a worker's message while its other
+ * thread works: a worker waits at most this long for its next piece of work (a
+ * render tile is ~1 ms of the course scene at 1920 x 1440 on one core), and 10^4
+ * idle wake-ups a second cost rank 0 well under 1 % of a core. A blocking receive
+ * would spin (OpenMPI polls) and take the core rank 0 works on. */
+#define GLINT_MPI_POLL_NS 100000L
 
 /* mpirun -n N glint-mpi render ...: argv[0] is "render". */
 glint_status glint_mpi_render(int argc, char **argv);
+
+/* mpirun -n N glint-mpi cost ...: argv[0] is "cost". */
+glint_status glint_mpi_cost(int argc, char **argv);
+
+/* A command's setup (parse, load): rank0 is set on rank 0, which checks the
+ * outputs it will write; cmd is the command's own state. */
+typedef glint_status (*glint_mpi_setup_fn)(int argc, char **argv, int rank0, void *cmd,
+                                           int *done);
+
+/* Runs setup on rank 0, then, if it succeeded and there is work, on the others (so
+ * a usage error is printed once); a rank that fails where rank 0 did not ends the
+ * job. Returns rank 0's status; *done as setup sets it on rank 0. A collective. */
+glint_status glint_mpi_setup(int argc, char **argv, glint_mpi_setup_fn setup, void *cmd,
+                             int *done);
+
+/* Waits for the next message from any rank, polling every GLINT_MPI_POLL_NS;
+ * GLINT_EINTERRUPTED after SIGINT or SIGTERM. */
+glint_status glint_mpi_wait(MPI_Status *status, struct glint_error *err);
 
 /* Rank 0's status and done flag of a step every rank takes (parsing, loading),
  * broadcast (a collective: every rank calls it), so all ranks go on or stop

@@ -1,8 +1,10 @@
 /* glint-mpi: what every distributed command shares: agreeing on rank 0's status
  * and ending the job after a failure only one rank sees. */
+#define _POSIX_C_SOURCE 200809L
 #include <mpi.h>
 #include <stdio.h>
 #include <stdlib.h>
+#include <time.h>
 
 #include "cli/mpi_cmd.h"
 #include "util/interrupt.h"
@@ -13,6 +15,33 @@ glint_status glint_mpi_agree(glint_status status, int *done)
     MPI_Bcast(word, 2, MPI_INT, 0, MPI_COMM_WORLD);
     *done = word[1];
     return (glint_status)word[0];
+}
+
+glint_status glint_mpi_setup(int argc, char **argv, glint_mpi_setup_fn setup, void *cmd,
+                             int *done)
+{
+    glint_status st = GLINT_OK, own;
+    int rank = 0;
+    MPI_Comm_rank(MPI_COMM_WORLD, &rank);
+    *done = 0;
+    if (rank == 0) st = setup(argc, argv, 1, cmd, done);
+    st = glint_mpi_agree(st, done);
+    if (rank == 0 || st != GLINT_OK || *done) return st;
+    own = setup(argc, argv, 0, cmd, done);
+    if (own != GLINT_OK) glint_mpi_abort(own, "cannot load the scene rank 0 loaded.");
+    return own;
+}
+
+glint_status glint_mpi_wait(MPI_Status *status, struct glint_error *err)
+{
+    const struct timespec pause = {0, GLINT_MPI_POLL_NS};
+    int flag = 0;
+    for (;;) {
+        MPI_Iprobe(MPI_ANY_SOURCE, MPI_ANY_TAG, MPI_COMM_WORLD, &flag, status);
+        if (flag) return GLINT_OK;
+        if (glint_interrupt_signal()) return glint_interrupt_check("the run", err);
+        nanosleep(&pause, NULL);
+    }
 }
 
 _Noreturn void glint_mpi_abort(glint_status st, const char *message)

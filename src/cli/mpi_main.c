@@ -16,6 +16,7 @@ struct mpi_command {
 
 static const struct mpi_command mpi_commands[] = {
     {"render", glint_mpi_render},
+    {"cost", glint_mpi_cost},
 };
 
 static glint_status mpi_dispatch(int argc, char **argv, int rank)
@@ -27,8 +28,9 @@ static glint_status mpi_dispatch(int argc, char **argv, int rank)
                 return mpi_commands[i].run(argc - 1, argv + 1);
     if (rank == 0)
         fprintf(stderr, "usage: mpirun -n N glint-mpi render SCENE [glint render's options]\n"
-                        "glint-mpi spreads a render's tiles over the MPI ranks (docs/cluster.md);"
-                        " every other command is glint's.\n");
+                        "       mpirun -n N glint-mpi cost SCENE --out DIR [glint cost's options]\n"
+                        "glint-mpi spreads a render's tiles, or a cost study's settings, over the\n"
+                        "MPI ranks (docs/cluster.md); every other command is glint's.\n");
     return (argc >= 2 && (strcmp(argv[1], "--help") == 0 || strcmp(argv[1], "-h") == 0))
                ? GLINT_OK
                : GLINT_EUSAGE;

@@ -20,20 +20,12 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
-#include <time.h>
 
 #include "cli/mpi_cmd.h"
 #include "cli/render_cmd.h"
 #include "util/interrupt.h"
 
 enum { TAG_RESULT = 1, TAG_BATCH = 2, TAG_COUNTS = 3 };
-
-/* How often rank 0's main thread looks for a worker's message while its other
- * thread renders: a worker waits at most this long for its next batch (a batch is
- * >= 1 tile, ~1 ms of the course scene at 1920 x 1440 on one core), and 10^4 idle
- * wake-ups a second cost rank 0 well under 1 % of a core. A blocking receive
- * would spin (OpenMPI polls) and take the core rank 0 renders on. */
-#define GLINT_MPI_POLL_NS 100000L
 
 /* A worker's batch is the tiles left over GLINT_MPI_BATCH_SHARE x ranks (guided
  * scheduling), at most GLINT_MPI_BATCH_MAX: large early batches keep the messages
@@ -205,20 +197,6 @@ static void *render_thread_main(void *arg)
     return NULL;
 }
 
-/* Waits for the next message of any worker, polling so the render thread keeps
- * its core; GLINT_EINTERRUPTED after SIGINT or SIGTERM. */
-static glint_status wait_message(MPI_Status *status, struct glint_error *err)
-{
-    const struct timespec pause = {0, GLINT_MPI_POLL_NS};
-    int flag = 0;
-    for (;;) {
-        MPI_Iprobe(MPI_ANY_SOURCE, MPI_ANY_TAG, MPI_COMM_WORLD, &flag, status);
-        if (flag) return GLINT_OK;
-        if (glint_interrupt_signal()) return glint_interrupt_check("the render", err);
-        nanosleep(&pause, NULL);
-    }
-}
-
 /* Rank 0's side of the protocol: serves every worker until each sent its
  * counters, merging them into counts. */
 struct serve {
@@ -256,7 +234,7 @@ static glint_status serve_workers(struct serve *sv, int workers, struct glint_er
         return glint_error_set(err, GLINT_ENOMEM, "Not enough memory for a tile.");
     while (workers > 0 && st == GLINT_OK) {
         MPI_Status status;
-        st = wait_message(&status, err);
+        st = glint_mpi_wait(&status, err);
         if (st != GLINT_OK) break;
         if (status.MPI_TAG == TAG_RESULT) {
             st = serve_result(sv, &status, &m, err);
@@ -350,19 +328,10 @@ static void render_worker(struct glint_render_job *job)
 
 /* ---- the command -------------------------------------------------------------- */
 
-/* Every rank parses the options; rank 0 first (it checks the outputs), and the
- * others only when it succeeded, so a usage error is printed once. */
-static glint_status setup_all(int argc, char **argv, int rank, struct glint_render_cmd *c,
-                              int *done)
+/* glint_mpi_setup's view of glint_render_cmd_setup: rank 0 checks the outputs. */
+static glint_status setup_render(int argc, char **argv, int rank0, void *cmd, int *done)
 {
-    glint_status st = GLINT_OK, own;
-    memset(c, 0, sizeof *c); /* destroyable on every rank, whoever stops first */
-    if (rank == 0) st = glint_render_cmd_setup(argc, argv, 1, c, done);
-    st = glint_mpi_agree(st, done);
-    if (rank == 0 || st != GLINT_OK || *done) return st;
-    own = glint_render_cmd_setup(argc, argv, 0, c, done);
-    if (own != GLINT_OK) glint_mpi_abort(own, "cannot load the scene rank 0 loaded.");
-    return own;
+    return glint_render_cmd_setup(argc, argv, rank0, cmd, done);
 }
 
 glint_status glint_mpi_render(int argc, char **argv)
@@ -375,7 +344,8 @@ glint_status glint_mpi_render(int argc, char **argv)
 
     MPI_Comm_rank(MPI_COMM_WORLD, &rank);
     MPI_Comm_size(MPI_COMM_WORLD, &ranks);
-    st = setup_all(argc, argv, rank, &c, &done);
+    memset(&c, 0, sizeof c); /* destroyable on every rank, whoever stops first */
+    st = glint_mpi_setup(argc, argv, setup_render, &c, &done);
     if (st != GLINT_OK || done) {
         glint_render_cmd_destroy(&c);
         return st;

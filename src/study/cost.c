@@ -46,22 +46,6 @@ void glint_cost_options_init(struct glint_cost_options *opt)
 
 /* ---- one setting ------------------------------------------------------------- */
 
-/* What a setting changes: render settings, and the Fresnel mode of every
- * refractive material (fresnel < 0: the scene's own). */
-struct cost_case {
-    char value[GLINT_COST_VALUE_MAX];
-    double numeric;
-    struct glint_render_settings settings;
-    int fresnel;
-    int is_reference;
-};
-
-struct cost_run {
-    const struct glint_scene *scene;
-    const struct glint_cost_options *opt;
-    struct glint_progress progress; /* one unit per timed render */
-};
-
 static int compare_doubles(const void *pa, const void *pb)
 {
     double a = *(const double *)pa, b = *(const double *)pb;
@@ -87,37 +71,37 @@ static glint_status fresnel_copy(const struct glint_scene *scene, int mode,
     return GLINT_OK;
 }
 
-/* Renders one setting opt->runs times; keeps the last image in *img (caller
- * destroys) and fills the timing and ray fields of row. */
-static glint_status run_case(struct cost_run *cr, const struct cost_case *c,
-                             struct glint_image *img, struct glint_cost_row *row,
-                             struct glint_error *err)
+glint_status glint_cost_run_job(const struct glint_scene *scene,
+                                const struct glint_cost_plan *plan, int j,
+                                struct glint_progress *progress, struct glint_image *img,
+                                struct glint_cost_row *row, struct glint_error *err)
 {
+    const struct glint_cost_job *c = &plan->jobs[j];
     struct glint_scene copy;
-    const struct glint_scene *scene = cr->scene;
     struct glint_render_options ro;
     struct glint_stats stats;
     double times[64];
-    int runs = cr->opt->runs < 64 ? cr->opt->runs : 64, r;
+    int runs = plan->opt.runs < 64 ? plan->opt.runs : 64, r;
     glint_status st = GLINT_OK;
 
+    memset(row, 0, sizeof *row);
+    memset(img, 0, sizeof *img);
+    row->knob = c->knob;
     if (c->fresnel >= 0) {
-        st = fresnel_copy(cr->scene, c->fresnel, &copy, err);
+        st = fresnel_copy(scene, c->fresnel, &copy, err);
         if (st != GLINT_OK) return st;
-        scene = &copy;
     }
-    glint_progress_note(&cr->progress, "%s %s", glint_cost_knob_name(row->knob), c->value);
-    glint_render_options_init(&ro, scene);
+    glint_progress_note(progress, "%s %s", glint_cost_knob_name(row->knob), c->value);
+    glint_render_options_init(&ro, c->fresnel >= 0 ? &copy : scene);
     ro.settings = c->settings;
-    ro.threads = cr->opt->threads;
-    img->rgb = NULL;
+    ro.threads = plan->opt.threads;
     for (r = 0; r < runs && st == GLINT_OK; r++) {
         double t0;
         glint_image_destroy(img);
         t0 = glint_clock_now();
-        st = glint_render(scene, &ro, img, &stats, err);
+        st = glint_render(c->fresnel >= 0 ? &copy : scene, &ro, img, &stats, err);
         times[r] = glint_clock_now() - t0;
-        glint_progress_add(&cr->progress, 1);
+        glint_progress_add(progress, 1);
     }
     if (c->fresnel >= 0) free(copy.materials);
     if (st != GLINT_OK) return st;
@@ -134,9 +118,8 @@ static glint_status run_case(struct cost_run *cr, const struct cost_case *c,
     return GLINT_OK;
 }
 
-/* idiff's measures (cost.h) of img against ref. */
-static void image_error(const struct glint_image *ref, const struct glint_image *img,
-                        struct glint_cost_row *row)
+void glint_cost_row_error(const struct glint_image *ref, const struct glint_image *img,
+                          struct glint_cost_row *row)
 {
     size_t n = (size_t)ref->width * (size_t)ref->height, p;
     double sum2 = 0.0, maxd = 0.0;
@@ -160,10 +143,10 @@ static void image_error(const struct glint_image *ref, const struct glint_image 
 
 /* ---- the knobs --------------------------------------------------------------- */
 
-static void add_case(struct cost_case *cases, int *n, const char *value, double numeric,
+static void add_case(struct glint_cost_job *cases, int *n, const char *value, double numeric,
                      const struct glint_render_settings *s, int fresnel, int is_reference)
 {
-    struct cost_case *c = &cases[(*n)++];
+    struct glint_cost_job *c = &cases[(*n)++];
     snprintf(c->value, sizeof c->value, "%s", value);
     c->numeric = numeric;
     c->settings = *s;
@@ -172,7 +155,7 @@ static void add_case(struct cost_case *cases, int *n, const char *value, double 
 }
 
 /* Settings 10^-from .. 10^-to of the field of s (a member of s), named with %.17g. */
-static void add_powers(struct cost_case *cases, int *n, struct glint_render_settings *s,
+static void add_powers(struct glint_cost_job *cases, int *n, struct glint_render_settings *s,
                        double *field, int from, int to)
 {
     char v[GLINT_COST_VALUE_MAX];
@@ -186,7 +169,7 @@ static void add_powers(struct cost_case *cases, int *n, struct glint_render_sett
 
 /* The settings of one knob, reference last. Returns the count. */
 static int knob_cases(enum glint_cost_knob knob, const struct glint_render_settings *base,
-                      struct cost_case *cases)
+                      struct glint_cost_job *cases)
 {
     struct glint_render_settings s = *base;
     char v[GLINT_COST_VALUE_MAX];
@@ -241,43 +224,25 @@ static int knob_cases(enum glint_cost_knob knob, const struct glint_render_setti
     return n;
 }
 
-/* Renders a knob's settings (reference first, so each is compared on the fly)
- * and appends their rows. */
-static glint_status study_knob(struct cost_run *cr, enum glint_cost_knob knob,
-                               const struct glint_render_settings *base,
-                               struct glint_cost_results *res, struct glint_error *err)
+/* Renders the settings jobs[first .. first + n - 1] of one knob (its reference,
+ * the last, first, so each is compared on the fly) into rows[first ..]. */
+static glint_status study_knob(const struct glint_scene *scene, const struct glint_cost_plan *plan,
+                               int first, int n, struct glint_progress *progress,
+                               struct glint_cost_row *rows, struct glint_error *err)
 {
-    struct cost_case cases[24];
     struct glint_image ref = {0}, img = {0};
-    struct glint_cost_row ref_row;
-    int n = knob_cases(knob, base, cases), k, first;
-    glint_status st;
-    if (res->count + n > GLINT_COST_ROWS_MAX)
-        return glint_error_set(err, GLINT_EINVALID, "Too many settings in one cost study.");
-    memset(&ref_row, 0, sizeof ref_row);
-    ref_row.knob = knob;
-    st = run_case(cr, &cases[n - 1], &ref, &ref_row, err);
+    int k;
+    glint_status st = glint_cost_run_job(scene, plan, first + n - 1, progress, &ref,
+                                         &rows[first + n - 1], err);
     if (st != GLINT_OK) return st;
-    image_error(&ref, &ref, &ref_row);
-    first = res->count;
-    for (k = 0; k < n - 1; k++) {
-        struct glint_cost_row *row = &res->rows[res->count];
-        memset(row, 0, sizeof *row);
-        row->knob = knob;
-        st = run_case(cr, &cases[k], &img, row, err);
-        if (st != GLINT_OK) break;
-        image_error(&ref, &img, row);
+    glint_cost_row_error(&ref, &ref, &rows[first + n - 1]);
+    for (k = first; k < first + n - 1 && st == GLINT_OK; k++) {
+        st = glint_cost_run_job(scene, plan, k, progress, &img, &rows[k], err);
+        if (st == GLINT_OK) glint_cost_row_error(&ref, &img, &rows[k]);
         glint_image_destroy(&img);
-        res->count++;
     }
-    glint_image_destroy(&img);
     glint_image_destroy(&ref);
-    if (st != GLINT_OK) {
-        res->count = first;
-        return st;
-    }
-    res->rows[res->count++] = ref_row;
-    return GLINT_OK;
+    return st;
 }
 
 /* ---- the study ----------------------------------------------------------------- */
@@ -304,55 +269,93 @@ static glint_status write_files(const char *out_dir, const struct glint_scene *s
     return st;
 }
 
+glint_status glint_cost_plan_make(const struct glint_scene *scene,
+                                  const struct glint_cost_options *opt,
+                                  struct glint_cost_plan *plan, struct glint_error *err)
+{
+    struct glint_render_settings base = scene->settings;
+    struct glint_cost_options *o = &plan->opt;
+    int k;
+
+    memset(plan, 0, sizeof *plan);
+    *o = *opt;
+    if (o->width == 0) o->width = GLINT_COST_DEFAULT_WIDTH;
+    if (o->height == 0) o->height = GLINT_COST_DEFAULT_HEIGHT;
+    if (o->runs == 0) o->runs = GLINT_COST_DEFAULT_RUNS;
+    if (o->knobs == 0) o->knobs = GLINT_COST_ALL_KNOBS;
+    if (o->width < 1 || o->height < 1 || o->runs < 1 || o->runs > 64 || o->threads < 0 ||
+        (o->knobs & ~GLINT_COST_ALL_KNOBS))
+        return glint_error_set(err, GLINT_EINVALID,
+                               "Invalid cost study options: size %d x %d, %d runs (1 to 64), "
+                               "%d threads.",
+                               o->width, o->height, o->runs, o->threads);
+    base.width = o->width;
+    base.height = o->height;
+    base.spp = 1;
+    for (k = 0; k < GLINT_COST_KNOB_COUNT; k++) {
+        struct glint_cost_job cases[24];
+        int n, c;
+        if (!(o->knobs & (1u << k))) continue;
+        n = knob_cases((enum glint_cost_knob)k, &base, cases);
+        if (plan->count + n > GLINT_COST_ROWS_MAX)
+            return glint_error_set(err, GLINT_EINVALID, "Too many settings in one cost study.");
+        for (c = 0; c < n; c++) {
+            cases[c].knob = (enum glint_cost_knob)k;
+            plan->jobs[plan->count++] = cases[c];
+        }
+    }
+    return GLINT_OK;
+}
+
+glint_status glint_cost_finish(const struct glint_scene *scene,
+                               const struct glint_cost_plan *plan,
+                               const struct glint_cost_row *rows, const char *out_dir,
+                               struct glint_cost_results *res, struct glint_error *err)
+{
+    int k;
+    for (k = 0; k < plan->count; k++) res->rows[k] = rows[k];
+    res->count = plan->count;
+    res->width = plan->opt.width;
+    res->height = plan->opt.height;
+    res->runs = plan->opt.runs;
+    glint_cost_conclude(res);
+    if (out_dir == NULL) return GLINT_OK;
+    return write_files(out_dir, scene, plan->opt.knobs, res, err);
+}
+
 glint_status glint_cost_study(const struct glint_scene *scene,
                               const struct glint_cost_options *opt, const char *out_dir,
                               struct glint_cost_results *res, struct glint_error *err)
 {
-    struct glint_render_settings base = scene->settings;
-    struct glint_cost_options o = *opt;
-    struct cost_run cr;
-    struct cost_case scratch[24];
+    struct glint_cost_plan *plan;
+    struct glint_cost_row *rows;
+    struct glint_progress progress;
     glint_status st;
-    int k, total;
+    int first, n;
 
     memset(res, 0, sizeof *res);
-    if (o.width == 0) o.width = GLINT_COST_DEFAULT_WIDTH;
-    if (o.height == 0) o.height = GLINT_COST_DEFAULT_HEIGHT;
-    if (o.runs == 0) o.runs = GLINT_COST_DEFAULT_RUNS;
-    if (o.knobs == 0) o.knobs = GLINT_COST_ALL_KNOBS;
-    if (o.width < 1 || o.height < 1 || o.runs < 1 || o.runs > 64 || o.threads < 0 ||
-        (o.knobs & ~GLINT_COST_ALL_KNOBS))
-        return glint_error_set(err, GLINT_EINVALID,
-                               "Invalid cost study options: size %d x %d, %d runs (1 to 64), "
-                               "%d threads.",
-                               o.width, o.height, o.runs, o.threads);
-    if (out_dir) {
-        st = glint_fileio_mkdirs(out_dir, err);
-        if (st != GLINT_OK) return st;
+    plan = malloc(sizeof *plan);
+    rows = calloc(GLINT_COST_ROWS_MAX, sizeof *rows);
+    if (plan == NULL || rows == NULL) {
+        free(plan);
+        free(rows);
+        return glint_error_set(err, GLINT_ENOMEM, "Not enough memory for a cost study.");
     }
-    base.width = o.width;
-    base.height = o.height;
-    base.spp = 1;
-    res->width = o.width;
-    res->height = o.height;
-    res->runs = o.runs;
-
-    cr.scene = scene;
-    cr.opt = &o;
-    for (k = 0, total = 0; k < GLINT_COST_KNOB_COUNT; k++)
-        if (o.knobs & (1u << k)) total += knob_cases((enum glint_cost_knob)k, &base, scratch);
-    glint_progress_init(&cr.progress, "cost", (long long)total * o.runs, o.progress);
-
-    for (k = 0; k < GLINT_COST_KNOB_COUNT; k++) {
-        if (!(o.knobs & (1u << k))) continue;
-        st = study_knob(&cr, (enum glint_cost_knob)k, &base, res, err);
-        if (st != GLINT_OK) {
-            glint_progress_finish(&cr.progress);
-            return st;
+    st = glint_cost_plan_make(scene, opt, plan, err);
+    if (st == GLINT_OK && out_dir) st = glint_fileio_mkdirs(out_dir, err);
+    if (st == GLINT_OK) {
+        glint_progress_init(&progress, "cost", (long long)plan->count * plan->opt.runs,
+                            plan->opt.progress);
+        /* knob by knob: each knob's settings follow one another in the plan */
+        for (first = 0; first < plan->count && st == GLINT_OK; first += n) {
+            for (n = 1; first + n < plan->count && plan->jobs[first + n].knob == plan->jobs[first].knob;)
+                n++;
+            st = study_knob(scene, plan, first, n, &progress, rows, err);
         }
+        glint_progress_finish(&progress);
     }
-    glint_progress_finish(&cr.progress);
-    glint_cost_conclude(res);
-    if (out_dir == NULL) return GLINT_OK;
-    return write_files(out_dir, scene, o.knobs, res, err);
+    if (st == GLINT_OK) st = glint_cost_finish(scene, plan, rows, out_dir, res, err);
+    free(rows);
+    free(plan);
+    return st;
 }

@@ -31,6 +31,8 @@
 
 #include "scene/scene.h"
 #include "util/error.h"
+#include "util/image.h"
+#include "util/progress.h"
 
 enum glint_cost_knob {
     GLINT_COST_DEPTH = 0,
@@ -89,6 +91,11 @@ struct glint_cost_results {
     /* one sentence per knob studied ("" for knobs not studied) */
     char conclusions[GLINT_COST_KNOB_COUNT][GLINT_COST_CONCLUSION_MAX];
     char warning[GLINT_ERROR_MESSAGE_MAX]; /* e.g. gnuplot missing: "" if none */
+    /* > 1: the times were taken while this many processes rendered at once on one
+     * machine (glint-mpi with several ranks on a node), so each is one render's
+     * time under contention, not alone; conclusions.txt and .json say so. 0: the
+     * study ran alone. Set by the caller before glint_cost_finish. */
+    int contended;
 };
 
 void glint_cost_options_init(struct glint_cost_options *opt);
@@ -104,5 +111,53 @@ const char *glint_cost_knob_name(enum glint_cost_knob knob);
 glint_status glint_cost_study(const struct glint_scene *scene,
                               const struct glint_cost_options *opt, const char *out_dir,
                               struct glint_cost_results *res, struct glint_error *err);
+
+/* ---- the study in jobs, for drivers that spread them over processes ----------
+ * glint_cost_study is plan_make, run_job for every job (each knob's reference
+ * first, then its other settings, each compared with it on the fly by row_error),
+ * finish. glint-mpi (src/cli/mpi_cost.c) runs the jobs on several ranks and
+ * gathers the rows; every field of a row but the times depends only on its job. */
+
+/* One setting of the study: render settings, and the Fresnel mode of every
+ * refractive material (fresnel < 0: the scene's own). */
+struct glint_cost_job {
+    enum glint_cost_knob knob;
+    char value[GLINT_COST_VALUE_MAX];
+    double numeric;
+    struct glint_render_settings settings;
+    int fresnel;
+    int is_reference;
+};
+
+/* Every job of a study, knob by knob in cost.csv's order, each knob's reference
+ * last among its settings; opt with its defaults filled in. */
+struct glint_cost_plan {
+    struct glint_cost_options opt;
+    int count;
+    struct glint_cost_job jobs[GLINT_COST_ROWS_MAX];
+};
+
+/* Checks opt (GLINT_EINVALID) and fills plan. */
+glint_status glint_cost_plan_make(const struct glint_scene *scene,
+                                  const struct glint_cost_options *opt,
+                                  struct glint_cost_plan *plan, struct glint_error *err);
+
+/* Renders job j plan->opt.runs times (one unit of progress each) and fills row
+ * (all but the error fields) and img, the last render (the caller destroys it). */
+glint_status glint_cost_run_job(const struct glint_scene *scene,
+                                const struct glint_cost_plan *plan, int j,
+                                struct glint_progress *progress, struct glint_image *img,
+                                struct glint_cost_row *row, struct glint_error *err);
+
+/* The error fields of row: idiff's measures of img against ref, its knob's reference. */
+void glint_cost_row_error(const struct glint_image *ref, const struct glint_image *img,
+                          struct glint_cost_row *row);
+
+/* Fills res from rows (one per job, in plan order), draws the conclusions and,
+ * when out_dir is not NULL, writes the files (the directory must exist). */
+glint_status glint_cost_finish(const struct glint_scene *scene,
+                               const struct glint_cost_plan *plan,
+                               const struct glint_cost_row *rows, const char *out_dir,
+                               struct glint_cost_results *res, struct glint_error *err);
 
 #endif

@@ -43,6 +43,11 @@ static glint_status write_text(const char *dir, const struct glint_cost_results 
     int k;
     snprintf(path, sizeof path, "%s/conclusions.txt", dir);
     glint_textbuf_init(&b);
+    if (res->contended > 1)
+        glint_textbuf_printf(&b, "timing: contended: %d processes rendered at once on one "
+                                 "machine while the times were taken; each time is one render "
+                                 "under that load, not alone.\n",
+                             res->contended);
     for (k = 0; k < GLINT_COST_KNOB_COUNT; k++)
         if (res->conclusions[k][0])
             glint_textbuf_printf(&b, "%s: %s\n", glint_cost_knob_name((enum glint_cost_knob)k),
@@ -87,6 +92,12 @@ static glint_status write_json(const char *dir, const struct glint_scene *scene,
                            "converged_percent",
                            glint_json_number(100.0 - GLINT_COST_CONVERGED_PERCENT),
                            "conclusions", conclusions, "rows", rows);
+    /* only a contended study has the key: a study alone writes what it always did */
+    if (root && res->contended > 1 &&
+        json_object_set_new(root, "timing_contended_processes", json_integer(res->contended))) {
+        json_decref(root);
+        root = NULL; /* out of memory */
+    }
     snprintf(path, sizeof path, "%s/conclusions.json", dir);
     st = glint_json_write_file(path, root, err);
     json_decref(root);
