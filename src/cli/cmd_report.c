@@ -10,13 +10,9 @@
 
 #include "cli/common.h"
 #include "cli/commands.h"
+#include "cli/report_cmd.h"
 #include "report/report.h"
 #include "scene/scene.h"
-
-struct report_opts {
-    struct glint_report_options run;
-    int no_validation;
-};
 
 static const struct glint_opt report_opts[] = {
     {.name = "scenes", .kind = GLINT_OPT_TEXT,
@@ -78,45 +74,65 @@ static int exe_path(char *path, size_t size)
     return 0;
 }
 
-glint_status glint_cmd_report(int argc, char **argv)
+glint_status glint_report_cmd_setup(int argc, char **argv, struct glint_report_cmd *c,
+                                   int *done)
 {
-    struct report_opts o = {.no_validation = 0};
+    struct report_opts *o = &c->o;
     struct glint_opts_result args;
-    struct glint_report_outcome outcome;
-    struct glint_error err;
-    char exe[GLINT_PATH_MAX], exe_dir[GLINT_PATH_MAX];
+    char exe[GLINT_PATH_MAX];
     int have_exe;
     glint_status st;
 
-    glint_report_options_init(&o.run);
-    st = glint_opts_parse(&report_spec, argc, argv, &o, &args);
+    memset(c, 0, sizeof *c);
+    *done = 1;
+    glint_report_options_init(&o->run);
+    st = glint_opts_parse(&report_spec, argc, argv, o, &args);
     if (st != GLINT_OK || args.help) return st;
-    if ((o.run.width > 0) != (o.run.height > 0))
+    if ((o->run.width > 0) != (o->run.height > 0))
         return glint_opts_refuse("report", "--width and --height go together.");
-    if (o.no_validation && o.run.validation_dir != NULL)
+    if (o->no_validation && o->run.validation_dir != NULL)
         return glint_opts_refuse("report",
                                  "--validation-dir and --no-validation exclude each other.");
 
     have_exe = exe_path(exe, sizeof exe) == 0;
     if (have_exe) {
         char *slash;
-        snprintf(exe_dir, sizeof exe_dir, "%s", exe);
-        slash = strrchr(exe_dir, '/');
+        snprintf(c->exe_dir, sizeof c->exe_dir, "%s", exe);
+        slash = strrchr(c->exe_dir, '/');
         if (slash != NULL) *slash = '\0';
     }
-    if (!o.no_validation && o.run.validation_dir == NULL && have_exe)
-        o.run.validation_dir = exe_dir;
-    o.run.progress = isatty(STDERR_FILENO);
+    if (!o->no_validation && o->run.validation_dir == NULL && have_exe)
+        o->run.validation_dir = c->exe_dir;
+    o->run.progress = isatty(STDERR_FILENO);
+    *done = 0;
+    return GLINT_OK;
+}
 
-    glint_error_clear(&err);
-    st = glint_report_run(&o.run, &outcome, &err);
-    if (st != GLINT_OK) return glint_cli_fail(st, &err);
+glint_status glint_report_cmd_print(const struct glint_report_cmd *c,
+                                    const struct glint_report_outcome *outcome)
+{
     printf("glint report: %s/index.html: %d of %d scenes pass (%d fail, %d errors), "
            "%d of %d validation suites pass, %.1f s\n",
-           o.run.out_dir, outcome.scenes_passed, outcome.scenes, outcome.scenes_failed,
-           outcome.scenes_error, outcome.suites - outcome.suites_failed, outcome.suites,
-           outcome.seconds);
+           c->o.run.out_dir, outcome->scenes_passed, outcome->scenes, outcome->scenes_failed,
+           outcome->scenes_error, outcome->suites - outcome->suites_failed, outcome->suites,
+           outcome->seconds);
     /* a scene that could not be run outweighs one that failed its thresholds */
-    if (outcome.worst_error != GLINT_OK) return outcome.worst_error;
-    return outcome.scenes_failed > 0 || outcome.suites_failed > 0 ? GLINT_ECOMPARE : GLINT_OK;
+    if (outcome->worst_error != GLINT_OK) return outcome->worst_error;
+    return outcome->scenes_failed > 0 || outcome->suites_failed > 0 ? GLINT_ECOMPARE : GLINT_OK;
+}
+
+glint_status glint_cmd_report(int argc, char **argv)
+{
+    struct glint_report_cmd c;
+    struct glint_report_outcome outcome;
+    struct glint_error err;
+    glint_status st;
+    int done;
+
+    st = glint_report_cmd_setup(argc, argv, &c, &done);
+    if (st != GLINT_OK || done) return st;
+    glint_error_clear(&err);
+    st = glint_report_run(&c.o.run, &outcome, &err);
+    if (st != GLINT_OK) return glint_cli_fail(st, &err);
+    return glint_report_cmd_print(&c, &outcome);
 }

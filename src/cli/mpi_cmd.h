@@ -22,6 +22,13 @@ glint_status glint_mpi_render(int argc, char **argv);
 /* mpirun -n N glint-mpi cost ...: argv[0] is "cost". */
 glint_status glint_mpi_cost(int argc, char **argv);
 
+/* mpirun -n N glint-mpi report --out DIR ...: argv[0] is "report". */
+glint_status glint_mpi_report(int argc, char **argv);
+
+/* The largest number of ranks on one machine (MPI_COMM_TYPE_SHARED); > 1 means
+ * some ranks' timings were taken while others worked beside them. A collective. */
+int glint_mpi_ranks_per_node(void);
+
 /* A command's setup (parse, load): rank0 is set on rank 0, which checks the
  * outputs it will write; cmd is the command's own state. */
 typedef glint_status (*glint_mpi_setup_fn)(int argc, char **argv, int rank0, void *cmd,

@@ -44,6 +44,18 @@ glint_status glint_mpi_wait(MPI_Status *status, struct glint_error *err)
     }
 }
 
+/* The most ranks on one machine (a collective). */
+int glint_mpi_ranks_per_node(void)
+{
+    MPI_Comm node;
+    int here = 1, most = 1;
+    MPI_Comm_split_type(MPI_COMM_WORLD, MPI_COMM_TYPE_SHARED, 0, MPI_INFO_NULL, &node);
+    MPI_Comm_size(node, &here);
+    MPI_Comm_free(&node);
+    MPI_Allreduce(&here, &most, 1, MPI_INT, MPI_MAX, MPI_COMM_WORLD);
+    return most;
+}
+
 _Noreturn void glint_mpi_abort(glint_status st, const char *message)
 {
     int rank = -1;

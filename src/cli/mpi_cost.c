@@ -240,18 +240,6 @@ static void cost_worker(const struct glint_scene *scene, const struct glint_cost
 
 /* ---- the command -------------------------------------------------------------- */
 
-/* The most ranks on one machine (a collective). */
-static int ranks_per_node(void)
-{
-    MPI_Comm node;
-    int here = 1, most = 1;
-    MPI_Comm_split_type(MPI_COMM_WORLD, MPI_COMM_TYPE_SHARED, 0, MPI_INFO_NULL, &node);
-    MPI_Comm_size(node, &here);
-    MPI_Comm_free(&node);
-    MPI_Allreduce(&here, &most, 1, MPI_INT, MPI_MAX, MPI_COMM_WORLD);
-    return most;
-}
-
 static glint_status setup_cost(int argc, char **argv, int rank0, void *cmd, int *done)
 {
     (void)rank0; /* the output directory is made by rank 0 once the plan is good */
@@ -308,7 +296,7 @@ glint_status glint_mpi_cost(int argc, char **argv)
     own = glint_cost_plan_make(c.scene, &c.o.study, &plan, &err);
     if (own == GLINT_OK && rank == 0) own = glint_fileio_mkdirs(c.o.out, &err);
     st = glint_mpi_agree(own, &done);
-    contended = ranks_per_node();
+    contended = glint_mpi_ranks_per_node();
     if (st != GLINT_OK) {
         if (rank == 0) fprintf(stderr, "glint-mpi: cost: %s\n", err.message);
     } else if (own != GLINT_OK) {

@@ -17,6 +17,7 @@ struct mpi_command {
 static const struct mpi_command mpi_commands[] = {
     {"render", glint_mpi_render},
     {"cost", glint_mpi_cost},
+    {"report", glint_mpi_report},
 };
 
 static glint_status mpi_dispatch(int argc, char **argv, int rank)
@@ -29,8 +30,10 @@ static glint_status mpi_dispatch(int argc, char **argv, int rank)
     if (rank == 0)
         fprintf(stderr, "usage: mpirun -n N glint-mpi render SCENE [glint render's options]\n"
                         "       mpirun -n N glint-mpi cost SCENE --out DIR [glint cost's options]\n"
-                        "glint-mpi spreads a render's tiles, or a cost study's settings, over the\n"
-                        "MPI ranks (docs/cluster.md); every other command is glint's.\n");
+                        "       mpirun -n N glint-mpi report --out DIR [glint report's options]\n"
+                        "glint-mpi spreads a render's tiles, a cost study's settings or a\n"
+                        "report's scenes over the MPI ranks (docs/cluster.md); every other\n"
+                        "command is glint's.\n");
     return (argc >= 2 && (strcmp(argv[1], "--help") == 0 || strcmp(argv[1], "-h") == 0))
                ? GLINT_OK
                : GLINT_EUSAGE;

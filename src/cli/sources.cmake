@@ -5,4 +5,4 @@ glint_module_sources(GLINT_CLI_MAIN_SOURCES cli main.c)
 # glint-mpi's driver (mpi_*.c): linked into glint-mpi only, so neither libglint nor
 # glint includes or links MPI.
 glint_module_sources(GLINT_CLI_MPI_SOURCES cli mpi_main.c mpi_comm.c mpi_render.c
-  mpi_cost.c)
+  mpi_cost.c mpi_report.c)

@@ -657,44 +657,58 @@ static glint_status worse(glint_status a, glint_status b)
     return (int)b > (int)a ? b : a;
 }
 
-/* The scenes, the suites, the curves and the three documents, into out_dir. */
+/* Scene i's whole work into its record (status, error, seconds); never fails the
+ * report: a scene that cannot be done says why in its record. */
+static void run_scene(struct glint_report *r, int i)
+{
+    struct glint_report_scene *s = &r->scenes[i];
+    struct glint_error se;
+    glint_error_clear(&se);
+    s->seconds = glint_clock_now();
+    s->status = process_scene(r, s, r->out_dir, &se);
+    s->seconds = glint_clock_now() - s->seconds;
+    if (s->status != GLINT_OK && s->status != GLINT_EINTERRUPTED)
+        snprintf(s->error, sizeof s->error, "%s", se.message);
+}
+
+/* Every scene in turn, until a signal. */
+static void run_scenes(struct glint_report *r)
+{
+    struct glint_progress progress;
+    int i;
+    glint_progress_init(&progress, "report", r->nscenes, r->opt->progress);
+    for (i = 0; i < r->nscenes && glint_interrupt_signal() == 0; i++) {
+        glint_progress_note(&progress, "%s", r->scenes[i].name);
+        run_scene(r, i);
+        glint_progress_add(&progress, 1);
+        if (r->scenes[i].status == GLINT_EINTERRUPTED) break;
+    }
+    glint_progress_finish(&progress);
+}
+
+/* The verdicts, the suites, the curves and the three documents, into out_dir
+ * (the scenes are done). */
 static glint_status build_report(struct glint_report *r, const char *out_dir,
                                  struct glint_report_outcome *outcome, struct glint_error *err)
 {
     const struct glint_report_options *opt = r->opt;
-    struct glint_progress progress;
-    char path[GLINT_REPORT_PATH_MAX + 64];
     glint_status st;
     int i;
 
-    snprintf(path, sizeof path, "%s/scenes", out_dir);
-    if ((st = glint_fileio_mkdirs(path, err)) != GLINT_OK) return st;
-
-    /* scenes */
-    glint_progress_init(&progress, "report", r->nscenes, opt->progress);
-    for (i = 0; i < r->nscenes && glint_interrupt_signal() == 0; i++) {
-        struct glint_report_scene *s = &r->scenes[i];
-        struct glint_error se;
-        glint_error_clear(&se);
-        glint_progress_note(&progress, "%s", s->name);
-        s->seconds = glint_clock_now();
-        s->status = process_scene(r, s, out_dir, &se);
-        s->seconds = glint_clock_now() - s->seconds;
-        glint_progress_add(&progress, 1);
-        if (s->status == GLINT_EINTERRUPTED) {
-            break;
-        } else if (s->status != GLINT_OK) {
-            snprintf(s->error, sizeof s->error, "%s", se.message);
+    /* the scenes' verdicts (their work is done: run_scenes, or glint-mpi's ranks) */
+    for (i = 0; i < r->nscenes; i++) {
+        const struct glint_report_scene *sc = &r->scenes[i];
+        if (sc->status == GLINT_EINTERRUPTED) break;
+        if (sc->status != GLINT_OK) {
             outcome->scenes_error++;
             outcome->worst_error = worse(outcome->worst_error,
-                                         s->status == GLINT_EINVALID ? GLINT_EINVALID : GLINT_EIO);
-        } else if (s->pass) {
+                                         sc->status == GLINT_EINVALID ? GLINT_EINVALID : GLINT_EIO);
+        } else if (sc->pass) {
             outcome->scenes_passed++;
         } else {
             outcome->scenes_failed++;
         }
     }
-    glint_progress_finish(&progress);
     outcome->scenes = r->nscenes;
     if ((st = glint_interrupt_check("the report", err)) != GLINT_OK) return st;
 
@@ -755,49 +769,159 @@ static void remove_stale_staging(const char *out_dir)
     globfree(&g);
 }
 
+/* A report in steps (report.h). r.opt points at opt, the job's own copy. */
+struct glint_report_job {
+    struct glint_report r;
+    struct glint_report_options opt;
+    char staging[GLINT_REPORT_PATH_MAX + 32];
+    int lock;   /* the lock on OUT (the starting process's), or -1 */
+    int owner;  /* made the staging directory: removes it */
+};
+
+static glint_status job_alloc(const struct glint_report_options *opt,
+                              struct glint_report_job **out, struct glint_error *err)
+{
+    struct glint_report_job *job = calloc(1, sizeof *job);
+    time_t now = time(NULL);
+    struct tm tmv;
+    *out = NULL;
+    if (job == NULL) return glint_error_set(err, GLINT_ENOMEM, "Not enough memory for a report.");
+    job->opt = *opt;
+    job->r.opt = &job->opt;
+    job->lock = -1;
+    job->r.seconds = glint_clock_now();
+    if (localtime_r(&now, &tmv) != NULL)
+        strftime(job->r.started, sizeof job->r.started, "%Y-%m-%d %H:%M:%S", &tmv);
+    resolve_dirs(&job->r, &job->opt);
+    *out = job;
+    return GLINT_OK;
+}
+
+void glint_report_job_destroy(struct glint_report_job *job)
+{
+    struct glint_error ignored;
+    if (job == NULL) return;
+    if (job->owner) glint_fileio_remove_tree(job->staging, &ignored);
+    glint_fileio_unlock(job->lock);
+    free(job->r.scenes);
+    free(job->r.suites);
+    free(job);
+}
+
 /* The report is built in OUT/.glint-report-XXXXXX and its entries are moved into
  * OUT only when it is complete (util/fileio.h: files renamed, directories
  * exchanged in one step), under a lock (OUT/.glint-report.lock) that refuses a
  * second report into the same OUT. A report that fails or is interrupted
  * removes its staging directory and leaves OUT as it was. */
+glint_status glint_report_job_start(const struct glint_report_options *opt,
+                                    struct glint_report_job **out, struct glint_error *err)
+{
+    struct glint_report_job *job;
+    char path[GLINT_REPORT_PATH_MAX + 64];
+    glint_status st = job_alloc(opt, &job, err);
+    if (st != GLINT_OK) return st;
+    if ((st = glint_fileio_mkdirs(opt->out_dir, err)) == GLINT_OK &&
+        (st = list_scenes(&job->r, err)) == GLINT_OK) {
+        snprintf(path, sizeof path, "%s/" REPORT_LOCK_NAME, opt->out_dir);
+        st = glint_fileio_lock(path, &job->lock, err);
+    }
+    if (st == GLINT_OK) {
+        remove_stale_staging(opt->out_dir);
+        snprintf(job->staging, sizeof job->staging, "%s/" REPORT_STAGING_PREFIX "XXXXXX",
+                 opt->out_dir);
+        if (mkdtemp(job->staging) == NULL)
+            st = glint_error_set(err, GLINT_EIO, "%s: cannot create a directory in it (%s).",
+                                 opt->out_dir, strerror(errno));
+        else
+            job->owner = 1;
+    }
+    if (st == GLINT_OK) {
+        job->r.out_dir = job->staging;
+        snprintf(path, sizeof path, "%s/scenes", job->staging);
+        st = glint_fileio_mkdirs(path, err);
+    }
+    if (st != GLINT_OK) {
+        glint_report_job_destroy(job);
+        return st;
+    }
+    *out = job;
+    return GLINT_OK;
+}
+
+glint_status glint_report_job_join(const struct glint_report_options *opt, const char *staging,
+                                   struct glint_report_job **out, struct glint_error *err)
+{
+    struct glint_report_job *job;
+    glint_status st = job_alloc(opt, &job, err);
+    if (st == GLINT_OK) st = list_scenes(&job->r, err);
+    if (st != GLINT_OK) {
+        glint_report_job_destroy(job);
+        return st;
+    }
+    snprintf(job->staging, sizeof job->staging, "%s", staging);
+    job->r.out_dir = job->staging;
+    *out = job;
+    return GLINT_OK;
+}
+
+const char *glint_report_job_staging(const struct glint_report_job *job)
+{
+    return job->staging;
+}
+
+int glint_report_job_scene_count(const struct glint_report_job *job)
+{
+    return job->r.nscenes;
+}
+
+glint_status glint_report_job_scene(struct glint_report_job *job, int i)
+{
+    run_scene(&job->r, i);
+    return job->r.scenes[i].status;
+}
+
+size_t glint_report_scene_record_size(void)
+{
+    return sizeof(struct glint_report_scene);
+}
+
+void glint_report_job_get_scene(const struct glint_report_job *job, int i, void *record)
+{
+    memcpy(record, &job->r.scenes[i], sizeof job->r.scenes[i]);
+}
+
+void glint_report_job_put_scene(struct glint_report_job *job, int i, const void *record)
+{
+    memcpy(&job->r.scenes[i], record, sizeof job->r.scenes[i]);
+}
+
+void glint_report_job_set_contended(struct glint_report_job *job, int processes)
+{
+    job->r.contended = processes > 1 ? processes : 0;
+}
+
+glint_status glint_report_job_finish(struct glint_report_job *job,
+                                     struct glint_report_outcome *outcome,
+                                     struct glint_error *err)
+{
+    glint_status st;
+    memset(outcome, 0, sizeof *outcome);
+    st = build_report(&job->r, job->staging, outcome, err);
+    if (st == GLINT_OK) st = glint_interrupt_check("the report", err);
+    if (st == GLINT_OK) st = glint_fileio_move_entries(job->staging, job->opt.out_dir, err);
+    return st;
+}
+
 glint_status glint_report_run(const struct glint_report_options *opt,
                               struct glint_report_outcome *outcome, struct glint_error *err)
 {
-    struct glint_report r;
-    struct glint_error ignored;
-    char path[GLINT_REPORT_PATH_MAX + 32], staging[GLINT_REPORT_PATH_MAX + 32];
-    int lock = -1;
+    struct glint_report_job *job;
     glint_status st;
-    time_t now = time(NULL);
-    struct tm tmv;
-
     memset(outcome, 0, sizeof *outcome);
-    memset(&r, 0, sizeof r);
-    r.opt = opt;
-    r.seconds = glint_clock_now();
-    if (localtime_r(&now, &tmv) != NULL) strftime(r.started, sizeof r.started, "%Y-%m-%d %H:%M:%S", &tmv);
-    resolve_dirs(&r, opt);
-    if ((st = glint_fileio_mkdirs(opt->out_dir, err)) != GLINT_OK) return st;
-    if ((st = list_scenes(&r, err)) != GLINT_OK) return st;
-    snprintf(path, sizeof path, "%s/" REPORT_LOCK_NAME, opt->out_dir);
-    if ((st = glint_fileio_lock(path, &lock, err)) != GLINT_OK) {
-        free(r.scenes);
-        return st;
-    }
-    remove_stale_staging(opt->out_dir);
-    snprintf(staging, sizeof staging, "%s/" REPORT_STAGING_PREFIX "XXXXXX", opt->out_dir);
-    if (mkdtemp(staging) == NULL) {
-        st = glint_error_set(err, GLINT_EIO, "%s: cannot create a directory in it (%s).",
-                             opt->out_dir, strerror(errno));
-    } else {
-        r.out_dir = staging;
-        st = build_report(&r, staging, outcome, err);
-        if (st == GLINT_OK) st = glint_interrupt_check("the report", err);
-        if (st == GLINT_OK) st = glint_fileio_move_entries(staging, opt->out_dir, err);
-        glint_fileio_remove_tree(staging, &ignored);
-    }
-    glint_fileio_unlock(lock);
-    free(r.scenes);
-    free(r.suites);
+    st = glint_report_job_start(opt, &job, err);
+    if (st != GLINT_OK) return st;
+    run_scenes(&job->r);
+    st = glint_report_job_finish(job, outcome, err);
+    glint_report_job_destroy(job);
     return st;
 }

@@ -12,6 +12,7 @@
 #ifndef GLINT_REPORT_H
 #define GLINT_REPORT_H
 
+#include <stddef.h>
 #include <stdint.h>
 
 #include "util/error.h"
@@ -72,6 +73,48 @@ struct glint_report_outcome {
  * glint_report_exit_code. */
 glint_status glint_report_run(const struct glint_report_options *opt,
                               struct glint_report_outcome *outcome, struct glint_error *err);
+
+/* ---- the report in steps, for drivers that spread the scenes over processes ----
+ * glint_report_run is job_start, job_scene for every scene in turn, job_finish,
+ * job_destroy. glint-mpi (src/cli/mpi_report.c) starts the job on rank 0, the
+ * other ranks join it (the same scene list, writing into rank 0's staging
+ * directory: a file system all ranks share), each scene's record moves to rank 0
+ * as bytes (same executable everywhere), and rank 0 finishes: the suites, the
+ * curves, the documents, the move into OUT. */
+struct glint_report_job;
+
+/* Makes OUT, lists the scenes, takes OUT's lock and makes the staging directory
+ * (removed by job_destroy unless job_finish moved its entries into OUT). */
+glint_status glint_report_job_start(const struct glint_report_options *opt,
+                                    struct glint_report_job **job, struct glint_error *err);
+
+/* The same scene list as job_start's, building into staging (another process's). */
+glint_status glint_report_job_join(const struct glint_report_options *opt, const char *staging,
+                                   struct glint_report_job **job, struct glint_error *err);
+
+const char *glint_report_job_staging(const struct glint_report_job *job);
+int glint_report_job_scene_count(const struct glint_report_job *job);
+
+/* Renders, exports, compares scene i and writes its files; its record keeps the
+ * verdict (a scene that fails is recorded, not fatal). Returns the scene's status
+ * (GLINT_EINTERRUPTED after a signal). */
+glint_status glint_report_job_scene(struct glint_report_job *job, int i);
+
+/* Scene i's record as bytes (glint_report_scene_record_size of them), and back. */
+size_t glint_report_scene_record_size(void);
+void glint_report_job_get_scene(const struct glint_report_job *job, int i, void *record);
+void glint_report_job_put_scene(struct glint_report_job *job, int i, const void *record);
+
+/* processes > 1: the scenes' times were taken while that many processes worked at
+ * once on one machine; summary.json and index.html say so. */
+void glint_report_job_set_contended(struct glint_report_job *job, int processes);
+
+/* The verdicts, the suites, the curves, the documents, and the move into OUT. */
+glint_status glint_report_job_finish(struct glint_report_job *job,
+                                     struct glint_report_outcome *outcome,
+                                     struct glint_error *err);
+
+void glint_report_job_destroy(struct glint_report_job *job);
 
 /* 0 when every scene and suite passed, 1 when one failed its thresholds (or a
  * suite failed), 3/4 when a scene could not be loaded / rendered / read. */

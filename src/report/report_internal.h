@@ -114,6 +114,8 @@ struct glint_report {
     char experiments_error[GLINT_ERROR_MESSAGE_MAX];
     double seconds;
     char started[64]; /* local time the report started, for the page header */
+    int contended;    /* > 1: the scenes' times were taken while this many processes
+                         worked at once on one machine (glint-mpi); 0: alone */
 };
 
 /* report_write.c: index.html and summary.csv; report_json.c: summary.json. */

@@ -234,6 +234,12 @@ glint_status glint_report_write_json(const struct glint_report *r, struct glint_
         json_decref(root);
         root = NULL;
     }
+    /* only a contended report has the key: a report alone writes what it always did */
+    if (root != NULL && r->contended > 1 &&
+        json_object_set_new(root, "timing_contended_processes", json_integer(r->contended)) != 0) {
+        json_decref(root);
+        root = NULL;
+    }
     if (root != NULL && r->curves_error[0] &&
         json_object_set_new(root, "curves_error", json_string(r->curves_error)) != 0) {
         json_decref(root);

@@ -775,6 +775,9 @@ glint_status glint_report_write_html(const struct glint_report *r, struct glint_
     glint_textbuf_puts(&b, "</h1>\n<p class=\"note\">");
     glint_textbuf_printf(&b, "glint %s &middot; started %s &middot; took %.1f s &middot; scenes from ",
                          GLINT_VERSION, r->started, r->seconds);
+    if (r->contended > 1)
+        glint_textbuf_printf(&b, "(times contended: %d processes worked at once on one machine) "
+                                 "&middot; ", r->contended);
     glint_textbuf_html(&b, r->scenes_dir);
     glint_textbuf_puts(&b, " &middot; thresholds from ");
     glint_textbuf_html(&b, r->thresholds);

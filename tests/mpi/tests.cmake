@@ -1,6 +1,7 @@
 # glint-mpi (label mpi): renders on 1, 2 and 3 ranks bit-identical to glint render,
 # --stats summed over the ranks, a killed worker and a killed rank 0, and a small
-# cost study on 1 and 2 ranks equal to glint cost's but for the times. mpirun
+# cost study and a report on 2 ranks equal to glint cost's and glint report's
+# but for the times. mpirun
 # runs with --oversubscribe --bind-to none (3 ranks on 2 cores, each rank free
 # to use its OpenMP threads) and, as CI runs as root, with OMPI_ALLOW_RUN_AS_ROOT
 # and OMPI_ALLOW_RUN_AS_ROOT_CONFIRM set. Exit 77 (skip, with the reason): no
@@ -13,7 +14,7 @@ if(TARGET glint-mpi)
 else()
   set(GLINT_MPI_TEST_EXE "")
 endif()
-foreach(t render faults cost)
+foreach(t render faults cost report)
   glint_add_script_test(NAME mpi_${t} LABELS mpi SCRIPT tests/mpi/test_mpi_${t}.sh TIMEOUT 60)
   set_property(TEST mpi_${t} APPEND PROPERTY ENVIRONMENT
     "GLINT_MPI_EXE=${GLINT_MPI_TEST_EXE}"
