@@ -8,10 +8,6 @@
 #include "cli/cost_cmd.h"
 #include "study/cost.h"
 
-/* Timed renders per setting: the median of 64 runs is stable to well under a
- * percent; more only lengthens a study that already renders ~40 settings. */
-#define COST_RUNS_MAX 64
-
 static glint_status parse_knobs(const char *cmd, const struct glint_opt *opt, const char *text,
                                 void *values);
 
@@ -21,7 +17,7 @@ static const struct glint_opt cost_opts[] = {
                         "image width (default " GLINT_CLI_STR(GLINT_COST_DEFAULT_WIDTH) ")",
                         "image height (default " GLINT_CLI_STR(GLINT_COST_DEFAULT_HEIGHT) ")"),
     {.name = "runs", .kind = GLINT_OPT_INT, .offset = offsetof(struct cost_opts, study.runs),
-     .metavar = "N", .min = 1, .max = COST_RUNS_MAX,
+     .metavar = "N", .min = 1, .max = GLINT_COST_RUNS_MAX,
      .help = "timed renders per setting (default " GLINT_CLI_STR(GLINT_COST_DEFAULT_RUNS) ")"},
     GLINT_CLI_THREADS_OPT(struct cost_opts, study.threads),
     {.name = "knobs", .kind = GLINT_OPT_CUSTOM, .metavar = "LIST", .parse = parse_knobs,

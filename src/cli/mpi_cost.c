@@ -2,13 +2,15 @@
  * over N ranks.
  *
  * Every rank loads the scene and makes the same plan (study/cost.h): one job per
- * setting. Rank 0 hands the jobs out one at a time, the knobs' references first
- * (the most expensive renders, and each knob's errors need its reference), and
- * runs jobs itself on a second thread as glint-mpi render does. A worker sends a
- * job's row (times, rays) and its image with its next request; rank 0 takes each
- * image's error against its knob's reference as soon as both are in, so at most
- * the images waiting for a reference are held. The rows are those of glint cost
- * but for the times: each job's renders are the same renders.
+ * setting, each timed `--runs` times. Rank 0 hands out one timed render (a
+ * setting's repetition) at a time, the knobs' references first (the most
+ * expensive renders, and each knob's errors need its reference), and runs them
+ * itself on a second thread as glint-mpi render does. A worker sends a render's
+ * time and row (rays) with its next request, and the image of repetition 0; rank 0
+ * takes each image's error against its knob's reference as soon as both are in,
+ * so at most the images waiting for a reference are held, and the median, min and
+ * max once every repetition is in. The rows are those of glint cost but for the
+ * times: the renders are the same renders.
  *
  * The times: ranks that share a machine render at once, so each time is a
  * render's under that load. The study says so (conclusions.txt, conclusions.json:
@@ -28,72 +30,99 @@
 
 enum { TAG_RESULT = 11, TAG_JOB = 12 };
 
+/* A piece of work: one timed render, repetition `run` of setting `job`. Each
+ * repetition is a piece of its own, so the longest setting (the 256-spp
+ * reference, ~60 % of the course study's time) spreads over `runs` ranks instead
+ * of bounding the study's wall time alone. */
+struct piece {
+    int job, run;
+};
+
 /* Rank 0's state, shared by its two threads under lock. */
 struct cost_pool {
     pthread_mutex_t lock;
     const struct glint_scene *scene;
     const struct glint_cost_plan *plan;
-    int order[GLINT_COST_ROWS_MAX]; /* the jobs in hand-out order */
-    int next;                       /* the next of order[] to hand out */
+    struct piece order[GLINT_COST_ROWS_MAX * GLINT_COST_RUNS_MAX]; /* hand-out order */
+    int pieces, next;                               /* pieces in all; the next to hand out */
     struct glint_cost_row rows[GLINT_COST_ROWS_MAX];
-    struct glint_image images[GLINT_COST_ROWS_MAX]; /* waiting for their reference */
+    double seconds[GLINT_COST_ROWS_MAX][GLINT_COST_RUNS_MAX];
+    int runs_in[GLINT_COST_ROWS_MAX];               /* repetitions timed */
+    struct glint_image images[GLINT_COST_ROWS_MAX]; /* repetition 0's, until compared */
     int reference[GLINT_COST_KNOB_COUNT];           /* each knob's reference job */
-    int have[GLINT_COST_ROWS_MAX];                  /* the row is in */
-    int done;                                       /* rows in */
+    int compared[GLINT_COST_ROWS_MAX];              /* the error fields are in */
 };
 
-/* The hand-out order: every knob's reference, then the other settings. */
+/* The hand-out order: every repetition of every knob's reference, then those of
+ * the other settings. */
 static void pool_order(struct cost_pool *p)
 {
-    int j, n = 0;
-    for (j = 0; j < p->plan->count; j++) {
-        if (p->plan->jobs[j].is_reference) {
-            p->order[n++] = j;
-            p->reference[p->plan->jobs[j].knob] = j;
+    int pass, j, r;
+    for (pass = 1; pass >= 0; pass--)
+        for (j = 0; j < p->plan->count; j++) {
+            if (p->plan->jobs[j].is_reference != pass) continue;
+            if (pass) p->reference[p->plan->jobs[j].knob] = j;
+            for (r = 0; r < p->plan->opt.runs; r++)
+                p->order[p->pieces++] = (struct piece){j, r};
         }
-    }
-    for (j = 0; j < p->plan->count; j++)
-        if (!p->plan->jobs[j].is_reference) p->order[n++] = j;
 }
 
-static int pool_take(struct cost_pool *p)
+/* The next piece in *pc; 0 when none is left. */
+static int pool_take(struct cost_pool *p, struct piece *pc)
 {
-    int j = -1;
+    int got = 0;
     pthread_mutex_lock(&p->lock);
-    if (p->next < p->plan->count) j = p->order[p->next++];
+    if (p->next < p->pieces) {
+        *pc = p->order[p->next++];
+        got = 1;
+    }
     pthread_mutex_unlock(&p->lock);
-    return j;
+    return got;
 }
 
 /* The error of job j against the reference ref, then j's image is let go. */
 static void pool_compare(struct cost_pool *p, int j, const struct glint_image *ref)
 {
     glint_cost_row_error(ref, &p->images[j], &p->rows[j]);
-    p->have[j] = 1;
-    p->done++;
+    p->compared[j] = 1;
     if (&p->images[j] != ref) glint_image_destroy(&p->images[j]);
 }
 
-/* Files job j's row and image (taken over: *img is emptied), and compares what
- * can be compared now. */
-static void pool_put(struct cost_pool *p, int j, const struct glint_cost_row *row,
-                     struct glint_image *img)
+/* Files one piece's time and, for repetition 0, the row and image (taken over: *img
+ * is emptied), and compares what can be compared now. */
+static void pool_put(struct cost_pool *p, struct piece pc, const struct glint_cost_row *row,
+                     double seconds, struct glint_image *img)
 {
-    const struct glint_cost_job *job = &p->plan->jobs[j];
+    const struct glint_cost_job *job = &p->plan->jobs[pc.job];
     int ref = p->reference[job->knob], k;
     pthread_mutex_lock(&p->lock);
-    p->rows[j] = *row;
-    p->images[j] = *img;
-    memset(img, 0, sizeof *img);
-    if (job->is_reference) {
-        for (k = 0; k < p->plan->count; k++)
-            if (k != j && p->plan->jobs[k].knob == job->knob && p->images[k].rgb && !p->have[k])
-                pool_compare(p, k, &p->images[j]);
-        pool_compare(p, j, &p->images[j]);
-    } else if (p->have[ref]) {
-        pool_compare(p, j, &p->images[ref]);
+    p->seconds[pc.job][pc.run] = seconds;
+    p->runs_in[pc.job]++;
+    if (pc.run == 0) {
+        p->rows[pc.job] = *row;
+        p->images[pc.job] = *img;
+        memset(img, 0, sizeof *img);
+        if (job->is_reference) {
+            for (k = 0; k < p->plan->count; k++)
+                if (k != pc.job && p->plan->jobs[k].knob == job->knob && p->images[k].rgb)
+                    pool_compare(p, k, &p->images[pc.job]);
+            pool_compare(p, pc.job, &p->images[pc.job]);
+        } else if (p->compared[ref]) {
+            pool_compare(p, pc.job, &p->images[ref]);
+        }
     }
     pthread_mutex_unlock(&p->lock);
+}
+
+/* Every setting timed and compared: the time fields from its repetitions. */
+static int pool_complete(struct cost_pool *p)
+{
+    int j;
+    for (j = 0; j < p->plan->count; j++) {
+        if (p->runs_in[j] != p->plan->opt.runs || !p->compared[j]) return 0;
+        glint_cost_row_times(&p->rows[j], p->seconds[j], p->plan->opt.runs);
+    }
+    return 1;
 }
 
 static void pool_free(struct cost_pool *p)
@@ -103,13 +132,29 @@ static void pool_free(struct cost_pool *p)
     pthread_mutex_destroy(&p->lock);
 }
 
-/* ---- the result message: int32 job, the row's bytes, the image's w*h*3 floats
- * (job -1: none, the first request). Same executable on every rank. ------------ */
+/* ---- the result message: int32 job, int32 run, double seconds, the row's bytes,
+ * and for repetition 0 the image's w*h*3 floats (job -1: none, the first
+ * request). Same executable on every rank. -------------------------------------- */
 
-static size_t result_bytes(const struct glint_cost_plan *plan)
+#define RESULT_HEAD (2 * sizeof(int32_t) + sizeof(double) + sizeof(struct glint_cost_row))
+
+static size_t image_bytes(const struct glint_cost_plan *plan)
 {
-    return sizeof(int32_t) + sizeof(struct glint_cost_row) +
-           (size_t)plan->opt.width * (size_t)plan->opt.height * 3u * sizeof(float);
+    return (size_t)plan->opt.width * (size_t)plan->opt.height * 3u * sizeof(float);
+}
+
+/* Packs a piece's result into buf; returns its size. */
+static size_t result_pack(unsigned char *buf, const struct glint_cost_plan *plan, struct piece pc,
+                          double seconds, const struct glint_cost_row *row,
+                          const struct glint_image *img)
+{
+    int32_t head[2] = {pc.job, pc.run};
+    memcpy(buf, head, sizeof head);
+    memcpy(buf + sizeof head, &seconds, sizeof seconds);
+    memcpy(buf + sizeof head + sizeof seconds, row, sizeof *row);
+    if (pc.run != 0) return RESULT_HEAD;
+    memcpy(buf + RESULT_HEAD, img->rgb, image_bytes(plan));
+    return RESULT_HEAD + image_bytes(plan);
 }
 
 /* ---- rank 0 ---------------------------------------------------------------------- */
@@ -124,58 +169,77 @@ struct cost_thread {
 static void *cost_thread_main(void *arg)
 {
     struct cost_thread *t = arg;
-    int j;
+    struct piece pc;
     glint_error_clear(&t->err);
     t->st = GLINT_OK;
-    while (t->st == GLINT_OK && (j = pool_take(t->pool)) >= 0) {
+    while (t->st == GLINT_OK && pool_take(t->pool, &pc)) {
         struct glint_cost_row row;
         struct glint_image img;
-        t->st = glint_cost_run_job(t->pool->scene, t->pool->plan, j, &t->progress, &img, &row,
-                                   &t->err);
-        if (t->st == GLINT_OK) pool_put(t->pool, j, &row, &img);
+        double seconds = 0.0;
+        t->st = glint_cost_run_job(t->pool->scene, t->pool->plan, pc.job, 1, &t->progress, &img,
+                                   &seconds, &row, &t->err);
+        if (t->st == GLINT_OK) pool_put(t->pool, pc, &row, seconds, &img);
         glint_image_destroy(&img);
     }
     return NULL;
 }
 
-/* One worker's message: its last job's result (if any) in, its next job out. */
+/* Unpacks a worker's result (bytes of it in buf) into the pool. */
+static glint_status result_unpack(struct cost_pool *p, const unsigned char *buf, int bytes,
+                                  struct glint_error *err)
+{
+    const struct glint_cost_plan *plan = p->plan;
+    struct glint_cost_row row;
+    struct glint_image img = {0};
+    int32_t head[2];
+    double seconds;
+    glint_status st;
+    memcpy(head, buf, sizeof head);
+    if (head[0] < 0 || head[0] >= plan->count || head[1] < 0 || head[1] >= plan->opt.runs ||
+        (size_t)bytes != RESULT_HEAD + (head[1] == 0 ? image_bytes(plan) : 0))
+        return glint_error_set(err, GLINT_EIO, "A worker sent a result of setting %d, run %d "
+                                               "in %d bytes, not one of this study.",
+                               (int)head[0], (int)head[1], bytes);
+    memcpy(&seconds, buf + sizeof head, sizeof seconds);
+    memcpy(&row, buf + sizeof head + sizeof seconds, sizeof row);
+    if (head[1] == 0) {
+        st = glint_image_create(&img, plan->opt.width, plan->opt.height, err);
+        if (st != GLINT_OK) return st;
+        memcpy(img.rgb, buf + RESULT_HEAD, image_bytes(plan));
+    }
+    pool_put(p, (struct piece){head[0], head[1]}, &row, seconds, &img);
+    glint_image_destroy(&img);
+    return GLINT_OK;
+}
+
+/* One worker's message: its last piece's result (if any) in, its next piece out. */
 static glint_status serve_one(struct cost_pool *p, const MPI_Status *status, unsigned char *buf,
                               int *workers, struct glint_error *err)
 {
-    const struct glint_cost_plan *plan = p->plan;
-    int bytes = 0, reply;
-    int32_t j;
+    struct piece pc = {-1, 0};
+    int bytes = 0, reply[2];
+    int32_t job;
+    glint_status st = GLINT_OK;
     MPI_Get_count(status, MPI_BYTE, &bytes);
-    if (bytes < (int)sizeof j || (size_t)bytes > result_bytes(plan))
+    if (bytes < (int)sizeof job || (size_t)bytes > RESULT_HEAD + image_bytes(p->plan))
         return glint_error_set(err, GLINT_EIO, "A worker sent a message of %d bytes, not a "
                                                "result of this study.", bytes);
     MPI_Recv(buf, bytes, MPI_BYTE, status->MPI_SOURCE, TAG_RESULT, MPI_COMM_WORLD,
              MPI_STATUS_IGNORE);
-    memcpy(&j, buf, sizeof j);
-    if (j >= 0) {
-        struct glint_cost_row row;
-        struct glint_image img = {0};
-        glint_status st;
-        if (j >= plan->count || (size_t)bytes != result_bytes(plan))
-            return glint_error_set(err, GLINT_EIO, "A worker sent a result of job %d of %d "
-                                                   "in %d bytes.", (int)j, plan->count, bytes);
-        memcpy(&row, buf + sizeof j, sizeof row);
-        st = glint_image_create(&img, plan->opt.width, plan->opt.height, err);
-        if (st != GLINT_OK) return st;
-        memcpy(img.rgb, buf + sizeof j + sizeof row, result_bytes(plan) - sizeof j - sizeof row);
-        pool_put(p, j, &row, &img);
-        glint_image_destroy(&img);
-    }
-    reply = pool_take(p);
-    MPI_Send(&reply, 1, MPI_INT, status->MPI_SOURCE, TAG_JOB, MPI_COMM_WORLD);
-    if (reply < 0) (*workers)--; /* that worker is done */
+    memcpy(&job, buf, sizeof job);
+    if (job >= 0) st = result_unpack(p, buf, bytes, err);
+    if (st != GLINT_OK) return st;
+    if (!pool_take(p, &pc)) (*workers)--; /* that worker is done */
+    reply[0] = pc.job;
+    reply[1] = pc.run;
+    MPI_Send(reply, 2, MPI_INT, status->MPI_SOURCE, TAG_JOB, MPI_COMM_WORLD);
     return GLINT_OK;
 }
 
 static glint_status cost_rank0(struct cost_pool *p, int ranks, struct glint_error *err)
 {
     struct cost_thread t = {.pool = p};
-    unsigned char *buf = malloc(result_bytes(p->plan));
+    unsigned char *buf = malloc(RESULT_HEAD + image_bytes(p->plan));
     pthread_t thread;
     glint_status st = GLINT_OK;
     int workers = ranks - 1;
@@ -190,9 +254,9 @@ static glint_status cost_rank0(struct cost_pool *p, int ranks, struct glint_erro
         st = glint_mpi_wait(&status, err);
         if (st == GLINT_OK) st = serve_one(p, &status, buf, &workers, err);
     }
-    if (st != GLINT_OK) { /* stop the thread after its job */
+    if (st != GLINT_OK) { /* stop the thread after its piece */
         pthread_mutex_lock(&p->lock);
-        p->next = p->plan->count;
+        p->next = p->pieces;
         pthread_mutex_unlock(&p->lock);
     }
     pthread_join(thread, NULL);
@@ -201,9 +265,9 @@ static glint_status cost_rank0(struct cost_pool *p, int ranks, struct glint_erro
         st = t.st;
         *err = t.err;
     }
-    if (st == GLINT_OK && p->done != p->plan->count)
-        st = glint_error_set(err, GLINT_EIO, "Only %d of the %d settings were studied.", p->done,
-                             p->plan->count);
+    if (st == GLINT_OK && !pool_complete(p))
+        st = glint_error_set(err, GLINT_EIO, "Not every setting of the study was timed and "
+                                             "compared.");
     return st;
 }
 
@@ -211,28 +275,27 @@ static glint_status cost_rank0(struct cost_pool *p, int ranks, struct glint_erro
 
 static void cost_worker(const struct glint_scene *scene, const struct glint_cost_plan *plan)
 {
-    unsigned char *buf = malloc(result_bytes(plan));
+    unsigned char *buf = malloc(RESULT_HEAD + image_bytes(plan));
     struct glint_progress progress;
     struct glint_error err;
-    int32_t j = -1;
-    int size = (int)sizeof j, next;
+    int32_t none = -1;
+    size_t size = sizeof none;
+    int next[2];
     if (buf == NULL) glint_mpi_abort(GLINT_ENOMEM, "not enough memory for a result.");
+    memcpy(buf, &none, sizeof none);
     glint_progress_init(&progress, "cost", 0, 0);
     glint_error_clear(&err);
     for (;;) {
         struct glint_cost_row row;
         struct glint_image img;
+        double seconds = 0.0;
         glint_status st;
-        memcpy(buf, &j, sizeof j);
-        MPI_Send(buf, size, MPI_BYTE, 0, TAG_RESULT, MPI_COMM_WORLD);
-        MPI_Recv(&next, 1, MPI_INT, 0, TAG_JOB, MPI_COMM_WORLD, MPI_STATUS_IGNORE);
-        if (next < 0) break;
-        st = glint_cost_run_job(scene, plan, next, &progress, &img, &row, &err);
+        MPI_Send(buf, (int)size, MPI_BYTE, 0, TAG_RESULT, MPI_COMM_WORLD);
+        MPI_Recv(next, 2, MPI_INT, 0, TAG_JOB, MPI_COMM_WORLD, MPI_STATUS_IGNORE);
+        if (next[0] < 0) break;
+        st = glint_cost_run_job(scene, plan, next[0], 1, &progress, &img, &seconds, &row, &err);
         if (st != GLINT_OK) glint_mpi_abort(st, err.message);
-        j = next;
-        memcpy(buf + sizeof j, &row, sizeof row);
-        memcpy(buf + sizeof j + sizeof row, img.rgb, result_bytes(plan) - sizeof j - sizeof row);
-        size = (int)result_bytes(plan);
+        size = result_pack(buf, plan, (struct piece){next[0], next[1]}, seconds, &row, &img);
         glint_image_destroy(&img);
     }
     free(buf);

@@ -205,6 +205,7 @@ struct serve {
     struct glint_stats *counts;
     unsigned char *have;      /* per tile: received from a worker */
     int received;             /* tiles received from workers */
+    int batches;              /* batches handed to workers (each one message each way) */
 };
 
 static glint_status serve_result(struct serve *sv, const MPI_Status *status, struct message *m,
@@ -221,6 +222,7 @@ static glint_status serve_result(struct serve *sv, const MPI_Status *status, str
     st = result_unpack(sv->job, m, sv->have, &sv->received, err);
     if (st != GLINT_OK) return st;
     reply[1] = pool_take(sv->pool, pool_batch_size(sv->pool), &reply[0]);
+    if (reply[1] > 0) sv->batches++;
     MPI_Send(reply, 2, MPI_INT, status->MPI_SOURCE, TAG_BATCH, MPI_COMM_WORLD);
     return GLINT_OK;
 }
@@ -253,7 +255,7 @@ static glint_status serve_workers(struct serve *sv, int workers, struct glint_er
 /* Renders on a second thread while the main thread serves the workers; fills
  * counts with every rank's counters. */
 static glint_status render_rank0(struct glint_render_job *job, int ranks,
-                                 struct glint_stats *counts, int *own_tiles,
+                                 struct glint_stats *counts, int *own_tiles, int *batches,
                                  struct glint_error *err)
 {
     struct tile_pool pool = {.next = 0, .ranks = ranks};
@@ -290,6 +292,7 @@ static glint_status render_rank0(struct glint_render_job *job, int ranks,
         glint_render_stats_merge(counts, &own);
     }
     *own_tiles = pool.taken_by_rank0;
+    *batches = sv.batches;
     free(sv.have);
     pthread_mutex_destroy(&pool.lock);
     return st;
@@ -365,8 +368,8 @@ glint_status glint_mpi_render(int argc, char **argv)
     } else {
         struct glint_stats counts, stats;
         struct glint_image img = {0};
-        int own_tiles = 0;
-        st = render_rank0(job, ranks, &counts, &own_tiles, &err);
+        int own_tiles = 0, batches = 0;
+        st = render_rank0(job, ranks, &counts, &own_tiles, &batches, &err);
         if (st != GLINT_OK) { /* the workers may wait for rank 0: end the job */
             fprintf(stderr, "glint-mpi: %s: %s\n", c.scene_path, err.message);
             glint_mpi_abort(st, "the render stopped before every tile was in; no output "
@@ -377,9 +380,9 @@ glint_status glint_mpi_render(int argc, char **argv)
             /* on stderr, so stdout's statistics stay glint render's */
             if (c.o.stats)
                 fprintf(stderr, "glint-mpi: %d ranks: rank 0 rendered %d of the %d tiles, "
-                                "the other ranks %d\n",
+                                "the other ranks %d in %d batches\n",
                         ranks, own_tiles, glint_render_job_tile_count(job),
-                        glint_render_job_tile_count(job) - own_tiles);
+                        glint_render_job_tile_count(job) - own_tiles, batches);
             glint_image_destroy(&img);
         }
     }

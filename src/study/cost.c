@@ -72,16 +72,16 @@ static glint_status fresnel_copy(const struct glint_scene *scene, int mode,
 }
 
 glint_status glint_cost_run_job(const struct glint_scene *scene,
-                                const struct glint_cost_plan *plan, int j,
+                                const struct glint_cost_plan *plan, int j, int runs,
                                 struct glint_progress *progress, struct glint_image *img,
-                                struct glint_cost_row *row, struct glint_error *err)
+                                double *seconds, struct glint_cost_row *row,
+                                struct glint_error *err)
 {
     const struct glint_cost_job *c = &plan->jobs[j];
     struct glint_scene copy;
     struct glint_render_options ro;
     struct glint_stats stats;
-    double times[64];
-    int runs = plan->opt.runs < 64 ? plan->opt.runs : 64, r;
+    int r;
     glint_status st = GLINT_OK;
 
     memset(row, 0, sizeof *row);
@@ -100,22 +100,40 @@ glint_status glint_cost_run_job(const struct glint_scene *scene,
         glint_image_destroy(img);
         t0 = glint_clock_now();
         st = glint_render(c->fresnel >= 0 ? &copy : scene, &ro, img, &stats, err);
-        times[r] = glint_clock_now() - t0;
+        seconds[r] = glint_clock_now() - t0;
         glint_progress_add(progress, 1);
     }
     if (c->fresnel >= 0) free(copy.materials);
     if (st != GLINT_OK) return st;
-    qsort(times, (size_t)runs, sizeof times[0], compare_doubles);
-    row->seconds_min = times[0];
-    row->seconds_max = times[runs - 1];
-    row->seconds_median =
-        runs % 2 ? times[runs / 2] : 0.5 * (times[runs / 2 - 1] + times[runs / 2]);
     row->rays = stats.primary + stats.shadow + stats.reflected + stats.refracted;
     row->rays_saved = stats.saved;
     snprintf(row->value, sizeof row->value, "%s", c->value);
     row->numeric = c->numeric;
     row->is_reference = c->is_reference;
     return GLINT_OK;
+}
+
+void glint_cost_row_times(struct glint_cost_row *row, const double *seconds, int runs)
+{
+    double times[GLINT_COST_RUNS_MAX];
+    memcpy(times, seconds, (size_t)runs * sizeof times[0]);
+    qsort(times, (size_t)runs, sizeof times[0], compare_doubles);
+    row->seconds_min = times[0];
+    row->seconds_max = times[runs - 1];
+    row->seconds_median =
+        runs % 2 ? times[runs / 2] : 0.5 * (times[runs / 2 - 1] + times[runs / 2]);
+}
+
+/* All plan->opt.runs renders of job j, timed, into row and img. */
+static glint_status run_timed(const struct glint_scene *scene, const struct glint_cost_plan *plan,
+                              int j, struct glint_progress *progress, struct glint_image *img,
+                              struct glint_cost_row *row, struct glint_error *err)
+{
+    double seconds[GLINT_COST_RUNS_MAX];
+    glint_status st = glint_cost_run_job(scene, plan, j, plan->opt.runs, progress, img, seconds,
+                                         row, err);
+    if (st == GLINT_OK) glint_cost_row_times(row, seconds, plan->opt.runs);
+    return st;
 }
 
 void glint_cost_row_error(const struct glint_image *ref, const struct glint_image *img,
@@ -232,12 +250,12 @@ static glint_status study_knob(const struct glint_scene *scene, const struct gli
 {
     struct glint_image ref = {0}, img = {0};
     int k;
-    glint_status st = glint_cost_run_job(scene, plan, first + n - 1, progress, &ref,
-                                         &rows[first + n - 1], err);
+    glint_status st = run_timed(scene, plan, first + n - 1, progress, &ref, &rows[first + n - 1],
+                                err);
     if (st != GLINT_OK) return st;
     glint_cost_row_error(&ref, &ref, &rows[first + n - 1]);
     for (k = first; k < first + n - 1 && st == GLINT_OK; k++) {
-        st = glint_cost_run_job(scene, plan, k, progress, &img, &rows[k], err);
+        st = run_timed(scene, plan, k, progress, &img, &rows[k], err);
         if (st == GLINT_OK) glint_cost_row_error(&ref, &img, &rows[k]);
         glint_image_destroy(&img);
     }
@@ -283,12 +301,12 @@ glint_status glint_cost_plan_make(const struct glint_scene *scene,
     if (o->height == 0) o->height = GLINT_COST_DEFAULT_HEIGHT;
     if (o->runs == 0) o->runs = GLINT_COST_DEFAULT_RUNS;
     if (o->knobs == 0) o->knobs = GLINT_COST_ALL_KNOBS;
-    if (o->width < 1 || o->height < 1 || o->runs < 1 || o->runs > 64 || o->threads < 0 ||
+    if (o->width < 1 || o->height < 1 || o->runs < 1 || o->runs > GLINT_COST_RUNS_MAX || o->threads < 0 ||
         (o->knobs & ~GLINT_COST_ALL_KNOBS))
         return glint_error_set(err, GLINT_EINVALID,
-                               "Invalid cost study options: size %d x %d, %d runs (1 to 64), "
+                               "Invalid cost study options: size %d x %d, %d runs (1 to %d), "
                                "%d threads.",
-                               o->width, o->height, o->runs, o->threads);
+                               o->width, o->height, o->runs, GLINT_COST_RUNS_MAX, o->threads);
     base.width = o->width;
     base.height = o->height;
     base.spp = 1;

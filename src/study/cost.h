@@ -52,6 +52,9 @@ enum glint_cost_knob {
 #define GLINT_COST_DEFAULT_WIDTH 320
 #define GLINT_COST_DEFAULT_HEIGHT 240
 #define GLINT_COST_DEFAULT_RUNS 5
+/* Timed renders per setting at most: the median of 64 is stable to well under a
+ * percent; more only lengthens a study that renders ~40 settings. */
+#define GLINT_COST_RUNS_MAX 64
 
 /* A setting "converges" when at most this percentage of its pixels differ from the
  * reference by more than 1/255: one pixel in a thousand off by one 8-bit level is
@@ -113,9 +116,9 @@ glint_status glint_cost_study(const struct glint_scene *scene,
                               struct glint_cost_results *res, struct glint_error *err);
 
 /* ---- the study in jobs, for drivers that spread them over processes ----------
- * glint_cost_study is plan_make, run_job for every job (each knob's reference
- * first, then its other settings, each compared with it on the fly by row_error),
- * finish. glint-mpi (src/cli/mpi_cost.c) runs the jobs on several ranks and
+ * glint_cost_study is plan_make, run_job and row_times for every job (each knob's
+ * reference first, then its other settings, each compared with it on the fly by
+ * row_error), finish. glint-mpi (src/cli/mpi_cost.c) runs the jobs on several ranks and
  * gathers the rows; every field of a row but the times depends only on its job. */
 
 /* One setting of the study: render settings, and the Fresnel mode of every
@@ -142,12 +145,19 @@ glint_status glint_cost_plan_make(const struct glint_scene *scene,
                                   const struct glint_cost_options *opt,
                                   struct glint_cost_plan *plan, struct glint_error *err);
 
-/* Renders job j plan->opt.runs times (one unit of progress each) and fills row
- * (all but the error fields) and img, the last render (the caller destroys it). */
+/* Renders job j `runs` times (1 .. GLINT_COST_RUNS_MAX; one unit of progress
+ * each), each render's wall time into seconds[], and fills row (all but the times
+ * and the error fields) and img, the last render (the caller destroys it). A
+ * driver may time a job's repetitions on different processes: the renders are
+ * the same, only their times differ. */
 glint_status glint_cost_run_job(const struct glint_scene *scene,
-                                const struct glint_cost_plan *plan, int j,
+                                const struct glint_cost_plan *plan, int j, int runs,
                                 struct glint_progress *progress, struct glint_image *img,
-                                struct glint_cost_row *row, struct glint_error *err);
+                                double *seconds, struct glint_cost_row *row,
+                                struct glint_error *err);
+
+/* The time fields of row: median, min and max of seconds[0 .. runs - 1]. */
+void glint_cost_row_times(struct glint_cost_row *row, const double *seconds, int runs);
 
 /* The error fields of row: idiff's measures of img against ref, its knob's reference. */
 void glint_cost_row_error(const struct glint_image *ref, const struct glint_image *img,
