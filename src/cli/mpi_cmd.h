@@ -44,6 +44,24 @@ glint_status glint_mpi_setup(int argc, char **argv, glint_mpi_setup_fn setup, vo
  * GLINT_EINTERRUPTED after SIGINT or SIGTERM. */
 glint_status glint_mpi_wait(MPI_Status *status, struct glint_error *err);
 
+/* Rank 0's two roles: its own share of the work on a second thread (work(ctx),
+ * taking pieces from the pool the workers' pieces come from too), and on the
+ * calling (main) thread serving the workers' messages (serve(ctx, ...), which
+ * decrements *workers when a worker is done) until none is left. After a
+ * failure stop(ctx) empties the pool so the thread ends after its piece. */
+struct glint_mpi_server {
+    void *(*work)(void *ctx);
+    glint_status (*serve)(void *ctx, const MPI_Status *status, int *workers,
+                          struct glint_error *err);
+    void (*stop)(void *ctx);
+    void *ctx;
+};
+
+/* Runs both roles with `workers` workers and joins the thread. Returns the
+ * serving side's status (the thread's own status is the caller's to check). */
+glint_status glint_mpi_serve(const struct glint_mpi_server *sv, int workers,
+                             struct glint_error *err);
+
 /* Rank 0's status and done flag of a step every rank takes (parsing, loading),
  * broadcast (a collective: every rank calls it), so all ranks go on or stop
  * together. Returns rank 0's status and sets *done to rank 0's flag. */

@@ -2,6 +2,7 @@
  * and ending the job after a failure only one rank sees. */
 #define _POSIX_C_SOURCE 200809L
 #include <mpi.h>
+#include <pthread.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <time.h>
@@ -42,6 +43,23 @@ glint_status glint_mpi_wait(MPI_Status *status, struct glint_error *err)
         if (glint_interrupt_signal()) return glint_interrupt_check("the run", err);
         nanosleep(&pause, NULL);
     }
+}
+
+glint_status glint_mpi_serve(const struct glint_mpi_server *sv, int workers,
+                             struct glint_error *err)
+{
+    pthread_t thread;
+    glint_status st = GLINT_OK;
+    if (pthread_create(&thread, NULL, sv->work, sv->ctx) != 0)
+        return glint_error_set(err, GLINT_ENOMEM, "Cannot start rank 0's work thread.");
+    while (workers > 0 && st == GLINT_OK) {
+        MPI_Status status;
+        st = glint_mpi_wait(&status, err);
+        if (st == GLINT_OK) st = sv->serve(sv->ctx, &status, &workers, err);
+    }
+    if (st != GLINT_OK) sv->stop(sv->ctx); /* the thread ends after its piece */
+    pthread_join(thread, NULL);
+    return st;
 }
 
 /* The most ranks on one machine (a collective). */

@@ -51,6 +51,11 @@ struct cost_pool {
     struct glint_image images[GLINT_COST_ROWS_MAX]; /* repetition 0's, until compared */
     int reference[GLINT_COST_KNOB_COUNT];           /* each knob's reference job */
     int compared[GLINT_COST_ROWS_MAX];              /* the error fields are in */
+    unsigned char *buf;                             /* one worker's message */
+    /* rank 0's own renders (its second thread) */
+    struct glint_progress progress;                 /* disabled: lines would interleave */
+    glint_status st;
+    struct glint_error err;
 };
 
 /* The hand-out order: every repetition of every knob's reference, then those of
@@ -159,26 +164,19 @@ static size_t result_pack(unsigned char *buf, const struct glint_cost_plan *plan
 
 /* ---- rank 0 ---------------------------------------------------------------------- */
 
-struct cost_thread {
-    struct cost_pool *pool;
-    struct glint_progress progress; /* disabled: a line per rank would interleave */
-    glint_status st;
-    struct glint_error err;
-};
-
 static void *cost_thread_main(void *arg)
 {
-    struct cost_thread *t = arg;
+    struct cost_pool *p = arg;
     struct piece pc;
-    glint_error_clear(&t->err);
-    t->st = GLINT_OK;
-    while (t->st == GLINT_OK && pool_take(t->pool, &pc)) {
+    glint_error_clear(&p->err);
+    p->st = GLINT_OK;
+    while (p->st == GLINT_OK && pool_take(p, &pc)) {
         struct glint_cost_row row;
         struct glint_image img;
         double seconds = 0.0;
-        t->st = glint_cost_run_job(t->pool->scene, t->pool->plan, pc.job, 1, &t->progress, &img,
-                                   &seconds, &row, &t->err);
-        if (t->st == GLINT_OK) pool_put(t->pool, pc, &row, seconds, &img);
+        p->st = glint_cost_run_job(p->scene, p->plan, pc.job, 1, &p->progress, &img, &seconds,
+                                   &row, &p->err);
+        if (p->st == GLINT_OK) pool_put(p, pc, &row, seconds, &img);
         glint_image_destroy(&img);
     }
     return NULL;
@@ -213,9 +211,11 @@ static glint_status result_unpack(struct cost_pool *p, const unsigned char *buf,
 }
 
 /* One worker's message: its last piece's result (if any) in, its next piece out. */
-static glint_status serve_one(struct cost_pool *p, const MPI_Status *status, unsigned char *buf,
-                              int *workers, struct glint_error *err)
+static glint_status serve_one(void *ctx, const MPI_Status *status, int *workers,
+                              struct glint_error *err)
 {
+    struct cost_pool *p = ctx;
+    unsigned char *buf = p->buf;
     struct piece pc = {-1, 0};
     int bytes = 0, reply[2];
     int32_t job;
@@ -236,34 +236,26 @@ static glint_status serve_one(struct cost_pool *p, const MPI_Status *status, uns
     return GLINT_OK;
 }
 
+static void pool_stop(void *ctx)
+{
+    struct cost_pool *p = ctx;
+    pthread_mutex_lock(&p->lock);
+    p->next = p->pieces;
+    pthread_mutex_unlock(&p->lock);
+}
+
 static glint_status cost_rank0(struct cost_pool *p, int ranks, struct glint_error *err)
 {
-    struct cost_thread t = {.pool = p};
-    unsigned char *buf = malloc(RESULT_HEAD + image_bytes(p->plan));
-    pthread_t thread;
-    glint_status st = GLINT_OK;
-    int workers = ranks - 1;
-    if (buf == NULL) return glint_error_set(err, GLINT_ENOMEM, "Not enough memory for a result.");
-    glint_progress_init(&t.progress, "cost", 0, 0);
-    if (pthread_create(&thread, NULL, cost_thread_main, &t) != 0) {
-        free(buf);
-        return glint_error_set(err, GLINT_ENOMEM, "Cannot start rank 0's study thread.");
-    }
-    while (workers > 0 && st == GLINT_OK) {
-        MPI_Status status;
-        st = glint_mpi_wait(&status, err);
-        if (st == GLINT_OK) st = serve_one(p, &status, buf, &workers, err);
-    }
-    if (st != GLINT_OK) { /* stop the thread after its piece */
-        pthread_mutex_lock(&p->lock);
-        p->next = p->pieces;
-        pthread_mutex_unlock(&p->lock);
-    }
-    pthread_join(thread, NULL);
-    free(buf);
-    if (st == GLINT_OK && t.st != GLINT_OK) {
-        st = t.st;
-        *err = t.err;
+    const struct glint_mpi_server sv = {cost_thread_main, serve_one, pool_stop, p};
+    glint_status st;
+    p->buf = malloc(RESULT_HEAD + image_bytes(p->plan));
+    if (p->buf == NULL) return glint_error_set(err, GLINT_ENOMEM, "Not enough memory for a result.");
+    glint_progress_init(&p->progress, "cost", 0, 0);
+    st = glint_mpi_serve(&sv, ranks - 1, err);
+    free(p->buf);
+    if (st == GLINT_OK && p->st != GLINT_OK) {
+        st = p->st;
+        *err = p->err;
     }
     if (st == GLINT_OK && !pool_complete(p))
         st = glint_error_set(err, GLINT_EIO, "Not every setting of the study was timed and "

@@ -76,20 +76,6 @@ static int next_pool_tile(void *user)
     return k;
 }
 
-/* A worker's tile source: the tiles of its batch, first .. first + count - 1. */
-struct batch {
-    int next, end;
-};
-
-static int next_batch_tile(void *user)
-{
-    struct batch *b = user;
-    int k;
-#pragma omp atomic capture
-    k = b->next++;
-    return k < b->end ? k : -1;
-}
-
 /* ---- the result message: one record per tile, each int32 tile, double dropped[2]
  * (the cut weights), then the tile's floats as glint_render_job_pack_tile packs
  * them. Ranks run the same executable on the same kind of machine (docs/
@@ -182,74 +168,67 @@ static glint_status result_unpack(struct glint_render_job *job, const struct mes
 
 /* ---- rank 0 ------------------------------------------------------------------- */
 
-struct render_thread {
+/* Rank 0's state: the pool, its own render (second thread) and what the workers
+ * sent (main thread). */
+struct rank0 {
     struct glint_render_job *job;
-    struct glint_tile_source src;
-    glint_status st;
+    struct tile_pool pool;
+    struct glint_tile_source src; /* rank 0's: one tile at a time from the pool */
+    glint_status st;              /* of rank 0's own render */
     struct glint_error err;
+    struct message m;             /* one worker's message */
+    struct glint_stats *counts;   /* the workers' counters, merged */
+    unsigned char *have;          /* per tile: received from a worker */
+    int received;                 /* tiles received from workers */
+    int batches;                  /* batches handed to workers (one message each way) */
 };
 
-static void *render_thread_main(void *arg)
+static void *render_thread_main(void *ctx)
 {
-    struct render_thread *t = arg;
-    glint_error_clear(&t->err);
-    t->st = glint_render_job_run(t->job, &t->src, &t->err);
+    struct rank0 *r = ctx;
+    glint_error_clear(&r->err);
+    r->st = glint_render_job_run(r->job, &r->src, &r->err);
     return NULL;
 }
 
-/* Rank 0's side of the protocol: serves every worker until each sent its
- * counters, merging them into counts. */
-struct serve {
-    struct glint_render_job *job;
-    struct tile_pool *pool;
-    struct glint_stats *counts;
-    unsigned char *have;      /* per tile: received from a worker */
-    int received;             /* tiles received from workers */
-    int batches;              /* batches handed to workers (each one message each way) */
-};
+static void pool_stop(void *ctx)
+{
+    struct rank0 *r = ctx;
+    int first;
+    pool_take(&r->pool, r->pool.count, &first);
+}
 
-static glint_status serve_result(struct serve *sv, const MPI_Status *status, struct message *m,
-                                 struct glint_error *err)
+/* A worker's tiles in, its next batch out. */
+static glint_status serve_result(struct rank0 *r, const MPI_Status *status, struct glint_error *err)
 {
     int bytes = 0, reply[2];
     glint_status st;
     MPI_Get_count(status, MPI_BYTE, &bytes);
-    if (message_reserve(m, bytes > 0 ? (size_t)bytes : 1) != GLINT_OK)
+    if (message_reserve(&r->m, bytes > 0 ? (size_t)bytes : 1) != GLINT_OK)
         return glint_error_set(err, GLINT_ENOMEM, "Not enough memory for a worker's tiles.");
-    MPI_Recv(m->data, bytes, MPI_BYTE, status->MPI_SOURCE, TAG_RESULT, MPI_COMM_WORLD,
+    MPI_Recv(r->m.data, bytes, MPI_BYTE, status->MPI_SOURCE, TAG_RESULT, MPI_COMM_WORLD,
              MPI_STATUS_IGNORE);
-    m->size = (size_t)bytes;
-    st = result_unpack(sv->job, m, sv->have, &sv->received, err);
+    r->m.size = (size_t)bytes;
+    st = result_unpack(r->job, &r->m, r->have, &r->received, err);
     if (st != GLINT_OK) return st;
-    reply[1] = pool_take(sv->pool, pool_batch_size(sv->pool), &reply[0]);
-    if (reply[1] > 0) sv->batches++;
+    reply[1] = pool_take(&r->pool, pool_batch_size(&r->pool), &reply[0]);
+    if (reply[1] > 0) r->batches++;
     MPI_Send(reply, 2, MPI_INT, status->MPI_SOURCE, TAG_BATCH, MPI_COMM_WORLD);
     return GLINT_OK;
 }
 
-static glint_status serve_workers(struct serve *sv, int workers, struct glint_error *err)
+/* A worker's message: tiles (and a request), or its counters (it is done). */
+static glint_status serve_one(void *ctx, const MPI_Status *status, int *workers,
+                              struct glint_error *err)
 {
-    struct message m = {0};
-    glint_status st = GLINT_OK;
-    size_t floats = glint_render_job_tile_floats(sv->job, 0);
-    if ((m.tile = malloc(floats * sizeof *m.tile)) == NULL)
-        return glint_error_set(err, GLINT_ENOMEM, "Not enough memory for a tile.");
-    while (workers > 0 && st == GLINT_OK) {
-        MPI_Status status;
-        st = glint_mpi_wait(&status, err);
-        if (st != GLINT_OK) break;
-        if (status.MPI_TAG == TAG_RESULT) {
-            st = serve_result(sv, &status, &m, err);
-        } else {
-            struct glint_stats worker;
-            MPI_Recv(&worker, (int)sizeof worker, MPI_BYTE, status.MPI_SOURCE, TAG_COUNTS,
-                     MPI_COMM_WORLD, MPI_STATUS_IGNORE);
-            glint_render_stats_merge(sv->counts, &worker);
-            workers--;
-        }
-    }
-    message_free(&m);
-    return st;
+    struct rank0 *r = ctx;
+    struct glint_stats worker;
+    if (status->MPI_TAG == TAG_RESULT) return serve_result(r, status, err);
+    MPI_Recv(&worker, (int)sizeof worker, MPI_BYTE, status->MPI_SOURCE, TAG_COUNTS,
+             MPI_COMM_WORLD, MPI_STATUS_IGNORE);
+    glint_render_stats_merge(r->counts, &worker);
+    (*workers)--;
+    return GLINT_OK;
 }
 
 /* Renders on a second thread while the main thread serves the workers; fills
@@ -258,43 +237,45 @@ static glint_status render_rank0(struct glint_render_job *job, int ranks,
                                  struct glint_stats *counts, int *own_tiles, int *batches,
                                  struct glint_error *err)
 {
-    struct tile_pool pool = {.next = 0, .ranks = ranks};
-    struct render_thread t = {.job = job, .src = {next_pool_tile, &pool}};
-    struct serve sv = {.job = job, .pool = &pool, .counts = counts};
-    pthread_t thread;
+    static struct rank0 r; /* one per process; the main thread's and the render thread's */
+    const struct glint_mpi_server sv = {render_thread_main, serve_one, pool_stop, &r};
+    size_t floats = glint_render_job_tile_floats(job, 0);
     glint_status st;
 
-    pool.count = glint_render_job_tile_count(job);
-    sv.have = calloc((size_t)pool.count, 1);
-    if (sv.have == NULL)
-        return glint_error_set(err, GLINT_ENOMEM, "Not enough memory for %d tiles.", pool.count);
-    pthread_mutex_init(&pool.lock, NULL);
-    if (pthread_create(&thread, NULL, render_thread_main, &t) != 0) {
-        free(sv.have);
-        pthread_mutex_destroy(&pool.lock);
-        return glint_error_set(err, GLINT_ENOMEM, "Cannot start rank 0's render thread.");
-    }
+    memset(&r, 0, sizeof r);
     memset(counts, 0, sizeof *counts);
-    st = serve_workers(&sv, ranks - 1, err);
-    if (st != GLINT_OK) pool_take(&pool, pool.count, &(int){0}); /* stop the render thread */
-    pthread_join(thread, NULL);
-    if (st == GLINT_OK && t.st != GLINT_OK) {
-        st = t.st;
-        *err = t.err;
+    r.job = job;
+    r.counts = counts;
+    r.pool.ranks = ranks;
+    r.pool.count = glint_render_job_tile_count(job);
+    r.src = (struct glint_tile_source){next_pool_tile, &r.pool};
+    r.have = calloc((size_t)r.pool.count, 1);
+    r.m.tile = malloc(floats * sizeof *r.m.tile);
+    if (r.have == NULL || r.m.tile == NULL) {
+        free(r.have);
+        message_free(&r.m);
+        return glint_error_set(err, GLINT_ENOMEM, "Not enough memory for %d tiles.", r.pool.count);
+    }
+    pthread_mutex_init(&r.pool.lock, NULL);
+    st = glint_mpi_serve(&sv, ranks - 1, err);
+    if (st == GLINT_OK && r.st != GLINT_OK) {
+        st = r.st;
+        *err = r.err;
     }
     /* every tile came from rank 0's thread or a worker: anything else is a bug */
-    if (st == GLINT_OK && sv.received + pool.taken_by_rank0 != pool.count)
+    if (st == GLINT_OK && r.received + r.pool.taken_by_rank0 != r.pool.count)
         st = glint_error_set(err, GLINT_EIO, "Only %d of the %d tiles were rendered.",
-                             sv.received + pool.taken_by_rank0, pool.count);
+                             r.received + r.pool.taken_by_rank0, r.pool.count);
     if (st == GLINT_OK) {
         struct glint_stats own;
         glint_render_job_counts(job, &own);
         glint_render_stats_merge(counts, &own);
     }
-    *own_tiles = pool.taken_by_rank0;
-    *batches = sv.batches;
-    free(sv.have);
-    pthread_mutex_destroy(&pool.lock);
+    *own_tiles = r.pool.taken_by_rank0;
+    *batches = r.batches;
+    free(r.have);
+    message_free(&r.m);
+    pthread_mutex_destroy(&r.pool.lock);
     return st;
 }
 
@@ -312,8 +293,8 @@ static void render_worker(struct glint_render_job *job)
     glint_status st;
     glint_error_clear(&err);
     for (;;) {
-        struct batch b;
-        struct glint_tile_source src = {next_batch_tile, &b};
+        struct glint_tile_range b;
+        struct glint_tile_source src = {glint_tile_range_next, &b};
         if (result_pack(job, batch[0], batch[1], &m) != GLINT_OK)
             glint_mpi_abort(GLINT_ENOMEM, "not enough memory for a message of tiles.");
         MPI_Send(m.data, (int)m.size, MPI_BYTE, 0, TAG_RESULT, MPI_COMM_WORLD);

@@ -30,6 +30,7 @@ struct scene_pool {
     pthread_mutex_t lock;
     struct glint_report_job *job;
     int next, count, done;
+    unsigned char *buf;  /* one worker's message */
 };
 
 static int pool_take(struct scene_pool *p)
@@ -68,9 +69,11 @@ static size_t message_bytes(void)
 }
 
 /* One worker's message: its last scene's record in, its next scene out. */
-static glint_status serve_one(struct scene_pool *p, const MPI_Status *status, unsigned char *buf,
-                              int *workers, struct glint_error *err)
+static glint_status serve_one(void *ctx, const MPI_Status *status, int *workers,
+                              struct glint_error *err)
 {
+    struct scene_pool *p = ctx;
+    unsigned char *buf = p->buf;
     int bytes = 0, reply;
     int32_t i;
     MPI_Get_count(status, MPI_BYTE, &bytes);
@@ -93,29 +96,22 @@ static glint_status serve_one(struct scene_pool *p, const MPI_Status *status, un
     return GLINT_OK;
 }
 
+static void pool_stop(void *ctx)
+{
+    struct scene_pool *p = ctx;
+    pthread_mutex_lock(&p->lock);
+    p->next = p->count;
+    pthread_mutex_unlock(&p->lock);
+}
+
 static glint_status report_rank0(struct scene_pool *p, int ranks, struct glint_error *err)
 {
-    unsigned char *buf = malloc(message_bytes());
-    pthread_t thread;
-    glint_status st = GLINT_OK;
-    int workers = ranks - 1;
-    if (buf == NULL) return glint_error_set(err, GLINT_ENOMEM, "Not enough memory for a scene.");
-    if (pthread_create(&thread, NULL, scene_thread_main, p) != 0) {
-        free(buf);
-        return glint_error_set(err, GLINT_ENOMEM, "Cannot start rank 0's scene thread.");
-    }
-    while (workers > 0 && st == GLINT_OK) {
-        MPI_Status status;
-        st = glint_mpi_wait(&status, err);
-        if (st == GLINT_OK) st = serve_one(p, &status, buf, &workers, err);
-    }
-    if (st != GLINT_OK) { /* stop the thread after its scene */
-        pthread_mutex_lock(&p->lock);
-        p->next = p->count;
-        pthread_mutex_unlock(&p->lock);
-    }
-    pthread_join(thread, NULL);
-    free(buf);
+    const struct glint_mpi_server sv = {scene_thread_main, serve_one, pool_stop, p};
+    glint_status st;
+    p->buf = malloc(message_bytes());
+    if (p->buf == NULL) return glint_error_set(err, GLINT_ENOMEM, "Not enough memory for a scene.");
+    st = glint_mpi_serve(&sv, ranks - 1, err);
+    free(p->buf);
     if (st == GLINT_OK) st = glint_interrupt_check("the report", err);
     if (st == GLINT_OK && p->done != p->count)
         st = glint_error_set(err, GLINT_EIO, "Only %d of the %d scenes were done.", p->done,

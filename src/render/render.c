@@ -381,18 +381,13 @@ void glint_render_job_finish(struct glint_render_job *job, const struct glint_st
     memset(&job->img, 0, sizeof job->img);
 }
 
-/* The tile source of a render in one process: tiles 0, 1, 2, ... */
-struct tile_range {
-    int next, count;
-};
-
-static int next_local_tile(void *user)
+int glint_tile_range_next(void *user)
 {
-    struct tile_range *range = user;
+    struct glint_tile_range *range = user;
     int k;
 #pragma omp atomic capture
     k = range->next++;
-    return k < range->count ? k : -1;
+    return k < range->end ? k : -1;
 }
 
 glint_status glint_render(const struct glint_scene *scene,
@@ -402,14 +397,14 @@ glint_status glint_render(const struct glint_scene *scene,
 {
     struct glint_render_job *job;
     struct glint_stats counts;
-    struct tile_range range = {0, 0};
-    struct glint_tile_source src = {next_local_tile, &range};
+    struct glint_tile_range range = {0, 0}; /* every tile: 0, 1, 2, ... */
+    struct glint_tile_source src = {glint_tile_range_next, &range};
     glint_status st;
 
     memset(img, 0, sizeof *img); /* empty on every failure, so destroying it is safe */
     st = glint_render_job_create(scene, opt, &job, err);
     if (st != GLINT_OK) return st;
-    range.count = job->tile_count;
+    range.end = job->tile_count;
     st = glint_render_job_run(job, &src, err);
     if (st == GLINT_OK) {
         glint_render_job_counts(job, &counts);

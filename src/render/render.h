@@ -93,6 +93,13 @@ struct glint_tile_source {
     void *user;
 };
 
+/* The tiles next .. end - 1 as a source (user points at the range): the source of
+ * glint_render (all of them) and of a batch. */
+struct glint_tile_range {
+    int next, end;
+};
+int glint_tile_range_next(void *user);
+
 /* Checks the settings, builds the tracer and allocates the image (zeroed) and its
  * buffers. *job is NULL on failure; glint_render_job_destroy frees it. */
 glint_status glint_render_job_create(const struct glint_scene *scene,
