@@ -20,23 +20,32 @@ static const struct mpi_command mpi_commands[] = {
     {"report", glint_mpi_report},
 };
 
+static void mpi_usage(FILE *out)
+{
+    fprintf(out, "usage: mpirun -n N glint-mpi render SCENE [glint render's options]\n"
+                 "       mpirun -n N glint-mpi cost SCENE --out DIR [glint cost's options]\n"
+                 "       mpirun -n N glint-mpi report --out DIR [glint report's options]\n"
+                 "glint-mpi spreads a render's tiles, a cost study's timed renders or a\n"
+                 "report's scenes over the MPI ranks (docs/cluster.md); every other\n"
+                 "command is glint's.\n");
+}
+
 static glint_status mpi_dispatch(int argc, char **argv, int rank)
 {
     size_t i;
+    int help = argc >= 2 && (strcmp(argv[1], "--help") == 0 || strcmp(argv[1], "-h") == 0);
     if (argc >= 2)
         for (i = 0; i < sizeof mpi_commands / sizeof mpi_commands[0]; i++)
             if (strcmp(argv[1], mpi_commands[i].name) == 0)
                 return mpi_commands[i].run(argc - 1, argv + 1);
-    if (rank == 0)
-        fprintf(stderr, "usage: mpirun -n N glint-mpi render SCENE [glint render's options]\n"
-                        "       mpirun -n N glint-mpi cost SCENE --out DIR [glint cost's options]\n"
-                        "       mpirun -n N glint-mpi report --out DIR [glint report's options]\n"
-                        "glint-mpi spreads a render's tiles, a cost study's settings or a\n"
-                        "report's scenes over the MPI ranks (docs/cluster.md); every other\n"
-                        "command is glint's.\n");
-    return (argc >= 2 && (strcmp(argv[1], "--help") == 0 || strcmp(argv[1], "-h") == 0))
-               ? GLINT_OK
-               : GLINT_EUSAGE;
+    if (rank != 0) return help ? GLINT_OK : GLINT_EUSAGE;
+    if (help) {
+        mpi_usage(stdout);
+        return GLINT_OK;
+    }
+    if (argc >= 2) fprintf(stderr, "glint-mpi: unknown command '%s'.\n\n", argv[1]);
+    mpi_usage(stderr);
+    return GLINT_EUSAGE;
 }
 
 int main(int argc, char **argv)

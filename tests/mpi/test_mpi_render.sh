@@ -54,4 +54,9 @@ expect_exit 2 glint_mpi 2 render "$COURSE" --spp 0
 [ "$(grep -c 'spp' "$TMP/err")" -le 2 ] && ok || fail "the usage error was printed by every rank"
 # a missing scene: exit 4 (an I/O error), as glint render says
 expect_exit 4 glint_mpi 2 render "$TMP/missing.yaml" -o "$TMP/missing.png"
+# the driver's own usage: --help on stdout (exit 0), an unknown command refused (2)
+expect_exit 0 glint_mpi 1 --help
+expect_out "glint-mpi render SCENE"
+expect_exit 2 glint_mpi 1 effects "$COURSE"
+expect_err "unknown command 'effects'"
 finish
