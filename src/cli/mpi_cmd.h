@@ -25,6 +25,10 @@ glint_status glint_mpi_cost(int argc, char **argv);
 /* mpirun -n N glint-mpi report --out DIR ...: argv[0] is "report". */
 glint_status glint_mpi_report(int argc, char **argv);
 
+/* The ranks on this rank's machine (MPI_COMM_TYPE_SHARED), itself included. A
+ * collective. */
+int glint_mpi_node_ranks(void);
+
 /* The largest number of ranks on one machine (MPI_COMM_TYPE_SHARED); > 1 means
  * some ranks' timings were taken while others worked beside them. A collective. */
 int glint_mpi_ranks_per_node(void);

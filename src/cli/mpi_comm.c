@@ -62,14 +62,20 @@ glint_status glint_mpi_serve(const struct glint_mpi_server *sv, int workers,
     return st;
 }
 
-/* The most ranks on one machine (a collective). */
-int glint_mpi_ranks_per_node(void)
+int glint_mpi_node_ranks(void)
 {
     MPI_Comm node;
-    int here = 1, most = 1;
+    int here = 1;
     MPI_Comm_split_type(MPI_COMM_WORLD, MPI_COMM_TYPE_SHARED, 0, MPI_INFO_NULL, &node);
     MPI_Comm_size(node, &here);
     MPI_Comm_free(&node);
+    return here;
+}
+
+/* The most ranks on one machine (a collective). */
+int glint_mpi_ranks_per_node(void)
+{
+    int here = glint_mpi_node_ranks(), most = 1;
     MPI_Allreduce(&here, &most, 1, MPI_INT, MPI_MAX, MPI_COMM_WORLD);
     return most;
 }

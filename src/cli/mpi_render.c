@@ -324,7 +324,7 @@ glint_status glint_mpi_render(int argc, char **argv)
     struct glint_render_job *job = NULL;
     struct glint_error err;
     glint_status st, own;
-    int rank = 0, ranks = 1, done = 0;
+    int rank = 0, ranks = 1, done = 0, node_ranks;
 
     MPI_Comm_rank(MPI_COMM_WORLD, &rank);
     MPI_Comm_size(MPI_COMM_WORLD, &ranks);
@@ -335,6 +335,7 @@ glint_status glint_mpi_render(int argc, char **argv)
         return st;
     }
     c.opt.progress = 0; /* rank 0 sees only its own tiles done */
+    node_ranks = glint_mpi_node_ranks();
     glint_error_clear(&err);
     /* the settings are checked the same way on every rank: rank 0's verdict is all */
     own = glint_render_job_create(c.scene, &c.opt, &job, &err);
@@ -357,6 +358,9 @@ glint_status glint_mpi_render(int argc, char **argv)
                                 "was written.");
         } else {
             glint_render_job_finish(job, &counts, &img, &stats);
+            /* the other ranks of rank 0's machine are done and their cores idle: the
+             * files are written (compressed, in chunks) on their threads too */
+            if (c.o.threads > 0) c.o.threads *= node_ranks;
             st = glint_render_cmd_output(&c, &img, &stats);
             /* on stderr, so stdout's statistics stay glint render's */
             if (c.o.stats)
