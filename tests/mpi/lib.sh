@@ -3,6 +3,10 @@
 # shellcheck source=../cli/lib.sh
 . "${GLINT_SOURCE_ROOT:?GLINT_SOURCE_ROOT is not set}/tests/cli/lib.sh"
 MPI_EXE="${GLINT_MPI_EXE-}"
+if [ -n "${GLINT_MPI_SKIP-}" ]; then
+  echo "SKIP: $GLINT_MPI_SKIP"
+  exit 77
+fi
 if [ -z "$MPI_EXE" ]; then
   echo "SKIP: this build has no glint-mpi (CMake found no MPI; install libopenmpi-dev openmpi-bin)"
   exit 77

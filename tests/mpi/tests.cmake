@@ -6,18 +6,26 @@
 # to use its OpenMP threads) and, as CI runs as root, with OMPI_ALLOW_RUN_AS_ROOT
 # and OMPI_ALLOW_RUN_AS_ROOT_CONFIRM set. Exit 77 (skip, with the reason): no
 # glint-mpi in this build (no MPI found: libopenmpi-dev) or no mpirun on PATH.
-# Under the sanitizers OpenMPI's own start-up allocations (MPI_Init: opal, pmix,
-# hwloc, libevent) are never freed; lsan.supp names those libraries and nothing
-# of glint's, so glint-mpi's own code stays leak-checked.
+# Under the sanitizers (the asan preset) the label skips, saying why, unless
+# -DGLINT_MPI_SANITIZE_TESTS=ON: every rank there links OpenImageIO's tree at
+# start-up (1 s a process, see CMakeLists.txt), which puts the label's ~30 rank
+# starts past its 90 s budget, and OpenMPI's own MPI_Init allocations (opal,
+# pmix, hwloc, libevent), never freed, need lsan.supp, which names those libraries
+# and nothing of glint's; that pairing has not been run yet (see the option).
+option(GLINT_MPI_SANITIZE_TESTS "Run the mpi tests under the sanitizers too" OFF)
 if(TARGET glint-mpi)
   set(GLINT_MPI_TEST_EXE $<TARGET_FILE:glint-mpi>)
 else()
   set(GLINT_MPI_TEST_EXE "")
 endif()
+set(GLINT_MPI_SKIP "")
+if(GLINT_SANITIZE AND NOT GLINT_MPI_SANITIZE_TESTS)
+  set(GLINT_MPI_SKIP "sanitizer build: the mpi label runs in Release (tests/mpi/tests.cmake says why; -DGLINT_MPI_SANITIZE_TESTS=ON runs it here)")
+endif()
 foreach(t render faults cost report)
   glint_add_script_test(NAME mpi_${t} LABELS mpi SCRIPT tests/mpi/test_mpi_${t}.sh TIMEOUT 60)
   set_property(TEST mpi_${t} APPEND PROPERTY ENVIRONMENT
-    "GLINT_MPI_EXE=${GLINT_MPI_TEST_EXE}"
+    "GLINT_MPI_EXE=${GLINT_MPI_TEST_EXE}" "GLINT_MPI_SKIP=${GLINT_MPI_SKIP}"
     "OMPI_ALLOW_RUN_AS_ROOT=1" "OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1"
     "LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_LIST_DIR}/lsan.supp")
   set_tests_properties(mpi_${t} PROPERTIES SKIP_RETURN_CODE 77)
