@@ -341,10 +341,12 @@ glint_status glint_mpi_render(int argc, char **argv)
     own = glint_render_job_create(c.scene, &c.opt, &job, &err);
     done = 0;
     st = glint_mpi_agree(own, &done);
+    if (st == GLINT_OK && own != GLINT_OK) glint_mpi_abort(own, err.message);
+    /* every rank starts with its job built, so the first tiles do not all go to
+     * rank 0 while the others still build theirs */
+    if (st == GLINT_OK) MPI_Barrier(MPI_COMM_WORLD);
     if (st != GLINT_OK) {
         if (rank == 0) fprintf(stderr, "glint-mpi: %s: %s\n", c.scene_path, err.message);
-    } else if (own != GLINT_OK) {
-        glint_mpi_abort(own, err.message);
     } else if (rank != 0) {
         render_worker(job);
     } else {

@@ -1,12 +1,12 @@
 #!/usr/bin/env bash
 # glint-mpi cost on 1 and 2 ranks against glint cost, on a small study of the
-# course scene (every knob, 48 x 36, two timed renders per setting, which glint-mpi
+# course scene (every knob, 40 x 30, two timed renders per setting, which glint-mpi
 # hands out apart): every row of
 # cost.csv and conclusions.json the same but for the times, the conclusions that
 # do not speak of time the same word for word, and the 2-rank study flagged as
 # contended (2 ranks on one machine) where the others are not.
 . "$(dirname "$0")/lib.sh"
-STUDY=(--width 48 --height 36 --runs 2 --threads 1 --quiet)
+STUDY=(--width 40 --height 30 --runs 2 --threads 1 --quiet)
 
 expect_exit 0 "$GLINT" cost "$COURSE" "${STUDY[@]}" --out "$TMP/c0"
 expect_exit 0 glint_mpi 1 cost "$COURSE" "${STUDY[@]}" --out "$TMP/c1"

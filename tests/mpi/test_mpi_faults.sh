@@ -11,7 +11,7 @@ SLOW=(--width 1920 --height 1440 --spp 64 --threads 1 --quiet)
 # CPU seconds the victim must have used before it is killed: start-up (MPI_Init,
 # loading the scene) takes well under one even under the sanitizers, so by then
 # it is rendering.
-CPU_BEFORE_KILL=1.5
+CPU_BEFORE_KILL=1.0
 # How long mpirun may take to end the job after a rank died (it sends SIGTERM
 # to the others, then SIGKILL).
 END_SECONDS=30

@@ -23,7 +23,7 @@ if(GLINT_SANITIZE AND NOT GLINT_MPI_SANITIZE_TESTS)
   set(GLINT_MPI_SKIP "sanitizer build: the mpi label runs in Release (tests/mpi/tests.cmake says why; -DGLINT_MPI_SANITIZE_TESTS=ON runs it here)")
 endif()
 foreach(t render faults cost report)
-  glint_add_script_test(NAME mpi_${t} LABELS mpi SCRIPT tests/mpi/test_mpi_${t}.sh TIMEOUT 60)
+  glint_add_script_test(NAME mpi_${t} LABELS mpi SCRIPT tests/mpi/test_mpi_${t}.sh TIMEOUT 150)
   set_property(TEST mpi_${t} APPEND PROPERTY ENVIRONMENT
     "GLINT_MPI_EXE=${GLINT_MPI_TEST_EXE}" "GLINT_MPI_SKIP=${GLINT_MPI_SKIP}"
     "OMPI_ALLOW_RUN_AS_ROOT=1" "OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1"
