@@ -7,11 +7,14 @@
 # and OMPI_ALLOW_RUN_AS_ROOT_CONFIRM set. Exit 77 (skip, with the reason): no
 # glint-mpi in this build (no MPI found: libopenmpi-dev) or no mpirun on PATH.
 # Under the sanitizers (the asan preset) the label skips, saying why, unless
-# -DGLINT_MPI_SANITIZE_TESTS=ON: every rank there links OpenImageIO's tree at
-# start-up (1 s a process, see CMakeLists.txt), which puts the label's ~30 rank
-# starts past its 90 s budget, and OpenMPI's own MPI_Init allocations (opal,
-# pmix, hwloc, libevent), never freed, need lsan.supp, which names those libraries
-# and nothing of glint's; that pairing has not been run yet (see the option).
+# -DGLINT_MPI_SANITIZE_TESTS=ON: there every rank links OpenImageIO's tree at
+# start-up (1 s a process idle, see CMakeLists.txt) and needs full stacks for its
+# leak report (below), so one 2-rank render of 100 x 70 took 72 s on the loaded
+# 2-core machine, and the label's ~30 rank starts do not fit its 90 s budget. Run
+# by hand with the option, it works: OpenMPI's own never-freed MPI_Init state is
+# suppressed by lsan.supp (by its entry points, with fast_unwind_on_malloc=0, as
+# OpenMPI has no frame pointers), nothing of glint's leaks, and the image is the
+# Release one bit for bit.
 option(GLINT_MPI_SANITIZE_TESTS "Run the mpi tests under the sanitizers too" OFF)
 if(TARGET glint-mpi)
   set(GLINT_MPI_TEST_EXE $<TARGET_FILE:glint-mpi>)
@@ -27,6 +30,7 @@ foreach(t render faults cost report)
   set_property(TEST mpi_${t} APPEND PROPERTY ENVIRONMENT
     "GLINT_MPI_EXE=${GLINT_MPI_TEST_EXE}" "GLINT_MPI_SKIP=${GLINT_MPI_SKIP}"
     "OMPI_ALLOW_RUN_AS_ROOT=1" "OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1"
-    "LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_LIST_DIR}/lsan.supp")
+    "LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_LIST_DIR}/lsan.supp"
+    "ASAN_OPTIONS=detect_leaks=1:abort_on_error=1:fast_unwind_on_malloc=0")
   set_tests_properties(mpi_${t} PROPERTIES SKIP_RETURN_CODE 77)
 endforeach()
