@@ -72,6 +72,23 @@ static void cauchy_and_constant(void **state)
     assert_true(glint_ior_at(&flat, 0.43) == 1.5 && isinf(glint_abbe_number(&flat)));
 }
 
+/* A model that claims more terms than it holds (terms past the maximum) sums
+ * the GLINT_SELLMEIER_TERMS_MAX terms it holds: a fifth would read c[0] = 0.01
+ * as its B (the array after b) and a C past the model's end. */
+static void sellmeier_terms_past_the_maximum(void **state)
+{
+    struct glint_ior_model m = {.kind = GLINT_IOR_SELLMEIER,
+                                .terms = GLINT_SELLMEIER_TERMS_MAX + 1,
+                                .b = {0.25, 0.25, 0.25, 0.25},
+                                .c = {0.01, 0.0, 0.0, 0.0}};
+    struct glint_ior_model held = m;
+    double l2 = 0.25, n2 = 1.0 + 0.25 * l2 / (l2 - 0.01) + 0.25 + 0.25 + 0.25;
+    (void)state;
+    held.terms = GLINT_SELLMEIER_TERMS_MAX;
+    assert_true(glint_ior_at(&m, 0.5) == glint_ior_at(&held, 0.5));
+    assert_true(glint_ior_at(&m, 0.5) == sqrt(n2));
+}
+
 static void sellmeier_pole_gives_nan(void **state)
 {
     /* n^2 = 1 + l^2 / (l^2 - 0.3) is 1 + 0.2 / (0.2 - 0.3) = -1 at l^2 = 0.2 */
@@ -88,6 +105,7 @@ int main(void)
         cmocka_unit_test(unknown_glass_is_refused),
         cmocka_unit_test(cauchy_and_constant),
         cmocka_unit_test(sellmeier_pole_gives_nan),
+        cmocka_unit_test(sellmeier_terms_past_the_maximum),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }
