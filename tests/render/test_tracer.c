@@ -490,6 +490,41 @@ static void test_smallest_refract_still_filters(void **state)
     glint_scene_destroy(s);
 }
 
+/* The hit frame's cos(theta_i) is at most 1 even where -d.n rounds above 1:
+ * a direction one rounding longer than a unit vector meets a sphere head on
+ * with d.n = -1.0000000000000002. */
+static void test_hit_cosine_clamped_to_one(void **state)
+{
+    struct glint_scene *s = tsb_new(2, 2, 1);
+    struct glint_tracer tr;
+    struct glint_trace_ctx ctx;
+    struct glint_error err;
+    struct glint_render_settings st;
+    struct glint_raytree tree;
+    struct glint_raytree_node nodes[16];
+    struct glint_medium_stack air = {0};
+    int mirror;
+    (void)state;
+    mirror = tsb_material(s, "mirror");
+    s->materials[mirror].reflect = 1.0;
+    tsb_sphere(s, v3(0, 0, 0), 1.0, mirror);
+    st = settings_of(s, 8, 8, 1);
+    assert_int_equal(glint_tracer_init(&tr, s, &st, glint_effects_analyze(s, &st),
+                                       GLINT_TRACER_ACCEL_AUTO, &err),
+                     GLINT_OK);
+    memset(&ctx, 0, sizeof ctx);
+    tree.nodes = nodes;
+    tree.capacity = 16;
+    tree.count = 0;
+    tree.truncated = 0;
+    ctx.tree = &tree;
+    glint_tracer_trace_ray(&tr, &ctx, v3(-5, 0, 0), v3(nextafter(1.0, 2.0), 0, 0), &air);
+    assert_true(tree.count >= 1 && nodes[0].hit);
+    assert_true(nodes[0].cos_theta_i == 1.0);
+    glint_tracer_destroy(&tr);
+    glint_scene_destroy(s);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -505,6 +540,7 @@ int main(void)
         cmocka_unit_test(test_dropped_weight_channel),
         cmocka_unit_test(test_tangent_to_the_inner_wall_stays_outside),
         cmocka_unit_test(test_smallest_refract_still_filters),
+        cmocka_unit_test(test_hit_cosine_clamped_to_one),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }
