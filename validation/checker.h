@@ -141,6 +141,10 @@ int glint_val_check_tir_cube(const struct glint_optics_impl *impl, struct glint_
 int glint_val_check_furnace(const struct glint_optics_impl *impl, struct glint_val_table *t,
                             const struct glint_val_opts *o);
 
+/* Polarization through the tracer (render.polarization: stokes). */
+int glint_val_check_polarization(const struct glint_optics_impl *impl, struct glint_val_table *t,
+                                 const struct glint_val_opts *o);
+
 /* main() of a suite executable: runs one checker on src/optics with the full
  * sweep, prints the table, writes csv_name; exit status 0 iff every row passes. */
 typedef int (*glint_val_checker)(const struct glint_optics_impl *, struct glint_val_table *,

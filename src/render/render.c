@@ -12,6 +12,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "render/pixel_stokes.h"
 #include "render/tracer.h"
 #include "scene/effects.h"
 #include "util/clock.h"
@@ -79,6 +80,36 @@ static glint_vec3 render_pixel(const struct glint_tracer *tr, struct glint_trace
         sum = glint_vec3_add(sum, glint_tracer_pixel_sample(tr, ctx, i, j, sx, sy));
     }
     return glint_vec3_scale(sum, 1.0 / (double)spp);
+}
+
+/* The Stokes twin of render_pixel (the same samples, in the same order). */
+static struct glint_stokes_rgb render_pixel_stokes(const struct glint_tracer *tr,
+                                                   struct glint_trace_ctx *ctx, int i, int j)
+{
+    int spp = tr->settings.spp;
+    int k, n;
+    struct glint_stokes_rgb sum = {{0, 0, 0}, {0, 0, 0}, {0, 0, 0}, {0, 0, 0}};
+    double w = 1.0 / (double)spp;
+    if (spp <= 1) return glint_tracer_pixel_stokes(tr, ctx, i, j, 0.5, 0.5);
+    n = (int)floor(sqrt((double)spp) + 0.5);
+    if (n * n != spp) n = 0;
+    for (k = 0; k < spp; k++) {
+        uint64_t seed = splitmix64(((uint64_t)(unsigned)j << 40) ^ ((uint64_t)(unsigned)i << 16) ^
+                                   (uint64_t)(unsigned)k);
+        double u = unit_double(seed), v = unit_double(splitmix64(seed));
+        double sx = n ? ((double)(k % n) + u) / (double)n : u;
+        double sy = n ? ((double)(k / n) + v) / (double)n : v;
+        struct glint_stokes_rgb c = glint_tracer_pixel_stokes(tr, ctx, i, j, sx, sy);
+        sum.s0 = glint_vec3_add(sum.s0, c.s0);
+        sum.s1 = glint_vec3_add(sum.s1, c.s1);
+        sum.s2 = glint_vec3_add(sum.s2, c.s2);
+        sum.s3 = glint_vec3_add(sum.s3, c.s3);
+    }
+    sum.s0 = glint_vec3_scale(sum.s0, w);
+    sum.s1 = glint_vec3_scale(sum.s1, w);
+    sum.s2 = glint_vec3_scale(sum.s2, w);
+    sum.s3 = glint_vec3_scale(sum.s3, w);
+    return sum;
 }
 
 static void stats_add(struct glint_stats *a, const struct glint_stats *b)
@@ -153,6 +184,7 @@ glint_status glint_render(const struct glint_scene *scene,
     struct padded_ctx *ctxs;
     double *dropped; /* per tile: the weight cut by the depth limit, by the threshold */
     float *cut_px = NULL; /* the weight.dropped channel, when asked for */
+    float *stokes_px[GLINT_STOKES_CHANNELS] = {NULL}; /* stokes.S0.R ..., Stokes renders */
     unsigned effects;
     int tiles_x, tiles_y, tile_count, threads, k;
     double t0;
@@ -171,6 +203,7 @@ glint_status glint_render(const struct glint_scene *scene,
     st = glint_image_create(img, s->width, s->height, err);
     if (st == GLINT_OK && opt->dropped_channel)
         st = glint_image_add_channel(img, "weight.dropped", &cut_px, err);
+    if (st == GLINT_OK && tr.stokes) st = glint_pixel_stokes_channels(img, stokes_px, err);
     if (st != GLINT_OK) {
         glint_tracer_destroy(&tr);
         glint_image_destroy(img);
@@ -213,7 +246,15 @@ glint_status glint_render(const struct glint_scene *scene,
             for (x = x0; x < x1; x++) {
                 /* each pixel's cut counted from zero, then added to its tile's */
                 ctx->stats.dropped_depth = ctx->stats.dropped_threshold = 0.0;
-                store_pixel(img, x, y, render_pixel(&tr, ctx, x, y), &ctx->stats);
+                glint_vec3 c;
+                if (tr.stokes) {
+                    struct glint_stokes_rgb v = render_pixel_stokes(&tr, ctx, x, y);
+                    c = glint_pixel_stokes_store(stokes_px,
+                                                 (size_t)y * (size_t)s->width + (size_t)x, &v,
+                                                 &scene->polarizer);
+                } else
+                    c = render_pixel(&tr, ctx, x, y);
+                store_pixel(img, x, y, c, &ctx->stats);
                 cut_depth += ctx->stats.dropped_depth;
                 cut_threshold += ctx->stats.dropped_threshold;
                 if (cut_px)

@@ -1,1 +1,1 @@
-glint_module_sources(GLINT_RENDER_SOURCES render camera.c media.c tracer.c render.c raytree.c)
+glint_module_sources(GLINT_RENDER_SOURCES render camera.c media.c tracer.c tracer_stokes.c pixel_stokes.c render.c raytree.c)

@@ -8,6 +8,7 @@
  * Everything a render does not call for is switched off in glint_tracer_init (see
  * scene/effects.h), and each switch guards its whole code path here. */
 #include "render/tracer.h"
+#include "render/tracer_internal.h"
 
 #include <float.h>
 #include <math.h>
@@ -78,8 +79,8 @@ static bool cells_even(double cells)
     return isfinite(a);
 }
 
-static glint_vec3 surface_color(const struct glint_tracer *tr, const struct glint_material *m,
-                                glint_vec3 p)
+static GLINT_ALWAYS_INLINE glint_vec3 surface_color(const struct glint_tracer *tr,
+                                                    const struct glint_material *m, glint_vec3 p)
 {
     if (tr->do_texture && m->has_checker) {
         double s = m->checker.size;
@@ -160,11 +161,12 @@ static GLINT_OUT_OF_LINE glint_vec3 shadow_transmission(const struct glint_trace
 }
 
 /* Phong: ka C + sum_lights S I (kd C (N.L) + ks max(0, Rv.L)^h). */
-static glint_vec3 local_shading(const struct glint_tracer *tr, struct glint_trace_ctx *ctx,
-                                const struct glint_material *m, glint_vec3 p, glint_vec3 n,
-                                glint_vec3 d, double magnitude,
-                                const struct glint_medium_stack *media,
-                                struct glint_raytree_node *node)
+static GLINT_ALWAYS_INLINE glint_vec3 local_shading(const struct glint_tracer *tr,
+                                                    struct glint_trace_ctx *ctx,
+                                                    const struct glint_material *m, glint_vec3 p,
+                                                    glint_vec3 n, glint_vec3 d, double magnitude,
+                                                    const struct glint_medium_stack *media,
+                                                    struct glint_raytree_node *node)
 {
     const struct glint_scene *scene = tr->scene;
     glint_vec3 c = surface_color(tr, m, p);
@@ -281,19 +283,10 @@ static struct glint_raytree_node *tree_node(struct glint_trace_ctx *ctx, int par
     return node;
 }
 
-/* The geometry of a hit as the recursion uses it. */
-struct hit_frame {
-    glint_vec3 p;          /* the hit point (reprojected onto spheres) */
-    glint_vec3 n_region;   /* outward normal of the object's material region */
-    glint_vec3 n;          /* shading normal, facing the incoming ray */
-    double magnitude;      /* coordinate magnitude, for the scaled offset */
-    double cos_i;          /* -d.n clamped to [0, 1] */
-    bool entering;         /* the ray crosses into the region */
-};
-
-static void hit_frame_at(const struct glint_tracer *tr, struct glint_trace_ctx *ctx,
-                         const struct glint_hit *h, glint_vec3 o, glint_vec3 d,
-                         struct hit_frame *f)
+static GLINT_ALWAYS_INLINE void hit_frame_at(const struct glint_tracer *tr,
+                                             struct glint_trace_ctx *ctx,
+                                             const struct glint_hit *h, glint_vec3 o,
+                                             glint_vec3 d, struct hit_frame *f)
 {
     struct glint_surface_point sp;
     double d_n;
@@ -319,21 +312,15 @@ static void hit_frame_at(const struct glint_tracer *tr, struct glint_trace_ctx *
     if (f->cos_i > 1.0) f->cos_i = 1.0;
 }
 
-/* The refracted branch of a hit: indices from the medium stack, Snell, Fresnel. */
-struct refraction {
-    struct glint_medium_stack next; /* media beyond the surface */
-    glint_vec3 t_dir;
-    double cos_t;
-    bool tir, matched;
-};
-
 /* Indices of this interface from the medium stack, then Snell; moves the
  * Fresnel share of c_t to c_r (cR' = cR + R cT, cT' = cT - R cT). */
-static void refraction_at(const struct glint_tracer *tr, struct glint_trace_ctx *ctx,
-                          const struct glint_material *m, const struct glint_hit *h,
-                          const struct hit_frame *f, glint_vec3 d,
-                          const struct glint_medium_stack *media, double *c_r, double *c_t,
-                          struct refraction *rf, struct glint_raytree_node *node)
+static GLINT_ALWAYS_INLINE void refraction_at(const struct glint_tracer *tr,
+                                              struct glint_trace_ctx *ctx,
+                                              const struct glint_material *m,
+                                              const struct glint_hit *h, const struct hit_frame *f,
+                                              glint_vec3 d, const struct glint_medium_stack *media,
+                                              double *c_r, double *c_t, struct refraction *rf,
+                                              struct glint_raytree_node *node)
 {
     const struct glint_scene *scene = tr->scene;
     double n_i = glint_media_ior(scene, media), n_t, fr = 0.0;
@@ -518,6 +505,8 @@ glint_status glint_tracer_init(struct glint_tracer *tr, const struct glint_scene
     tr->do_fresnel = (effects & GLINT_EFFECT_FRESNEL) != 0;
     tr->do_absorption = (effects & GLINT_EFFECT_ABSORPTION) != 0;
     tr->do_texture = (effects & GLINT_EFFECT_TEXTURE) != 0;
+    tr->stokes = (effects & GLINT_EFFECT_POLARIZATION) != 0 &&
+                 settings->polarization == GLINT_POLARIZATION_STOKES;
     st = glint_camera_setup(&scene->camera, settings->width, settings->height, &tr->camera, err);
     if (st != GLINT_OK) return st;
     /* the camera's media decide n_i (refraction) and Beer on the primary segment
@@ -561,4 +550,29 @@ glint_vec3 glint_tracer_pixel_sample(const struct glint_tracer *tr, struct glint
     glint_vec3 d = glint_camera_ray(&tr->camera, i, j, sx, sy);
     ctx->stats.primary++;
     return glint_tracer_trace_ray(tr, ctx, tr->camera.origin, d, &tr->camera_media);
+}
+
+/* ---- shared with the Stokes path (render/tracer_internal.h) ------------------ */
+
+void glint_tracer_hit_frame(const struct glint_tracer *tr, struct glint_trace_ctx *ctx,
+                            const struct glint_hit *h, glint_vec3 o, glint_vec3 d,
+                            struct hit_frame *f)
+{
+    hit_frame_at(tr, ctx, h, o, d, f);
+}
+
+glint_vec3 glint_tracer_local_shading(const struct glint_tracer *tr, struct glint_trace_ctx *ctx,
+                                      const struct glint_material *m, const struct hit_frame *f,
+                                      glint_vec3 d, const struct glint_medium_stack *media)
+{
+    return local_shading(tr, ctx, m, f->p, f->n, d, f->magnitude, media, NULL);
+}
+
+void glint_tracer_refraction(const struct glint_tracer *tr, struct glint_trace_ctx *ctx,
+                             const struct glint_material *m, const struct glint_hit *h,
+                             const struct hit_frame *f, glint_vec3 d,
+                             const struct glint_medium_stack *media, double *c_r, double *c_t,
+                             struct refraction *rf)
+{
+    refraction_at(tr, ctx, m, h, f, d, media, c_r, c_t, rf, NULL);
 }

@@ -55,6 +55,7 @@ struct glint_tracer {
     struct glint_render_settings settings;
     unsigned effects;          /* effect mask: work for absent effects is skipped */
     bool do_shadows, do_reflection, do_refraction, do_fresnel, do_absorption, do_texture;
+    bool stokes;               /* render.polarization: stokes (tracer_stokes.c) */
     struct glint_camera_basis camera;
     struct glint_medium_stack camera_media; /* media containing the camera */
     struct glint_shape_set shapes; /* every shape, by kind, for the flat loop */
@@ -98,5 +99,28 @@ glint_vec3 glint_tracer_pixel_sample(const struct glint_tracer *tr, struct glint
 glint_vec3 glint_tracer_trace_ray(const struct glint_tracer *tr, struct glint_trace_ctx *ctx,
                                   glint_vec3 origin, glint_vec3 dir,
                                   const struct glint_medium_stack *media);
+
+/* ---- the Stokes path (tracer_stokes.c), chosen once per render by tr->stokes ----
+ * The light arriving along a ray as a Stokes vector per colour channel: s0 is the
+ * colour the averaged path computes, s1, s2, s3 its polarized parts, all in a
+ * frame given by a unit axis x perpendicular to the ray and y = k x x, k = -dir
+ * the direction the light travels (glint/optics.h, polarization). */
+struct glint_stokes_rgb {
+    glint_vec3 s0, s1, s2, s3;
+};
+
+/* The Stokes vectors of the light the ray (origin, dir) receives, in the frame
+ * of axis x (unit, perpendicular to dir). Ray trees are not recorded. */
+struct glint_stokes_rgb glint_tracer_trace_stokes(const struct glint_tracer *tr,
+                                                  struct glint_trace_ctx *ctx, glint_vec3 origin,
+                                                  glint_vec3 dir, glint_vec3 x,
+                                                  const struct glint_medium_stack *media);
+
+/* One camera sample through (i + sx, j + sy) in the image's frame: x along the
+ * camera's right (made perpendicular to the ray), y = k x x towards the image's
+ * bottom (the pixel axes i, j). */
+struct glint_stokes_rgb glint_tracer_pixel_stokes(const struct glint_tracer *tr,
+                                                  struct glint_trace_ctx *ctx, int i, int j,
+                                                  double sx, double sy);
 
 #endif

@@ -25,7 +25,8 @@
 
 static const char *const effect_names[GLINT_EFFECT_COUNT] = {
     "direct",  "shadows",      "reflection", "refraction",   "fresnel",
-    "absorption", "nested_media", "texture",  "antialiasing", "adaptive_depth"};
+    "absorption", "nested_media", "texture",  "antialiasing", "adaptive_depth",
+    "polarization"};
 
 const char *glint_effect_name(unsigned effect_bit)
 {
@@ -225,6 +226,8 @@ unsigned glint_effects_analyze(const struct glint_scene *scene,
     if (settings->spp > 1) e |= GLINT_EFFECT_ANTIALIASING;
     if (settings->threshold > 0.0 && (e & (GLINT_EFFECT_REFLECTION | GLINT_EFFECT_REFRACTION)))
         e |= GLINT_EFFECT_ADAPTIVE_DEPTH;
+    /* asked for by the scene: the tracer takes its Stokes path (render/tracer_stokes.c) */
+    if (settings->polarization == GLINT_POLARIZATION_STOKES) e |= GLINT_EFFECT_POLARIZATION;
     return e;
 }
 

@@ -19,10 +19,11 @@ enum glint_effect {
     GLINT_EFFECT_NESTED_MEDIA = 1u << 6, /* media inside media */
     GLINT_EFFECT_TEXTURE = 1u << 7,      /* checker textures */
     GLINT_EFFECT_ANTIALIASING = 1u << 8, /* more than one sample per pixel */
-    GLINT_EFFECT_ADAPTIVE_DEPTH = 1u << 9 /* adaptive termination threshold */
+    GLINT_EFFECT_ADAPTIVE_DEPTH = 1u << 9, /* adaptive termination threshold */
+    GLINT_EFFECT_POLARIZATION = 1u << 10   /* Stokes vectors (render.polarization: stokes) */
 };
 
-#define GLINT_EFFECT_COUNT 10
+#define GLINT_EFFECT_COUNT 11
 
 /* Deepest nesting of media a ray can be in (e.g. air > water > glass > liquid is 3):
  * the capacity of the tracer's medium stack (render/media.h). Sixteen covers any

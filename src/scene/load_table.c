@@ -125,6 +125,7 @@ static const struct glint_section image_section = {
 static const char *const shadow_names[] = {"filtered", "opaque", NULL};
 static const char *const offset_names[] = {"scaled", "fixed", NULL};
 static const char *const arithmetic_names[] = {"compensated", "plain", NULL};
+static const char *const polarization_names[] = {"averaged", "stokes", NULL};
 static const char *const fresnel_names[] = {"none", "constant", "schlick", "schlick2", "exact",
                                             NULL};
 
@@ -149,11 +150,37 @@ static const struct glint_field render_fields[] = {
          "the optics at each interface (cos_t, refraction, Fresnel): `compensated` "
          "(error-free products, exact to the last bit near the critical angle) or `plain` "
          "(the textbook formulas in double, to measure what the care costs)"),
+    ENUM("polarization", struct glint_scene, settings.polarization, GLINT_POLARIZATION_AVERAGED,
+         polarization_names,
+         "`averaged`: unpolarized light, R = (Rs + Rp) / 2 at every interface (the course "
+         "notes' simplification); `stokes`: every ray carries a Stokes vector per colour "
+         "channel, changed at each interface by the Fresnel Mueller matrices of its plane "
+         "of incidence (docs/optics.md, polarization); the image is S0 (after "
+         "`camera.polarizer`, if any)"),
 };
 static const struct glint_section render_section = {"render", render_fields,
                                                     COUNT(render_fields), NULL, NULL};
 
 /* ---- camera -------------------------------------------------------------------------------- */
+
+static glint_status check_polarizer(struct glint_load *ld, uint32_t node, void *base)
+{
+    (void)ld;
+    (void)node;
+    ((struct glint_scene *)base)->polarizer.present = 1;
+    return GLINT_OK;
+}
+
+static const struct glint_field polarizer_fields[] = {
+    {.key = "angle_deg", .type = GLINT_FIELD_NUMBER,
+     .offset = offsetof(struct glint_scene, polarizer.angle_deg), .required = 1,
+     .def = {0}, .range = RANGE(GLINT_RANGE_ANY), .size = 1,
+     .doc = "its transmission axis in degrees, from the image's right towards its bottom (the "
+            "pixel axes: 90 is vertical, 45 points right and down)"},
+};
+static const struct glint_section polarizer_section = {"polarizer", polarizer_fields,
+                                                       COUNT(polarizer_fields), check_polarizer,
+                                                       NULL};
 
 static const struct glint_field camera_fields[] = {
     VEC3("position", struct glint_scene, camera.position, 0, 0, 0, 0, GLINT_RANGE_COORD, "the eye"),
@@ -165,6 +192,9 @@ static const struct glint_field camera_fields[] = {
      .offset = offsetof(struct glint_scene, camera.fov_deg), .def = {60},
      .range = RANGE(GLINT_RANGE_FOV), .size = 1, .label = "fov_deg (full horizontal field of view)",
      .doc = "full **horizontal** field of view in degrees (POV-Ray's `angle`)"},
+    SECTION("polarizer", 0, &polarizer_section,
+            "a linear analyzer in front of the lens, `{angle_deg: A}`: the image is the "
+            "intensity it lets through (needs `render.polarization: stokes`); none by default"),
 };
 static const struct glint_section camera_section = {
     "camera", camera_fields, COUNT(camera_fields), glint_load_check_camera,
@@ -502,8 +532,23 @@ static const struct glint_field top_fields[] = {
     CUSTOM("materials", 0, glint_load_materials, &glint_load_material, "named materials"),
     CUSTOM("objects", 1, glint_load_objects, &glint_load_object, "the objects, at least one"),
 };
+/* An analyzer acts on polarized light: with averaged light there is no Stokes
+ * vector for it to act on, so the pair is refused rather than guessed at. */
+static glint_status check_top(struct glint_load *ld, uint32_t node, void *base)
+{
+    const struct glint_scene *scene = base;
+    uint32_t camera, key = 0;
+    if (!scene->polarizer.present || scene->settings.polarization == GLINT_POLARIZATION_STOKES)
+        return GLINT_OK;
+    camera = glint_load_map_get(ld, node, "camera", NULL);
+    if (camera) glint_load_map_get(ld, camera, "polarizer", &key);
+    return glint_load_fail(ld, key ? key : node,
+                           "camera.polarizer needs `render: {polarization: stokes}`: averaged "
+                           "light carries no polarization for an analyzer to select.");
+}
+
 const struct glint_section glint_load_top = {"the top-level mapping", top_fields,
-                                             COUNT(top_fields), NULL, NULL};
+                                             COUNT(top_fields), check_top, NULL};
 
 /* ---- defaults ----------------------------------------------------------------------------------- */
 

@@ -38,6 +38,14 @@ enum glint_arithmetic {
     GLINT_ARITHMETIC_PLAIN
 };
 
+/* How the tracer treats polarization (render.polarization). */
+enum glint_polarization {
+    GLINT_POLARIZATION_AVERAGED = 0, /* unpolarized light, R = (Rs + Rp) / 2 (the
+                                        course notes' averaging; bit for bit as before) */
+    GLINT_POLARIZATION_STOKES        /* a Stokes vector per colour channel along every
+                                        ray, Mueller matrices at every interface */
+};
+
 enum glint_shadow_mode {
     GLINT_SHADOW_FILTERED = 0, /* POV-Ray's rule: straight ray, light *= cT at every
                                   crossing (entry and exit), Beer inside media */
@@ -84,6 +92,13 @@ struct glint_camera {
     double fov_deg; /* full HORIZONTAL field of view, as POV-Ray's `angle` */
 };
 
+/* camera.polarizer: a linear analyzer in front of the lens (Stokes renders). */
+struct glint_polarizer {
+    int present;
+    double angle_deg; /* its transmission axis, from the image's right towards its
+                         bottom (the pixel axes; render/tracer.h) */
+};
+
 struct glint_render_settings {
     int width, height;
     int max_depth;      /* secondary generations; a ray at max_depth returns
@@ -95,12 +110,14 @@ struct glint_render_settings {
     enum glint_offset_mode offset;
     double offset_eps;  /* fixed bias (GLINT_OFFSET_FIXED) */
     enum glint_arithmetic arithmetic;
+    enum glint_polarization polarization;
 };
 
 struct glint_scene {
     char path[GLINT_PATH_MAX]; /* file it was loaded from */
     struct glint_render_settings settings;
     struct glint_camera camera;
+    struct glint_polarizer polarizer; /* read from camera.polarizer */
     glint_vec3 background;
     double ambient_ior;        /* index of the medium outside every object (1) */
     struct glint_material *materials;

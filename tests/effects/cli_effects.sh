@@ -34,12 +34,15 @@ expect_effects course-spheres.yaml -- direct shadows reflection refraction neste
 # command-line overrides switch on antialiasing and adaptive depth
 expect_effects beer-depth.yaml --spp 4 --threshold 0.01 -- direct shadows refraction absorption texture antialiasing adaptive_depth
 
-# every name printed is one of DESIGN.md's ten
+# render.polarization: stokes calls for polarization (Brewster's floor: ks = 0, no lights)
+expect_effects brewster.yaml -- direct reflection refraction fresnel polarization
+
+# every name printed is one of DESIGN.md's ten, or wave 2's polarization
 for s in "$ROOT"/scenes/*.yaml; do
   "$GLINT" effects "$s" > "$TMP/names" || fail "effects $s failed"
   while read -r n; do
     case "$n" in
-      direct|shadows|reflection|refraction|fresnel|absorption|nested_media|texture|antialiasing|adaptive_depth) ;;
+      direct|shadows|reflection|refraction|fresnel|absorption|nested_media|texture|antialiasing|adaptive_depth|polarization) ;;
       *) fail "effects $s printed unknown name '$n'" ;;
     esac
   done < "$TMP/names"

@@ -1,0 +1,501 @@
+/* glint validation: polarization through the tracer (render.polarization:
+ * stokes) against closed forms. Every number here comes from
+ * glint_tracer_trace_stokes (or a render) on a scene made from text; the
+ * references are the Fresnel equations written out here in long double,
+ * independently of src/optics:
+ *   r_s = (n1 c_i - n2 c_t) / (n1 c_i + n2 c_t),  r_p = (n2 c_i - n1 c_t) / (n2 c_i + n1 c_t).
+ * Mirrors are glass spheres with an absorption so strong that the refracted
+ * light dies inside (exp(-1e4 t) is 0 in double beyond t = 0.08), so each
+ * sphere is one reflecting interface and nothing else.
+ *   1. Brewster: reflection at arctan(n2/n1) is fully s-polarized, DoLP = 1, and
+ *      the crossed analyzer passes nothing (also in scenes/brewster.yaml's image);
+ *      S0 = B cos^2(2 theta_B) / 2.
+ *   2. Pile of plates: S1/S0 of light through m plates, against
+ *      (T_s - T_p) / (T_s + T_p) with T = (1 - R)^(2m) (no internal reflections:
+ *      max_depth 2m) and T = (1 - R) / (1 + (2m - 1) R) (Stokes' sum).
+ *   4. One interface, stokes against averaged: S0 within 1 ulp of the averaged
+ *      colour (reflection and transmission, all angles); two reflections in one
+ *      plane give B (Rs1 Rs2 + Rp1 Rp2) / 2 where averaging says
+ *      B (Rs1 + Rp1)(Rs2 + Rp2) / 4; with the second plane turned by phi,
+ *      B/2 [cos^2 phi (Rs1 Rs2 + Rp1 Rp2) + sin^2 phi (Rs1 Rp2 + Rp1 Rs2)].
+ *   3. Fresnel rhomb: two total internal reflections at 54.6231 deg (n = 1.51)
+ *      turn +45 deg linear light, made by a Brewster reflection, circular. */
+#include <float.h>
+#include <math.h>
+#include <stdio.h>
+#include <string.h>
+
+#include "checker.h"
+#include "optics/polarization.h"
+#include "probe.h"
+#include "render/render.h"
+#include "render/tracer.h"
+#include "scene/effects.h"
+#include "scene/scene.h"
+
+#ifndef GLINT_SOURCE_DIR
+#define GLINT_SOURCE_DIR "."
+#endif
+
+/* The issue's bound for Brewster's angle: the traced DoLP is 1 and the crossed
+ * analyzer's share 0 to this. At the exact angle Rp is of order (1e-16)^2, so
+ * what remains is the rounding of (Rs + Rp)/2 against (Rs - Rp)/2. */
+#define POL_BREWSTER_TOL 1e-12
+/* Traced against closed-form reflectances, relative: the sphere's normal at the
+ * hit carries ~1e-15 rad of rounding (hit point, reprojection), which moves R by
+ * ~1e-14 relative; 1e-12 is the margin over that. */
+#define POL_CLOSED_TOL 1e-12
+/* Two reflections: the second ray leaves the first sphere from an offset origin
+ * (geom/offset.h, ~1e-13 for coordinates ~1), so it meets the unit second sphere
+ * ~1e-13 from the aimed point and its normal turns by ~1e-13 rad; dR/dtheta / R
+ * is up to ~10 away from Brewster's angle: ~1e-12 relative, and 1e-10 the
+ * margin over it. Errors are relative to the averaged product
+ * (Rs1 + Rp1)(Rs2 + Rp2) / 4, the scale of the pixel: near Brewster's angle the
+ * s-p cross terms vanish and their own relative error means nothing. */
+#define POL_TWO_TOL 1e-10
+/* One interface: S0 of the Stokes path against the averaged colour, in ulps.
+ * The Stokes path adds l.s0 a + l.s1 b with l.s1 = 0, the averaged path l a:
+ * equal bit for bit by construction; the issue asks for 1 ulp. */
+#define POL_SINGLE_ULPS 1.0
+/* Pile of plates with internal reflections: the tree of m plates has
+ * ~(m (2m - 1))^j paths of 2j reflections, each of weight ~R^(2j), so the traced
+ * sum converges only as fast as (m (2m - 1) R^2)^j while its cost grows as fast:
+ * it is checked for m <= PILE_FULL_MAX. The adaptive threshold ends the series;
+ * measured at m = 2, Brewster's angle, the error of S1/S0 is 2.4e-7 at a
+ * threshold of 1e-12, 1.0e-7 at 1e-14, 2.0e-8 at 1e-16: 1e-16 and a tolerance of
+ * 1e-7 (5x the error, 5x below what 1e-14 leaves). */
+#define POL_PILE_THRESHOLD 1e-16
+#define POL_PILE_TOL 1e-7
+#define PILE_FULL_MAX 2
+/* Deep enough that the threshold, not the depth, ends every branch: a branch of
+ * 2j reflections has weight below 0.15^j, under the threshold for j >= 13. */
+#define POL_PILE_DEPTH 40
+/* The straight path through the plates (max_depth 2m): 2m interfaces of
+ * rounding each, the closed form in long double. */
+#define POL_PILE_DIRECT_TOL 1e-12
+/* The rhomb's |S3|/S0: the issue's bound. */
+#define POL_RHOMB_TOL 1e-10
+
+#define POL_PI 3.141592653589793238462643383279503L
+
+/* ---- closed forms ----------------------------------------------------------- */
+
+struct fresnel_ld {
+    long double rs, rp;
+};
+
+static struct fresnel_ld fresnel_ld(long double n1, long double n2, long double theta)
+{
+    struct fresnel_ld f;
+    long double ci = cosl(theta), si = sinl(theta), st = n1 / n2 * si;
+    long double ct = sqrtl(1.0L - st * st);
+    long double a = (n1 * ci - n2 * ct) / (n1 * ci + n2 * ct);
+    long double b = (n2 * ci - n1 * ct) / (n2 * ci + n1 * ct);
+    f.rs = a * a;
+    f.rp = b * b;
+    return f;
+}
+
+static double rel_err(double got, long double want)
+{
+    if (want == 0.0L) return fabs(got);
+    return (double)fabsl(((long double)got - want) / want);
+}
+
+/* ---- scenes ----------------------------------------------------------------- */
+
+/* A reflecting sphere: a glass ball of index n that swallows what enters it. */
+struct mirror {
+    glint_vec3 centre;
+    double n;
+};
+
+#define POL_SPHERE_R 1.0
+#define POL_BLACK_ABSORPTION 1e4
+
+/* A scene of up to two mirror spheres under background b, camera at eye. */
+static struct glint_scene *mirror_scene(const struct mirror *m, int count, glint_vec3 eye,
+                                        glint_vec3 look, double b, int depth)
+{
+    char text[4096];
+    int len, k;
+    len = snprintf(text, sizeof text,
+                   "image: {width: 8, height: 8}\n"
+                   "render: {max_depth: %d, polarization: stokes}\n"
+                   "camera: {position: [%.17g, %.17g, %.17g], look_at: [%.17g, %.17g, %.17g],"
+                   " up: [0.12, 0.97, 0.21]}\n"
+                   "background: [%.17g, %.17g, %.17g]\n"
+                   "materials:\n",
+                   depth, eye.x, eye.y, eye.z, look.x, look.y, look.z, b, b, b);
+    for (k = 0; k < count; k++)
+        len += snprintf(text + len, sizeof text - (size_t)len,
+                        "  g%d: {refract: 1, ior: %.17g, fresnel: exact, ka: [0, 0, 0], "
+                        "absorption: [%g, %g, %g]}\n",
+                        k, m[k].n, POL_BLACK_ABSORPTION, POL_BLACK_ABSORPTION,
+                        POL_BLACK_ABSORPTION);
+    len += snprintf(text + len, sizeof text - (size_t)len, "objects:\n");
+    for (k = 0; k < count; k++)
+        len += snprintf(text + len, sizeof text - (size_t)len,
+                        "  - {sphere: {center: [%.17g, %.17g, %.17g], radius: %g}, "
+                        "material: g%d}\n",
+                        m[k].centre.x, m[k].centre.y, m[k].centre.z, POL_SPHERE_R, k);
+    return glint_val_scene(text, "polarization-mirrors");
+}
+
+struct probe {
+    struct glint_scene *s;
+    struct glint_tracer tr;
+    struct glint_trace_ctx ctx;
+    bool ok;
+};
+
+static bool probe_open(struct probe *p, struct glint_scene *s)
+{
+    struct glint_error err;
+    memset(p, 0, sizeof *p);
+    p->s = s;
+    if (s == NULL) return false;
+    if (glint_tracer_init(&p->tr, s, &s->settings, glint_effects_analyze(s, &s->settings),
+                          GLINT_TRACER_ACCEL_AUTO, &err) != GLINT_OK) {
+        fprintf(stderr, "polarization: %s\n", err.message);
+        glint_scene_destroy(s);
+        p->s = NULL;
+        return false;
+    }
+    p->ok = true;
+    return true;
+}
+
+static void probe_close(struct probe *p)
+{
+    if (p->ok) glint_tracer_destroy(&p->tr);
+    if (p->s) glint_scene_destroy(p->s);
+    p->ok = false;
+    p->s = NULL;
+}
+
+/* The red channel's Stokes vector of the ray (o, d) in the frame x. */
+static glint_stokes stokes_of(struct probe *p, glint_vec3 o, glint_vec3 d, glint_vec3 x)
+{
+    struct glint_stokes_rgb v =
+        glint_tracer_trace_stokes(&p->tr, &p->ctx, o, d, x, &p->tr.camera_media);
+    glint_stokes r = {v.s0.x, v.s1.x, v.s2.x, v.s3.x};
+    return r;
+}
+
+static double averaged_of(struct probe *p, glint_vec3 o, glint_vec3 d)
+{
+    return glint_tracer_trace_ray(&p->tr, &p->ctx, o, d, &p->tr.camera_media).x;
+}
+
+/* The geometry of a ray in the plane z = 0 meeting a mirror at the origin's
+ * sphere point with normal n = (0, 1, 0) at angle theta: the incoming
+ * direction, and the sphere centre for a hit at p. */
+static glint_vec3 incoming(double theta)
+{
+    return glint_vec3_make(sin(theta), -cos(theta), 0.0);
+}
+
+static glint_vec3 centre_for(glint_vec3 p, glint_vec3 n)
+{
+    return glint_vec3_sub(p, glint_vec3_scale(n, POL_SPHERE_R));
+}
+
+/* ---- 1. Brewster's angle ---------------------------------------------------- */
+
+static const double brewster_n[] = {1.33, 1.5, 1.7, 2.417};
+
+static void check_brewster(struct glint_val_table *t, FILE *csv)
+{
+    int dolp = glint_val_row_add(t, "1 Brewster: 1 - DoLP of the reflection", "1",
+                                 GLINT_VAL_AT_MOST, POL_BREWSTER_TOL, 0);
+    int crossed = glint_val_row_add(t, "1 Brewster: crossed analyzer / S0", "1",
+                                    GLINT_VAL_AT_MOST, POL_BREWSTER_TOL, 0);
+    int s0 = glint_val_row_add(t, "1 Brewster: S0 vs B cos^2(2 theta_B) / 2", "rel",
+                               GLINT_VAL_AT_MOST, POL_CLOSED_TOL, 0);
+    size_t k;
+    for (k = 0; k < sizeof brewster_n / sizeof brewster_n[0]; k++) {
+        double n = brewster_n[k], theta = atan(n);
+        glint_vec3 d = incoming(theta), hit = glint_vec3_make(0, 0, 0);
+        glint_vec3 o = glint_vec3_sub(hit, glint_vec3_scale(d, 5.0));
+        glint_vec3 s_axis = glint_vec3_make(0, 0, 1); /* perpendicular to the plane z = 0 */
+        struct mirror m = {centre_for(hit, glint_vec3_make(0, 1, 0)), n};
+        struct probe p;
+        glint_stokes v, x;
+        long double want;
+        if (!probe_open(&p, mirror_scene(&m, 1, o, hit, 1.0, 4))) {
+            glint_val_row_note(t, dolp, 1, "n = %g: the scene did not load", n);
+            continue;
+        }
+        v = stokes_of(&p, o, d, s_axis);
+        x = glint_polarizer_apply(v, GLINT_PI / 2.0);
+        want = 0.5L * powl(cosl(2.0L * atanl((long double)n)), 2);
+        glint_val_row_note(t, dolp, 1.0 - glint_stokes_dolp(v), "n = %g", n);
+        glint_val_row_note(t, crossed, v.s0 > 0.0 ? x.s0 / v.s0 : 1.0, "n = %g", n);
+        glint_val_row_note(t, s0, rel_err(v.s0, want), "n = %g", n);
+        if (csv)
+            fprintf(csv, "brewster,%.17g,%.17g,%.17g,%.17g,%.17g\n", n, v.s0, v.s1, v.s2,
+                    x.s0);
+        probe_close(&p);
+    }
+}
+
+/* The crossed analyzer in the image of scenes/brewster.yaml: its centre pixel
+ * (the camera ray at Brewster's angle) is dark. */
+static void check_brewster_image(struct glint_val_table *t)
+{
+    int row = glint_val_row_add(t, "1 Brewster image: centre R / stokes.S0.R, crossed", "1",
+                                GLINT_VAL_AT_MOST, POL_BREWSTER_TOL, 0);
+    struct glint_scene *s = NULL;
+    struct glint_render_options opt;
+    struct glint_image img;
+    struct glint_error err;
+    const float *s0;
+    size_t c;
+    if (glint_scene_load(GLINT_SOURCE_DIR "/scenes/brewster.yaml", &s, &err) != GLINT_OK) {
+        glint_val_row_note(t, row, 1, "%s", err.message);
+        return;
+    }
+    glint_render_options_init(&opt, s);
+    opt.threads = 1;
+    if (glint_render(s, &opt, &img, NULL, &err) != GLINT_OK) {
+        glint_val_row_note(t, row, 1, "%s", err.message);
+        glint_scene_destroy(s);
+        return;
+    }
+    /* odd sizes: the centre pixel's ray is the camera's axis */
+    c = (size_t)(img.height / 2) * (size_t)img.width + (size_t)(img.width / 2);
+    s0 = glint_image_find_channel(&img, "stokes.S0.R");
+    if (s0 == NULL || !(s0[c] > 0.0f) || !s->polarizer.present)
+        glint_val_row_note(t, row, 1, "no stokes.S0.R, no light or no analyzer at the centre");
+    else
+        glint_val_row_note(t, row, (double)img.rgb[3 * c] / (double)s0[c],
+                           "pixel %d,%d: R %.9g of S0 %.9g", img.width / 2, img.height / 2,
+                           (double)img.rgb[3 * c], (double)s0[c]);
+    glint_image_destroy(&img);
+    glint_scene_destroy(s);
+}
+
+/* ---- 4. one interface; two reflections -------------------------------------- */
+
+static double ulps(double got, double want)
+{
+    double u = nextafter(fabs(want), INFINITY) - fabs(want);
+    return fabs(got - want) / u;
+}
+
+/* Reflection off a sphere (unpolarized light in) and transmission out of glass
+ * (a camera inside a glass ball looking out), Stokes S0 against averaged. */
+static void check_single(struct glint_val_table *t, FILE *csv)
+{
+    int refl = glint_val_row_add(t, "4 one reflection: S0 vs averaged", "ulp", GLINT_VAL_AT_MOST,
+                                 POL_SINGLE_ULPS, 0);
+    int trans = glint_val_row_add(t, "4 one transmission (glass to air): S0 vs averaged", "ulp",
+                                  GLINT_VAL_AT_MOST, POL_SINGLE_ULPS, 0);
+    int deg;
+    for (deg = 0; deg < 90; deg += 3) {
+        double theta = (deg + 0.5) * GLINT_PI / 180.0;
+        glint_vec3 d = incoming(theta), hit = glint_vec3_make(0, 0, 0);
+        glint_vec3 o = glint_vec3_sub(hit, glint_vec3_scale(d, 5.0));
+        struct mirror m = {centre_for(hit, glint_vec3_make(0, 1, 0)), 1.5};
+        struct probe p;
+        double a, s;
+        if (!probe_open(&p, mirror_scene(&m, 1, o, hit, 0.7, 4))) {
+            glint_val_row_note(t, refl, 1e30, "the scene did not load");
+            return;
+        }
+        a = averaged_of(&p, o, d);
+        s = stokes_of(&p, o, d, glint_vec3_make(0, 0, 1)).s0;
+        glint_val_row_note(t, refl, ulps(s, a), "theta %g deg: %.17g vs %.17g", deg + 0.5, s, a);
+        if (csv) fprintf(csv, "single_reflection,%.17g,%.17g,%.17g\n", theta, s, a);
+        probe_close(&p);
+    }
+    /* from the centre of a clear glass ball every ray leaves at normal incidence;
+     * off centre at sin(theta) = offset / R: a camera inside, rays from an
+     * off-centre point */
+    for (deg = 0; deg < 90; deg += 3) {
+        char text[1024];
+        double off = 0.99 * sin((deg + 0.5) * GLINT_PI / 180.0);
+        glint_vec3 o = glint_vec3_make(off, 0, 0), d = glint_vec3_make(0, 1, 0);
+        struct probe p;
+        double a, s;
+        snprintf(text, sizeof text,
+                 "render: {max_depth: 1, polarization: stokes}\n"
+                 "camera: {position: [%.17g, 0, 0], look_at: [%.17g, 1, 0], up: [0, 0, 1]}\n"
+                 "background: [0.7, 0.7, 0.7]\n"
+                 "materials: {g: {refract: 1, ior: 1.5, fresnel: exact}}\n"
+                 "objects: [{sphere: {center: [0, 0, 0], radius: 1}, material: g}]\n",
+                 off, off);
+        if (!probe_open(&p, glint_val_scene(text, "polarization-ball"))) {
+            glint_val_row_note(t, trans, 1e30, "the scene did not load");
+            return;
+        }
+        a = averaged_of(&p, o, d);
+        s = stokes_of(&p, o, d, glint_vec3_make(0, 0, 1)).s0;
+        glint_val_row_note(t, trans, ulps(s, a), "offset %g: %.17g vs %.17g", off, s, a);
+        if (csv) fprintf(csv, "single_transmission,%.17g,%.17g,%.17g\n", off, s, a);
+        probe_close(&p);
+    }
+    (void)deg;
+}
+
+/* Two mirrors: the first at the origin (normal +y, angle theta1 in the plane
+ * z = 0), the second 6 units along the reflected ray, its plane of incidence
+ * turned by phi about that ray, angle theta2. Returns false if it did not load. */
+static bool two_mirrors(double n, double theta1, double theta2, double phi, double *s0_stokes,
+                        double *s0_avg)
+{
+    glint_vec3 d0 = incoming(theta1), n1 = glint_vec3_make(0, 1, 0), p1 = {0, 0, 0};
+    glint_vec3 d1 = glint_reflect(d0, n1);
+    glint_vec3 u = glint_vec3_normalize(glint_vec3_madd(n1, d1, -glint_vec3_dot(n1, d1)));
+    glint_vec3 w = glint_vec3_cross(d1, u);
+    glint_vec3 n2 = glint_vec3_add(glint_vec3_scale(d1, -cos(theta2)),
+                                   glint_vec3_scale(glint_vec3_add(glint_vec3_scale(u, cos(phi)),
+                                                                   glint_vec3_scale(w, sin(phi))),
+                                                    sin(theta2)));
+    glint_vec3 p2 = glint_vec3_madd(p1, d1, 6.0);
+    glint_vec3 o = glint_vec3_madd(p1, d0, -5.0);
+    struct mirror m[2] = {{centre_for(p1, n1), n}, {centre_for(p2, n2), n}};
+    struct probe p;
+    if (!probe_open(&p, mirror_scene(m, 2, o, p1, 1.0, 6))) return false;
+    *s0_stokes = stokes_of(&p, o, d0, glint_vec3_make(0, 0, 1)).s0;
+    *s0_avg = averaged_of(&p, o, d0);
+    probe_close(&p);
+    return true;
+}
+
+static void check_two_reflections(struct glint_val_table *t, FILE *csv)
+{
+    int same = glint_val_row_add(t, "4 two reflections, one plane: S0 vs (Rs1Rs2 + Rp1Rp2)/2",
+                                 "rel", GLINT_VAL_AT_MOST, POL_TWO_TOL, 0);
+    int avg = glint_val_row_add(t, "4 two reflections, averaged vs R1 R2", "rel",
+                                GLINT_VAL_AT_MOST, POL_TWO_TOL, 0);
+    int turned = glint_val_row_add(t, "4 two reflections, plane turned by phi: cos^2/sin^2 mix",
+                                   "rel", GLINT_VAL_AT_MOST, POL_TWO_TOL, 0);
+    int gap = glint_val_row_add(t, "4 largest stokes/averaged - 1 (what averaging hides)", "1",
+                                GLINT_VAL_INFO, 0, 0);
+    static const double pairs[][2] = {{30, 45}, {56.3, 56.3}, {50, 70}, {70, 40}, {65, 60}};
+    static const double phis[] = {0, 20, 45, 60, 90};
+    size_t a, b;
+    for (a = 0; a < sizeof pairs / sizeof pairs[0]; a++) {
+        double th1 = pairs[a][0] * GLINT_PI / 180.0, th2 = pairs[a][1] * GLINT_PI / 180.0;
+        struct fresnel_ld f1 = fresnel_ld(1.0L, 1.5L, th1), f2 = fresnel_ld(1.0L, 1.5L, th2);
+        for (b = 0; b < sizeof phis / sizeof phis[0]; b++) {
+            long double phi = phis[b] * POL_PI / 180.0L, c2 = cosl(phi) * cosl(phi);
+            long double s2 = sinl(phi) * sinl(phi);
+            long double want = 0.5L * (c2 * (f1.rs * f2.rs + f1.rp * f2.rp) +
+                                       s2 * (f1.rs * f2.rp + f1.rp * f2.rs));
+            long double want_avg = 0.25L * (f1.rs + f1.rp) * (f2.rs + f2.rp);
+            double s0, s0_avg;
+            if (!two_mirrors(1.5, th1, th2, (double)phi, &s0, &s0_avg)) {
+                glint_val_row_note(t, same, 1e30, "the scene did not load");
+                return;
+            }
+            glint_val_row_note(t, b == 0 ? same : turned,
+                               (double)(fabsl((long double)s0 - want) / want_avg),
+                               "theta %g, %g deg, phi %g deg", pairs[a][0], pairs[a][1], phis[b]);
+            glint_val_row_note(t, avg, rel_err(s0_avg, want_avg), "theta %g, %g deg",
+                               pairs[a][0], pairs[a][1]);
+            glint_val_row_note(t, gap, fabs(s0 / s0_avg - 1.0), "theta %g, %g deg, phi %g deg",
+                               pairs[a][0], pairs[a][1], phis[b]);
+            if (csv)
+                fprintf(csv, "two_reflections,%g,%g,%g,%.17g,%.17g,%.17Lg\n", pairs[a][0],
+                        pairs[a][1], phis[b], s0, s0_avg, want);
+        }
+    }
+}
+
+/* ---- 2. pile of plates ------------------------------------------------------ */
+
+#define PILE_N 1.5
+#define PILE_MAX 5
+
+/* m plates (boxes 1 thick, 1 apart) under a unit sky box, a camera below. */
+static struct glint_scene *pile_scene(int m, int depth, double threshold)
+{
+    char text[4096];
+    int len, k;
+    len = snprintf(text, sizeof text,
+                   "render: {max_depth: %d, threshold: %.17g, polarization: stokes}\n"
+                   "camera: {position: [0, -1, 0], look_at: [0, 0, 1]}\n"
+                   "background: [0, 0, 0]\n"
+                   "materials:\n"
+                   "  glass: {refract: 1, ior: %.17g, fresnel: exact}\n"
+                   "  sky: {ka: [1, 1, 1], kd: [0, 0, 0]}\n"
+                   "objects:\n"
+                   "  - {box: {min: [-1e4, %d, -1e4], max: [1e4, %d, 1e4]}, material: sky}\n",
+                   depth, threshold, PILE_N, 2 * m, 2 * m + 1);
+    for (k = 0; k < m; k++)
+        len += snprintf(text + len, sizeof text - (size_t)len,
+                        "  - {box: {min: [-1e4, %d, -1e4], max: [1e4, %d, 1e4]}, material: glass}\n",
+                        2 * k, 2 * k + 1);
+    return glint_val_scene(text, "pile-of-plates");
+}
+
+static void check_pile(struct glint_val_table *t, FILE *csv)
+{
+    int direct = glint_val_row_add(t, "2 pile, no internal reflections: S1/S0 vs closed form",
+                                   "abs", GLINT_VAL_AT_MOST, POL_PILE_DIRECT_TOL, 0);
+    int full = glint_val_row_add(t, "2 pile, all reflections: S1/S0 vs Stokes' sum", "abs",
+                                 GLINT_VAL_AT_MOST, POL_PILE_TOL, 0);
+    static const double angles[] = {40, 56.309932474020215};
+    size_t a;
+    int m;
+    for (a = 0; a < sizeof angles / sizeof angles[0]; a++) {
+        double theta = angles[a] * GLINT_PI / 180.0;
+        struct fresnel_ld f = fresnel_ld(1.0L, PILE_N, theta);
+        glint_vec3 d = glint_vec3_make(sin(theta), cos(theta), 0.0);
+        glint_vec3 o = glint_vec3_make(0, -1, 0), x = glint_vec3_make(0, 0, 1);
+        for (m = 1; m <= PILE_MAX; m++) {
+            long double ts_d = powl(1.0L - f.rs, 2 * m), tp_d = powl(1.0L - f.rp, 2 * m);
+            long double ts = (1.0L - f.rs) / (1.0L + (2 * m - 1) * f.rs);
+            long double tp = (1.0L - f.rp) / (1.0L + (2 * m - 1) * f.rp);
+            long double want_d = (ts_d - tp_d) / (ts_d + tp_d), want = (ts - tp) / (ts + tp);
+            struct probe p;
+            glint_stokes v;
+            double got_d, got;
+            if (!probe_open(&p, pile_scene(m, 2 * m, 0.0))) {
+                glint_val_row_note(t, direct, 1, "the scene did not load");
+                return;
+            }
+            v = stokes_of(&p, o, d, x);
+            got_d = v.s1 / v.s0;
+            probe_close(&p);
+            if (m > PILE_FULL_MAX) {
+                if (csv)
+                    fprintf(csv, "pile,%g,%d,%.17g,%.17Lg,,\n", angles[a], m, got_d, want_d);
+                glint_val_row_note(t, direct, (double)fabsl((long double)got_d - want_d),
+                                   "theta %g deg, m %d: %.17g vs %.17Lg", angles[a], m, got_d,
+                                   want_d);
+                continue;
+            }
+            if (!probe_open(&p, pile_scene(m, POL_PILE_DEPTH, POL_PILE_THRESHOLD))) {
+                glint_val_row_note(t, full, 1, "the scene did not load");
+                return;
+            }
+            v = stokes_of(&p, o, d, x);
+            got = v.s1 / v.s0;
+            probe_close(&p);
+            glint_val_row_note(t, direct, (double)fabsl((long double)got_d - want_d),
+                               "theta %g deg, m %d: %.17g vs %.17Lg", angles[a], m, got_d, want_d);
+            glint_val_row_note(t, full, (double)fabsl((long double)got - want),
+                               "theta %g deg, m %d: %.17g vs %.17Lg", angles[a], m, got, want);
+            if (csv)
+                fprintf(csv, "pile,%g,%d,%.17g,%.17Lg,%.17g,%.17Lg\n", angles[a], m, got_d, want_d,
+                        got, want);
+        }
+    }
+}
+
+int glint_val_check_polarization(const struct glint_optics_impl *impl, struct glint_val_table *t,
+                                 const struct glint_val_opts *o)
+{
+    (void)impl;
+    if (o->csv) fprintf(o->csv, "check,a,b,c,d,e,f\n");
+    check_brewster(t, o->csv);
+    check_brewster_image(t);
+    check_single(t, o->csv);
+    check_two_reflections(t, o->csv);
+    check_pile(t, o->csv);
+    return glint_val_table_failures(t);
+}
