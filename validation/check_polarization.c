@@ -75,6 +75,13 @@
 #define POL_PILE_DIRECT_TOL 1e-12
 /* The rhomb's |S3|/S0: the bound. */
 #define POL_RHOMB_TOL 1e-10
+/* The solved rhomb angles against the issue's 54.6231 and 48.6244 deg: half a
+ * unit of their last quoted digit. */
+#define POL_RHOMB_ANGLE_TOL 5e-5
+/* The traced phase of two TIRs against 2 d(theta) of the closed form, radians:
+ * the rhomb's directions carry ~1e-15 rad of rounding and dd/dtheta stays
+ * below ~10 from 1 deg above the critical angle on: ~1e-14; 1e-10 the margin. */
+#define POL_RHOMB_PHASE_TOL 1e-10
 
 #define POL_PI 3.141592653589793238462643383279503L
 
@@ -487,6 +494,163 @@ static void check_pile(struct glint_val_table *t, FILE *csv)
     }
 }
 
+/* ---- 3. Fresnel rhomb ------------------------------------------------------- */
+
+#define RHOMB_N 1.51
+/* The phase sweep ends here: the rhomb is 2 tan(theta) long, and beyond ~83 deg
+ * its long path leaves the fixed mirror and emitter layout of rhomb_scene. */
+#define RHOMB_SWEEP_MAX_DEG 80.0L
+/* tan(d/2) = cos(theta) sqrt(sin^2(theta) - 1/n^2) / sin^2(theta): the TIR phase
+ * difference of glass n to air (Born & Wolf 1.5.4), the issue's formula. */
+static long double tir_phase(long double n, long double theta)
+{
+    long double c = cosl(theta), s2 = sinl(theta) * sinl(theta);
+    return 2.0L * atanl(c * sqrtl(s2 - 1.0L / (n * n)) / s2);
+}
+
+/* The angle in (lo, hi) where the phase is 45 deg, by bisection (the phase
+ * rises from 0 at the critical angle to its maximum, then falls to 0 at
+ * grazing: one root on each side). */
+static long double rhomb_angle(long double lo, long double hi, bool rising)
+{
+    int k;
+    for (k = 0; k < 200; k++) {
+        long double mid = 0.5L * (lo + hi);
+        bool above = tir_phase(RHOMB_N, mid) > POL_PI / 4.0L;
+        if (above == rising)
+            hi = mid;
+        else
+            lo = mid;
+    }
+    return 0.5L * (lo + hi);
+}
+
+/* A rhomb of index RHOMB_N, 1 high: the ray enters the face normal to d_in =
+ * (sin, cos, 0) at mid-height, meets the top and the bottom at theta (TIR) and
+ * leaves through the face normal to d_in. The light comes from an emitting ball
+ * by a Brewster reflection off an absorbing glass ball whose plane of incidence
+ * is turned 45 deg from the rhomb's, so it enters as +45 deg linear light.
+ * max_depth 5 is the path: exit face, bottom, top, entry face, mirror, the
+ * emitter at the limit (its local shading): every other path (4 % reflections
+ * at the end faces, light refracted into the mirror) is cut before it could
+ * come back to the camera, or escapes to the black background. */
+struct rhomb {
+    double theta;
+    glint_vec3 camera, dir; /* the camera ray: -d_in, into the exit face */
+    char text[4096];
+};
+
+static void rhomb_scene(struct rhomb *r, double theta)
+{
+    double si = sin(theta), co = cos(theta), tb = atan(1.5);
+    glint_vec3 d_in = glint_vec3_make(si, co, 0.0), z = glint_vec3_make(0, 0, 1);
+    glint_vec3 e = glint_vec3_make(0, 0.5, 0), x = glint_vec3_make(2.0 * si / co, 0.5, 0);
+    glint_vec3 q = glint_vec3_normalize(glint_vec3_cross(d_in, z));
+    glint_vec3 s_b = glint_vec3_normalize(glint_vec3_add(z, q)); /* 45 deg from z */
+    glint_vec3 t = glint_vec3_normalize(glint_vec3_cross(s_b, d_in));
+    glint_vec3 n_m = glint_vec3_add(glint_vec3_scale(d_in, cos(tb)), glint_vec3_scale(t, sin(tb)));
+    glint_vec3 m = glint_vec3_madd(e, d_in, -4.0);
+    glint_vec3 back = glint_vec3_madd(glint_vec3_neg(d_in), n_m, 2.0 * cos(tb));
+    glint_vec3 c_m = glint_vec3_madd(m, n_m, -POL_SPHERE_R), c_sky = glint_vec3_madd(m, back, 12.0);
+    r->theta = theta;
+    r->camera = glint_vec3_madd(x, d_in, 4.0);
+    r->dir = glint_vec3_neg(d_in);
+    snprintf(r->text, sizeof r->text,
+             "render: {max_depth: 5, polarization: stokes}\n"
+             "camera: {position: [%.17g, %.17g, %.17g], look_at: [%.17g, %.17g, %.17g], "
+             "up: [0, 0, 1]}\n"
+             "background: [0, 0, 0]\n"
+             "materials:\n"
+             "  glass: {refract: 1, ior: %.17g, fresnel: exact, ka: [0, 0, 0]}\n"
+             "  mirror: {refract: 1, ior: 1.5, fresnel: exact, ka: [0, 0, 0], "
+             "absorption: [%g, %g, %g]}\n"
+             "  sky: {ka: [1, 1, 1], kd: [0, 0, 0]}\n"
+             "objects:\n"
+             "  - intersection:\n"
+             "      - {box: {min: [-20, 0, -1], max: [20, 1, 1]}}\n"
+             "      - {plane: {normal: [%.17g, %.17g, 0], offset: %.17g}}\n"
+             "      - {plane: {normal: [%.17g, %.17g, 0], offset: %.17g}}\n"
+             "    material: glass\n"
+             "  - {sphere: {center: [%.17g, %.17g, %.17g], radius: %g}, material: mirror}\n"
+             "  - {sphere: {center: [%.17g, %.17g, %.17g], radius: 3}, material: sky}\n",
+             r->camera.x, r->camera.y, r->camera.z, x.x, x.y, x.z, RHOMB_N,
+             POL_BLACK_ABSORPTION, POL_BLACK_ABSORPTION, POL_BLACK_ABSORPTION, d_in.x, d_in.y,
+             glint_vec3_dot(d_in, x), -d_in.x, -d_in.y, -glint_vec3_dot(d_in, e), c_m.x, c_m.y,
+             c_m.z, POL_SPHERE_R, c_sky.x, c_sky.y, c_sky.z);
+}
+
+static void check_rhomb(struct glint_val_table *t, FILE *csv)
+{
+    int circ = glint_val_row_add(t, "3 Fresnel rhomb: 1 - |S3|/S0 after two TIRs", "1",
+                                 GLINT_VAL_AT_MOST, POL_RHOMB_TOL, 0);
+    int angle = glint_val_row_add(t, "3 rhomb angles (deg), solved: 54.6231 and 48.6244", "deg",
+                                  GLINT_VAL_AT_MOST, POL_RHOMB_ANGLE_TOL, 0);
+    int phase = glint_val_row_add(t, "3 two TIRs: traced phase vs 2 d(theta), crit+1..80 deg", "rad",
+                                  GLINT_VAL_AT_MOST, POL_RHOMB_PHASE_TOL, 0);
+    int lin = glint_val_row_add(t, "3 rhomb: one root off by 1 deg is not circular (1 - |S3|/S0)",
+                                "1", GLINT_VAL_INFO, 0, 0);
+    long double crit = asinl(1.0L / RHOMB_N), peak = 0, best = -1;
+    long double roots[2];
+    int k;
+    /* the phase's maximum, to split the two roots */
+    for (k = 1; k < 2000; k++) {
+        long double th = crit + (POL_PI / 2.0L - crit) * (long double)k / 2000.0L;
+        if (tir_phase(RHOMB_N, th) > best) {
+            best = tir_phase(RHOMB_N, th);
+            peak = th;
+        }
+    }
+    roots[0] = rhomb_angle(crit, peak, true);
+    roots[1] = rhomb_angle(peak, POL_PI / 2.0L, false);
+    glint_val_row_note(t, angle, (double)fabsl(roots[0] * 180.0L / POL_PI - 48.6244L), "%.7Lf deg",
+                       roots[0] * 180.0L / POL_PI);
+    glint_val_row_note(t, angle, (double)fabsl(roots[1] * 180.0L / POL_PI - 54.6231L), "%.7Lf deg",
+                       roots[1] * 180.0L / POL_PI);
+    for (k = 0; k < 3; k++) {
+        static struct rhomb r;
+        struct probe p;
+        glint_stokes v;
+        double theta = k < 2 ? (double)roots[k] : (double)roots[1] + GLINT_PI / 180.0;
+        rhomb_scene(&r, theta);
+        if (!probe_open(&p, glint_val_scene(r.text, "fresnel-rhomb"))) {
+            glint_val_row_note(t, circ, 1, "the scene did not load");
+            return;
+        }
+        v = stokes_of(&p, r.camera, r.dir, glint_vec3_make(0, 0, 1));
+        probe_close(&p);
+        glint_val_row_note(t, k < 2 ? circ : lin, v.s0 > 0.0 ? 1.0 - fabs(v.s3) / v.s0 : 1.0,
+                           "theta %.7f deg: S = (%.6g, %.3g, %.3g, %.6g)", theta * 180.0 / GLINT_PI,
+                           v.s0, v.s1, v.s2, v.s3);
+        if (csv)
+            fprintf(csv, "rhomb,%.17g,%.17g,%.17g,%.17g,%.17g\n", theta, v.s0, v.s1, v.s2, v.s3);
+    }
+    /* the phase over angles: linear +-45 deg light in, S2 = +-S0 cos D and
+     * |S3| = S0 |sin D| out, D = 2 d(theta); the sign of S2 is the input's */
+    for (k = 0; k <= 40; k++) {
+        static struct rhomb r;
+        struct probe p;
+        glint_stokes v;
+        long double lo = crit + POL_PI / 180.0L, hi = RHOMB_SWEEP_MAX_DEG * POL_PI / 180.0L;
+        long double th = lo + (hi - lo) * (long double)k / 40.0L;
+        long double want = 2.0L * tir_phase(RHOMB_N, th);
+        double got_p, got_m;
+        rhomb_scene(&r, (double)th);
+        if (!probe_open(&p, glint_val_scene(r.text, "fresnel-rhomb"))) {
+            glint_val_row_note(t, phase, 1, "the scene did not load");
+            return;
+        }
+        v = stokes_of(&p, r.camera, r.dir, glint_vec3_make(0, 0, 1));
+        probe_close(&p);
+        got_p = atan2(fabs(v.s3), v.s2);
+        got_m = atan2(fabs(v.s3), -v.s2);
+        glint_val_row_note(t, phase,
+                           fmin(fabs(got_p - (double)want), fabs(got_m - (double)want)),
+                           "theta %.6Lf deg: traced %.17g or %.17g, closed form %.17Lg",
+                           th * 180.0L / POL_PI, got_p, got_m, want);
+        if (csv) fprintf(csv, "rhomb_phase,%.17Lg,%.17g,%.17g,%.17Lg\n", th, got_p, got_m, want);
+    }
+}
+
 int glint_val_check_polarization(const struct glint_optics_impl *impl, struct glint_val_table *t,
                                  const struct glint_val_opts *o)
 {
@@ -497,5 +661,6 @@ int glint_val_check_polarization(const struct glint_optics_impl *impl, struct gl
     check_single(t, o->csv);
     check_two_reflections(t, o->csv);
     check_pile(t, o->csv);
+    check_rhomb(t, o->csv);
     return glint_val_table_failures(t);
 }

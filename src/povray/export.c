@@ -776,6 +776,15 @@ static void scene_deviations(const struct glint_scene *s,
         beer_deviations(&c, dev);
     }
 
+    /* POV-Ray has no polarization: its reference is compared with glint's
+     * averaged render (tests/reference, the report), which maps exactly */
+    if (st->polarization == GLINT_POLARIZATION_STOKES)
+        record(dev, "polarization", GLINT_POVRAY_NOTE, -1,
+               "The scene traces polarization (render.polarization: stokes%s): POV-Ray has "
+               "none, so the exported scene is the averaged render (R = (Rs + Rp) / 2 for "
+               "unpolarized light), and POV-Ray's reference compares with glint's averaged "
+               "render, not with the Stokes one.",
+               s->polarizer.present ? ", behind camera.polarizer" : "");
     if (st->shadows == GLINT_SHADOW_OPAQUE && any_transmit)
         record(dev, "shadows_opaque", GLINT_POVRAY_APPROX, -1,
                "The scene asks for opaque shadows: POV-Ray always filters shadow rays "

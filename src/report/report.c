@@ -465,7 +465,12 @@ static glint_status glint_images(struct glint_report_scene *s, struct scene_work
 {
     struct glint_image_attr attrs[2] = {{"glint:scene", s->path},
                                         {"glint:version", GLINT_VERSION}};
-    glint_status st = glint_render(w->scene, &w->ro, &w->img, &s->glint, err);
+    /* POV-Ray has no polarization: a Stokes scene is compared through its
+     * averaged render (the exporter's note "polarization") */
+    struct glint_render_options ro = w->ro;
+    glint_status st;
+    ro.settings.polarization = GLINT_POLARIZATION_AVERAGED;
+    st = glint_render(w->scene, &ro, &w->img, &s->glint, err);
     if (st == GLINT_OK) st = glint_image_write(work_path(w, "glint.exr"), &w->img, attrs, 2, err);
     if (st == GLINT_OK) st = glint_image_write(work_path(w, "glint.png"), &w->img, NULL, 0, err);
     if (st == GLINT_OK)

@@ -22,7 +22,7 @@
 static const struct glint_name knob_table[] = {
     {GLINT_COST_DEPTH, "depth"}, {GLINT_COST_THRESHOLD, "threshold"},
     {GLINT_COST_FRESNEL, "fresnel"}, {GLINT_COST_SPP, "spp"}, {GLINT_COST_BIAS, "bias"},
-    {GLINT_COST_ARITHMETIC, "arithmetic"}};
+    {GLINT_COST_ARITHMETIC, "arithmetic"}, {GLINT_COST_POLARIZATION, "polarization"}};
 
 /* The Fresnel modes the fresnel knob sweeps, as cost.csv names them. */
 static const struct glint_name fresnel_table[] = {
@@ -235,6 +235,14 @@ static int knob_cases(enum glint_cost_knob knob, const struct glint_render_setti
         add_case(cases, &n, "plain", NAN, &s, GLINT_FRESNEL_EXACT, 0);
         s.arithmetic = GLINT_ARITHMETIC_COMPENSATED;
         add_case(cases, &n, "compensated", NAN, &s, GLINT_FRESNEL_EXACT, 1);
+        break;
+    case GLINT_COST_POLARIZATION:
+        /* exact Fresnel on every refractive material, as for arithmetic: the
+         * Stokes path polarizes only through the exact s and p reflectances */
+        s.polarization = GLINT_POLARIZATION_AVERAGED;
+        add_case(cases, &n, "averaged", NAN, &s, GLINT_FRESNEL_EXACT, 0);
+        s.polarization = GLINT_POLARIZATION_STOKES;
+        add_case(cases, &n, "stokes", NAN, &s, GLINT_FRESNEL_EXACT, 1);
         break;
     case GLINT_COST_KNOB_COUNT: break;
     }

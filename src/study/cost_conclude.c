@@ -195,6 +195,22 @@ static void conclude_arithmetic(const struct glint_cost_results *res, char *out,
              pct(ref->seconds_median - plain->seconds_median, plain->seconds_median));
 }
 
+/* What averaging Rs and Rp hides: its error against the Stokes render and the
+ * time the Stokes vectors cost. */
+static void conclude_polarization(const struct glint_cost_results *res, char *out, size_t size)
+{
+    const struct glint_cost_row *ref = find_row(res, GLINT_COST_POLARIZATION, NULL);
+    const struct glint_cost_row *avg = find_row(res, GLINT_COST_POLARIZATION, "averaged");
+    if (!ref || !avg) return;
+    snprintf(out, size,
+             "averaging Rs and Rp (unpolarized light) differs from the Stokes render on %.4g %% "
+             "of pixels by more than 1/255 (max %.3g, RMS %.3g); the Stokes vectors take "
+             "%.3g %% of the averaged render's time (%+.3g %%)",
+             avg->pixels_over_percent, avg->max_error, avg->rms_error,
+             pct(ref->seconds_median, avg->seconds_median),
+             pct(ref->seconds_median - avg->seconds_median, avg->seconds_median));
+}
+
 void glint_cost_conclude(struct glint_cost_results *res)
 {
     conclude_depth(res, res->conclusions[GLINT_COST_DEPTH], GLINT_COST_CONCLUSION_MAX);
@@ -203,5 +219,7 @@ void glint_cost_conclude(struct glint_cost_results *res)
     conclude_spp(res, res->conclusions[GLINT_COST_SPP], GLINT_COST_CONCLUSION_MAX);
     conclude_bias(res, res->conclusions[GLINT_COST_BIAS], GLINT_COST_CONCLUSION_MAX);
     conclude_arithmetic(res, res->conclusions[GLINT_COST_ARITHMETIC], GLINT_COST_CONCLUSION_MAX);
+    conclude_polarization(res, res->conclusions[GLINT_COST_POLARIZATION],
+                          GLINT_COST_CONCLUSION_MAX);
 }
 

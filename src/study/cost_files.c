@@ -103,7 +103,8 @@ static const char *const plot_titles[GLINT_COST_KNOB_COUNT] = {
     "Fresnel model against the reference exact Fresnel",
     "samples per pixel against the reference 256 spp",
     "fixed shadow/secondary-ray bias against the reference scaled offset",
-    "textbook (plain) optics arithmetic against the reference compensated arithmetic"};
+    "textbook (plain) optics arithmetic against the reference compensated arithmetic",
+    "averaged (unpolarized) Fresnel against the reference Stokes render"};
 
 /* The plot's title: the knob, its reference, the size, and the settings left off
  * the curve because they equal the reference (RMS 0). */

@@ -138,6 +138,9 @@ static int check_scene(const char *root, const char *name, const struct limits_f
         return 1;
     }
     glint_render_options_init(&opt, s);
+    /* POV-Ray has no polarization: a Stokes scene is compared through its
+     * averaged render (the exporter's deviation "polarization") */
+    opt.settings.polarization = GLINT_POLARIZATION_AVERAGED;
     if (glint_render(s, &opt, &mine, &stats, &err) != GLINT_OK) {
         fprintf(stderr, "%s: glint_render failed: %s\n", name, err.message);
         glint_image_destroy(&ref);
