@@ -7,7 +7,7 @@
 global_settings {
   assumed_gamma 1.0
   max_trace_level 9
-  adc_bailout 0.001
+  adc_bailout 0.01
   ambient_light rgb <1, 1, 1>
 }
 

@@ -8,7 +8,7 @@
 # validation/check_polarization.c (its own scene, rays at 40 and 56.31 deg).
 # The analyzer at 0 deg (horizontal, s) shows what remains of the s light.
 image:  {width: 161, height: 121}
-render: {max_depth: 8, threshold: 1e-3, polarization: stokes}
+render: {max_depth: 8, threshold: 0.01, polarization: stokes}
 camera:
   position: [0, -1, 0]
   look_at: [1.5, 0, 0]

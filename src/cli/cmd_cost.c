@@ -50,6 +50,8 @@ static const struct glint_cmd_spec cost_spec = {
              "  bias       fixed offsets 1e-2..1e-8 against the scaled offset (acne pixels)\n"
              "  arithmetic textbook (plain) cos_t and Fresnel against the compensated forms\n"
              "             (exact Fresnel on every refractive material of a copy)\n"
+             "  polarization averaged (unpolarized) Fresnel against the Stokes render\n"
+             "             (exact Fresnel on every refractive material of a copy)\n"
              "Writes DIR/cost.csv, DIR/cost_<knob>.svg (gnuplot; script cost_<knob>.gp),\n"
              "DIR/conclusions.txt and DIR/conclusions.json. In cost.csv, pixels_over_1_255\n"
              "is a percentage (0..100) of the pixels, not a count; the plots leave each\n"
