@@ -12,6 +12,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "render/pixel_stokes.h"
 #include "render/tracer.h"
 #include "scene/effects.h"
 #include "util/clock.h"
@@ -79,6 +80,36 @@ static glint_vec3 render_pixel(const struct glint_tracer *tr, struct glint_trace
         sum = glint_vec3_add(sum, glint_tracer_pixel_sample(tr, ctx, i, j, sx, sy));
     }
     return glint_vec3_scale(sum, 1.0 / (double)spp);
+}
+
+/* The Stokes twin of render_pixel (the same samples, in the same order). */
+static struct glint_stokes_rgb render_pixel_stokes(const struct glint_tracer *tr,
+                                                   struct glint_trace_ctx *ctx, int i, int j)
+{
+    int spp = tr->settings.spp;
+    int k, n;
+    struct glint_stokes_rgb sum = {{0, 0, 0}, {0, 0, 0}, {0, 0, 0}, {0, 0, 0}};
+    double w = 1.0 / (double)spp;
+    if (spp <= 1) return glint_tracer_pixel_stokes(tr, ctx, i, j, 0.5, 0.5);
+    n = (int)floor(sqrt((double)spp) + 0.5);
+    if (n * n != spp) n = 0;
+    for (k = 0; k < spp; k++) {
+        uint64_t seed = splitmix64(((uint64_t)(unsigned)j << 40) ^ ((uint64_t)(unsigned)i << 16) ^
+                                   (uint64_t)(unsigned)k);
+        double u = unit_double(seed), v = unit_double(splitmix64(seed));
+        double sx = n ? ((double)(k % n) + u) / (double)n : u;
+        double sy = n ? ((double)(k / n) + v) / (double)n : v;
+        struct glint_stokes_rgb c = glint_tracer_pixel_stokes(tr, ctx, i, j, sx, sy);
+        sum.s0 = glint_vec3_add(sum.s0, c.s0);
+        sum.s1 = glint_vec3_add(sum.s1, c.s1);
+        sum.s2 = glint_vec3_add(sum.s2, c.s2);
+        sum.s3 = glint_vec3_add(sum.s3, c.s3);
+    }
+    sum.s0 = glint_vec3_scale(sum.s0, w);
+    sum.s1 = glint_vec3_scale(sum.s1, w);
+    sum.s2 = glint_vec3_scale(sum.s2, w);
+    sum.s3 = glint_vec3_scale(sum.s3, w);
+    return sum;
 }
 
 void glint_render_stats_merge(struct glint_stats *a, const struct glint_stats *b)
@@ -154,6 +185,8 @@ struct glint_render_job {
     struct padded_ctx *ctxs;
     double *dropped;      /* per tile: the weight cut by the depth limit, by the threshold */
     struct glint_image img;
+    float *cut_px;        /* the weight.dropped channel (owned by img), when asked for */
+    float *stokes_px[GLINT_STOKES_CHANNELS]; /* stokes.S0.R ... (owned by img), Stokes renders */
     unsigned effects;
     int tiles_x, tiles_y, tile_count, threads, progress;
     double t0;
@@ -176,7 +209,9 @@ static glint_status job_allocate(struct glint_render_job *job, const struct glin
     const struct glint_render_settings *s = &job->s;
     glint_status st = glint_image_create(&job->img, s->width, s->height, err);
     if (st == GLINT_OK && opt->dropped_channel)
-        st = glint_image_add_channel(&job->img, "weight.dropped", NULL, err);
+        st = glint_image_add_channel(&job->img, "weight.dropped", &job->cut_px, err);
+    if (st == GLINT_OK && job->tr.stokes)
+        st = glint_pixel_stokes_channels(&job->img, job->stokes_px, err);
     if (st != GLINT_OK) return st;
     job->threads = opt->threads > 0 ? opt->threads : omp_get_num_procs();
     if (job->threads > GLINT_MAX_THREADS) job->threads = GLINT_MAX_THREADS;
@@ -244,12 +279,13 @@ static void tile_rect(const struct glint_render_job *job, int k, int *x0, int *y
     *y1 = *y0 + GLINT_TILE_SIZE < job->s.height ? *y0 + GLINT_TILE_SIZE : job->s.height;
 }
 
-/* Renders tile k with the counters of ctx; the weight.dropped channel, if any, is
- * the image's first extra channel. */
+/* Renders tile k with the counters of ctx, into the beauty and the extra
+ * channels: weight.dropped when asked for, the Stokes components of a Stokes
+ * render (the beauty then what the camera's analyzer lets through). */
 static void render_tile(struct glint_render_job *job, struct glint_trace_ctx *ctx, int k)
 {
     const struct glint_render_settings *s = &job->s;
-    float *cut_px = job->img.channel_count > 0 ? job->img.channels[0].data : NULL;
+    float *cut_px = job->cut_px;
     int x0, y0, x1, y1, x, y;
     double cut_depth = 0.0, cut_threshold = 0.0;
     tile_rect(job, k, &x0, &y0, &x1, &y1);
@@ -259,7 +295,15 @@ static void render_tile(struct glint_render_job *job, struct glint_trace_ctx *ct
         for (x = x0; x < x1; x++) {
             /* each pixel's cut counted from zero, then added to its tile's */
             ctx->stats.dropped_depth = ctx->stats.dropped_threshold = 0.0;
-            store_pixel(&job->img, x, y, render_pixel(&job->tr, ctx, x, y), &ctx->stats);
+            glint_vec3 c;
+            if (job->tr.stokes) {
+                struct glint_stokes_rgb v = render_pixel_stokes(&job->tr, ctx, x, y);
+                c = glint_pixel_stokes_store(job->stokes_px,
+                                             (size_t)y * (size_t)s->width + (size_t)x, &v,
+                                             &job->tr.scene->polarizer);
+            } else
+                c = render_pixel(&job->tr, ctx, x, y);
+            store_pixel(&job->img, x, y, c, &ctx->stats);
             cut_depth += ctx->stats.dropped_depth;
             cut_threshold += ctx->stats.dropped_threshold;
             if (cut_px)
