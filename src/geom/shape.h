@@ -33,6 +33,7 @@
 #include "geom/plane.h"
 #include "geom/shell.h"
 #include "geom/sphere.h"
+#include "geom/triangle.h"
 #include "util/vec3.h"
 
 enum glint_shape_kind {
@@ -41,10 +42,11 @@ enum glint_shape_kind {
     GLINT_SHAPE_HOLLOW_SPHERE, /* a shell between radius and radius - thickness */
     GLINT_SHAPE_BOX,           /* a transformed box */
     GLINT_SHAPE_CYLINDER,      /* a transformed capped cylinder */
-    GLINT_SHAPE_CSG            /* a boolean of closed shapes (geom/csg.h) */
+    GLINT_SHAPE_CSG,           /* a boolean of closed shapes (geom/csg.h) */
+    GLINT_SHAPE_TRIANGLE       /* one face of a mesh (geom/triangle.h) */
 };
 
-#define GLINT_SHAPE_KIND_COUNT 6
+#define GLINT_SHAPE_KIND_COUNT 7
 
 /* A shape is small (48 bytes on x86-64: every scene object embeds one, so a
  * million spheres take 64 MB of objects). A box's or cylinder's parameters,
@@ -68,6 +70,7 @@ struct glint_shape {
         const struct glint_box *box;            /* GLINT_SHAPE_BOX (not owned) */
         const struct glint_cylinder *cylinder;  /* GLINT_SHAPE_CYLINDER (not owned) */
         const struct glint_csg *csg;            /* GLINT_SHAPE_CSG (not owned) */
+        struct glint_triangle triangle;         /* GLINT_SHAPE_TRIANGLE (mesh not owned) */
     };
 };
 
@@ -95,6 +98,7 @@ static inline int glint_shape_spans(const struct glint_shape *s, glint_vec3 o, g
     case GLINT_SHAPE_BOX: return glint_box_spans(s->box, o, d, sp);
     case GLINT_SHAPE_CYLINDER: return glint_cylinder_spans(s->cylinder, o, d, sp);
     case GLINT_SHAPE_CSG: return glint_csg_spans(s->csg, o, d, sp);
+    case GLINT_SHAPE_TRIANGLE: return glint_triangle_spans(&s->triangle, o, d, sp);
     }
     return 0;
 }
@@ -120,6 +124,9 @@ static inline void glint_shape_nearest(const struct glint_shape *s, int object, 
         glint_cylinder_nearest(s->cylinder, object, o, d, t_min, t_max, best);
         return;
     case GLINT_SHAPE_CSG: glint_csg_nearest(s->csg, object, o, d, t_min, t_max, best); return;
+    case GLINT_SHAPE_TRIANGLE:
+        glint_triangle_nearest(&s->triangle, object, o, d, t_min, t_max, best);
+        return;
     }
 }
 
@@ -135,6 +142,7 @@ static GLINT_ALWAYS_INLINE void glint_shape_surface(const struct glint_shape *s,
         glint_cylinder_surface(s->cylinder, surface, o, d, t, out);
         return;
     case GLINT_SHAPE_CSG: glint_csg_surface(s->csg, surface, o, d, t, out); return;
+    case GLINT_SHAPE_TRIANGLE: glint_triangle_surface(&s->triangle, surface, o, d, t, out); return;
     }
     /* not a kind: the unmoved point, and a NaN normal the tracer counts */
     out->point = glint_vec3_madd(o, d, t);
@@ -153,23 +161,27 @@ static inline enum glint_region glint_shape_region_at(const struct glint_shape *
     case GLINT_SHAPE_BOX: return glint_box_region_at(s->box, p);
     case GLINT_SHAPE_CYLINDER: return glint_cylinder_region_at(s->cylinder, p);
     case GLINT_SHAPE_CSG: return glint_csg_region_at(s->csg, p);
+    case GLINT_SHAPE_TRIANGLE: return glint_triangle_region_at(&s->triangle, p);
     }
     return GLINT_REGION_OUTSIDE;
 }
 
 /* The region on the far side of a crossing of `surface`: entering (against the
  * region normal) is entering the solid; leaving through a shell's inner wall
- * is entering its cavity, through any other surface going outside. */
+ * is entering its cavity, through any other surface going outside. A triangle
+ * has no solid: both sides of it are outside. */
 static inline enum glint_region glint_shape_region_beyond(const struct glint_shape *s,
                                                           int surface, bool entering)
 {
+    if (s->kind == GLINT_SHAPE_TRIANGLE) return GLINT_REGION_OUTSIDE;
     if (entering) return GLINT_REGION_SOLID;
     switch (s->kind) {
     case GLINT_SHAPE_SPHERE:
     case GLINT_SHAPE_PLANE:
     case GLINT_SHAPE_BOX:
     case GLINT_SHAPE_CYLINDER:
-    case GLINT_SHAPE_CSG: return GLINT_REGION_OUTSIDE;
+    case GLINT_SHAPE_CSG:
+    case GLINT_SHAPE_TRIANGLE: return GLINT_REGION_OUTSIDE;
     case GLINT_SHAPE_HOLLOW_SPHERE: return glint_shell_region_leaving(surface);
     }
     return GLINT_REGION_OUTSIDE;
@@ -207,6 +219,7 @@ extern const struct glint_shape_class glint_shell_class;
 extern const struct glint_shape_class glint_box_class;
 extern const struct glint_shape_class glint_cylinder_class;
 extern const struct glint_shape_class glint_csg_class;
+extern const struct glint_shape_class glint_triangle_class;
 
 /* The class of a kind, NULL for a value outside the enumeration. */
 const struct glint_shape_class *glint_shape_class_of(enum glint_shape_kind kind);

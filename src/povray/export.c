@@ -563,6 +563,25 @@ static void put_cylinder(struct writer *w, const struct glint_scene *s, int i,
     put_body(w, m, pm, m, s->ambient_ior);
 }
 
+/* triangle { p0, p1, p2 }, or smooth_triangle { p0, n0, p1, n1, p2, n2 } when
+ * the mesh has vertex normals (NFF `pp`): POV-Ray interpolates them for the
+ * shading normal as glint does (geom/triangle.h), and neither bounds a solid. */
+static void put_triangle(struct writer *w, const struct glint_scene *s, int i,
+                         const struct glint_povray_material *pm)
+{
+    const struct glint_object *o = &s->objects[i];
+    const struct glint_triangle *t = &o->shape.triangle;
+    const struct glint_material *m = &s->materials[o->material];
+    int k;
+    put(w, t->mesh->normals ? "smooth_triangle { " : "triangle { ");
+    for (k = 0; k < 3; k++) {
+        put_key_vec(w, k ? ", " : "", t->mesh->points[t->v[k]]);
+        if (t->mesh->normals) put_key_vec(w, ", ", t->mesh->normals[t->v[k]]);
+    }
+    put(w, "\n");
+    put_body(w, m, pm, m, s->ambient_ior);
+}
+
 /* One CSG member, without a body (the node's texture and interior apply to
  * all of it): POV-Ray's own primitives, a plane being the same half-space
  * (inside opposite the normal) in both. */
@@ -634,6 +653,7 @@ static const shape_writer shape_writers[GLINT_SHAPE_KIND_COUNT] = {
     [GLINT_SHAPE_BOX] = put_box,
     [GLINT_SHAPE_CYLINDER] = put_cylinder,
     [GLINT_SHAPE_CSG] = put_csg,
+    [GLINT_SHAPE_TRIANGLE] = put_triangle,
 };
 
 /* ---- deviations that depend on the whole scene ---------------------------- */

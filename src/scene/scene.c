@@ -12,6 +12,12 @@ void glint_scene_destroy(struct glint_scene *scene)
     if (scene == NULL) return;
     for (k = 0; k < scene->csg_count; k++) free(scene->csgs[k]);
     free(scene->csgs);
+    for (k = 0; k < scene->mesh_count; k++) {
+        free(scene->meshes[k]->points);
+        free(scene->meshes[k]->normals);
+        free(scene->meshes[k]);
+    }
+    free(scene->meshes);
     free(scene->materials);
     free(scene->objects);
     free(scene->boxes);

@@ -121,6 +121,12 @@ struct glint_scene {
      * of them; glint_scene_destroy frees each and the array. */
     struct glint_csg **csgs;
     int csg_count, csg_cap;
+    /* The vertex arrays the triangle objects index (geom/triangle.h), each
+     * allocated on its own so that the triangles' pointers to it stay valid
+     * while its points grow; glint_scene_destroy frees each, its arrays and
+     * this array. */
+    struct glint_mesh **meshes;
+    int mesh_count;
     struct glint_light *lights;
     int light_count;
 };

@@ -1,0 +1,6 @@
+# Triangles, meshes and NFF scenes (issue 17): the watertight ray/triangle test
+# and a closed mesh's watertightness (label `hardcases`: 10^7 rays in Release,
+# 10^6 under the sanitizers, see test_triangle.c).
+set(GLINT_NFF_TEST_DIR ${CMAKE_CURRENT_LIST_DIR})
+glint_add_test(NAME nff_triangle LABELS unit hardcases TIMEOUT 120
+  SOURCES ${GLINT_NFF_TEST_DIR}/test_triangle.c)
