@@ -24,7 +24,7 @@ if [ "$quick" -eq 0 ]; then
   # two minutes for the five (given here too, as a build tree keeps its cache)
   CC=clang CXX=clang++ cmake -S . -B build/fuzz -DCMAKE_BUILD_TYPE=RelWithDebInfo \
     -DGLINT_FUZZ=ON -DGLINT_FUZZ_SECONDS=24 >/dev/null
-  cmake --build build/fuzz --target fuzz_scene fuzz_cli fuzz_json fuzz_thresholds fuzz_image -j2
+  cmake --build build/fuzz --target fuzz_scene fuzz_cli fuzz_json fuzz_thresholds fuzz_image fuzz_nff -j2
   ctest --test-dir build/fuzz -L fuzz --output-on-failure
 
   # mutation testing: five minutes of mutants of src/optics, src/geom and the

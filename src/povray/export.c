@@ -250,8 +250,10 @@ void glint_povray_map_material(const struct glint_material *m, double outside_io
                                int object, struct glint_povray_material *pm,
                                struct glint_povray_deviations *dev)
 {
-    /* glint scales local shading by (1 - cR - cT) */
-    double local = 1.0 - m->reflect - m->refract;
+    /* glint scales local shading by (1 - cR - cT), or not at all in the
+     * additive combination (POV-Ray's own: map_local then only undoes the
+     * pigment's transmit) */
+    double local = m->combine == GLINT_COMBINE_ADDITIVE ? 1.0 : 1.0 - m->reflect - m->refract;
     if (local < 0.0) local = 0.0;
     memset(pm, 0, sizeof *pm);
     map_transmission(m, outside_ior, local, object, pm, dev);

@@ -319,6 +319,17 @@ static void hit_frame_at(const struct glint_tracer *tr, struct glint_trace_ctx *
     if (f->cos_i > 1.0) f->cos_i = 1.0;
 }
 
+/* The normal local shading uses: f->n, or for a triangle with vertex normals
+ * (NFF `pp`) their interpolation turned to f->n's side; f->n still decides
+ * sidedness and the secondary rays. */
+static glint_vec3 shading_normal(const struct glint_tracer *tr, const struct glint_hit *h,
+                                 const struct hit_frame *f)
+{
+    const struct glint_shape *s = &tr->scene->objects[h->object].shape;
+    if (s->kind != GLINT_SHAPE_TRIANGLE || s->triangle.mesh->normals == NULL) return f->n;
+    return glint_triangle_shading_normal(&s->triangle, f->p, f->n);
+}
+
 /* The refracted branch of a hit: indices from the medium stack, Snell, Fresnel. */
 struct refraction {
     struct glint_medium_stack next; /* media beyond the surface */
@@ -456,8 +467,9 @@ static glint_vec3 trace(const struct glint_tracer *tr, struct glint_trace_ctx *c
     /* local shading, then the secondary rays (course notes' combination) */
     c_r = tr->do_reflection ? m->reflect : 0.0;
     c_t = tr->do_refraction ? m->refract : 0.0;
-    c_local = 1.0 - m->reflect - m->refract;
-    local = c_local > 0.0 ? local_shading(tr, ctx, m, f.p, f.n, d, f.magnitude, media, node)
+    c_local = m->combine == GLINT_COMBINE_ADDITIVE ? 1.0 : 1.0 - m->reflect - m->refract;
+    local = c_local > 0.0 ? local_shading(tr, ctx, m, f.p, shading_normal(tr, &h, &f), d,
+                                          f.magnitude, media, node)
                           : glint_vec3_make(0.0, 0.0, 0.0);
     color = glint_vec3_scale(local, c_local > 0.0 ? c_local : 0.0);
     if (c_r > 0.0 || c_t > 0.0) {

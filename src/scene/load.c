@@ -18,6 +18,7 @@
 #include "geom/frame.h"
 #include "scene/load_internal.h"
 #include "util/fileio.h"
+#include "scene/load_nff.h"
 
 /* Most objects in one scene, sphere fields expanded: an object is
  * sizeof(struct glint_object) bytes (64 on x86-64; a box or cylinder points at
@@ -25,7 +26,7 @@
  * objects are 640 MB. Boxes and cylinders are written out, at least 15 tree
  * nodes each (an entry with min, max and material), so the tree's node limit
  * (load_internal.h) keeps their records below 2^22 / 15 * 248 bytes = 70 MB. */
-#define OBJECTS_MAX 10000000
+#define OBJECTS_MAX GLINT_LOAD_OBJECTS_MAX
 
 /* ---- numbers ------------------------------------------------------------------------- */
 
@@ -646,7 +647,8 @@ glint_status glint_scene_load(const char *path, struct glint_scene **out,
             reason += plen + 2;
         return glint_error_set(err, st, "%s:1:1: %s", path, reason);
     }
-    st = glint_scene_load_string(text, len, path, out, err);
+    st = glint_load_is_nff(path) ? glint_scene_load_nff_string(text, len, path, out, err)
+                                 : glint_scene_load_string(text, len, path, out, err);
     free(text);
     return st;
 }

@@ -135,6 +135,10 @@ struct glint_field {
     glint_status (*read)(struct glint_load *ld, uint32_t node, void *base); /* CUSTOM */
 };
 
+/* Most objects in one scene (load.c says why), YAML or NFF (a polygon counts
+ * one object for each of its triangles). */
+#define GLINT_LOAD_OBJECTS_MAX 10000000
+
 /* The sphere_field generator, an object kind of the loader only: it expands into
  * that many GLINT_SHAPE_SPHERE objects (load_field.c). */
 #define GLINT_SHAPE_FIELD (-1)

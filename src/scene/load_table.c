@@ -127,6 +127,7 @@ static const char *const offset_names[] = {"scaled", "fixed", NULL};
 static const char *const arithmetic_names[] = {"compensated", "plain", NULL};
 static const char *const fresnel_names[] = {"none", "constant", "schlick", "schlick2", "exact",
                                             NULL};
+static const char *const combine_names[] = {"course", "additive", NULL};
 
 static const struct glint_field render_fields[] = {
     INT("max_depth", struct glint_scene, settings.max_depth, 5, 0, GLINT_DEPTH_MAX,
@@ -229,6 +230,9 @@ static const struct glint_field material_fields[] = {
          "Beer coefficients (c_R, c_G, c_B) per scene unit"),
     ENUM("fresnel", struct glint_material, fresnel, GLINT_FRESNEL_NONE, fresnel_names,
          "how R modulates c_reflect and c_refract"),
+    ENUM("combine", struct glint_material, combine, GLINT_COMBINE_COURSE, combine_names,
+         "`course`: (1 - reflect - refract) local + reflect R + refract T (the notes); "
+         "`additive`: local + reflect R + refract T (NFF, MTV and POV-Ray: docs/nff.md)"),
     SECTION("checker", 0, &checker_section,
             "3-D checker `{a: colour, b: colour, size: number}`, all three keys required; "
             "its colour multiplies ka and kd"),

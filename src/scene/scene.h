@@ -44,6 +44,15 @@ enum glint_shadow_mode {
     GLINT_SHADOW_OPAQUE        /* every object blocks light fully */
 };
 
+/* How the local term and the secondary rays add up at a hit (docs/nff.md):
+ * the course notes' (1 - cR - cT) local + cR reflected + cT refracted, or
+ * the additive reading of MTV and POV-Ray, local + cR reflected + cT
+ * refracted, in which the local term keeps its full weight (NFF scenes). */
+enum glint_combine_mode {
+    GLINT_COMBINE_COURSE = 0,
+    GLINT_COMBINE_ADDITIVE
+};
+
 struct glint_checker {
     glint_vec3 a, b; /* a on the cell containing [0,size)^3, as POV-Ray */
     double size;     /* cell edge, > 0 */
@@ -58,6 +67,7 @@ struct glint_material {
     double ior;              /* eta of the medium inside the object, > 0 */
     glint_vec3 absorption;   /* Beer coefficients (c_R, c_G, c_B) per scene unit, >= 0 */
     enum glint_fresnel_mode fresnel;
+    enum glint_combine_mode combine;
     int has_checker;         /* if set, the checker colour multiplies ka and kd */
     struct glint_checker checker;
 };

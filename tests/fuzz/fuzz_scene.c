@@ -23,6 +23,13 @@
 #include "scene/effects.h"
 #include "scene/scene.h"
 
+/* The loader under test and the name it is given: the YAML loader here;
+ * fuzz_nff.c defines both for the NFF reader and includes this file. */
+#ifndef FUZZ_LOAD
+#define FUZZ_LOAD glint_scene_load_string
+#define FUZZ_NAME "fuzz.yaml"
+#endif
+
 /* The render of each accepted scene: small enough for thousands of inputs per
  * second, big enough that the camera rays leave the centre (4 x 3 pixels). */
 #define FUZZ_RENDER_WIDTH 4
@@ -188,6 +195,20 @@ static void check_scene(const struct glint_scene *s)
             if (!glint_shape_bounds(&o->shape, &bb)) violation("unbounded CSG object", NULL);
             break;
         }
+        case GLINT_SHAPE_TRIANGLE: {
+            const struct glint_triangle *t = &o->shape.triangle;
+            int i, held = 0;
+            for (i = 0; i < s->mesh_count; i++) held |= s->meshes[i] == t->mesh;
+            if (!held) violation("triangle mesh not held by the scene", NULL);
+            for (i = 0; i < 3; i++) {
+                if (t->v[i] < 0 || t->v[i] >= t->mesh->point_count)
+                    violation("triangle vertex index out of range", NULL);
+                if (!finite3(t->mesh->points[t->v[i]])) violation("bad triangle vertex", NULL);
+                if (t->mesh->normals && !finite3(t->mesh->normals[t->v[i]]))
+                    violation("bad vertex normal", NULL);
+            }
+            break;
+        }
         default: violation("unknown shape kind", NULL);
         }
     }
@@ -212,7 +233,7 @@ static void use_scene(const struct glint_scene *s)
     (void)glint_effects_analyze(s, &s->settings);
     glint_error_clear(&err);
     if (glint_effects_check_media(s, &err) != GLINT_OK) {
-        check_message("fuzz.yaml", err.message);
+        check_message(FUZZ_NAME, err.message);
         return; /* the CLI refuses such a scene before rendering */
     }
     glint_error_clear(&err);
@@ -259,7 +280,7 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
     struct glint_error err;
     glint_status st;
     glint_error_clear(&err);
-    st = glint_scene_load_string((const char *)data, size, "fuzz.yaml", &s, &err);
+    st = FUZZ_LOAD((const char *)data, size, FUZZ_NAME, &s, &err);
     if (st == GLINT_OK) {
         if (s == NULL) violation("success without a scene", NULL);
         check_scene(s);
@@ -270,7 +291,7 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
         if (st != GLINT_EINVALID && st != GLINT_EIO) violation("unexpected status", err.message);
         if (memchr(err.message, '\0', sizeof err.message) == NULL)
             violation("unterminated message", NULL);
-        check_message("fuzz.yaml", err.message);
+        check_message(FUZZ_NAME, err.message);
     }
     return 0;
 }

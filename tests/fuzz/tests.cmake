@@ -1,5 +1,5 @@
 # Fuzzing: libFuzzer harnesses for every parser glint has: the scene loader
-# (scene), the command line (cli), the JSON reader of the report's manifest and
+# (scene), the NFF reader (nff), the command line (cli), the JSON reader of the report's manifest and
 # the writer of summary.json (json), the report's thresholds file (thresholds)
 # and the images `glint compare` and the report read (image).
 #
@@ -19,10 +19,10 @@
 # into tests/fuzz/regress/<harness>/ to keep them. scripts/fuzz-campaign.sh runs
 # every harness for hours and keeps what it finds.
 #   CC=clang CXX=clang++ cmake -S . -B build/fuzz -DGLINT_FUZZ=ON
-#   cmake --build build/fuzz --target fuzz_scene fuzz_cli fuzz_json fuzz_thresholds fuzz_image
+#   cmake --build build/fuzz --target fuzz_scene fuzz_cli fuzz_json fuzz_thresholds fuzz_image fuzz_nff
 #   ctest --test-dir build/fuzz -L fuzz
 set(GLINT_FUZZ_DIR ${CMAKE_CURRENT_LIST_DIR})
-set(GLINT_FUZZ_HARNESSES scene cli json thresholds image)
+set(GLINT_FUZZ_HARNESSES scene cli json thresholds image nff)
 
 # ---- regression replay (every compiler)
 foreach(harness ${GLINT_FUZZ_HARNESSES})
@@ -63,9 +63,12 @@ if(GLINT_FUZZ)
     foreach(h cli json thresholds image)
       set(GLINT_FUZZ_SEEDS_${h} ${GLINT_FUZZ_DIR}/seeds/${h})
     endforeach()
+    set(GLINT_FUZZ_SEEDS_nff ${GLINT_FUZZ_DIR}/seeds/nff ${CMAKE_SOURCE_DIR}/scenes/spd)
     # the CLI prints usage text for most inputs: close its stdout/stderr
     # (libFuzzer keeps its own report and the sanitizers' on a duplicate)
     set(GLINT_FUZZ_EXTRA_scene "")
+    # NFF inputs grow with their vertex lists: a few kB already holds a mesh
+    set(GLINT_FUZZ_EXTRA_nff -max_len=16384)
     set(GLINT_FUZZ_EXTRA_cli -close_fd_mask=3)
     # an image file names its own size: a header of a few bytes can ask for
     # gigabytes (glint_image_read allocates for it before reading the pixels). An
