@@ -1,0 +1,64 @@
+/* glint gen: writes an SPD scene (scene/spd.h) as NFF, to stdout or a file
+ * written atomically. */
+#include <stddef.h>
+#include <stdio.h>
+
+#include "cli/common.h"
+#include "cli/commands.h"
+#include "scene/spd.h"
+#include "util/fileio.h"
+#include "util/textbuf.h"
+
+struct gen_opts {
+    int size;
+    const char *out_path;
+};
+
+static const struct glint_opt gen_opts[] = {
+    {.name = "size", .kind = GLINT_OPT_INT, .offset = offsetof(struct gen_opts, size),
+     .metavar = "N", .min = 1, .max = 10,
+     .help = "recursion depth (the SPD's size; default 4 for balls, 6 for tetra)"},
+    {.name = "output", .short_name = 'o', .kind = GLINT_OPT_TEXT,
+     .offset = offsetof(struct gen_opts, out_path), .metavar = "OUT.nff",
+     .help = "write to this file (atomically) instead of stdout"},
+};
+
+static const struct glint_cmd_spec gen_spec = {
+    .name = "gen",
+    .synopsis = "usage: glint gen balls|tetra [--size N] [-o OUT.nff]\n",
+    .about = "Writes one of Eric Haines' Standard Procedural Databases as NFF, from its\n"
+             "published definition: balls (the sphereflake, 91 spheres at size 2, 7381 at 4,\n"
+             "597871 at 6, over a floor polygon) or tetra (Sierpinski's tetrahedron, 4^(N+1)\n"
+             "triangles). docs/nff.md describes the format and how glint reads it.\n",
+    .epilogue = "exit codes: 0 success, 2 usage error, 3 invalid size or name, 4 I/O error\n",
+    GLINT_OPTS_TABLE(gen_opts),
+    .operands = "a scene name (balls or tetra)",
+    .min_operands = 1,
+    .max_operands = 1,
+};
+
+glint_status glint_cmd_gen(int argc, char **argv)
+{
+    struct gen_opts o = {.size = 0, .out_path = NULL};
+    struct glint_opts_result args;
+    struct glint_textbuf b;
+    struct glint_error err;
+    glint_status st = glint_opts_parse(&gen_spec, argc, argv, &o, &args);
+    const char *name;
+    if (st != GLINT_OK || args.help) return st;
+    name = args.operands[0];
+    if (glint_spd_size_max(name) < 0)
+        return glint_opts_refuse("gen", "the scene must be one of balls, tetra.");
+    if (o.size == 0) o.size = name[0] == 't' ? 6 : 4; /* the SPD's defaults */
+    glint_error_clear(&err);
+    glint_textbuf_init(&b);
+    st = glint_spd_generate(name, o.size, &b, &err);
+    if (st == GLINT_OK) {
+        if (o.out_path != NULL)
+            st = glint_textbuf_write(&b, o.out_path, &err);
+        else if (fwrite(b.data, 1, b.len, stdout) != b.len || fflush(stdout) != 0)
+            st = glint_error_set(&err, GLINT_EIO, "Writing the scene to stdout failed.");
+    }
+    glint_textbuf_free(&b);
+    return st != GLINT_OK ? glint_cli_fail(st, &err) : GLINT_OK;
+}

@@ -1,0 +1,26 @@
+/* glint scene: generators of Eric Haines' Standard Procedural Databases
+ * (SPD), written from their published definitions, as NFF text
+ * (docs/nff.md): balls (the sphereflake: a sphere with nine children a third
+ * its size, recursively, over a floor polygon) and tetra (Sierpinski's
+ * tetrahedron of triangles). Size is the recursion depth; `glint gen`
+ * writes them. */
+#ifndef GLINT_SPD_H
+#define GLINT_SPD_H
+
+#include "util/error.h"
+
+struct glint_textbuf;
+
+/* Appends the NFF text of SPD scene `name` at `size` to out. GLINT_EINVALID
+ * for an unknown name or a size outside 1..glint_spd_size_max(name),
+ * GLINT_ENOMEM when the buffer cannot grow. */
+glint_status glint_spd_generate(const char *name, int size, struct glint_textbuf *out,
+                                struct glint_error *err);
+
+/* The names glint generates, '|'-separated ("balls|tetra"). */
+const char *glint_spd_names(void);
+
+/* The largest size of scene `name`, -1 for an unknown name. */
+int glint_spd_size_max(const char *name);
+
+#endif
