@@ -19,6 +19,7 @@ glint_status glint_cmd_report(int argc, char **argv);
 glint_status glint_cmd_cost(int argc, char **argv);
 glint_status glint_cmd_experiment(int argc, char **argv);
 glint_status glint_cmd_gen(int argc, char **argv);
+glint_status glint_cmd_convert(int argc, char **argv);
 
 /* The whole CLI: argv[0] is the program name. Used by main() and the CLI fuzzer. */
 glint_status glint_cli_main(int argc, char **argv);

@@ -21,6 +21,7 @@ static const struct command commands[] = {
     {"report", glint_cmd_report, "render every scene with glint and POV-Ray, compare, report"},
     {"cost", glint_cmd_cost, "accuracy against time for each accuracy knob"},
     {"experiment", glint_cmd_experiment, "an optics experiment's sweep through the renderer, as CSV"},
+    {"convert", glint_cmd_convert, "write a scene (NFF or YAML) as the equivalent YAML scene"},
     {"gen", glint_cmd_gen, "write an SPD scene (Eric Haines' procedural databases) as NFF"},
 };
 

@@ -470,6 +470,32 @@ static glint_status reserve(struct glint_load *ld, struct objects_ctx *oc, uint3
     return GLINT_OK;
 }
 
+/* A triangle's corners (and normals) go to the end of the scene's mesh of
+ * its kind (meshes[0] without normals, meshes[1] with: count_solids made
+ * room for every triangle entry in both). */
+static glint_status read_triangle(struct glint_load *ld, struct glint_scene *s, uint32_t value,
+                                  struct glint_object *o)
+{
+    struct glint_load_triangle t;
+    struct glint_mesh *m;
+    glint_status st;
+    int k;
+    glint_load_defaults(&glint_load_triangle_section, &t);
+    t.has_normals = 0;
+    st = glint_load_mapping(ld, value, &glint_load_triangle_section, &t, "triangle");
+    if (st != GLINT_OK) return st;
+    m = s->meshes[t.has_normals];
+    o->shape.kind = GLINT_SHAPE_TRIANGLE;
+    o->shape.triangle.mesh = m;
+    for (k = 0; k < 3; k++) {
+        o->shape.triangle.v[k] = m->point_count;
+        if (t.has_normals) m->normals[m->point_count] = t.n[k];
+        m->points[m->point_count++] = t.p[k];
+    }
+    s->objects[s->object_count++] = *o;
+    return GLINT_OK;
+}
+
 static glint_status read_object(struct glint_load *ld, struct objects_ctx *oc, uint32_t node,
                                 unsigned idx, uint32_t entries_left)
 {
@@ -488,7 +514,8 @@ static glint_status read_object(struct glint_load *ld, struct objects_ctx *oc, u
     snprintf(disp, sizeof disp, "objects[%u]", idx);
     st = glint_load_shaped_mapping(ld, node, &glint_load_object, &o, disp,
                                    "give exactly one of sphere, plane, hollow_sphere, box, "
-                                   "cylinder, sphere_field, intersection, difference, union.",
+                                   "cylinder, triangle, sphere_field, intersection, difference, "
+                                   "union.",
                                    &shape, &key, &value);
     if (st != GLINT_OK) return st;
     mat = glint_load_map_get(ld, node, "material", NULL);
@@ -528,6 +555,7 @@ static glint_status read_object(struct glint_load *ld, struct objects_ctx *oc, u
     /* a box's or cylinder's keys go to the scene's next record of its kind
      * (room for every one was made before the first object: count_solids),
      * the other shapes' to the object itself */
+    if (shape->kind == GLINT_SHAPE_TRIANGLE) return read_triangle(ld, s, value, &o);
     base = &o;
     if (shape->kind == GLINT_SHAPE_BOX) base = &s->boxes[s->box_count];
     if (shape->kind == GLINT_SHAPE_CYLINDER) base = &s->cylinders[s->cylinder_count];
@@ -546,12 +574,27 @@ static glint_status read_object(struct glint_load *ld, struct objects_ctx *oc, u
  * later; the arrays are then only a little too long, and freed with the scene. */
 static glint_status count_solids(struct glint_load *ld, struct glint_scene *s, uint32_t node)
 {
-    size_t boxes = 0, cylinders = 0;
+    size_t boxes = 0, cylinders = 0, triangles = 0;
     uint32_t c;
+    int k;
     for (c = glint_load_node(ld, node)->first; c != 0; c = glint_load_node(ld, c)->next) {
         if (glint_load_node(ld, c)->type != GLINT_TNODE_MAPPING) continue;
         boxes += glint_load_map_get(ld, c, "box", NULL) != 0;
         cylinders += glint_load_map_get(ld, c, "cylinder", NULL) != 0;
+        triangles += glint_load_map_get(ld, c, "triangle", NULL) != 0;
+    }
+    if (triangles > 0) { /* meshes[0] plain, meshes[1] with normals */
+        if ((s->meshes = calloc(2, sizeof *s->meshes)) == NULL)
+            return glint_load_nomem(ld, node, "loading the triangles");
+        for (k = 0; k < 2; k++) {
+            struct glint_mesh *m = calloc(1, sizeof *m);
+            if (m == NULL) return glint_load_nomem(ld, node, "loading the triangles");
+            s->meshes[s->mesh_count++] = m;
+            m->points = malloc(3 * triangles * sizeof *m->points);
+            if (k == 1) m->normals = malloc(3 * triangles * sizeof *m->normals);
+            if (m->points == NULL || (k == 1 && m->normals == NULL))
+                return glint_load_nomem(ld, node, "loading the triangles");
+        }
     }
     if (boxes > 0 && (s->boxes = calloc(boxes, sizeof *s->boxes)) == NULL)
         return glint_load_nomem(ld, node, "loading the boxes");

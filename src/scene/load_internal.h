@@ -139,6 +139,14 @@ struct glint_field {
  * one object for each of its triangles). */
 #define GLINT_LOAD_OBJECTS_MAX 10000000
 
+/* What a YAML `triangle:` row reads (load_table.c) before load.c puts its
+ * corners, and normals when given, into the scene's triangle meshes. */
+struct glint_load_triangle {
+    glint_vec3 p[3], n[3];
+    int has_normals;
+};
+extern const struct glint_section glint_load_triangle_section;
+
 /* The sphere_field generator, an object kind of the loader only: it expands into
  * that many GLINT_SHAPE_SPHERE objects (load_field.c). */
 #define GLINT_SHAPE_FIELD (-1)

@@ -418,6 +418,49 @@ static const struct glint_section cylinder_section = {
     "POV-Ray's `cylinder { base, apex, radius }`, closed by its two caps, then mapped by "
     "`transform`. Surfaces: 0 the side, 1 the base cap, 2 the apex cap."};
 
+/* A triangle needs area, and its normals come as all three or none. */
+static glint_status check_triangle(struct glint_load *ld, uint32_t node, void *base)
+{
+    struct glint_load_triangle *t = base;
+    static const char *const nk[3] = {"na", "nb", "nc"};
+    int k, given = 0;
+    glint_vec3 g = glint_vec3_cross(glint_vec3_sub(t->p[1], t->p[0]),
+                                    glint_vec3_sub(t->p[2], t->p[0]));
+    if (!(glint_vec3_length(g) > 0.0))
+        return glint_load_fail(ld, node, "this triangle is degenerate: its corners a, b, c are "
+                                         "collinear or coincide.");
+    for (k = 0; k < 3; k++) given += glint_load_map_get(ld, node, nk[k], NULL) != 0;
+    if (given != 0 && given != 3)
+        return glint_load_fail(ld, node, "give the vertex normals na, nb and nc together, or "
+                                         "none of them.");
+    t->has_normals = given == 3;
+    for (k = 0; k < 3 && t->has_normals; k++) {
+        if (!(glint_vec3_length(t->n[k]) > 0.0))
+            return glint_load_fail(ld, glint_load_map_get(ld, node, nk[k], NULL),
+                                   "%s is zero; a vertex normal needs a direction.", nk[k]);
+        t->n[k] = glint_vec3_normalize(t->n[k]);
+    }
+    return GLINT_OK;
+}
+
+static const struct glint_field triangle_fields[] = {
+    VEC3("a", struct glint_load_triangle, p[0], 1, 0, 0, 0, GLINT_RANGE_COORD, "the first corner"),
+    VEC3("b", struct glint_load_triangle, p[1], 1, 0, 0, 0, GLINT_RANGE_COORD, "the second corner"),
+    VEC3("c", struct glint_load_triangle, p[2], 1, 0, 0, 0, GLINT_RANGE_COORD, "the third corner"),
+    VEC3("na", struct glint_load_triangle, n[0], 0, 0, 0, 0, GLINT_RANGE_DIRECTION,
+         "the vertex normal at a (NFF `pp`): with nb and nc, interpolated for shading"),
+    VEC3("nb", struct glint_load_triangle, n[1], 0, 0, 0, 0, GLINT_RANGE_DIRECTION,
+         "the vertex normal at b"),
+    VEC3("nc", struct glint_load_triangle, n[2], 0, 0, 0, 0, GLINT_RANGE_DIRECTION,
+         "the vertex normal at c"),
+};
+const struct glint_section glint_load_triangle_section = {
+    "triangle", triangle_fields, COUNT(triangle_fields), check_triangle,
+    "One flat face (NFF's polygons are written as triangles by `glint convert`). It bounds "
+    "no solid: both sides are outside, so a transparent triangle changes no index. The "
+    "geometric normal (b - a) x (c - a) decides sidedness; the vertex normals, when given, "
+    "only shade. Surface 0 is the triangle."};
+
 #define SHAPE(k, section, shape_kind, text) \
     {.key = k, .type = GLINT_FIELD_SHAPE, .sub = section, .kind = shape_kind, .doc = text}
 #define NAME(k, req, text) {.key = k, .type = GLINT_FIELD_NAME, .required = req, .doc = text}
@@ -466,6 +509,8 @@ static const struct glint_field object_fields[] = {
     SHAPE("box", &box_section, GLINT_SHAPE_BOX, "a box, optionally transformed (a glass slab, a cube)"),
     SHAPE("cylinder", &cylinder_section, GLINT_SHAPE_CYLINDER,
           "a capped cylinder, optionally transformed (a rod, a fibre)"),
+    SHAPE("triangle", &glint_load_triangle_section, GLINT_SHAPE_TRIANGLE,
+          "a flat triangle, optionally with vertex normals (NFF polygons)"),
     SHAPE("sphere_field", &glint_load_sphere_field, GLINT_SHAPE_FIELD,
           "`count` spheres drawn from a seeded generator (below)"),
     CSG("intersection", &glint_load_csg_member,

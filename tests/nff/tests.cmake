@@ -12,3 +12,5 @@ glint_add_test(NAME nff_load LABELS unit badinput
 glint_add_script_test(NAME nff_reference LABELS reference TIMEOUT 300
   SCRIPT tests/nff/nff_reference.sh)
 set_tests_properties(nff_reference PROPERTIES SKIP_RETURN_CODE 77)
+# glint gen, convert and the NFF path of every SCENE command (label cli).
+glint_add_script_test(NAME nff_cli LABELS cli TIMEOUT 120 SCRIPT tests/nff/cli_nff.sh)

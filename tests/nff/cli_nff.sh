@@ -1,0 +1,33 @@
+#!/bin/bash
+# The NFF commands through the CLI: `glint gen` writes the committed
+# scenes/spd/ files byte for byte; every command taking a SCENE reads .nff;
+# `glint convert` writes YAML that renders the same decoded pixels as the NFF
+# file (compare with a zero threshold); bad input exits 3 with file:line:col.
+source "$(dirname "$0")/../cli/lib.sh"
+for n in 1 2 3; do
+  for s in balls tetra; do
+    expect_exit 0 "$GLINT" gen $s --size $n -o "$TMP/$s-$n.nff"
+    cmp -s "$TMP/$s-$n.nff" "$ROOT/scenes/spd/$s-$n.nff" && ok ||
+      fail "glint gen $s --size $n differs from scenes/spd/$s-$n.nff"
+  done
+done
+expect_exit 0 "$GLINT" gen balls --size 4
+[ "$(grep -c '^s ' "$TMP/out")" -eq 7381 ] && ok || fail "balls size 4 has not 7381 spheres"
+expect_exit 2 "$GLINT" gen mountains
+expect_exit 3 "$GLINT" gen balls --size 9
+expect_err "size from 1 to 7"
+expect_exit 0 "$GLINT" effects "$ROOT/scenes/spd/balls-2.nff"
+expect_out "reflection"
+for s in balls-2 tetra-2; do
+  expect_exit 0 "$GLINT" convert "$ROOT/scenes/spd/$s.nff" -o "$TMP/$s.yaml"
+  expect_exit 0 "$GLINT" render "$ROOT/scenes/spd/$s.nff" --width 48 --height 48 -o "$TMP/$s-nff.exr"
+  expect_exit 0 "$GLINT" render "$TMP/$s.yaml" --width 48 --height 48 -o "$TMP/$s-yaml.exr"
+  expect_exit 0 "$GLINT" compare "$TMP/$s-nff.exr" "$TMP/$s-yaml.exr" --warnthresh 0 --failthresh 0
+  expect_out "0 pixels \(0%\) over 0"
+done
+printf 'v\nfrom 0 0 -5\nat 0 0 0\nup 0 1 0\nangle 40\nhither 1\nresolution 8 8\nf 1 1 1 1 0 0 0 1\nq 1 2 3\n' > "$TMP/bad.nff"
+expect_exit 3 "$GLINT" render "$TMP/bad.nff" -o "$TMP/bad.png"
+expect_err "bad.nff:9:1: unknown NFF keyword 'q'"
+expect_exit 3 "$GLINT" convert "$TMP/bad.nff"
+expect_exit 4 "$GLINT" render "$TMP/missing.nff" -o "$TMP/x.png"
+finish
