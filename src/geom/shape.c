@@ -15,6 +15,7 @@ const struct glint_shape_class *glint_shape_class_of(enum glint_shape_kind kind)
         [GLINT_SHAPE_CYLINDER] = &glint_cylinder_class,
         [GLINT_SHAPE_CSG] = &glint_csg_class,
         [GLINT_SHAPE_TRIANGLE] = &glint_triangle_class,
+        [GLINT_SHAPE_CONE] = &glint_cone_class,
     };
     return (int)kind >= 0 && (int)kind < GLINT_SHAPE_KIND_COUNT ? classes[kind] : NULL;
 }

@@ -28,6 +28,7 @@
 #include <stdbool.h>
 
 #include "geom/box.h"
+#include "geom/cone.h"
 #include "geom/cylinder.h"
 #include "geom/hit.h"
 #include "geom/plane.h"
@@ -43,10 +44,11 @@ enum glint_shape_kind {
     GLINT_SHAPE_BOX,           /* a transformed box */
     GLINT_SHAPE_CYLINDER,      /* a transformed capped cylinder */
     GLINT_SHAPE_CSG,           /* a boolean of closed shapes (geom/csg.h) */
-    GLINT_SHAPE_TRIANGLE       /* one face of a mesh (geom/triangle.h) */
+    GLINT_SHAPE_TRIANGLE,      /* one face of a mesh (geom/triangle.h) */
+    GLINT_SHAPE_CONE           /* an open cone or cylinder, NFF's `c` (geom/cone.h) */
 };
 
-#define GLINT_SHAPE_KIND_COUNT 7
+#define GLINT_SHAPE_KIND_COUNT 8
 
 /* A shape is small (48 bytes on x86-64: every scene object embeds one, so a
  * million spheres take 64 MB of objects). A box's or cylinder's parameters,
@@ -71,6 +73,7 @@ struct glint_shape {
         const struct glint_cylinder *cylinder;  /* GLINT_SHAPE_CYLINDER (not owned) */
         const struct glint_csg *csg;            /* GLINT_SHAPE_CSG (not owned) */
         struct glint_triangle triangle;         /* GLINT_SHAPE_TRIANGLE (mesh not owned) */
+        const struct glint_cone *cone;          /* GLINT_SHAPE_CONE (not owned) */
     };
 };
 
@@ -99,6 +102,7 @@ static inline int glint_shape_spans(const struct glint_shape *s, glint_vec3 o, g
     case GLINT_SHAPE_CYLINDER: return glint_cylinder_spans(s->cylinder, o, d, sp);
     case GLINT_SHAPE_CSG: return glint_csg_spans(s->csg, o, d, sp);
     case GLINT_SHAPE_TRIANGLE: return glint_triangle_spans(&s->triangle, o, d, sp);
+    case GLINT_SHAPE_CONE: return glint_cone_spans(s->cone, o, d, sp);
     }
     return 0;
 }
@@ -127,6 +131,7 @@ static inline void glint_shape_nearest(const struct glint_shape *s, int object, 
     case GLINT_SHAPE_TRIANGLE:
         glint_triangle_nearest(&s->triangle, object, o, d, t_min, t_max, best);
         return;
+    case GLINT_SHAPE_CONE: glint_cone_nearest(s->cone, object, o, d, t_min, t_max, best); return;
     }
 }
 
@@ -143,6 +148,7 @@ static GLINT_ALWAYS_INLINE void glint_shape_surface(const struct glint_shape *s,
         return;
     case GLINT_SHAPE_CSG: glint_csg_surface(s->csg, surface, o, d, t, out); return;
     case GLINT_SHAPE_TRIANGLE: glint_triangle_surface(&s->triangle, surface, o, d, t, out); return;
+    case GLINT_SHAPE_CONE: glint_cone_surface(s->cone, surface, o, d, t, out); return;
     }
     /* not a kind: the unmoved point, and a NaN normal the tracer counts */
     out->point = glint_vec3_madd(o, d, t);
@@ -162,6 +168,7 @@ static inline enum glint_region glint_shape_region_at(const struct glint_shape *
     case GLINT_SHAPE_CYLINDER: return glint_cylinder_region_at(s->cylinder, p);
     case GLINT_SHAPE_CSG: return glint_csg_region_at(s->csg, p);
     case GLINT_SHAPE_TRIANGLE: return glint_triangle_region_at(&s->triangle, p);
+    case GLINT_SHAPE_CONE: return glint_cone_region_at(s->cone, p);
     }
     return GLINT_REGION_OUTSIDE;
 }
@@ -169,11 +176,11 @@ static inline enum glint_region glint_shape_region_at(const struct glint_shape *
 /* The region on the far side of a crossing of `surface`: entering (against the
  * region normal) is entering the solid; leaving through a shell's inner wall
  * is entering its cavity, through any other surface going outside. A triangle
- * has no solid: both sides of it are outside. */
+ * and an open cone have no solid: both sides of them are outside. */
 static inline enum glint_region glint_shape_region_beyond(const struct glint_shape *s,
                                                           int surface, bool entering)
 {
-    if (s->kind == GLINT_SHAPE_TRIANGLE) return GLINT_REGION_OUTSIDE;
+    if (s->kind == GLINT_SHAPE_TRIANGLE || s->kind == GLINT_SHAPE_CONE) return GLINT_REGION_OUTSIDE;
     if (entering) return GLINT_REGION_SOLID;
     switch (s->kind) {
     case GLINT_SHAPE_SPHERE:
@@ -181,7 +188,8 @@ static inline enum glint_region glint_shape_region_beyond(const struct glint_sha
     case GLINT_SHAPE_BOX:
     case GLINT_SHAPE_CYLINDER:
     case GLINT_SHAPE_CSG:
-    case GLINT_SHAPE_TRIANGLE: return GLINT_REGION_OUTSIDE;
+    case GLINT_SHAPE_TRIANGLE:
+    case GLINT_SHAPE_CONE: return GLINT_REGION_OUTSIDE;
     case GLINT_SHAPE_HOLLOW_SPHERE: return glint_shell_region_leaving(surface);
     }
     return GLINT_REGION_OUTSIDE;
@@ -220,6 +228,7 @@ extern const struct glint_shape_class glint_box_class;
 extern const struct glint_shape_class glint_cylinder_class;
 extern const struct glint_shape_class glint_csg_class;
 extern const struct glint_shape_class glint_triangle_class;
+extern const struct glint_shape_class glint_cone_class;
 
 /* The class of a kind, NULL for a value outside the enumeration. */
 const struct glint_shape_class *glint_shape_class_of(enum glint_shape_kind kind);

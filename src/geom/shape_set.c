@@ -44,7 +44,8 @@ glint_status glint_shape_set_reserve(struct glint_shape_set *set, const int n[GL
     set->shells = calloc((size_t)n[GLINT_SHAPE_HOLLOW_SPHERE] + 1u, sizeof *set->shells);
     set->planes = calloc((size_t)n[GLINT_SHAPE_PLANE] + 1u, sizeof *set->planes);
     set->others = calloc((size_t)n[GLINT_SHAPE_BOX] + (size_t)n[GLINT_SHAPE_CYLINDER] +
-                             (size_t)n[GLINT_SHAPE_CSG] + (size_t)n[GLINT_SHAPE_TRIANGLE] + 1u,
+                             (size_t)n[GLINT_SHAPE_CSG] + (size_t)n[GLINT_SHAPE_TRIANGLE] +
+                             (size_t)n[GLINT_SHAPE_CONE] + 1u,
                          sizeof *set->others);
     set->blocks = aligned_alloc(_Alignof(struct glint_ball_block),
                                 ((size_t)blocks + 1u) * sizeof *set->blocks);
@@ -84,6 +85,7 @@ int glint_shape_set_add(struct glint_shape_set *set, const struct glint_shape *s
     case GLINT_SHAPE_CYLINDER:
     case GLINT_SHAPE_CSG:
     case GLINT_SHAPE_TRIANGLE:
+    case GLINT_SHAPE_CONE:
         set->others[set->other_count].s = *s;
         set->others[set->other_count].object = object;
         return set->other_count++;

@@ -584,6 +584,32 @@ static void put_triangle(struct writer *w, const struct glint_scene *s, int i,
     put_body(w, m, pm, m, s->ambient_ior);
 }
 
+/* cone { base, r0, apex, r1 open }: POV-Ray's open cone is the same side
+ * without caps (POV-Ray needs r0 != r1 only for its own cone; equal radii
+ * are written as an open cylinder). */
+static void put_cone(struct writer *w, const struct glint_scene *s, int i,
+                     const struct glint_povray_material *pm)
+{
+    const struct glint_object *o = &s->objects[i];
+    const struct glint_cone *c = o->shape.cone;
+    const struct glint_material *m = &s->materials[o->material];
+    if (c->r0 == c->r1) {
+        put_key_vec(w, "cylinder { ", c->base);
+        put_key_vec(w, ", ", c->apex);
+        put(w, ", ");
+        put_num(w, c->r0);
+    } else {
+        put_key_vec(w, "cone { ", c->base);
+        put(w, ", ");
+        put_num(w, c->r0);
+        put_key_vec(w, ", ", c->apex);
+        put(w, ", ");
+        put_num(w, c->r1);
+    }
+    put(w, " open\n");
+    put_body(w, m, pm, m, s->ambient_ior);
+}
+
 /* One CSG member, without a body (the node's texture and interior apply to
  * all of it): POV-Ray's own primitives, a plane being the same half-space
  * (inside opposite the normal) in both. */
@@ -656,6 +682,7 @@ static const shape_writer shape_writers[GLINT_SHAPE_KIND_COUNT] = {
     [GLINT_SHAPE_CYLINDER] = put_cylinder,
     [GLINT_SHAPE_CSG] = put_csg,
     [GLINT_SHAPE_TRIANGLE] = put_triangle,
+    [GLINT_SHAPE_CONE] = put_cone,
 };
 
 /* ---- deviations that depend on the whole scene ---------------------------- */

@@ -496,6 +496,27 @@ static glint_status read_triangle(struct glint_load *ld, struct glint_scene *s, 
     return GLINT_OK;
 }
 
+/* A cone's record is allocated on its own (scene.cones), so growing the
+ * array of pointers moves none that objects point at. */
+static glint_status read_cone(struct glint_load *ld, struct glint_scene *s,
+                              const struct glint_field *shape, uint32_t value,
+                              struct glint_object *o)
+{
+    struct glint_cone **list, *c;
+    glint_status st;
+    list = realloc(s->cones, (size_t)(s->cone_count + 1) * sizeof *list);
+    if (list == NULL) return glint_load_nomem(ld, value, "loading the cones");
+    s->cones = list;
+    if ((c = calloc(1, sizeof *c)) == NULL) return glint_load_nomem(ld, value, "loading the cones");
+    list[s->cone_count++] = c;
+    glint_load_defaults(shape->sub, c);
+    if ((st = glint_load_mapping(ld, value, shape->sub, c, shape->key)) != GLINT_OK) return st;
+    o->shape.kind = GLINT_SHAPE_CONE;
+    o->shape.cone = c;
+    s->objects[s->object_count++] = *o;
+    return GLINT_OK;
+}
+
 static glint_status read_object(struct glint_load *ld, struct objects_ctx *oc, uint32_t node,
                                 unsigned idx, uint32_t entries_left)
 {
@@ -514,7 +535,7 @@ static glint_status read_object(struct glint_load *ld, struct objects_ctx *oc, u
     snprintf(disp, sizeof disp, "objects[%u]", idx);
     st = glint_load_shaped_mapping(ld, node, &glint_load_object, &o, disp,
                                    "give exactly one of sphere, plane, hollow_sphere, box, "
-                                   "cylinder, triangle, sphere_field, intersection, difference, "
+                                   "cylinder, triangle, cone, sphere_field, intersection, difference, "
                                    "union.",
                                    &shape, &key, &value);
     if (st != GLINT_OK) return st;
@@ -556,6 +577,7 @@ static glint_status read_object(struct glint_load *ld, struct objects_ctx *oc, u
      * (room for every one was made before the first object: count_solids),
      * the other shapes' to the object itself */
     if (shape->kind == GLINT_SHAPE_TRIANGLE) return read_triangle(ld, s, value, &o);
+    if (shape->kind == GLINT_SHAPE_CONE) return read_cone(ld, s, shape, value, &o);
     base = &o;
     if (shape->kind == GLINT_SHAPE_BOX) base = &s->boxes[s->box_count];
     if (shape->kind == GLINT_SHAPE_CYLINDER) base = &s->cylinders[s->cylinder_count];

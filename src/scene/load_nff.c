@@ -394,6 +394,35 @@ static glint_status read_sphere(struct nff_reader *r, const struct nff_token *at
     return add_object(r, at, &sh);
 }
 
+/* c: base and its radius, apex and its radius; open at both ends. */
+static glint_status read_cone(struct nff_reader *r, const struct nff_token *at)
+{
+    struct glint_scene *s = r->s;
+    const struct glint_range *len = &glint_load_ranges[GLINT_RANGE_COORD];
+    struct glint_cone c, **list;
+    struct glint_shape sh;
+    glint_status st;
+    if ((st = read_point(r, "the cone's base", &c.base)) ||
+        (st = read_number(r, "the base radius", len, &c.r0)) ||
+        (st = read_point(r, "the cone's apex", &c.apex)) ||
+        (st = read_number(r, "the apex radius", len, &c.r1)))
+        return st;
+    if (!(c.r0 >= 0.0 && c.r1 >= 0.0) || !(c.r0 > 0.0 || c.r1 > 0.0))
+        return fail_at(r, at, "a cone's radii must be >= 0 and not both 0.%s%s", "", "");
+    if (!(glint_vec3_length(glint_vec3_sub(c.apex, c.base)) > 0.0))
+        return fail_at(r, at, "a cone's base and apex are the same point.%s%s", "", "");
+    list = realloc(s->cones, (size_t)(s->cone_count + 1) * sizeof *list);
+    if (list == NULL) return glint_load_nomem(&r->ld, 0, "loading the cones");
+    s->cones = list;
+    if ((list[s->cone_count] = malloc(sizeof c)) == NULL)
+        return glint_load_nomem(&r->ld, 0, "loading the cones");
+    *list[s->cone_count] = c;
+    memset(&sh, 0, sizeof sh);
+    sh.kind = GLINT_SHAPE_CONE;
+    sh.cone = list[s->cone_count++];
+    return add_object(r, at, &sh);
+}
+
 /* ---- polygons ------------------------------------------------------------------- */
 
 /* The mesh of `p` (0) or `pp` (1) faces, created on first use. */
@@ -564,10 +593,7 @@ static glint_status read_command(struct nff_reader *r, const struct nff_token *t
     if (token_is(t, "s")) return read_sphere(r, t);
     if (token_is(t, "p")) return read_polygon(r, t, 0);
     if (token_is(t, "pp")) return read_polygon(r, t, 1);
-    if (token_is(t, "c"))
-        return fail_at(r, t, "cones and cylinders (NFF 'c') are not read yet; this glint "
-                             "renders s, p and pp objects.%s%s",
-                       "", "");
+    if (token_is(t, "c")) return read_cone(r, t);
     return fail_at(r, t, "unknown NFF keyword %s (the commands are v, b, l, f, c, s, p, pp, and "
                          "# for a comment).%s",
                    quote(t, q, sizeof q), "");

@@ -461,6 +461,29 @@ const struct glint_section glint_load_triangle_section = {
     "geometric normal (b - a) x (c - a) decides sidedness; the vertex normals, when given, "
     "only shade. Surface 0 is the triangle."};
 
+static glint_status check_cone(struct glint_load *ld, uint32_t node, void *base)
+{
+    const struct glint_cone *c = base;
+    if (!(c->r0 >= 0.0 && c->r1 >= 0.0) || !(c->r0 > 0.0 || c->r1 > 0.0))
+        return glint_load_fail(ld, node, "a cone's radii r0 and r1 must be >= 0 and not both 0.");
+    if (!(glint_vec3_length(glint_vec3_sub(c->apex, c->base)) > 0.0))
+        return glint_load_fail(ld, node, "a cone's base and apex must differ.");
+    return GLINT_OK;
+}
+
+static const struct glint_field cone_fields[] = {
+    VEC3("base", struct glint_cone, base, 1, 0, 0, 0, GLINT_RANGE_COORD, "the centre of one end"),
+    NUM("r0", struct glint_cone, r0, 0, GLINT_RANGE_COORD, "the radius at base, >= 0"),
+    VEC3("apex", struct glint_cone, apex, 1, 0, 0, 0, GLINT_RANGE_COORD,
+         "the centre of the other end; must differ from `base`"),
+    NUM("r1", struct glint_cone, r1, 0, GLINT_RANGE_COORD, "the radius at apex, >= 0"),
+};
+static const struct glint_section cone_section = {
+    "cone", cone_fields, COUNT(cone_fields), check_cone,
+    "NFF's `c`: the side of a truncated cone from `base` (radius r0) to `apex` (radius r1), "
+    "open at both ends (a cylinder when r0 = r1, POV-Ray's `cone { ... open }`). It bounds no "
+    "solid: both sides are outside. Surface 0 is the side."};
+
 #define SHAPE(k, section, shape_kind, text) \
     {.key = k, .type = GLINT_FIELD_SHAPE, .sub = section, .kind = shape_kind, .doc = text}
 #define NAME(k, req, text) {.key = k, .type = GLINT_FIELD_NAME, .required = req, .doc = text}
@@ -511,6 +534,8 @@ static const struct glint_field object_fields[] = {
           "a capped cylinder, optionally transformed (a rod, a fibre)"),
     SHAPE("triangle", &glint_load_triangle_section, GLINT_SHAPE_TRIANGLE,
           "a flat triangle, optionally with vertex normals (NFF polygons)"),
+    SHAPE("cone", &cone_section, GLINT_SHAPE_CONE,
+          "an open cone or cylinder with two radii (NFF's `c`)"),
     SHAPE("sphere_field", &glint_load_sphere_field, GLINT_SHAPE_FIELD,
           "`count` spheres drawn from a seeded generator (below)"),
     CSG("intersection", &glint_load_csg_member,

@@ -108,9 +108,16 @@ static glint_status put_objects(struct glint_textbuf *b, const struct glint_scen
             glint_textbuf_printf(b, ", offset: %.17g}", o->shape.plane.offset);
             break;
         case GLINT_SHAPE_TRIANGLE: put_triangle(b, &o->shape.triangle); break;
+        case GLINT_SHAPE_CONE:
+            glint_textbuf_puts(b, "{cone: {");
+            put_key_vec(b, "base", o->shape.cone->base);
+            glint_textbuf_printf(b, ", r0: %.17g, ", o->shape.cone->r0);
+            put_key_vec(b, "apex", o->shape.cone->apex);
+            glint_textbuf_printf(b, ", r1: %.17g}", o->shape.cone->r1);
+            break;
         default:
             return glint_error_set(err, GLINT_EINVALID,
-                                   "%s:%d:%d: convert writes spheres, planes and triangles; this "
+                                   "%s:%d:%d: convert writes spheres, planes, triangles and cones; this "
                                    "%s is not written yet.",
                                    s->path, o->line, o->col, glint_shape_name(o->shape.kind));
         }

@@ -18,6 +18,8 @@ void glint_scene_destroy(struct glint_scene *scene)
         free(scene->meshes[k]);
     }
     free(scene->meshes);
+    for (k = 0; k < scene->cone_count; k++) free(scene->cones[k]);
+    free(scene->cones);
     free(scene->materials);
     free(scene->objects);
     free(scene->boxes);

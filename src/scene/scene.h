@@ -137,6 +137,10 @@ struct glint_scene {
      * this array. */
     struct glint_mesh **meshes;
     int mesh_count;
+    /* The open cones' records (geom/cone.h), each allocated on its own as a
+     * CSG record; glint_scene_destroy frees each and the array. */
+    struct glint_cone **cones;
+    int cone_count;
     struct glint_light *lights;
     int light_count;
 };

@@ -209,6 +209,17 @@ static void check_scene(const struct glint_scene *s)
             }
             break;
         }
+        case GLINT_SHAPE_CONE: {
+            const struct glint_cone *c = o->shape.cone;
+            int i, held = 0;
+            for (i = 0; i < s->cone_count; i++) held |= s->cones[i] == c;
+            if (!held) violation("cone not held by the scene", NULL);
+            if (!finite3(c->base) || !finite3(c->apex) || !(c->r0 >= 0.0 && c->r1 >= 0.0) ||
+                !(c->r0 > 0.0 || c->r1 > 0.0) ||
+                !(glint_vec3_length(glint_vec3_sub(c->apex, c->base)) > 0.0))
+                violation("bad cone", NULL);
+            break;
+        }
         default: violation("unknown shape kind", NULL);
         }
     }

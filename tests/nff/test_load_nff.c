@@ -140,7 +140,9 @@ static void bad_files(void **state)
     load_bad(VIEW "f 1 1 1 1 0 0 0 1\npp 3\n0 0 0 0 0 1\n1 0 0 0 0 1\n0 1 0 0 0 0\n", 12, 1,
              "normal is zero");
     load_bad(VIEW "b 0 0 0\n", 9, 1, "no objects");
-    load_bad(VIEW "f 1 1 1 1 0 0 0 1\nc 0 0 0 1 0 1 0 1\n", 9, 1, "cones");
+    load_bad(VIEW "f 1 1 1 1 0 0 0 1\nc 0 0 0 0 0 1 0 0\n", 9, 1, "not both 0");
+    load_bad(VIEW "f 1 1 1 1 0 0 0 1\nc 0 0 0 1 0 0 0 1\n", 9, 1, "same point");
+    load_bad(VIEW "f 1 1 1 1 0 0 0 1\nc 0 0 0 -1 0 1 0 1\n", 9, 1, "radii");
 }
 
 int main(void)

@@ -14,3 +14,5 @@ glint_add_script_test(NAME nff_reference LABELS reference TIMEOUT 300
 set_tests_properties(nff_reference PROPERTIES SKIP_RETURN_CODE 77)
 # glint gen, convert and the NFF path of every SCENE command (label cli).
 glint_add_script_test(NAME nff_cli LABELS cli TIMEOUT 120 SCRIPT tests/nff/cli_nff.sh)
+# The open cone (NFF `c`).
+glint_add_test(NAME nff_cone LABELS unit SOURCES ${GLINT_NFF_TEST_DIR}/test_cone.c)
