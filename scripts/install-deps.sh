@@ -2,7 +2,8 @@
 # Installs the Debian packages glint builds, tests and reports with. Idempotent: it
 # asks apt only for what is missing. Needs root (or sudo) on Debian 12.
 # Usage: scripts/install-deps.sh [--bench]
-#   --bench  also the benchmark-only packages (Embree 3 for bench/peer_embree/);
+#   --bench  also the benchmark-only packages (Embree 3 for bench/peer_embree/,
+#            Tachyon for bench/spd.sh);
 #            the normal build, the tests and CI never need them.
 set -euo pipefail
 
@@ -28,6 +29,7 @@ packages=(
 
 if [ "${1:-}" = "--bench" ]; then
   packages+=(libembree-dev bc)          # the Embree peer; bench/run.sh's arithmetic
+  packages+=(tachyon-bin-nox)           # bench/spd.sh: Tachyon, the NFF-reading peer
 elif [ $# -gt 0 ]; then
   echo "usage: scripts/install-deps.sh [--bench]" >&2
   exit 2

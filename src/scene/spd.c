@@ -92,12 +92,13 @@ static void balls_sphere(struct glint_textbuf *b, const double set[9][3], int de
     }
 }
 
+/* No comment line heads the files: Tachyon's NFF reader (bench/spd.sh) stops
+ * at a `#`, as readers older than the format's version 3 do. */
 static void gen_balls(struct glint_textbuf *b, int size)
 {
     static const double from[3] = {2.1, 1.3, 1.7}, at[3] = {0, 0, 0}, up[3] = {0, 0, 1};
     static const double origin[3] = {0, 0, 0}, zdir[3] = {0, 0, 1};
     double set[9][3];
-    glint_textbuf_printf(b, "# SPD balls (sphereflake), size %d: written by glint gen\n", size);
     put_view(b, from, at, up, 45.0);
     glint_textbuf_printf(b, "l 4 3 2\nl 1 -4 4\nl -3 1 5\n");
     /* the floor: beige, a square of side 24 half a unit below the centre */
@@ -149,8 +150,6 @@ static void gen_tetra(struct glint_textbuf *b, int size)
     static const double from[3] = {2.5, -3.5, 2.0}, at[3] = {0, 0, 0}, up[3] = {0, 0, 1};
     /* a regular tetrahedron of edge 2 sqrt 2 about the origin */
     static const double corners[4][3] = {{1, 1, 1}, {-1, -1, 1}, {-1, 1, -1}, {1, -1, -1}};
-    glint_textbuf_printf(b, "# SPD tetra (recursive tetrahedron), size %d: written by glint gen\n",
-                         size);
     put_view(b, from, at, up, 45.0);
     glint_textbuf_printf(b, "l 4 -3 5\nl -3 -4 2\n");
     glint_textbuf_printf(b, "f 1 0.2 0.2 0.7 0.3 100 0 1\n");
