@@ -44,7 +44,8 @@ struct nff_reader {
     size_t len, pos;
     unsigned long line, col;
     struct glint_scene *s;
-    size_t object_cap, material_cap, light_cap;
+    size_t object_cap, material_cap, light_cap, plain_cap;
+    unsigned char *plain; /* per light: given without a colour */
     struct glint_mesh *mesh[2]; /* [0] `p` faces, [1] `pp` faces (with normals) */
     size_t point_cap[2];
     int material; /* the last `f`, -1 before any */
@@ -320,17 +321,24 @@ static glint_status read_light(struct nff_reader *r, const struct nff_token *at)
     struct nff_token t;
     glint_status st = read_point(r, "the light's position", &l.position);
     if (st != GLINT_OK) return st;
-    /* NFF lights have no intensity of their own: white unless a colour follows */
+    bool plain = true;
+    /* NFF lights have no intensity of their own: white (scaled once all are
+     * read: scale_plain_lights) unless a colour follows */
     l.color = glint_vec3_make(1.0, 1.0, 1.0);
     t = peek_token(r);
     if (t.n > 0 && (isdigit((unsigned char)t.p[0]) || t.p[0] == '.' || t.p[0] == '-' ||
                     t.p[0] == '+')) {
         st = read_vec(r, "the light's colour", GLINT_RANGE_COLOUR, &l.color);
         if (st != GLINT_OK) return st;
+        plain = false;
     }
     st = grow(r, (void **)&s->lights, &r->light_cap, (size_t)s->light_count + 1, sizeof l, at,
               "lights");
+    if (st == GLINT_OK)
+        st = grow(r, (void **)&r->plain, &r->plain_cap, (size_t)s->light_count + 1, 1, at,
+                  "lights");
     if (st != GLINT_OK) return st;
+    r->plain[s->light_count] = plain;
     s->lights[s->light_count++] = l;
     return GLINT_OK;
 }
@@ -599,6 +607,20 @@ static glint_status read_command(struct nff_reader *r, const struct nff_token *t
                    quote(t, q, sizeof q), "");
 }
 
+/* A light given without a colour shines 1 / sqrt(n) white for n lights in
+ * the file: NFF leaves its intensity to the renderer, and the SPD writes
+ * this scale into every other format it outputs ("for raytracers that don't
+ * scale the light intensity, we will do it for them"), so n lights sum to
+ * sqrt(n) of one, not n. */
+static void scale_plain_lights(struct nff_reader *r)
+{
+    struct glint_scene *s = r->s;
+    double w = s->light_count > 0 ? 1.0 / sqrt((double)s->light_count) : 1.0;
+    int k;
+    for (k = 0; k < s->light_count; k++)
+        if (r->plain[k]) s->lights[k].color = glint_vec3_make(w, w, w);
+}
+
 glint_status glint_scene_load_nff_string(const char *text, size_t length, const char *name,
                                          struct glint_scene **out, struct glint_error *err)
 {
@@ -630,9 +652,11 @@ glint_status glint_scene_load_nff_string(const char *text, size_t length, const 
         st = glint_load_fail_pos(&r.ld, GLINT_EINVALID, r.line, r.col,
                                  "the file has no objects (s, p, pp or c); a scene needs at "
                                  "least one.");
+    if (st == GLINT_OK) scale_plain_lights(&r);
     free(r.poly);
     free(r.poly_n);
     free(r.ring);
+    free(r.plain);
     if (st != GLINT_OK) {
         glint_scene_destroy(r.s);
         return st;

@@ -1,9 +1,10 @@
 /* glint scene: generators of Eric Haines' Standard Procedural Databases
  * (SPD), written from their published definitions, as NFF text
  * (docs/nff.md): balls (the sphereflake: a sphere with nine children a third
- * its size, recursively, over a floor polygon) and tetra (Sierpinski's
- * tetrahedron of triangles). Size is the recursion depth; `glint gen`
- * writes them. */
+ * its size, recursively, over a floor polygon), tetra (Sierpinski's
+ * tetrahedron of triangles), rings (pentagonal rings of spheres and
+ * cylinders) and tree (Aono and Kunii's tree of cones and spheres). Size is
+ * the SPD's size factor; `glint gen` writes them. */
 #ifndef GLINT_SPD_H
 #define GLINT_SPD_H
 
@@ -17,8 +18,11 @@ struct glint_textbuf;
 glint_status glint_spd_generate(const char *name, int size, struct glint_textbuf *out,
                                 struct glint_error *err);
 
-/* The names glint generates, '|'-separated ("balls|tetra"). */
+/* The names glint generates, '|'-separated ("balls|tetra|rings|tree"). */
 const char *glint_spd_names(void);
+
+/* The SPD's default size of scene `name`, -1 for an unknown name. */
+int glint_spd_size_default(const char *name);
 
 /* The largest size of scene `name`, -1 for an unknown name. */
 int glint_spd_size_max(const char *name);

@@ -5,7 +5,7 @@
 # file (compare with a zero threshold); bad input exits 3 with file:line:col.
 source "$(dirname "$0")/../cli/lib.sh"
 for n in 1 2 3; do
-  for s in balls tetra; do
+  for s in balls tetra rings tree; do
     expect_exit 0 "$GLINT" gen $s --size $n -o "$TMP/$s-$n.nff"
     cmp -s "$TMP/$s-$n.nff" "$ROOT/scenes/spd/$s-$n.nff" && ok ||
       fail "glint gen $s --size $n differs from scenes/spd/$s-$n.nff"
@@ -18,7 +18,7 @@ expect_exit 3 "$GLINT" gen balls --size 9
 expect_err "size from 1 to 7"
 expect_exit 0 "$GLINT" effects "$ROOT/scenes/spd/balls-2.nff"
 expect_out "reflection"
-for s in balls-2 tetra-2; do
+for s in balls-2 tetra-2 rings-1 tree-3; do
   expect_exit 0 "$GLINT" convert "$ROOT/scenes/spd/$s.nff" -o "$TMP/$s.yaml"
   expect_exit 0 "$GLINT" render "$ROOT/scenes/spd/$s.nff" --width 48 --height 48 -o "$TMP/$s-nff.exr"
   expect_exit 0 "$GLINT" render "$TMP/$s.yaml" --width 48 --height 48 -o "$TMP/$s-yaml.exr"

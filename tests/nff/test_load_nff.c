@@ -64,7 +64,7 @@ static void good_file(void **state)
     glint_assert_near(s->background.z, 0.3, 0.0);
     assert_int_equal(s->light_count, 2);
     glint_assert_near(s->lights[0].position.x, -1.0, 0.0); /* x mirrored */
-    glint_assert_near(s->lights[0].color.y, 1.0, 0.0);
+    glint_assert_near(s->lights[0].color.y, 1.0 / sqrt(2.0), 0.0); /* 1/sqrt(n) white */
     glint_assert_near(s->lights[1].color.y, 0.25, 0.0);
     assert_int_equal(s->material_count, 1);
     m = &s->materials[0];
