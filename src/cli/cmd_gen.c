@@ -55,12 +55,7 @@ glint_status glint_cmd_gen(int argc, char **argv)
     glint_error_clear(&err);
     glint_textbuf_init(&b);
     st = glint_spd_generate(name, o.size, &b, &err);
-    if (st == GLINT_OK) {
-        if (o.out_path != NULL)
-            st = glint_textbuf_write(&b, o.out_path, &err);
-        else if (fwrite(b.data, 1, b.len, stdout) != b.len || fflush(stdout) != 0)
-            st = glint_error_set(&err, GLINT_EIO, "Writing the scene to stdout failed.");
-    }
+    if (st == GLINT_OK) st = glint_cli_write_textbuf(&b, o.out_path, &err);
     glint_textbuf_free(&b);
     return st != GLINT_OK ? glint_cli_fail(st, &err) : GLINT_OK;
 }

@@ -4,6 +4,7 @@
 #include <stdio.h>
 
 #include "scene/effects.h"
+#include "util/textbuf.h"
 
 void glint_cli_overrides_init(struct glint_cli_overrides *o)
 {
@@ -43,5 +44,14 @@ glint_status glint_cli_load_scene(const char *path, struct glint_scene **scene)
         *scene = NULL;
         return glint_cli_fail(st, &err);
     }
+    return GLINT_OK;
+}
+
+glint_status glint_cli_write_textbuf(const struct glint_textbuf *b, const char *out_path,
+                                     struct glint_error *err)
+{
+    if (out_path != NULL) return glint_textbuf_write(b, out_path, err);
+    if (fwrite(b->data, 1, b->len, stdout) != b->len || fflush(stdout) != 0)
+        return glint_error_set(err, GLINT_EIO, "Writing to stdout failed.");
     return GLINT_OK;
 }

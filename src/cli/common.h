@@ -72,4 +72,10 @@ glint_status glint_cli_load_scene(const char *path, struct glint_scene **scene);
  * call that filled err). */
 glint_status glint_cli_fail(glint_status st, const struct glint_error *err);
 
+/* Writes a text buffer built by a command to out_path (atomically) or, when
+ * out_path is NULL, to stdout; GLINT_EIO with a message in err on failure. */
+struct glint_textbuf;
+glint_status glint_cli_write_textbuf(const struct glint_textbuf *b, const char *out_path,
+                                     struct glint_error *err);
+
 #endif

@@ -38,16 +38,7 @@ static int boundaries(const struct glint_shape *s, struct glint_boundary out[GLI
     return 1;
 }
 
-/* An open surface encloses no region. */
-static enum glint_region region_around(const struct glint_shape *s,
-                                       const struct glint_boundary *hull)
-{
-    (void)s;
-    (void)hull;
-    return GLINT_REGION_OUTSIDE;
-}
-
 const struct glint_shape_class glint_cone_class = {
-    "cone", false, bounds, extent, boundaries, region_around,
+    "cone", false, bounds, extent, boundaries, glint_shape_region_around_none,
     NULL, NULL, NULL, NULL, /* not a convex solid */
 };

@@ -20,6 +20,14 @@ const struct glint_shape_class *glint_shape_class_of(enum glint_shape_kind kind)
     return (int)kind >= 0 && (int)kind < GLINT_SHAPE_KIND_COUNT ? classes[kind] : NULL;
 }
 
+enum glint_region glint_shape_region_around_none(const struct glint_shape *outer,
+                                                 const struct glint_boundary *hull)
+{
+    (void)outer;
+    (void)hull;
+    return GLINT_REGION_OUTSIDE;
+}
+
 bool glint_shape_has_cavity(const struct glint_shape *s)
 {
     const struct glint_shape_class *c = glint_shape_class_of(s->kind);

@@ -230,6 +230,11 @@ extern const struct glint_shape_class glint_csg_class;
 extern const struct glint_shape_class glint_triangle_class;
 extern const struct glint_shape_class glint_cone_class;
 
+/* The region_around of the open surfaces (triangle, cone): they enclose no
+ * region, so nothing lies inside them. */
+enum glint_region glint_shape_region_around_none(const struct glint_shape *outer,
+                                                 const struct glint_boundary *hull);
+
 /* The class of a kind, NULL for a value outside the enumeration. */
 const struct glint_shape_class *glint_shape_class_of(enum glint_shape_kind kind);
 

@@ -42,17 +42,8 @@ static int boundaries(const struct glint_shape *s, struct glint_boundary out[GLI
     return 1;
 }
 
-/* A triangle encloses no region, so nothing lies inside it. */
-static enum glint_region region_around(const struct glint_shape *s,
-                                       const struct glint_boundary *hull)
-{
-    (void)s;
-    (void)hull;
-    return GLINT_REGION_OUTSIDE;
-}
-
 const struct glint_shape_class glint_triangle_class = {
-    "triangle", false, bounds, extent, boundaries, region_around,
+    "triangle", false, bounds, extent, boundaries, glint_shape_region_around_none,
     NULL, NULL, NULL, NULL, /* not a convex solid */
 };
 
