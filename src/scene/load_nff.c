@@ -434,8 +434,7 @@ static glint_status read_cone(struct nff_reader *r, const struct nff_token *at)
 /* ---- polygons ------------------------------------------------------------------- */
 
 /* The mesh of `p` (0) or `pp` (1) faces, created on first use. */
-static glint_status mesh_of(struct nff_reader *r, int smooth, const struct nff_token *at,
-                            struct glint_mesh **out)
+static glint_status mesh_of(struct nff_reader *r, int smooth, struct glint_mesh **out)
 {
     struct glint_scene *s = r->s;
     struct glint_mesh **list;
@@ -447,7 +446,6 @@ static glint_status mesh_of(struct nff_reader *r, int smooth, const struct nff_t
             return glint_load_nomem(&r->ld, 0, "loading the polygons");
         r->mesh[smooth] = list[s->mesh_count++];
     }
-    (void)at;
     *out = r->mesh[smooth];
     return GLINT_OK;
 }
@@ -536,7 +534,7 @@ static glint_status triangulate(struct nff_reader *r, const struct nff_token *at
 /* p N (smooth 0) or pp N (smooth 1), then the N vertex lines. */
 static glint_status read_polygon(struct nff_reader *r, const struct nff_token *at, int smooth)
 {
-    struct glint_mesh *mesh;
+    struct glint_mesh *mesh = NULL;
     long n, k;
     int base;
     glint_vec3 g;
@@ -570,7 +568,7 @@ static glint_status read_polygon(struct nff_reader *r, const struct nff_token *a
         return fail_at(r, at, "this polygon is degenerate: its vertices are collinear or "
                               "coincide, so it has no area.%s%s",
                        "", "");
-    if ((st = mesh_of(r, smooth, at, &mesh))) return st;
+    if ((st = mesh_of(r, smooth, &mesh))) return st;
     st = grow(r, (void **)&mesh->points, &r->point_cap[smooth], (size_t)mesh->point_count + (size_t)n,
               sizeof *mesh->points, at, "polygon vertices");
     if (st != GLINT_OK) return st;
