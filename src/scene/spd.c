@@ -30,6 +30,19 @@ static void put_view(struct glint_textbuf *b, const double from[3], const double
     glint_textbuf_printf(b, "b 0.078 0.361 0.753\n");
 }
 
+/* Coordinates below this are zeros that rounding moved: cos and sin of the
+ * same constant angle are folded at compile time (correctly rounded) in an
+ * optimised build and computed by libm in another, and differ in the last
+ * bit; printed with %.9g only a value near 0 shows it (-5.5e-16 against
+ * -5.4e-16), so such values are written as 0 and every build writes the same
+ * file. Scene coordinates are of order 1: 1e-12 is far below any of them. */
+#define SPD_ZERO_EPS 1e-12
+
+static double tidy(double v)
+{
+    return fabs(v) < SPD_ZERO_EPS ? 0.0 : v;
+}
+
 /* ---- vectors and rotations ------------------------------------------------------- */
 
 static void normalize(double v[3])
@@ -244,10 +257,11 @@ static void gen_rings(struct glint_textbuf *b, int size)
                                              colour[e / 5][1], colour[e / 5][2],
                                              spd_phong_power(37.0));
                     glint_textbuf_printf(b, "c\n%.9g %.9g %.9g %.9g\n%.9g %.9g %.9g %.9g\n",
-                                         p[0] + off[0], p[1] + off[1], p[2] + off[2], RINGS_RADIUS,
-                                         q[0] + off[0], q[1] + off[1], q[2] + off[2], RINGS_RADIUS);
-                    glint_textbuf_printf(b, "s %.9g %.9g %.9g %.9g\n", p[0] + off[0],
-                                         p[1] + off[1], p[2] + off[2], RINGS_RADIUS);
+                                         tidy(p[0] + off[0]), tidy(p[1] + off[1]),
+                                         tidy(p[2] + off[2]), RINGS_RADIUS, tidy(q[0] + off[0]),
+                                         tidy(q[1] + off[1]), tidy(q[2] + off[2]), RINGS_RADIUS);
+                    glint_textbuf_printf(b, "s %.9g %.9g %.9g %.9g\n", tidy(p[0] + off[0]),
+                                         tidy(p[1] + off[1]), tidy(p[2] + off[2]), RINGS_RADIUS);
                 }
             }
         }
@@ -317,9 +331,11 @@ static void tree_grow(struct glint_textbuf *b, const struct affine child[2], con
     int i;
     affine_apply(cur, o, base);
     affine_apply(cur, tip, apex);
-    glint_textbuf_printf(b, "c\n%.9g %.9g %.9g %.9g\n%.9g %.9g %.9g %.9g\n", base[0], base[1],
-                         base[2], r0, apex[0], apex[1], apex[2], r1);
-    glint_textbuf_printf(b, "s %.9g %.9g %.9g %.9g\n", apex[0], apex[1], apex[2], r1);
+    glint_textbuf_printf(b, "c\n%.9g %.9g %.9g %.9g\n%.9g %.9g %.9g %.9g\n", tidy(base[0]),
+                         tidy(base[1]), tidy(base[2]), r0, tidy(apex[0]), tidy(apex[1]),
+                         tidy(apex[2]), r1);
+    glint_textbuf_printf(b, "s %.9g %.9g %.9g %.9g\n", tidy(apex[0]), tidy(apex[1]),
+                         tidy(apex[2]), r1);
     if (depth == 0) return;
     for (i = 0; i < 2; i++) {
         struct affine next = affine_then(&child[i], cur);

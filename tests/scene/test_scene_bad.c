@@ -49,7 +49,7 @@ static const struct bad_case cases[] = {
      "unknown key 'radus' in sphere (expected center, radius)"},
     {"unknown_key_object_level.yaml", GLINT_EINVALID, 7, 5,
      "unknown key 'colour' in objects[0] (expected sphere, plane, hollow_sphere, box, "
-     "cylinder, sphere_field, intersection, difference, union, transform, material, fill)"},
+     "cylinder, triangle, cone, sphere_field, intersection, difference, union, transform, material, fill)"},
     {"missing_camera.yaml", GLINT_EINVALID, 1, 1, "missing required key 'camera'"},
     {"missing_objects.yaml", GLINT_EINVALID, 1, 1, "missing required key 'objects'"},
     {"missing_radius.yaml", GLINT_EINVALID, 5, 14,
@@ -117,8 +117,8 @@ static const struct bad_case cases[] = {
     /* objects and references */
     {"empty_objects.yaml", GLINT_EINVALID, 4, 10, "objects is empty; a scene needs at least one object"},
     {"two_shapes.yaml", GLINT_EINVALID, 5, 46, "objects[0] has two shapes (sphere and plane); give exactly one of sphere, plane, "
-     "hollow_sphere, box, cylinder, sphere_field, intersection, difference, union."},
-    {"no_shape.yaml", GLINT_EINVALID, 5, 5, "objects[0] has no shape; give exactly one of sphere, plane, hollow_sphere, box, cylinder, sphere_field, intersection, difference, union."},
+     "hollow_sphere, box, cylinder, triangle, cone, sphere_field, intersection, difference, union."},
+    {"no_shape.yaml", GLINT_EINVALID, 5, 5, "objects[0] has no shape; give exactly one of sphere, plane, hollow_sphere, box, cylinder, triangle, cone, sphere_field, intersection, difference, union."},
     {"unknown_material.yaml", GLINT_EINVALID, 5, 56, "unknown material 'blue' (defined: red)"},
     {"unknown_fill.yaml", GLINT_EINVALID, 5, 92, "unknown fill material 'water' (defined: glass)"},
     {"fill_on_sphere.yaml", GLINT_EINVALID, 5, 69, "fill is only allowed on hollow_sphere objects"},
