@@ -14,8 +14,18 @@ const struct glint_shape_class *glint_shape_class_of(enum glint_shape_kind kind)
         [GLINT_SHAPE_BOX] = &glint_box_class,
         [GLINT_SHAPE_CYLINDER] = &glint_cylinder_class,
         [GLINT_SHAPE_CSG] = &glint_csg_class,
+        [GLINT_SHAPE_TRIANGLE] = &glint_triangle_class,
+        [GLINT_SHAPE_CONE] = &glint_cone_class,
     };
     return (int)kind >= 0 && (int)kind < GLINT_SHAPE_KIND_COUNT ? classes[kind] : NULL;
+}
+
+enum glint_region glint_shape_region_around_none(const struct glint_shape *outer,
+                                                 const struct glint_boundary *hull)
+{
+    (void)outer;
+    (void)hull;
+    return GLINT_REGION_OUTSIDE;
 }
 
 bool glint_shape_has_cavity(const struct glint_shape *s)

@@ -250,8 +250,10 @@ void glint_povray_map_material(const struct glint_material *m, double outside_io
                                int object, struct glint_povray_material *pm,
                                struct glint_povray_deviations *dev)
 {
-    /* glint scales local shading by (1 - cR - cT) */
-    double local = 1.0 - m->reflect - m->refract;
+    /* glint scales local shading by (1 - cR - cT), or not at all in the
+     * additive combination (POV-Ray's own: map_local then only undoes the
+     * pigment's transmit) */
+    double local = m->combine == GLINT_COMBINE_ADDITIVE ? 1.0 : 1.0 - m->reflect - m->refract;
     if (local < 0.0) local = 0.0;
     memset(pm, 0, sizeof *pm);
     map_transmission(m, outside_ior, local, object, pm, dev);
@@ -563,6 +565,51 @@ static void put_cylinder(struct writer *w, const struct glint_scene *s, int i,
     put_body(w, m, pm, m, s->ambient_ior);
 }
 
+/* triangle { p0, p1, p2 }, or smooth_triangle { p0, n0, p1, n1, p2, n2 } when
+ * the mesh has vertex normals (NFF `pp`): POV-Ray interpolates them for the
+ * shading normal as glint does (geom/triangle.h), and neither bounds a solid. */
+static void put_triangle(struct writer *w, const struct glint_scene *s, int i,
+                         const struct glint_povray_material *pm)
+{
+    const struct glint_object *o = &s->objects[i];
+    const struct glint_triangle *t = &o->shape.triangle;
+    const struct glint_material *m = &s->materials[o->material];
+    int k;
+    put(w, t->mesh->normals ? "smooth_triangle { " : "triangle { ");
+    for (k = 0; k < 3; k++) {
+        put_key_vec(w, k ? ", " : "", t->mesh->points[t->v[k]]);
+        if (t->mesh->normals) put_key_vec(w, ", ", t->mesh->normals[t->v[k]]);
+    }
+    put(w, "\n");
+    put_body(w, m, pm, m, s->ambient_ior);
+}
+
+/* cone { base, r0, apex, r1 open }: POV-Ray's open cone is the same side
+ * without caps (POV-Ray needs r0 != r1 only for its own cone; equal radii
+ * are written as an open cylinder). */
+static void put_cone(struct writer *w, const struct glint_scene *s, int i,
+                     const struct glint_povray_material *pm)
+{
+    const struct glint_object *o = &s->objects[i];
+    const struct glint_cone *c = o->shape.cone;
+    const struct glint_material *m = &s->materials[o->material];
+    if (c->r0 == c->r1) {
+        put_key_vec(w, "cylinder { ", c->base);
+        put_key_vec(w, ", ", c->apex);
+        put(w, ", ");
+        put_num(w, c->r0);
+    } else {
+        put_key_vec(w, "cone { ", c->base);
+        put(w, ", ");
+        put_num(w, c->r0);
+        put_key_vec(w, ", ", c->apex);
+        put(w, ", ");
+        put_num(w, c->r1);
+    }
+    put(w, " open\n");
+    put_body(w, m, pm, m, s->ambient_ior);
+}
+
 /* One CSG member, without a body (the node's texture and interior apply to
  * all of it): POV-Ray's own primitives, a plane being the same half-space
  * (inside opposite the normal) in both. */
@@ -634,6 +681,8 @@ static const shape_writer shape_writers[GLINT_SHAPE_KIND_COUNT] = {
     [GLINT_SHAPE_BOX] = put_box,
     [GLINT_SHAPE_CYLINDER] = put_cylinder,
     [GLINT_SHAPE_CSG] = put_csg,
+    [GLINT_SHAPE_TRIANGLE] = put_triangle,
+    [GLINT_SHAPE_CONE] = put_cone,
 };
 
 /* ---- deviations that depend on the whole scene ---------------------------- */

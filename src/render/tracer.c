@@ -312,6 +312,17 @@ static GLINT_ALWAYS_INLINE void hit_frame_at(const struct glint_tracer *tr,
     if (f->cos_i > 1.0) f->cos_i = 1.0;
 }
 
+/* The normal local shading uses: f->n, or for a triangle with vertex normals
+ * (NFF `pp`) their interpolation turned to f->n's side; f->n still decides
+ * sidedness and the secondary rays. */
+static glint_vec3 shading_normal(const struct glint_tracer *tr, const struct glint_hit *h,
+                                 const struct hit_frame *f)
+{
+    const struct glint_shape *s = &tr->scene->objects[h->object].shape;
+    if (s->kind != GLINT_SHAPE_TRIANGLE || s->triangle.mesh->normals == NULL) return f->n;
+    return glint_triangle_shading_normal(&s->triangle, f->p, f->n);
+}
+
 /* Indices of this interface from the medium stack, then Snell; moves the
  * Fresnel share of c_t to c_r (cR' = cR + R cT, cT' = cT - R cT). */
 static GLINT_ALWAYS_INLINE void refraction_at(const struct glint_tracer *tr,
@@ -443,8 +454,9 @@ static glint_vec3 trace(const struct glint_tracer *tr, struct glint_trace_ctx *c
     /* local shading, then the secondary rays (course notes' combination) */
     c_r = tr->do_reflection ? m->reflect : 0.0;
     c_t = tr->do_refraction ? m->refract : 0.0;
-    c_local = 1.0 - m->reflect - m->refract;
-    local = c_local > 0.0 ? local_shading(tr, ctx, m, f.p, f.n, d, f.magnitude, media, node)
+    c_local = m->combine == GLINT_COMBINE_ADDITIVE ? 1.0 : 1.0 - m->reflect - m->refract;
+    local = c_local > 0.0 ? local_shading(tr, ctx, m, f.p, shading_normal(tr, &h, &f), d,
+                                          f.magnitude, media, node)
                           : glint_vec3_make(0.0, 0.0, 0.0);
     color = glint_vec3_scale(local, c_local > 0.0 ? c_local : 0.0);
     if (c_r > 0.0 || c_t > 0.0) {
@@ -562,10 +574,12 @@ void glint_tracer_hit_frame(const struct glint_tracer *tr, struct glint_trace_ct
 }
 
 glint_vec3 glint_tracer_local_shading(const struct glint_tracer *tr, struct glint_trace_ctx *ctx,
-                                      const struct glint_material *m, const struct hit_frame *f,
-                                      glint_vec3 d, const struct glint_medium_stack *media)
+                                      const struct glint_material *m, const struct glint_hit *h,
+                                      const struct hit_frame *f, glint_vec3 d,
+                                      const struct glint_medium_stack *media)
 {
-    return local_shading(tr, ctx, m, f->p, f->n, d, f->magnitude, media, NULL);
+    return local_shading(tr, ctx, m, f->p, shading_normal(tr, h, f), d, f->magnitude, media,
+                         NULL);
 }
 
 void glint_tracer_refraction(const struct glint_tracer *tr, struct glint_trace_ctx *ctx,

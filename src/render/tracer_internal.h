@@ -33,10 +33,12 @@ void glint_tracer_hit_frame(const struct glint_tracer *tr, struct glint_trace_ct
                             const struct glint_hit *h, glint_vec3 o, glint_vec3 d,
                             struct hit_frame *f);
 
-/* The Phong shading at f (unpolarized light), shadow rays included. */
+/* The Phong shading at f (unpolarized light), shadow rays included, with the
+ * shading normal of hit h (a triangle's interpolated vertex normals). */
 glint_vec3 glint_tracer_local_shading(const struct glint_tracer *tr, struct glint_trace_ctx *ctx,
-                                      const struct glint_material *m, const struct hit_frame *f,
-                                      glint_vec3 d, const struct glint_medium_stack *media);
+                                      const struct glint_material *m, const struct glint_hit *h,
+                                      const struct hit_frame *f, glint_vec3 d,
+                                      const struct glint_medium_stack *media);
 
 /* The refracted branch of f: media beyond, Snell, and the averaged Fresnel share
  * moved from *c_t to *c_r (cR' = cR + R cT, cT' = cT - R cT), as the averaged

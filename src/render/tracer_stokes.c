@@ -263,8 +263,8 @@ static srgb trace_s(const struct glint_tracer *tr, struct glint_trace_ctx *ctx, 
     /* unpolarized local shading, then the secondary rays through their matrices */
     c_r = tr->do_reflection ? m->reflect : 0.0;
     c_t = tr->do_refraction ? m->refract : 0.0;
-    c_local = 1.0 - m->reflect - m->refract;
-    color = unpolarized(c_local > 0.0 ? glint_vec3_scale(glint_tracer_local_shading(tr, ctx, m,
+    c_local = m->combine == GLINT_COMBINE_ADDITIVE ? 1.0 : 1.0 - m->reflect - m->refract;
+    color = unpolarized(c_local > 0.0 ? glint_vec3_scale(glint_tracer_local_shading(tr, ctx, m, &h,
                                                                                     &f, d, media),
                                                          c_local)
                                       : glint_vec3_make(0.0, 0.0, 0.0));

@@ -18,6 +18,7 @@
 #include "geom/frame.h"
 #include "scene/load_internal.h"
 #include "util/fileio.h"
+#include "scene/load_nff.h"
 
 /* Most objects in one scene, sphere fields expanded: an object is
  * sizeof(struct glint_object) bytes (64 on x86-64; a box or cylinder points at
@@ -25,7 +26,7 @@
  * objects are 640 MB. Boxes and cylinders are written out, at least 15 tree
  * nodes each (an entry with min, max and material), so the tree's node limit
  * (load_internal.h) keeps their records below 2^22 / 15 * 248 bytes = 70 MB. */
-#define OBJECTS_MAX 10000000
+#define OBJECTS_MAX GLINT_LOAD_OBJECTS_MAX
 
 /* ---- numbers ------------------------------------------------------------------------- */
 
@@ -469,6 +470,53 @@ static glint_status reserve(struct glint_load *ld, struct objects_ctx *oc, uint3
     return GLINT_OK;
 }
 
+/* A triangle's corners (and normals) go to the end of the scene's mesh of
+ * its kind (meshes[0] without normals, meshes[1] with: count_solids made
+ * room for every triangle entry in both). */
+static glint_status read_triangle(struct glint_load *ld, struct glint_scene *s, uint32_t value,
+                                  struct glint_object *o)
+{
+    struct glint_load_triangle t;
+    struct glint_mesh *m;
+    glint_status st;
+    int k;
+    glint_load_defaults(&glint_load_triangle_section, &t);
+    t.has_normals = 0;
+    st = glint_load_mapping(ld, value, &glint_load_triangle_section, &t, "triangle");
+    if (st != GLINT_OK) return st;
+    m = s->meshes[t.has_normals];
+    o->shape.kind = GLINT_SHAPE_TRIANGLE;
+    o->shape.triangle.mesh = m;
+    for (k = 0; k < 3; k++) {
+        o->shape.triangle.v[k] = m->point_count;
+        if (t.has_normals) m->normals[m->point_count] = t.n[k];
+        m->points[m->point_count++] = t.p[k];
+    }
+    s->objects[s->object_count++] = *o;
+    return GLINT_OK;
+}
+
+/* A cone's record is allocated on its own (scene.cones), so growing the
+ * array of pointers moves none that objects point at. */
+static glint_status read_cone(struct glint_load *ld, struct glint_scene *s,
+                              const struct glint_field *shape, uint32_t value,
+                              struct glint_object *o)
+{
+    struct glint_cone **list, *c;
+    glint_status st;
+    list = realloc(s->cones, (size_t)(s->cone_count + 1) * sizeof *list);
+    if (list == NULL) return glint_load_nomem(ld, value, "loading the cones");
+    s->cones = list;
+    if ((c = calloc(1, sizeof *c)) == NULL) return glint_load_nomem(ld, value, "loading the cones");
+    list[s->cone_count++] = c;
+    glint_load_defaults(shape->sub, c);
+    if ((st = glint_load_mapping(ld, value, shape->sub, c, shape->key)) != GLINT_OK) return st;
+    o->shape.kind = GLINT_SHAPE_CONE;
+    o->shape.cone = c;
+    s->objects[s->object_count++] = *o;
+    return GLINT_OK;
+}
+
 static glint_status read_object(struct glint_load *ld, struct objects_ctx *oc, uint32_t node,
                                 unsigned idx, uint32_t entries_left)
 {
@@ -487,7 +535,8 @@ static glint_status read_object(struct glint_load *ld, struct objects_ctx *oc, u
     snprintf(disp, sizeof disp, "objects[%u]", idx);
     st = glint_load_shaped_mapping(ld, node, &glint_load_object, &o, disp,
                                    "give exactly one of sphere, plane, hollow_sphere, box, "
-                                   "cylinder, sphere_field, intersection, difference, union.",
+                                   "cylinder, triangle, cone, sphere_field, intersection, difference, "
+                                   "union.",
                                    &shape, &key, &value);
     if (st != GLINT_OK) return st;
     mat = glint_load_map_get(ld, node, "material", NULL);
@@ -527,6 +576,8 @@ static glint_status read_object(struct glint_load *ld, struct objects_ctx *oc, u
     /* a box's or cylinder's keys go to the scene's next record of its kind
      * (room for every one was made before the first object: count_solids),
      * the other shapes' to the object itself */
+    if (shape->kind == GLINT_SHAPE_TRIANGLE) return read_triangle(ld, s, value, &o);
+    if (shape->kind == GLINT_SHAPE_CONE) return read_cone(ld, s, shape, value, &o);
     base = &o;
     if (shape->kind == GLINT_SHAPE_BOX) base = &s->boxes[s->box_count];
     if (shape->kind == GLINT_SHAPE_CYLINDER) base = &s->cylinders[s->cylinder_count];
@@ -545,12 +596,27 @@ static glint_status read_object(struct glint_load *ld, struct objects_ctx *oc, u
  * later; the arrays are then only a little too long, and freed with the scene. */
 static glint_status count_solids(struct glint_load *ld, struct glint_scene *s, uint32_t node)
 {
-    size_t boxes = 0, cylinders = 0;
+    size_t boxes = 0, cylinders = 0, triangles = 0;
     uint32_t c;
+    int k;
     for (c = glint_load_node(ld, node)->first; c != 0; c = glint_load_node(ld, c)->next) {
         if (glint_load_node(ld, c)->type != GLINT_TNODE_MAPPING) continue;
         boxes += glint_load_map_get(ld, c, "box", NULL) != 0;
         cylinders += glint_load_map_get(ld, c, "cylinder", NULL) != 0;
+        triangles += glint_load_map_get(ld, c, "triangle", NULL) != 0;
+    }
+    if (triangles > 0) { /* meshes[0] plain, meshes[1] with normals */
+        if ((s->meshes = calloc(2, sizeof *s->meshes)) == NULL)
+            return glint_load_nomem(ld, node, "loading the triangles");
+        for (k = 0; k < 2; k++) {
+            struct glint_mesh *m = calloc(1, sizeof *m);
+            if (m == NULL) return glint_load_nomem(ld, node, "loading the triangles");
+            s->meshes[s->mesh_count++] = m;
+            m->points = malloc(3 * triangles * sizeof *m->points);
+            if (k == 1) m->normals = malloc(3 * triangles * sizeof *m->normals);
+            if (m->points == NULL || (k == 1 && m->normals == NULL))
+                return glint_load_nomem(ld, node, "loading the triangles");
+        }
     }
     if (boxes > 0 && (s->boxes = calloc(boxes, sizeof *s->boxes)) == NULL)
         return glint_load_nomem(ld, node, "loading the boxes");
@@ -646,7 +712,8 @@ glint_status glint_scene_load(const char *path, struct glint_scene **out,
             reason += plen + 2;
         return glint_error_set(err, st, "%s:1:1: %s", path, reason);
     }
-    st = glint_scene_load_string(text, len, path, out, err);
+    st = glint_load_is_nff(path) ? glint_scene_load_nff_string(text, len, path, out, err)
+                                 : glint_scene_load_string(text, len, path, out, err);
     free(text);
     return st;
 }
