@@ -117,6 +117,7 @@ include(src/geom/sources.cmake)
 include(src/scene/sources.cmake)
 include(src/render/sources.cmake)
 include(src/image/sources.cmake)
+include(src/gpu/sources.cmake)
 include(src/povray/sources.cmake)
 include(src/study/sources.cmake)
 include(src/report/sources.cmake)
@@ -125,7 +126,7 @@ include(src/cli/sources.cmake)
 # libglint: everything but main(). Tests and validation link this, not the exe.
 add_library(glintlib STATIC
   ${GLINT_UTIL_SOURCES} ${GLINT_OPTICS_SOURCES} ${GLINT_GEOM_SOURCES}
-  ${GLINT_SCENE_SOURCES} ${GLINT_RENDER_SOURCES} ${GLINT_IMAGE_SOURCES}
+  ${GLINT_SCENE_SOURCES} ${GLINT_RENDER_SOURCES} ${GLINT_IMAGE_SOURCES} ${GLINT_GPU_SOURCES}
   ${GLINT_POVRAY_SOURCES} ${GLINT_STUDY_SOURCES} ${GLINT_REPORT_SOURCES} ${GLINT_CLI_LIB_SOURCES})
 set_target_properties(glintlib PROPERTIES OUTPUT_NAME glint)
 # src/ for the library's own (internal) headers, include/ for the public ones

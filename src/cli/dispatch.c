@@ -17,6 +17,7 @@ static const struct command commands[] = {
     {"fresnel", glint_cmd_fresnel, "Fresnel reflectance at one angle, as a CSV row"},
     {"curves", glint_cmd_curves, "Fresnel, Snell or Beer curves as CSV"},
     {"export-pov", glint_cmd_export_pov, "write the scene as POV-Ray 3.7 SDL"},
+    {"glsl", glint_cmd_glsl, "write the scene's model as a GLSL compute shader"},
     {"compare", glint_cmd_compare, "compare two images (exit 0 pass, 1 fail)"},
     {"report", glint_cmd_report, "render every scene with glint and POV-Ray, compare, report"},
     {"cost", glint_cmd_cost, "accuracy against time for each accuracy knob"},

@@ -24,19 +24,6 @@
 #include "scene/effects.h"
 #include "util/clock.h"
 
-/* A light is skipped when dot(N, L) is below this, as in POV-Ray: grazing light
- * contributes nothing measurable and the test keeps the shadow ray count equal. */
-#define GLINT_LIGHT_COS_EPS 1e-10
-
-/* A filtered shadow ray crossing more surfaces than this is treated as blocked;
- * every course scene needs at most 8 (two hollow shells), so 64 only guards against
- * a pathological scene looping on coincident surfaces. */
-#define GLINT_SHADOW_MAX_CROSSINGS 64
-
-/* Checker cells are found from floor(p / size + eps): a hit computed as y = -1e-17
- * on the plane y = 0 then falls in the same cell as y = 0, as in POV-Ray. */
-#define GLINT_CHECKER_EPS 1e-10
-
 /* ---- intersection ----------------------------------------------------------- */
 
 /* Nearest hit with t_min < t < t_max over every object: through the tracer's
