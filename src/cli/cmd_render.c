@@ -7,6 +7,7 @@
 
 #include "cli/commands.h"
 #include "cli/common.h"
+#include "gpu/glsl_render.h"
 #include "image/image_io.h"
 #include "render/render.h"
 #include "scene/effects.h"
@@ -21,6 +22,7 @@ struct render_opts {
     struct glint_cli_overrides ov;
     const char *outputs[GLINT_RENDER_MAX_OUTPUTS];
     int n_out, threads, stats, quiet, all_effects, dropped_weight;
+    const char *backend, *glsl_form;
 };
 
 /* -o may be given once per output file. */
@@ -51,13 +53,21 @@ static const struct glint_opt render_opts[] = {
      .offset = offsetof(struct render_opts, all_effects),
      .help = "trace with every effect enabled (for checking the analysis)"},
     GLINT_CLI_QUIET_OPT(struct render_opts, quiet, "no progress bar"),
+    {.name = "backend", .kind = GLINT_OPT_CHOICE, .offset = offsetof(struct render_opts, backend),
+     .metavar = "B", .choices = "c|glsl|glsl-fp64",
+     .help = "the C tracer (default), or its GLSL port on OpenGL in fp32 or fp64 (docs/glsl.md)"},
+    {.name = "glsl-form", .kind = GLINT_OPT_CHOICE,
+     .offset = offsetof(struct render_opts, glsl_form), .metavar = "F",
+     .choices = "unrolled|iterative",
+     .help = "GLSL back ends: the unrolled recursion (default up to depth 10) or the stack"},
 };
 
 static const struct glint_cmd_spec render_spec = {
     .name = "render",
     .synopsis = "usage: glint render SCENE [-o OUT.exr] [-o OUT.png] [--width W --height H]\n"
                 "                    [--depth N] [--threshold T] [--spp N] [--threads N]\n"
-                "                    [--stats] [--quiet] [--dropped-weight] [--all-effects]\n",
+                "                    [--stats] [--quiet] [--dropped-weight] [--all-effects]\n"
+                "                    [--backend c|glsl|glsl-fp64] [--glsl-form unrolled|iterative]\n",
     .about = "Renders SCENE (YAML). Outputs by extension: .exr is scene-linear float with the\n"
              "scene, settings and ray statistics as metadata; .png is display-referred sRGB\n"
              "through OpenColorIO ($OCIO or the config in ocio/). Without -o, writes\n"
@@ -158,17 +168,21 @@ struct render_attrs {
     struct glint_image_attr list[5];
 };
 
-static void make_attrs(const char *path, const struct glint_render_settings *s,
+static void make_attrs(const char *path, const char *backend, const struct glint_render_settings *s,
                        const struct glint_stats *stats, struct render_attrs *a)
 {
+    int n;
     effects_string(stats->effects, a->effects, sizeof a->effects);
-    snprintf(a->settings, sizeof a->settings,
-             "width=%d height=%d max_depth=%d threshold=%.17g spp=%d shadows=%s offset=%s "
-             "offset_eps=%.17g arithmetic=%s",
-             s->width, s->height, s->max_depth, s->threshold, s->spp,
-             s->shadows == GLINT_SHADOW_OPAQUE ? "opaque" : "filtered",
-             s->offset == GLINT_OFFSET_FIXED ? "fixed" : "scaled", s->offset_eps,
-             s->arithmetic == GLINT_ARITHMETIC_PLAIN ? "plain" : "compensated");
+    n = snprintf(a->settings, sizeof a->settings,
+                 "width=%d height=%d max_depth=%d threshold=%.17g spp=%d shadows=%s offset=%s "
+                 "offset_eps=%.17g arithmetic=%s",
+                 s->width, s->height, s->max_depth, s->threshold, s->spp,
+                 s->shadows == GLINT_SHADOW_OPAQUE ? "opaque" : "filtered",
+                 s->offset == GLINT_OFFSET_FIXED ? "fixed" : "scaled", s->offset_eps,
+                 s->arithmetic == GLINT_ARITHMETIC_PLAIN ? "plain" : "compensated");
+    /* the C tracer's string stays as it was; the GLSL back ends name themselves */
+    if (strcmp(backend, "c") != 0 && n > 0 && (size_t)n < sizeof a->settings)
+        snprintf(a->settings + n, sizeof a->settings - (size_t)n, " backend=%s", backend);
     snprintf(a->stats, sizeof a->stats,
              "primary=%llu shadow=%llu reflected=%llu refracted=%llu tir=%llu saved=%llu "
              "nonfinite=%llu max_depth_reached=%d seconds=%.6f",
@@ -233,9 +247,34 @@ static glint_status write_outputs(const struct render_opts *o, const struct glin
     return st;
 }
 
+/* --backend glsl|glsl-fp64: the GLSL port on OpenGL (gpu/glsl_render.h). */
+static glint_status render_glsl(const struct render_opts *o, const struct glint_scene *scene,
+                                const struct glint_render_options *opt, struct glint_image *img,
+                                struct glint_stats *stats, struct glint_error *err)
+{
+    struct glint_gpu_render_opts g;
+    struct glint_gpu_render_info info;
+    glint_status st;
+    if (o->dropped_weight || o->all_effects)
+        return glint_error_set(err, GLINT_EINVALID, "--dropped-weight and --all-effects are "
+                                                    "options of the C back end only.");
+    memset(&g, 0, sizeof g);
+    g.settings = opt->settings;
+    g.precision = strcmp(o->backend, "glsl-fp64") == 0 ? GLINT_GPU_FP64 : GLINT_GPU_FP32;
+    g.form = o->glsl_form ? (strcmp(o->glsl_form, "iterative") == 0 ? GLINT_GPU_ITERATIVE
+                                                                     : GLINT_GPU_UNROLLED)
+             : opt->settings.max_depth > GLINT_GPU_UNROLLED_DEPTH_MAX ? GLINT_GPU_ITERATIVE
+                                                                      : GLINT_GPU_UNROLLED;
+    st = glint_gpu_render(scene, &g, img, stats, &info, err);
+    if (st == GLINT_OK && o->stats)
+        printf("GLSL back end\n  Renderer          %s\n  Compile and link  %.3f s\n",
+               info.renderer, info.compile_s);
+    return st;
+}
+
 glint_status glint_cmd_render(int argc, char **argv)
 {
-    struct render_opts o = {.n_out = 0};
+    struct render_opts o = {.n_out = 0, .backend = "c", .glsl_form = NULL};
     struct glint_opts_result args;
     struct glint_render_options opt;
     struct glint_scene *scene = NULL;
@@ -263,13 +302,16 @@ glint_status glint_cmd_render(int argc, char **argv)
     opt.force_all_effects = o.all_effects;
     opt.dropped_channel = o.dropped_weight;
     glint_error_clear(&err);
-    st = glint_render(scene, &opt, &img, &stats, &err);
+    if (strcmp(o.backend, "c") != 0)
+        st = render_glsl(&o, scene, &opt, &img, &stats, &err);
+    else
+        st = glint_render(scene, &opt, &img, &stats, &err);
     if (st != GLINT_OK) {
         fprintf(stderr, "glint: %s: %s\n", args.operands[0], err.message);
         glint_scene_destroy(scene);
         return st;
     }
-    make_attrs(args.operands[0], &opt.settings, &stats, &attrs);
+    make_attrs(args.operands[0], o.backend, &opt.settings, &stats, &attrs);
     st = write_outputs(&o, &img, &attrs);
     if (o.stats) print_stats(stdout, &stats, &opt.settings);
     glint_image_destroy(&img);

@@ -11,5 +11,5 @@ add_custom_command(OUTPUT ${GLINT_GPU_TEMPLATES_C}
           -P ${GLINT_SOURCE_DIR}/gpu/embed.cmake
   DEPENDS ${_tmpl} ${GLINT_SOURCE_DIR}/gpu/embed.cmake
   COMMENT "Embedding the GLSL templates" VERBATIM)
-glint_module_sources(GLINT_GPU_SOURCES gpu glsl_gen.c glsl_scene.c)
+glint_module_sources(GLINT_GPU_SOURCES gpu glsl_gen.c glsl_scene.c glsl_render.c egl.c)
 list(APPEND GLINT_GPU_SOURCES ${GLINT_GPU_TEMPLATES_C})
