@@ -24,6 +24,9 @@ packages=(
   python3                                # small helpers in tests
   universal-ctags                        # scripts/longest-functions.sh
   gcovr                                  # scripts/coverage.sh
+  libegl1 libegl-mesa0 libgl1-mesa-dri   # GLSL back end: EGL, Mesa's llvmpipe (run time)
+  libegl-dev libgl-dev                   # ... the EGL/GL development files
+  glslang-tools                          # glslangValidator: tests compile glint glsl output
 )
 
 if [ "${1:-}" = "--bench" ]; then

@@ -58,8 +58,8 @@ static const struct glint_opt render_opts[] = {
      .help = "the C tracer (default), or its GLSL port on OpenGL in fp32 or fp64 (docs/glsl.md)"},
     {.name = "glsl-form", .kind = GLINT_OPT_CHOICE,
      .offset = offsetof(struct render_opts, glsl_form), .metavar = "F",
-     .choices = "unrolled|iterative",
-     .help = "GLSL back ends: the unrolled recursion (default up to depth 10) or the stack"},
+     .choices = "iterative|unrolled",
+     .help = "GLSL back ends: the explicit stack (default) or the unrolled recursion"},
 };
 
 static const struct glint_cmd_spec render_spec = {
@@ -67,7 +67,7 @@ static const struct glint_cmd_spec render_spec = {
     .synopsis = "usage: glint render SCENE [-o OUT.exr] [-o OUT.png] [--width W --height H]\n"
                 "                    [--depth N] [--threshold T] [--spp N] [--threads N]\n"
                 "                    [--stats] [--quiet] [--dropped-weight] [--all-effects]\n"
-                "                    [--backend c|glsl|glsl-fp64] [--glsl-form unrolled|iterative]\n",
+                "                    [--backend c|glsl|glsl-fp64] [--glsl-form iterative|unrolled]\n",
     .about = "Renders SCENE (YAML). Outputs by extension: .exr is scene-linear float with the\n"
              "scene, settings and ray statistics as metadata; .png is display-referred sRGB\n"
              "through OpenColorIO ($OCIO or the config in ocio/). Without -o, writes\n"
@@ -261,10 +261,9 @@ static glint_status render_glsl(const struct render_opts *o, const struct glint_
     memset(&g, 0, sizeof g);
     g.settings = opt->settings;
     g.precision = strcmp(o->backend, "glsl-fp64") == 0 ? GLINT_GPU_FP64 : GLINT_GPU_FP32;
-    g.form = o->glsl_form ? (strcmp(o->glsl_form, "iterative") == 0 ? GLINT_GPU_ITERATIVE
-                                                                     : GLINT_GPU_UNROLLED)
-             : opt->settings.max_depth > GLINT_GPU_UNROLLED_DEPTH_MAX ? GLINT_GPU_ITERATIVE
-                                                                      : GLINT_GPU_UNROLLED;
+    /* the stack by default: Mesa inlines the unrolled levels, 2^depth copies */
+    g.form = o->glsl_form && strcmp(o->glsl_form, "unrolled") == 0 ? GLINT_GPU_UNROLLED
+                                                                   : GLINT_GPU_ITERATIVE;
     st = glint_gpu_render(scene, &g, img, stats, &info, err);
     if (st == GLINT_OK && o->stats)
         printf("GLSL back end\n  Renderer          %s\n  Compile and link  %.3f s\n",

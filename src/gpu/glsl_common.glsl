@@ -97,16 +97,29 @@ DD fast_two_sum(real a, real b)
     return dd(s, e);
 }
 
-DD two_prod(real a, real b) // with fma, as glint_dd_two_prod where the CPU has it
+// TwoProduct by Veltkamp's split and Dekker's product, as glint_dd_two_prod computes
+// it without the FMA instruction: Mesa's fma() for doubles rounds twice on llvmpipe
+// (tests/gpu/test_gpu_numerics.c measures it), which would make every error term 0.
+DD split(real a)
+{
+    precise real t = GLINT_DD_SPLITTER * a;
+    precise real hi = t - (t - a);
+    precise real lo = a - hi;
+    return dd(hi, lo);
+}
+
+DD two_prod(real a, real b)
 {
     precise real p = a * b;
-    precise real e = fma(a, b, -p);
+    DD x = split(a), y = split(b);
+    precise real e = ((x.hi * y.hi - p) + x.hi * y.lo + x.lo * y.hi) + x.lo * y.lo;
     return dd(p, e);
 }
 
-real residual(real x, real q, real y) // x - q y rounded once
+real residual(real x, real q, real y) // x - q y to a rounding: (x - p.hi) - p.lo
 {
-    precise real r = fma(-q, y, x);
+    DD p = two_prod(q, y);
+    precise real r = (x - p.hi) - p.lo;
     return r;
 }
 

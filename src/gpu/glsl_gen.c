@@ -152,6 +152,8 @@ static void constants(struct glint_textbuf *b, bool fp64)
      * float's for fp32 (256 double ulps would leave fp32 hits in the surface) */
     constant(b, "GLINT_REAL_EPSILON", fp64 ? DBL_EPSILON : (double)FLT_EPSILON);
     constant(b, "GLINT_REAL_MIN", fp64 ? DBL_MIN : (double)FLT_MIN);
+    /* Veltkamp's splitter 2^s + 1, s = ceil(p / 2) for p significand bits */
+    constant(b, "GLINT_DD_SPLITTER", fp64 ? 134217729.0 : 4097.0);
     if (!fp64) return;
     constant(b, "GLINT_LN2_HI", GLINT_GPU_LN2_HI);
     constant(b, "GLINT_LN2_LO", GLINT_GPU_LN2_LO);
@@ -181,6 +183,29 @@ static void level(struct glint_textbuf *b, const char *t, int k)
     glint_textbuf_puts(b, t);
 }
 
+/* Everything before the recursion. */
+static void preamble(struct glint_textbuf *b, const struct glint_gpu_glsl_opts *opt)
+{
+    bool fp64 = opt->precision == GLINT_GPU_FP64;
+    defines(b, opt);
+    constants(b, fp64);
+    if (fp64) glint_textbuf_puts(b, tmpl(glint_gpu_tmpl_glsl_fp64));
+    glint_textbuf_puts(b, tmpl(glint_gpu_tmpl_glsl_common));
+}
+
+/* Hands the text over, or GLINT_ENOMEM if an append failed. */
+static glint_status finish(struct glint_textbuf *b, char **text, size_t *len,
+                           struct glint_error *err)
+{
+    if (b->failed) {
+        glint_textbuf_free(b);
+        return glint_error_set(err, GLINT_ENOMEM, "Not enough memory for the shader text.");
+    }
+    *text = b->data;
+    *len = b->len;
+    return GLINT_OK;
+}
+
 /* The recursion: unrolled, one function per level from the deepest (local shading
  * only) up, so each is defined before the level above calls it; or iterative. */
 static void recursion(struct glint_textbuf *b, const struct glint_gpu_glsl_opts *opt)
@@ -196,11 +221,19 @@ static void recursion(struct glint_textbuf *b, const struct glint_gpu_glsl_opts 
     glint_textbuf_puts(b, "#define GLINT_TRACE_ENTRY(o, d, m) trace0(o, d, m, real(1.0))\n");
 }
 
+glint_status glint_gpu_glsl_preamble(const struct glint_gpu_glsl_opts *opt, char **text,
+                                     size_t *len, struct glint_error *err)
+{
+    struct glint_textbuf b;
+    glint_textbuf_init(&b);
+    preamble(&b, opt);
+    return finish(&b, text, len, err);
+}
+
 glint_status glint_gpu_glsl_generate(const struct glint_gpu_glsl_opts *opt, char **text,
                                      size_t *len, struct glint_error *err)
 {
     struct glint_textbuf b;
-    bool fp64 = opt->precision == GLINT_GPU_FP64;
     int max = opt->form == GLINT_GPU_UNROLLED ? GLINT_GPU_UNROLLED_DEPTH_MAX : GLINT_DEPTH_MAX;
     *text = NULL;
     *len = 0;
@@ -211,17 +244,8 @@ glint_status glint_gpu_glsl_generate(const struct glint_gpu_glsl_opts *opt, char
                                opt->depth,
                                opt->form == GLINT_GPU_UNROLLED ? "; use --form iterative" : "");
     glint_textbuf_init(&b);
-    defines(&b, opt);
-    constants(&b, fp64);
-    if (fp64) glint_textbuf_puts(&b, tmpl(glint_gpu_tmpl_glsl_fp64));
-    glint_textbuf_puts(&b, tmpl(glint_gpu_tmpl_glsl_common));
+    preamble(&b, opt);
     recursion(&b, opt);
     glint_textbuf_puts(&b, tmpl(glint_gpu_tmpl_glsl_main));
-    if (b.failed) {
-        glint_textbuf_free(&b);
-        return glint_error_set(err, GLINT_ENOMEM, "Not enough memory for the shader text.");
-    }
-    *text = b.data;
-    *len = b.len;
-    return GLINT_OK;
+    return finish(&b, text, len, err);
 }

@@ -38,6 +38,13 @@ struct glint_gpu_glsl_opts {
 glint_status glint_gpu_glsl_generate(const struct glint_gpu_glsl_opts *opt, char **text,
                                      size_t *len, struct glint_error *err);
 
+/* The shader without its recursion and main(): the defines, the constants, the
+ * buffers and every helper (the fp64 exp, log and pow included), for shaders that
+ * bring their own main (the numerics tests, a user's trace for check-shader). Same
+ * ownership and errors as glint_gpu_glsl_generate. */
+glint_status glint_gpu_glsl_preamble(const struct glint_gpu_glsl_opts *opt, char **text,
+                                     size_t *len, struct glint_error *err);
+
 /* Whether the GLSL path renders this scene with these settings: GLINT_EINVALID with
  * "file:line:col: " naming the first object (or the setting) it does not support. */
 glint_status glint_gpu_glsl_check(const struct glint_scene *scene,

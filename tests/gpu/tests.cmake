@@ -2,3 +2,20 @@
 glint_add_script_test(NAME glsl_validate LABELS glsl SCRIPT tests/gpu/test_glsl_validate.sh
   TIMEOUT 120)
 set_tests_properties(glsl_validate PROPERTIES SKIP_RETURN_CODE 77)
+# The GL-running tests skip (77) under the sanitizers: Mesa's llvmpipe JIT-compiles
+# the shader with LLVM in threads of its own, whose allocations (LLVM's, kept for
+# the process's life) LeakSanitizer reports, and gcc 12's LeakSanitizer crashes
+# scanning the dynamic TLS of dlopen'ed libraries (CMakeLists.txt notes the same
+# for the image bridges); the generator they test runs under ASan in glsl_validate.
+if(GLINT_SANITIZE)
+  set(GLINT_GPU_SANITIZE ON)
+else()
+  set(GLINT_GPU_SANITIZE OFF)
+endif()
+glint_add_script_test(NAME glsl_render LABELS glsl SCRIPT tests/gpu/test_glsl_render.sh
+  TIMEOUT 300)
+set_tests_properties(glsl_render PROPERTIES SKIP_RETURN_CODE 77)
+set_property(TEST glsl_render APPEND PROPERTY ENVIRONMENT GLINT_SANITIZE=${GLINT_GPU_SANITIZE})
+glint_add_test(NAME glsl_numerics LABELS glsl SOURCES tests/gpu/test_gpu_numerics.c TIMEOUT 300)
+set_tests_properties(glsl_numerics PROPERTIES SKIP_RETURN_CODE 77)
+set_property(TEST glsl_numerics APPEND PROPERTY ENVIRONMENT GLINT_SANITIZE=${GLINT_GPU_SANITIZE})
