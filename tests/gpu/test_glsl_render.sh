@@ -28,7 +28,7 @@ for s in course-spheres absorbing-hollow beer-depth fresnel-vs-r0 schlick-varian
     "$glint" compare "$tmp/c.exr" "$tmp/$b.exr" --failthresh $failthresh \
       --failpercent $failpercent >"$tmp/cmp" 2>&1
     rc=$?
-    over=$(grep "over $failthresh" "$tmp/cmp" | head -1)
+    over=$(grep "pixels" "$tmp/cmp" | tail -1)
     max=$(grep "Max error" "$tmp/cmp" | head -1)
     echo "$s $b: $max; $over"
     if [ $b = glsl-fp64 ] && [ $rc -ne 0 ]; then
