@@ -22,7 +22,7 @@ struct render_opts {
     struct glint_cli_overrides ov;
     const char *outputs[GLINT_RENDER_MAX_OUTPUTS];
     int n_out, threads, stats, quiet, all_effects, dropped_weight;
-    const char *backend, *glsl_form;
+    const char *backend, *glsl_form, *effects_mask;
 };
 
 /* -o may be given once per output file. */
@@ -53,6 +53,10 @@ static const struct glint_opt render_opts[] = {
      .offset = offsetof(struct render_opts, all_effects),
      .help = "trace with every effect enabled (for checking the analysis)"},
     GLINT_CLI_QUIET_OPT(struct render_opts, quiet, "no progress bar"),
+    {.name = "effects-mask", .kind = GLINT_OPT_TEXT,
+     .offset = offsetof(struct render_opts, effects_mask), .metavar = "OUT.exr",
+     .help = "also write OUT.exr with the channel effects.mask: per pixel the effects that "
+             "carried weight in its ray tree, as bits (docs/aov.md)"},
     {.name = "backend", .kind = GLINT_OPT_CHOICE, .offset = offsetof(struct render_opts, backend),
      .metavar = "B", .choices = "c|glsl|glsl-fp64",
      .help = "the C tracer (default), or its GLSL port on OpenGL in fp32 or fp64 (docs/glsl.md)"},
@@ -67,7 +71,7 @@ static const struct glint_cmd_spec render_spec = {
     .synopsis = "usage: glint render SCENE [-o OUT.exr] [-o OUT.png] [--width W --height H]\n"
                 "                    [--depth N] [--threshold T] [--spp N] [--threads N]\n"
                 "                    [--stats] [--quiet] [--dropped-weight] [--all-effects]\n"
-                "                    [--backend c|glsl|glsl-fp64] [--glsl-form iterative|unrolled]\n",
+                "                    [--effects-mask OUT.exr] [--backend c|glsl|glsl-fp64] [--glsl-form iterative|unrolled]\n",
     .about = "Renders SCENE (YAML). Outputs by extension: .exr is scene-linear float with the\n"
              "scene, settings and ray statistics as metadata; .png is display-referred sRGB\n"
              "through OpenColorIO ($OCIO or the config in ocio/). Without -o, writes\n"
@@ -255,9 +259,10 @@ static glint_status render_glsl(const struct render_opts *o, const struct glint_
     struct glint_gpu_render_opts g;
     struct glint_gpu_render_info info;
     glint_status st;
-    if (o->dropped_weight || o->all_effects)
-        return glint_error_set(err, GLINT_EINVALID, "--dropped-weight and --all-effects are "
-                                                    "options of the C back end only.");
+    if (o->dropped_weight || o->all_effects || o->effects_mask)
+        return glint_error_set(err, GLINT_EINVALID, "--dropped-weight, --all-effects and "
+                                                    "--effects-mask are options of the C "
+                                                    "back end only.");
     memset(&g, 0, sizeof g);
     g.settings = opt->settings;
     g.precision = strcmp(o->backend, "glsl-fp64") == 0 ? GLINT_GPU_FP64 : GLINT_GPU_FP32;
@@ -291,6 +296,17 @@ glint_status glint_cmd_render(int argc, char **argv)
         default_output(args.operands[0], default_out, sizeof default_out);
         o.outputs[o.n_out++] = default_out;
     }
+    if (o.effects_mask != NULL) {
+        char ext[16];
+        glint_fileio_extension(o.effects_mask, ext, sizeof ext);
+        if (strcmp(ext, "exr") != 0)
+            return glint_opts_refuse("render", "%s: --effects-mask writes an EXR file.",
+                                     o.effects_mask);
+        if (o.n_out == GLINT_RENDER_MAX_OUTPUTS)
+            return glint_opts_refuse("render", "at most %d outputs with --effects-mask.",
+                                     GLINT_RENDER_MAX_OUTPUTS - 1);
+        o.outputs[o.n_out++] = o.effects_mask;
+    }
     if ((st = check_outputs(&o)) != GLINT_OK) return st;
 
     if ((st = glint_cli_load_scene(args.operands[0], &scene)) != GLINT_OK) return st;
@@ -300,6 +316,7 @@ glint_status glint_cmd_render(int argc, char **argv)
     opt.progress = !o.quiet;
     opt.force_all_effects = o.all_effects;
     opt.dropped_channel = o.dropped_weight;
+    opt.effects_channel = o.effects_mask != NULL;
     glint_error_clear(&err);
     if (strcmp(o.backend, "c") != 0)
         st = render_glsl(&o, scene, &opt, &img, &stats, &err);

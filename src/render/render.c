@@ -12,6 +12,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "render/effects_mask.h"
 #include "render/tracer.h"
 #include "scene/effects.h"
 #include "util/clock.h"
@@ -121,6 +122,32 @@ static void store_pixel(struct glint_image *img, int x, int y, glint_vec3 c,
     px[2] = (float)c.z;
 }
 
+/* One effects-mask recorder per thread (render/effects_mask.h). */
+static void masks_destroy(struct glint_effects_mask *masks, int threads)
+{
+    int k;
+    if (masks == NULL) return;
+    for (k = 0; k < threads; k++) glint_effects_mask_destroy(&masks[k]);
+    free(masks);
+}
+
+static glint_status masks_create(struct glint_effects_mask **out, int threads,
+                                 struct glint_error *err)
+{
+    struct glint_effects_mask *masks = calloc((size_t)threads, sizeof *masks);
+    glint_status st = GLINT_OK;
+    int k;
+    *out = NULL;
+    if (masks == NULL) return glint_error_set(err, GLINT_ENOMEM, "Not enough memory for the mask.");
+    for (k = 0; k < threads && st == GLINT_OK; k++) st = glint_effects_mask_init(&masks[k], err);
+    if (st != GLINT_OK) {
+        masks_destroy(masks, threads);
+        return st;
+    }
+    *out = masks;
+    return GLINT_OK;
+}
+
 /* The settings a render needs, checked before anything is allocated. */
 static glint_status check_settings(const struct glint_render_settings *s,
                                    struct glint_error *err)
@@ -153,6 +180,8 @@ glint_status glint_render(const struct glint_scene *scene,
     struct padded_ctx *ctxs;
     double *dropped; /* per tile: the weight cut by the depth limit, by the threshold */
     float *cut_px = NULL; /* the weight.dropped channel, when asked for */
+    float *mask_px = NULL; /* the effects.mask channel, when asked for */
+    struct glint_effects_mask *masks = NULL; /* its recorders, one per thread */
     unsigned effects;
     int tiles_x, tiles_y, tile_count, threads, k;
     double t0;
@@ -171,6 +200,8 @@ glint_status glint_render(const struct glint_scene *scene,
     st = glint_image_create(img, s->width, s->height, err);
     if (st == GLINT_OK && opt->dropped_channel)
         st = glint_image_add_channel(img, "weight.dropped", &cut_px, err);
+    if (st == GLINT_OK && opt->effects_channel)
+        st = glint_image_add_channel(img, "effects.mask", &mask_px, err);
     if (st != GLINT_OK) {
         glint_tracer_destroy(&tr);
         glint_image_destroy(img);
@@ -186,11 +217,18 @@ glint_status glint_render(const struct glint_scene *scene,
         glint_image_destroy(img);
         return glint_error_set(err, GLINT_ENOMEM, "Not enough memory for %d threads.", threads);
     }
+    if (mask_px && (st = masks_create(&masks, threads, err)) != GLINT_OK) {
+        free(ctxs);
+        glint_tracer_destroy(&tr);
+        glint_image_destroy(img);
+        return st;
+    }
     tiles_x = (s->width + GLINT_TILE_SIZE - 1) / GLINT_TILE_SIZE;
     tiles_y = (s->height + GLINT_TILE_SIZE - 1) / GLINT_TILE_SIZE;
     tile_count = tiles_x * tiles_y;
     dropped = calloc(2 * (size_t)tile_count, sizeof *dropped);
     if (dropped == NULL) {
+        masks_destroy(masks, threads);
         free(ctxs);
         glint_tracer_destroy(&tr);
         glint_image_destroy(img);
@@ -213,7 +251,12 @@ glint_status glint_render(const struct glint_scene *scene,
             for (x = x0; x < x1; x++) {
                 /* each pixel's cut counted from zero, then added to its tile's */
                 ctx->stats.dropped_depth = ctx->stats.dropped_threshold = 0.0;
+                if (mask_px) glint_effects_mask_start(&masks[omp_get_thread_num()], ctx);
                 store_pixel(img, x, y, render_pixel(&tr, ctx, x, y), &ctx->stats);
+                /* the bits as an integer-valued float: exact below 2^24 */
+                if (mask_px)
+                    mask_px[(size_t)y * (size_t)s->width + (size_t)x] = (float)
+                        glint_effects_mask_finish(&masks[omp_get_thread_num()], scene, ctx);
                 cut_depth += ctx->stats.dropped_depth;
                 cut_threshold += ctx->stats.dropped_threshold;
                 if (cut_px)
@@ -228,6 +271,7 @@ glint_status glint_render(const struct glint_scene *scene,
         glint_progress_add(&progress, 1);
     }
     glint_progress_finish(&progress);
+    masks_destroy(masks, threads);
     st = glint_interrupt_check("the render", err);
     if (st != GLINT_OK) {
         free(dropped);

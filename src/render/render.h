@@ -55,6 +55,9 @@ struct glint_render_options {
     int dropped_channel;  /* add the channel "weight.dropped" (docs/aov.md): per pixel
                              the weight cut by the depth limit and the threshold,
                              over the samples and divided by spp */
+    int effects_channel;  /* add the channel "effects.mask" (docs/aov.md): per pixel the
+                             glint_path_effect bits (render/tracer.h) of its ray tree,
+                             over every sample, as an integer-valued float */
 };
 
 /* Fills options from the scene's own settings, threads 0, no forcing. */

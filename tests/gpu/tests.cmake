@@ -19,3 +19,6 @@ set_property(TEST glsl_render APPEND PROPERTY ENVIRONMENT GLINT_SANITIZE=${GLINT
 glint_add_test(NAME glsl_numerics LABELS glsl SOURCES tests/gpu/test_gpu_numerics.c TIMEOUT 300)
 set_tests_properties(glsl_numerics PROPERTIES SKIP_RETURN_CODE 77)
 set_property(TEST glsl_numerics APPEND PROPERTY ENVIRONMENT GLINT_SANITIZE=${GLINT_GPU_SANITIZE})
+# The C tracer's per-pixel effects mask (render/effects_mask.h), the attribution the
+# GLSL checks use: runs everywhere, sanitizers included.
+glint_add_test(NAME effects_mask LABELS glsl unit SOURCES tests/gpu/test_effects_mask.c TIMEOUT 120)

@@ -1,0 +1,53 @@
+/* glint effects mask: per pixel, which effects carried weight in its ray tree
+ * (glint render --effects-mask, docs/aov.md), so a difference between two images can
+ * be put down to an effect. Read from the ray tree the tracer records anyway for
+ * `glint raytree` (render/raytree.h) and from the pixel's statistics, so the tracer
+ * does no extra work and a render without the mask runs exactly as before. */
+#ifndef GLINT_EFFECTS_MASK_H
+#define GLINT_EFFECTS_MASK_H
+
+#include "render/tracer.h"
+
+/* The bits of the mask (an integer-valued float in the EXR channel effects.mask). */
+enum glint_mask_effect {
+    GLINT_MASK_REFLECTION = 1u << 0,       /* a reflected ray (not TIR) */
+    GLINT_MASK_REFRACT_ENTER = 1u << 1,    /* a refracted ray entering a region */
+    GLINT_MASK_REFRACT_LEAVE = 1u << 2,    /* a refracted ray leaving a region */
+    GLINT_MASK_TIR = 1u << 3,              /* total internal reflection */
+    GLINT_MASK_FRESNEL_CONSTANT = 1u << 4, /* a Fresnel factor of each mode */
+    GLINT_MASK_FRESNEL_SCHLICK = 1u << 5,
+    GLINT_MASK_FRESNEL_SCHLICK2 = 1u << 6,
+    GLINT_MASK_FRESNEL_EXACT = 1u << 7,
+    GLINT_MASK_BEER = 1u << 8,             /* Beer absorption on a segment */
+    GLINT_MASK_SHADOW_GLASS = 1u << 9,     /* light reaching a hit through transparent
+                                              objects (or an absorbing medium) */
+    GLINT_MASK_SHADOW_BLOCKED = 1u << 10,  /* a light blocked at a hit */
+    GLINT_MASK_DEPTH_LIMIT = 1u << 11,     /* branches cut by the depth limit */
+    GLINT_MASK_TRUNCATED = 1u << 12        /* the tree outgrew the recorder: bits 0-7
+                                              and 9-10 may be incomplete */
+};
+#define GLINT_MASK_EFFECT_COUNT 13
+
+/* Nodes recorded per pixel: a depth-10 tree of the course scene has ~200. */
+#define GLINT_MASK_TREE_NODES 4096
+
+/* One thread's recorder: glint_effects_mask_init allocates it,
+ * glint_effects_mask_destroy frees it. */
+struct glint_effects_mask {
+    struct glint_raytree tree;
+    uint64_t beer_evals, depth_limited; /* the thread's counts when the pixel began */
+};
+
+glint_status glint_effects_mask_init(struct glint_effects_mask *m, struct glint_error *err);
+void glint_effects_mask_destroy(struct glint_effects_mask *m);
+
+/* Around one pixel's samples: start attaches the recorder to ctx, finish detaches it
+ * and returns the pixel's mask. */
+void glint_effects_mask_start(struct glint_effects_mask *m, struct glint_trace_ctx *ctx);
+unsigned glint_effects_mask_finish(struct glint_effects_mask *m, const struct glint_scene *scene,
+                                   struct glint_trace_ctx *ctx);
+
+/* The name of one bit ("reflection", "refraction_entering", ...), NULL for others. */
+const char *glint_mask_effect_name(unsigned bit);
+
+#endif
