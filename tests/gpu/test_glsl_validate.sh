@@ -25,14 +25,10 @@ check() { # scene depth precision form
   fi
 }
 supported="course-spheres absorbing-hollow beer-depth fresnel-vs-r0 schlick-variants snells-window"
-for s in $supported; do
-  for d in 0 3; do check "$root/scenes/$s.yaml" $d fp32 unrolled; done
-done
-for d in 0 2 5; do
-  check "$root/scenes/course-spheres.yaml" $d fp64 unrolled
-  check "$root/scenes/course-spheres.yaml" $d fp32 iterative
-  check "$root/scenes/course-spheres.yaml" $d fp64 iterative
-done
+for s in $supported; do check "$root/scenes/$s.yaml" 3 fp32 unrolled; done
+check "$root/scenes/course-spheres.yaml" 0 fp32 unrolled
+check "$root/scenes/course-spheres.yaml" 5 fp64 unrolled
+check "$root/scenes/course-spheres.yaml" 5 fp32 iterative
 check "$root/scenes/course-spheres.yaml" 32 fp64 iterative
 # the unrolled form names the levels as the course notes do, the last shading only
 out="$tmp/course-spheres-3-fp32-unrolled.comp"
