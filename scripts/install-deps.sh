@@ -26,6 +26,9 @@ packages=(
   universal-ctags                        # scripts/longest-functions.sh
   gcovr                                  # scripts/coverage.sh
   libopenmpi-dev openmpi-bin             # glint-mpi (render over MPI ranks) and its tests
+  libegl1 libegl-mesa0 libgl1-mesa-dri   # GLSL back end: EGL, Mesa's llvmpipe (run time)
+  libegl-dev libgl-dev                   # ... the EGL/GL development files
+  glslang-tools                          # glslangValidator: tests compile glint glsl output
 )
 
 if [ "${1:-}" = "--bench" ]; then

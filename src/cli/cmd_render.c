@@ -8,6 +8,7 @@
 #include "cli/commands.h"
 #include "cli/common.h"
 #include "cli/render_cmd.h"
+#include "gpu/glsl_render.h"
 #include "image/image_io.h"
 #include "render/render.h"
 #include "scene/effects.h"
@@ -42,13 +43,25 @@ static const struct glint_opt render_opts[] = {
      .offset = offsetof(struct render_opts, all_effects),
      .help = "trace with every effect enabled (for checking the analysis)"},
     GLINT_CLI_QUIET_OPT(struct render_opts, quiet, "no progress bar"),
+    {.name = "effects-mask", .kind = GLINT_OPT_TEXT,
+     .offset = offsetof(struct render_opts, effects_mask), .metavar = "OUT.exr",
+     .help = "also write OUT.exr with the channel effects.mask: per pixel the effects that "
+             "carried weight in its ray tree, as bits (docs/aov.md)"},
+    {.name = "backend", .kind = GLINT_OPT_CHOICE, .offset = offsetof(struct render_opts, backend),
+     .metavar = "B", .choices = "c|glsl|glsl-fp64",
+     .help = "the C tracer (default), or its GLSL port on OpenGL in fp32 or fp64 (docs/glsl.md)"},
+    {.name = "glsl-form", .kind = GLINT_OPT_CHOICE,
+     .offset = offsetof(struct render_opts, glsl_form), .metavar = "F",
+     .choices = "iterative|unrolled",
+     .help = "GLSL back ends: the explicit stack (default) or the unrolled recursion"},
 };
 
 static const struct glint_cmd_spec render_spec = {
     .name = "render",
     .synopsis = "usage: glint render SCENE [-o OUT.exr] [-o OUT.png] [--width W --height H]\n"
                 "                    [--depth N] [--threshold T] [--spp N] [--threads N]\n"
-                "                    [--stats] [--quiet] [--dropped-weight] [--all-effects]\n",
+                "                    [--stats] [--quiet] [--dropped-weight] [--all-effects]\n"
+                "                    [--effects-mask OUT.exr] [--backend c|glsl|glsl-fp64] [--glsl-form iterative|unrolled]\n",
     .about = "Renders SCENE (YAML). Outputs by extension: .exr is scene-linear float with the\n"
              "scene, settings and ray statistics as metadata; .png is display-referred sRGB\n"
              "through OpenColorIO ($OCIO or the config in ocio/). Without -o, writes\n"
@@ -149,17 +162,21 @@ struct render_attrs {
     struct glint_image_attr list[5];
 };
 
-static void make_attrs(const char *path, const struct glint_render_settings *s,
+static void make_attrs(const char *path, const char *backend, const struct glint_render_settings *s,
                        const struct glint_stats *stats, struct render_attrs *a)
 {
+    int n;
     effects_string(stats->effects, a->effects, sizeof a->effects);
-    snprintf(a->settings, sizeof a->settings,
-             "width=%d height=%d max_depth=%d threshold=%.17g spp=%d shadows=%s offset=%s "
-             "offset_eps=%.17g arithmetic=%s",
-             s->width, s->height, s->max_depth, s->threshold, s->spp,
-             s->shadows == GLINT_SHADOW_OPAQUE ? "opaque" : "filtered",
-             s->offset == GLINT_OFFSET_FIXED ? "fixed" : "scaled", s->offset_eps,
-             s->arithmetic == GLINT_ARITHMETIC_PLAIN ? "plain" : "compensated");
+    n = snprintf(a->settings, sizeof a->settings,
+                 "width=%d height=%d max_depth=%d threshold=%.17g spp=%d shadows=%s offset=%s "
+                 "offset_eps=%.17g arithmetic=%s",
+                 s->width, s->height, s->max_depth, s->threshold, s->spp,
+                 s->shadows == GLINT_SHADOW_OPAQUE ? "opaque" : "filtered",
+                 s->offset == GLINT_OFFSET_FIXED ? "fixed" : "scaled", s->offset_eps,
+                 s->arithmetic == GLINT_ARITHMETIC_PLAIN ? "plain" : "compensated");
+    /* the C tracer's string stays as it was; the GLSL back ends name themselves */
+    if (strcmp(backend, "c") != 0 && n > 0 && (size_t)n < sizeof a->settings)
+        snprintf(a->settings + n, sizeof a->settings - (size_t)n, " backend=%s", backend);
     snprintf(a->stats, sizeof a->stats,
              "primary=%llu shadow=%llu reflected=%llu refracted=%llu tir=%llu saved=%llu "
              "nonfinite=%llu max_depth_reached=%d seconds=%.6f",
@@ -224,6 +241,31 @@ static glint_status write_outputs(const struct render_opts *o, const struct glin
     return st;
 }
 
+/* --backend glsl|glsl-fp64: the GLSL port on OpenGL (gpu/glsl_render.h). */
+static glint_status render_glsl(const struct render_opts *o, const struct glint_scene *scene,
+                                const struct glint_render_options *opt, struct glint_image *img,
+                                struct glint_stats *stats, struct glint_error *err)
+{
+    struct glint_gpu_render_opts g;
+    struct glint_gpu_render_info info;
+    glint_status st;
+    if (o->dropped_weight || o->all_effects || o->effects_mask)
+        return glint_error_set(err, GLINT_EINVALID, "--dropped-weight, --all-effects and "
+                                                    "--effects-mask are options of the C "
+                                                    "back end only.");
+    memset(&g, 0, sizeof g);
+    g.settings = opt->settings;
+    g.precision = strcmp(o->backend, "glsl-fp64") == 0 ? GLINT_GPU_FP64 : GLINT_GPU_FP32;
+    /* the stack by default: Mesa inlines the unrolled levels, 2^depth copies */
+    g.form = o->glsl_form && strcmp(o->glsl_form, "unrolled") == 0 ? GLINT_GPU_UNROLLED
+                                                                   : GLINT_GPU_ITERATIVE;
+    st = glint_gpu_render(scene, &g, img, stats, &info, err);
+    if (st == GLINT_OK && o->stats)
+        printf("GLSL back end\n  Renderer          %s\n  Compile and link  %.3f s\n",
+               info.renderer, info.compile_s);
+    return st;
+}
+
 glint_status glint_render_cmd_setup(int argc, char **argv, int check,
                                    struct glint_render_cmd *c, int *done)
 {
@@ -232,6 +274,7 @@ glint_status glint_render_cmd_setup(int argc, char **argv, int check,
     glint_status st;
 
     memset(c, 0, sizeof *c);
+    o->backend = "c";
     *done = 1;
     glint_cli_overrides_init(&o->ov);
     st = glint_opts_parse(&render_spec, argc, argv, o, &args);
@@ -240,6 +283,17 @@ glint_status glint_render_cmd_setup(int argc, char **argv, int check,
     if (o->n_out == 0) {
         default_output(c->scene_path, c->default_out, sizeof c->default_out);
         o->outputs[o->n_out++] = c->default_out;
+    }
+    if (o->effects_mask != NULL) {
+        char ext[16];
+        glint_fileio_extension(o->effects_mask, ext, sizeof ext);
+        if (strcmp(ext, "exr") != 0)
+            return glint_opts_refuse("render", "%s: --effects-mask writes an EXR file.",
+                                     o->effects_mask);
+        if (o->n_out == GLINT_RENDER_MAX_OUTPUTS)
+            return glint_opts_refuse("render", "at most %d outputs with --effects-mask.",
+                                     GLINT_RENDER_MAX_OUTPUTS - 1);
+        o->outputs[o->n_out++] = o->effects_mask;
     }
     if (check && (st = check_outputs(o)) != GLINT_OK) return st;
 
@@ -250,6 +304,7 @@ glint_status glint_render_cmd_setup(int argc, char **argv, int check,
     c->opt.progress = !o->quiet;
     c->opt.force_all_effects = o->all_effects;
     c->opt.dropped_channel = o->dropped_weight;
+    c->opt.effects_channel = o->effects_mask != NULL;
     *done = 0;
     return GLINT_OK;
 }
@@ -260,7 +315,7 @@ glint_status glint_render_cmd_output(const struct glint_render_cmd *c,
 {
     struct render_attrs attrs;
     glint_status st;
-    make_attrs(c->scene_path, &c->opt.settings, stats, &attrs);
+    make_attrs(c->scene_path, c->o.backend, &c->opt.settings, stats, &attrs);
     st = write_outputs(&c->o, img, &attrs);
     if (c->o.stats) print_stats(stdout, stats, &c->opt.settings);
     return st;
@@ -287,7 +342,10 @@ glint_status glint_cmd_render(int argc, char **argv)
         return st;
     }
     glint_error_clear(&err);
-    st = glint_render(c.scene, &c.opt, &img, &stats, &err);
+    if (strcmp(c.o.backend, "c") != 0)
+        st = render_glsl(&c.o, c.scene, &c.opt, &img, &stats, &err);
+    else
+        st = glint_render(c.scene, &c.opt, &img, &stats, &err);
     if (st != GLINT_OK) {
         fprintf(stderr, "glint: %s: %s\n", c.scene_path, err.message);
     } else {

@@ -312,10 +312,22 @@ static void render_worker(struct glint_render_job *job)
 
 /* ---- the command -------------------------------------------------------------- */
 
-/* glint_mpi_setup's view of glint_render_cmd_setup: rank 0 checks the outputs. */
+/* glint_mpi_setup's view of glint_render_cmd_setup: rank 0 checks the outputs.
+ * The ranks trace with the C tracer: the GLSL back ends run on one machine's
+ * OpenGL, so glint-mpi refuses them. */
 static glint_status setup_render(int argc, char **argv, int rank0, void *cmd, int *done)
 {
-    return glint_render_cmd_setup(argc, argv, rank0, cmd, done);
+    struct glint_render_cmd *c = cmd;
+    glint_status st = glint_render_cmd_setup(argc, argv, rank0, cmd, done);
+    if (st == GLINT_OK && !*done && strcmp(c->o.backend, "c") != 0) {
+        *done = 1;
+        if (rank0)
+            fprintf(stderr, "glint-mpi: render: --backend %s is not distributed; glint-mpi "
+                            "renders with the C tracer (--backend c).\n",
+                    c->o.backend);
+        return GLINT_EUSAGE;
+    }
+    return st;
 }
 
 glint_status glint_mpi_render(int argc, char **argv)

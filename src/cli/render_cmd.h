@@ -17,6 +17,7 @@ struct render_opts {
     struct glint_cli_overrides ov;
     const char *outputs[GLINT_RENDER_MAX_OUTPUTS];
     int n_out, threads, stats, quiet, all_effects, dropped_weight;
+    const char *backend, *glsl_form, *effects_mask; /* backend "c" unless --backend */
 };
 
 /* One render command: its options, scene and render options. The strings point

@@ -13,6 +13,7 @@
 #include <string.h>
 
 #include "render/pixel_stokes.h"
+#include "render/effects_mask.h"
 #include "render/tracer.h"
 #include "scene/effects.h"
 #include "util/clock.h"
@@ -152,6 +153,32 @@ static void store_pixel(struct glint_image *img, int x, int y, glint_vec3 c,
     px[2] = (float)c.z;
 }
 
+/* One effects-mask recorder per thread (render/effects_mask.h). */
+static void masks_destroy(struct glint_effects_mask *masks, int threads)
+{
+    int k;
+    if (masks == NULL) return;
+    for (k = 0; k < threads; k++) glint_effects_mask_destroy(&masks[k]);
+    free(masks);
+}
+
+static glint_status masks_create(struct glint_effects_mask **out, int threads,
+                                 struct glint_error *err)
+{
+    struct glint_effects_mask *masks = calloc((size_t)threads, sizeof *masks);
+    glint_status st = GLINT_OK;
+    int k;
+    *out = NULL;
+    if (masks == NULL) return glint_error_set(err, GLINT_ENOMEM, "Not enough memory for the mask.");
+    for (k = 0; k < threads && st == GLINT_OK; k++) st = glint_effects_mask_init(&masks[k], err);
+    if (st != GLINT_OK) {
+        masks_destroy(masks, threads);
+        return st;
+    }
+    *out = masks;
+    return GLINT_OK;
+}
+
 /* The settings a render needs, checked before anything is allocated. */
 static glint_status check_settings(const struct glint_render_settings *s,
                                    struct glint_error *err)
@@ -187,6 +214,8 @@ struct glint_render_job {
     struct glint_image img;
     float *cut_px;        /* the weight.dropped channel (owned by img), when asked for */
     float *stokes_px[GLINT_STOKES_CHANNELS]; /* stokes.S0.R ... (owned by img), Stokes renders */
+    float *mask_px;       /* the effects.mask channel (owned by img), when asked for */
+    struct glint_effects_mask *masks; /* its recorders, one per thread */
     unsigned effects;
     int tiles_x, tiles_y, tile_count, threads, progress;
     double t0;
@@ -195,6 +224,7 @@ struct glint_render_job {
 void glint_render_job_destroy(struct glint_render_job *job)
 {
     if (job == NULL) return;
+    masks_destroy(job->masks, job->threads);
     free(job->dropped);
     free(job->ctxs);
     glint_tracer_destroy(&job->tr);
@@ -212,6 +242,8 @@ static glint_status job_allocate(struct glint_render_job *job, const struct glin
         st = glint_image_add_channel(&job->img, "weight.dropped", &job->cut_px, err);
     if (st == GLINT_OK && job->tr.stokes)
         st = glint_pixel_stokes_channels(&job->img, job->stokes_px, err);
+    if (st == GLINT_OK && opt->effects_channel)
+        st = glint_image_add_channel(&job->img, "effects.mask", &job->mask_px, err);
     if (st != GLINT_OK) return st;
     job->threads = opt->threads > 0 ? opt->threads : omp_get_num_procs();
     if (job->threads > GLINT_MAX_THREADS) job->threads = GLINT_MAX_THREADS;
@@ -220,6 +252,8 @@ static glint_status job_allocate(struct glint_render_job *job, const struct glin
         return glint_error_set(err, GLINT_ENOMEM, "Not enough memory for %d threads.",
                                job->threads);
     memset(job->ctxs, 0, (size_t)job->threads * sizeof *job->ctxs);
+    if (job->mask_px && (st = masks_create(&job->masks, job->threads, err)) != GLINT_OK)
+        return st;
     job->tiles_x = (s->width + GLINT_TILE_SIZE - 1) / GLINT_TILE_SIZE;
     job->tiles_y = (s->height + GLINT_TILE_SIZE - 1) / GLINT_TILE_SIZE;
     job->tile_count = job->tiles_x * job->tiles_y;
@@ -282,8 +316,10 @@ static void tile_rect(const struct glint_render_job *job, int k, int *x0, int *y
 /* Renders tile k with the counters of ctx, into the beauty and the extra
  * channels: weight.dropped when asked for, the Stokes components of a Stokes
  * render (the beauty then what the camera's analyzer lets through). */
-static void render_tile(struct glint_render_job *job, struct glint_trace_ctx *ctx, int k)
+static void render_tile(struct glint_render_job *job, int thread, int k)
 {
+    struct glint_trace_ctx *ctx = &job->ctxs[thread].ctx;
+    struct glint_effects_mask *mask = job->mask_px ? &job->masks[thread] : NULL;
     const struct glint_render_settings *s = &job->s;
     float *cut_px = job->cut_px;
     int x0, y0, x1, y1, x, y;
@@ -296,6 +332,7 @@ static void render_tile(struct glint_render_job *job, struct glint_trace_ctx *ct
             /* each pixel's cut counted from zero, then added to its tile's */
             ctx->stats.dropped_depth = ctx->stats.dropped_threshold = 0.0;
             glint_vec3 c;
+            if (mask) glint_effects_mask_start(mask, ctx);
             if (job->tr.stokes) {
                 struct glint_stokes_rgb v = render_pixel_stokes(&job->tr, ctx, x, y);
                 c = glint_pixel_stokes_store(job->stokes_px,
@@ -304,6 +341,10 @@ static void render_tile(struct glint_render_job *job, struct glint_trace_ctx *ct
             } else
                 c = render_pixel(&job->tr, ctx, x, y);
             store_pixel(&job->img, x, y, c, &ctx->stats);
+            /* the bits as an integer-valued float: exact below 2^24 */
+            if (mask)
+                job->mask_px[(size_t)y * (size_t)s->width + (size_t)x] =
+                    (float)glint_effects_mask_finish(mask, job->tr.scene, ctx);
             cut_depth += ctx->stats.dropped_depth;
             cut_threshold += ctx->stats.dropped_threshold;
             if (cut_px)
@@ -326,10 +367,9 @@ glint_status glint_render_job_run(struct glint_render_job *job,
      * dynamic schedule of one tile at a time, whoever else takes tiles from it */
 #pragma omp parallel num_threads(job->threads)
     {
-        struct glint_trace_ctx *ctx = &job->ctxs[omp_get_thread_num()].ctx;
-        int k;
+        int thread = omp_get_thread_num(), k;
         while ((k = src->next(src->user)) >= 0 && glint_interrupt_signal() == 0) {
-            render_tile(job, ctx, k);
+            render_tile(job, thread, k);
             glint_progress_add(&progress, 1);
         }
     }
