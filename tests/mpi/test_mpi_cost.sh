@@ -34,9 +34,10 @@ for n in 1 2; do
   diff <(grep -v -e time -e '^timing:' "$TMP/c0/conclusions.txt") \
        <(grep -v -e time -e '^timing:' "$TMP/c$n/conclusions.txt") >"$TMP/d" && ok ||
     fail "$n ranks: conclusions that do not depend on times differ: $(head -c 400 "$TMP/d")"
-  # every knob has its conclusion
-  [ "$(grep -cv '^timing:' "$TMP/c$n/conclusions.txt")" -eq 6 ] && ok ||
-    fail "$n ranks: conclusions.txt lacks knobs: $(cat "$TMP/c$n/conclusions.txt")"
+  # every knob of cost.csv (its first column) has its conclusion
+  knobs=$(tail -n +2 "$TMP/c0/cost.csv" | cut -d, -f1 | sort -u | wc -l)
+  [ "$knobs" -ge 7 ] && [ "$(grep -cv '^timing:' "$TMP/c$n/conclusions.txt")" -eq "$knobs" ] && ok ||
+    fail "$n ranks: conclusions.txt lacks some of the $knobs knobs: $(cat "$TMP/c$n/conclusions.txt")"
 done
 # the flag: 2 ranks on this machine are contended, 1 rank and glint cost are not
 grep -q '^timing: contended: 2 processes' "$TMP/c2/conclusions.txt" && ok ||
