@@ -7,7 +7,8 @@
 #
 # Usage: bench/mpi.sh [RUNS]   (RUNS >= 5, default 5)
 # Environment: BUILD_DIR (default build/release: glint and glint-mpi built there),
-#   OUT_DIR (default bench/results), COST_RUNS (timed renders per cost setting, 5).
+#   OUT_DIR (default bench/results), COST_RUNS (timed renders per cost setting, 5),
+#   BENCH_COST=0 to time the render only.
 #
 # Timing rules (bench/run.sh's): every figure is a median of RUNS runs, and the
 # contenders run ALTERNATELY in each round, so a change of load hits all alike.
@@ -72,9 +73,10 @@ h() { iinfo --hash "$1" | sed -n 's/^ *SHA-1: *//p' | head -n 1; }
 [ "$(h "$WORK/glint.exr")" = "$(h "$WORK/mpi2.exr")" ] ||
   { echo "bench/mpi.sh: glint-mpi on 2 ranks gave other pixels than glint" >&2; exit 1; }
 
-# cost: only when this glint-mpi distributes it
+# cost: only when this glint-mpi distributes it, and unless BENCH_COST=0 (the
+# study's rounds take minutes; the render's take seconds)
 COST=0
-if "$MPI" cost --help >/dev/null 2>&1; then COST=1; fi
+if [ "${BENCH_COST:-1}" != 0 ] && "$MPI" cost --help >/dev/null 2>&1; then COST=1; fi
 if [ "$COST" -eq 1 ]; then
   echo "== cost study of the course scene, $RUNS rounds: 1 rank, 2 ranks" >&2
   for ((i = 1; i <= RUNS; i++)); do
