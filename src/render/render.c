@@ -61,23 +61,37 @@ static double unit_double(uint64_t bits)
     return (double)(bits >> 11) * (1.0 / 9007199254740992.0); /* [0, 1) */
 }
 
-/* Colour of pixel (i, j): the centre for spp = 1, else stratified jitter on an
- * n x n grid when spp = n^2, plain jitter otherwise; fixed seed per pixel. */
+/* The side n of the stratified grid when spp = n^2, else 0 (plain jitter). */
+static int sample_grid(int spp)
+{
+    int n = (int)floor(sqrt((double)spp) + 0.5);
+    return n * n == spp ? n : 0;
+}
+
+/* Where sample k of pixel (i, j) falls in the pixel: stratified jitter in cell k
+ * of the n x n grid, or plain jitter when n = 0; a fixed seed per pixel and sample. */
+static void sample_position(int i, int j, int k, int n, double *sx, double *sy)
+{
+    uint64_t seed = splitmix64(((uint64_t)(unsigned)j << 40) ^ ((uint64_t)(unsigned)i << 16) ^
+                               (uint64_t)(unsigned)k);
+    double u = unit_double(seed), v = unit_double(splitmix64(seed));
+    *sx = n ? ((double)(k % n) + u) / (double)n : u;
+    *sy = n ? ((double)(k / n) + v) / (double)n : v;
+}
+
+/* Colour of pixel (i, j): the centre for spp = 1, else the samples of
+ * sample_position averaged. */
 static glint_vec3 render_pixel(const struct glint_tracer *tr, struct glint_trace_ctx *ctx,
                                int i, int j)
 {
     int spp = tr->settings.spp;
     int k, n;
+    double sx, sy;
     glint_vec3 sum = glint_vec3_make(0.0, 0.0, 0.0);
     if (spp <= 1) return glint_tracer_pixel_sample(tr, ctx, i, j, 0.5, 0.5);
-    n = (int)floor(sqrt((double)spp) + 0.5);
-    if (n * n != spp) n = 0;
+    n = sample_grid(spp);
     for (k = 0; k < spp; k++) {
-        uint64_t seed = splitmix64(((uint64_t)(unsigned)j << 40) ^ ((uint64_t)(unsigned)i << 16) ^
-                                   (uint64_t)(unsigned)k);
-        double u = unit_double(seed), v = unit_double(splitmix64(seed));
-        double sx = n ? ((double)(k % n) + u) / (double)n : u;
-        double sy = n ? ((double)(k / n) + v) / (double)n : v;
+        sample_position(i, j, k, n, &sx, &sy);
         sum = glint_vec3_add(sum, glint_tracer_pixel_sample(tr, ctx, i, j, sx, sy));
     }
     return glint_vec3_scale(sum, 1.0 / (double)spp);
@@ -90,17 +104,13 @@ static struct glint_stokes_rgb render_pixel_stokes(const struct glint_tracer *tr
     int spp = tr->settings.spp;
     int k, n;
     struct glint_stokes_rgb sum = {{0, 0, 0}, {0, 0, 0}, {0, 0, 0}, {0, 0, 0}};
-    double w = 1.0 / (double)spp;
+    double w = 1.0 / (double)spp, sx, sy;
     if (spp <= 1) return glint_tracer_pixel_stokes(tr, ctx, i, j, 0.5, 0.5);
-    n = (int)floor(sqrt((double)spp) + 0.5);
-    if (n * n != spp) n = 0;
+    n = sample_grid(spp);
     for (k = 0; k < spp; k++) {
-        uint64_t seed = splitmix64(((uint64_t)(unsigned)j << 40) ^ ((uint64_t)(unsigned)i << 16) ^
-                                   (uint64_t)(unsigned)k);
-        double u = unit_double(seed), v = unit_double(splitmix64(seed));
-        double sx = n ? ((double)(k % n) + u) / (double)n : u;
-        double sy = n ? ((double)(k / n) + v) / (double)n : v;
-        struct glint_stokes_rgb c = glint_tracer_pixel_stokes(tr, ctx, i, j, sx, sy);
+        struct glint_stokes_rgb c;
+        sample_position(i, j, k, n, &sx, &sy);
+        c = glint_tracer_pixel_stokes(tr, ctx, i, j, sx, sy);
         sum.s0 = glint_vec3_add(sum.s0, c.s0);
         sum.s1 = glint_vec3_add(sum.s1, c.s1);
         sum.s2 = glint_vec3_add(sum.s2, c.s2);
