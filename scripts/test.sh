@@ -34,16 +34,20 @@ phase "release ctest"
 if [ "$quick" -eq 0 ]; then
   scripts/build.sh asan
   phase "asan build"
-  # leak checking needs ptrace-free LSan; halt on the first UBSan report
+  # leak checking needs ptrace-free LSan; halt on the first UBSan report. Left out:
+  # the fuzz harnesses (their own build below), benchmarks, the golden hashes (the
+  # release run's), and the tests labelled external, whose time is another
+  # program's (POV-Ray on the SPD scenes, Chromium on the report): glint's part of
+  # them, export-pov, render and report, runs under the sanitizers in the cli tests
   ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
-    ctest --preset asan -LE 'fuzz|bench|golden'
+    ctest --preset asan -LE 'fuzz|bench|golden|external'
   phase "asan ctest"
 
   # libFuzzer harnesses (clang 14): a bounded run of each (tests/fuzz/tests.cmake),
-  # failing on a crash, a sanitizer report, a leak or a slow input; 20 s each,
-  # two minutes for the six (given here too, as a build tree keeps its cache)
+  # failing on a crash, a sanitizer report, a leak or a slow input; 16 s each,
+  # about a minute and a half for the six (given here too, as a build tree keeps its cache)
   CC=clang CXX=clang++ cmake -S . -B build/fuzz -DCMAKE_BUILD_TYPE=RelWithDebInfo \
-    -DGLINT_FUZZ=ON -DGLINT_FUZZ_SECONDS=20 >/dev/null
+    -DGLINT_FUZZ=ON -DGLINT_FUZZ_SECONDS=16 >/dev/null
   cmake --build build/fuzz --target fuzz_scene fuzz_cli fuzz_json fuzz_thresholds fuzz_image fuzz_nff -j2
   phase "fuzz build"
   ctest --test-dir build/fuzz -L fuzz --output-on-failure

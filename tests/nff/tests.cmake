@@ -9,7 +9,7 @@ glint_add_test(NAME nff_load LABELS unit badinput
   SOURCES ${GLINT_NFF_TEST_DIR}/test_load_nff.c)
 # scenes/spd/*.nff rendered by glint and by POV-Ray (the exported .pov) agree
 # within 1/255 on 99.9 % of pixels; skips without POV-Ray.
-glint_add_script_test(NAME nff_reference LABELS reference TIMEOUT 300
+glint_add_script_test(NAME nff_reference LABELS reference external TIMEOUT 300
   SCRIPT tests/nff/nff_reference.sh)
 set_tests_properties(nff_reference PROPERTIES SKIP_RETURN_CODE 77)
 # glint gen, convert and the NFF path of every SCENE command (label cli).

@@ -2,7 +2,7 @@
 # directory, and the page in headless Chromium. Both run POV-Ray (label reference).
 glint_add_script_test(NAME report_cli LABELS cli reference TIMEOUT 300
   SCRIPT tests/report/test_report_cli.sh)
-glint_add_script_test(NAME report_browser LABELS cli reference TIMEOUT 300
+glint_add_script_test(NAME report_browser LABELS cli reference external TIMEOUT 300
   SCRIPT tests/report/test_report_browser.sh)
 # exit 77: Chromium is not installed
 set_tests_properties(report_browser PROPERTIES SKIP_RETURN_CODE 77)
