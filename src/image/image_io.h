@@ -34,7 +34,10 @@ glint_status glint_image_write(const char *path, const struct glint_image *img,
                                const struct glint_image_attr *attrs, int attr_count,
                                struct glint_error *err);
 
-/* Writes one image to n paths (each as glint_image_write does), on up to `threads`
+/* The most paths one glint_image_write_many takes. */
+#define GLINT_IMAGE_WRITE_MAX 16
+
+/* Writes one image to n paths (at most GLINT_IMAGE_WRITE_MAX) (each as glint_image_write does), on up to `threads`
  * threads at once (0: every processor), one file a thread: an EXR's deflating and a PNG's display
  * transform and deflating then overlap instead of taking turns. status[k] and
  * errs[k] are the k-th file's; the return value is the first failure's status in
@@ -65,6 +68,18 @@ glint_status glint_image_read(const char *path, struct glint_image *img,
  * GLINT_EIO if the config cannot be loaded or used. */
 glint_status glint_image_display_transform(float *rgb, int width, int height,
                                            struct glint_error *err);
+
+/* The same transform prepared once and applied to any number of pixel runs, from
+ * any number of threads at once (OpenColorIO's CPU processor is read-only while
+ * it applies): open loads the config (GLINT_EIO as above; *out NULL then), apply
+ * transforms width*height RGB triples of src into dst (src == dst in place;
+ * src is not changed otherwise), close frees it (NULL is allowed). */
+struct glint_display;
+glint_status glint_image_display_open(struct glint_display **out, struct glint_error *err);
+glint_status glint_image_display_apply(const struct glint_display *d, const float *src,
+                                       float *dst, int width, int height,
+                                       struct glint_error *err);
+glint_status glint_image_display_close(struct glint_display *d, struct glint_error *err);
 
 #ifdef __cplusplus
 }

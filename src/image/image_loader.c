@@ -44,7 +44,15 @@
 /* The functions of libglint_display.so (OpenColorIO). */
 #define DISPLAY_FUNCTIONS(X)                                                               \
     X(glint_status, glint_image_display_transform,                                         \
-      (float *rgb, int width, int height, struct glint_error *err), (rgb, width, height, err))
+      (float *rgb, int width, int height, struct glint_error *err), (rgb, width, height, err)) \
+    X(glint_status, glint_image_display_open, (struct glint_display **out, struct glint_error *err), \
+      (out, err))                                                                          \
+    X(glint_status, glint_image_display_apply,                                             \
+      (const struct glint_display *d, const float *src, float *dst, int width, int height, \
+       struct glint_error *err),                                                           \
+      (d, src, dst, width, height, err))                                                   \
+    X(glint_status, glint_image_display_close, (struct glint_display *d, struct glint_error *err), \
+      (d, err))
 
 struct api {
 #define X(ret, name, params, args) ret(*name) params;
@@ -87,7 +95,10 @@ static int bind_display(void *h)
 #define X(ret, name, params, args) *(void **)(&api.name) = dlsym(h, #name);
     DISPLAY_FUNCTIONS(X)
 #undef X
-    return api.glint_image_display_transform ? 0 : -1;
+    return api.glint_image_display_transform && api.glint_image_display_open &&
+                   api.glint_image_display_apply && api.glint_image_display_close
+               ? 0
+               : -1;
 }
 
 #ifndef GLINT_IMAGE_LIB_PATH

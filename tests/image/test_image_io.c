@@ -115,6 +115,52 @@ static void test_png_srgb_half_is_188(void **state)
     free(img.rgb);
 }
 
+/* The display codes are made in strips of rows on several threads; every code of
+ * a PNG must be the one the transform of the whole image gives at once (here on
+ * 37 rows: strips of 16, 16 and a short one), in every PNG of one write. The
+ * values sweep [-0.1, 1.2] finely, so a strip put in the wrong rows or a wrong
+ * pixel count would change codes. */
+static void test_png_strips_match_whole_transform(void **state)
+{
+    struct glint_error err, errs[3];
+    glint_status status[3];
+    char p0[512], p1[512], p2[512];
+    const char *paths[3] = {p0, p1, p2};
+    struct glint_image img = {0}, back = {0};
+    const int w = 53, h = 37;
+    const size_t n = (size_t)w * (size_t)h * 3u;
+    float *whole;
+    size_t i;
+    int k;
+    (void)state;
+    img.width = w;
+    img.height = h;
+    img.rgb = malloc(n * sizeof(float));
+    whole = malloc(n * sizeof(float));
+    assert_non_null(img.rgb);
+    assert_non_null(whole);
+    for (i = 0; i < n; ++i) img.rgb[i] = (float)(-0.1 + 1.3 * (double)i / (double)n);
+    memcpy(whole, img.rgb, n * sizeof(float));
+    assert_int_equal(glint_image_display_transform(whole, w, h, &err), GLINT_OK);
+    glint_test_path(p0, sizeof p0, "strips0.png");
+    glint_test_path(p1, sizeof p1, "strips.exr");
+    glint_test_path(p2, sizeof p2, "strips2.png");
+    assert_int_equal(glint_image_write_many(paths, 3, &img, NULL, 0, 2, status, errs), GLINT_OK);
+    for (k = 0; k < 3; k += 2) {
+        assert_int_equal(glint_image_read(paths[k], &back, &err), GLINT_OK);
+        assert_int_equal(back.width, w);
+        assert_int_equal(back.height, h);
+        for (i = 0; i < n; ++i) {
+            double v = whole[i] > 0.0f ? (whole[i] < 1.0f ? (double)whole[i] : 1.0) : 0.0;
+            assert_int_equal((int)lround((double)back.rgb[i] * 255.0), (int)floor(v * 255.0 + 0.5));
+        }
+        free(back.rgb);
+        back.rgb = NULL;
+    }
+    free(whole);
+    free(img.rgb);
+}
+
 static void test_linear16_round_trip(void **state)
 {
     struct glint_error err;
@@ -469,6 +515,7 @@ int main(void)
         cmocka_unit_test(test_exr_round_trip_bit_exact),
         cmocka_unit_test(test_exr_attributes),
         cmocka_unit_test(test_png_srgb_half_is_188),
+        cmocka_unit_test(test_png_strips_match_whole_transform),
         cmocka_unit_test(test_linear16_round_trip),
         cmocka_unit_test(test_failed_write_keeps_existing_file),
         cmocka_unit_test(test_no_temporary_left_behind),
