@@ -27,19 +27,3 @@ glint_status glint_camera_setup(const struct glint_camera *cam, int width, int h
     basis->hither = cam->hither;
     return GLINT_OK;
 }
-
-glint_vec3 glint_camera_ray(const struct glint_camera_basis *basis, int i, int j, double sx,
-                            double sy)
-{
-    double x0 = ((double)i + sx) / (double)basis->width - 0.5;
-    double y0 = 0.5 - ((double)j + sy) / (double)basis->height;
-    glint_vec3 v = glint_vec3_madd(basis->dir, basis->right, x0);
-    v = glint_vec3_madd(v, basis->up, y0);
-    return glint_vec3_normalize(v);
-}
-
-glint_vec3 glint_camera_origin(const struct glint_camera_basis *basis, glint_vec3 d)
-{
-    if (!(basis->hither > 0.0)) return basis->origin;
-    return glint_vec3_madd(basis->origin, d, basis->hither / glint_vec3_dot(d, basis->dir));
-}

@@ -22,16 +22,30 @@ struct glint_camera_basis {
 glint_status glint_camera_setup(const struct glint_camera *cam, int width, int height,
                                 struct glint_camera_basis *basis, struct glint_error *err);
 
+/* Inline (as the two below are): called once a primary ray from three tracers,
+ * out of line they cost the course render 1.3 % more instructions. */
+
 /* Unit direction through image position (i + sx, j + sy), i left to right, j top to
  * bottom, (sx, sy) in [0,1): x0 = (i + sx)/W - 0.5, y0 = 0.5 - (j + sy)/H,
  * dir = normalize(D + x0 R + y0 U). */
-glint_vec3 glint_camera_ray(const struct glint_camera_basis *basis, int i, int j, double sx,
-                            double sy);
+static inline glint_vec3 glint_camera_ray(const struct glint_camera_basis *basis, int i, int j,
+                                          double sx, double sy)
+{
+    double x0 = ((double)i + sx) / (double)basis->width - 0.5;
+    double y0 = 0.5 - ((double)j + sy) / (double)basis->height;
+    glint_vec3 v = glint_vec3_madd(basis->dir, basis->right, x0);
+    v = glint_vec3_madd(v, basis->up, y0);
+    return glint_vec3_normalize(v);
+}
 
 /* Where the primary ray along unit direction d starts: the eye, or with a near
  * plane at distance h along the view direction D the ray's point on it,
  * eye + d h / (d.D), so every hit before the plane is ignored (NFF's hither;
  * d.D >= cos(fov/2) > 0 for every ray of the image). */
-glint_vec3 glint_camera_origin(const struct glint_camera_basis *basis, glint_vec3 d);
+static inline glint_vec3 glint_camera_origin(const struct glint_camera_basis *basis, glint_vec3 d)
+{
+    if (!(basis->hither > 0.0)) return basis->origin;
+    return glint_vec3_madd(basis->origin, d, basis->hither / glint_vec3_dot(d, basis->dir));
+}
 
 #endif

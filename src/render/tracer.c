@@ -443,8 +443,9 @@ static glint_vec3 trace(const struct glint_tracer *tr, struct glint_trace_ctx *c
     c_r = tr->do_reflection ? m->reflect : 0.0;
     c_t = tr->do_refraction ? m->refract : 0.0;
     c_local = m->combine == GLINT_COMBINE_ADDITIVE ? 1.0 : 1.0 - m->reflect - m->refract;
-    local = c_local > 0.0 ? local_shading(tr, ctx, m, f.p, shading_normal(tr, &h, &f), d,
-                                          f.magnitude, media, node)
+    local = c_local > 0.0 ? local_shading(tr, ctx, m, f.p,
+                                          tr->vertex_normals ? shading_normal(tr, &h, &f) : f.n,
+                                          d, f.magnitude, media, node)
                           : glint_vec3_make(0.0, 0.0, 0.0);
     color = glint_vec3_scale(local, c_local > 0.0 ? c_local : 0.0);
     if (c_r > 0.0 || c_t > 0.0) {
@@ -468,6 +469,18 @@ static glint_vec3 trace(const struct glint_tracer *tr, struct glint_trace_ctx *c
 }
 
 /* ---- entry points ----------------------------------------------------------- */
+
+/* Whether a triangle of the scene interpolates vertex normals: without one, the
+ * shading normal is the hit's normal and no hit looks up its shape's kind. */
+static bool has_vertex_normals(const struct glint_scene *scene)
+{
+    int k;
+    for (k = 0; k < scene->object_count; k++) {
+        const struct glint_shape *s = &scene->objects[k].shape;
+        if (s->kind == GLINT_SHAPE_TRIANGLE && s->triangle.mesh->normals != NULL) return true;
+    }
+    return false;
+}
 
 /* The bounding hierarchy, when asked for and enough shapes are bounded to pay. */
 static glint_status init_hierarchy(struct glint_tracer *tr, enum glint_tracer_accel accel,
@@ -498,7 +511,6 @@ glint_status glint_tracer_init(struct glint_tracer *tr, const struct glint_scene
     memset(tr, 0, sizeof *tr);
     tr->scene = scene;
     tr->settings = *settings;
-    tr->effects = effects;
     tr->do_shadows = (effects & GLINT_EFFECT_SHADOWS) != 0;
     tr->do_reflection = (effects & GLINT_EFFECT_REFLECTION) != 0;
     tr->do_refraction = (effects & GLINT_EFFECT_REFRACTION) != 0;
@@ -530,6 +542,7 @@ glint_status glint_tracer_init(struct glint_tracer *tr, const struct glint_scene
         if (st != GLINT_OK) glint_tracer_destroy(tr);
     }
     tr->other_path = tr->stokes || tr->spectral != NULL;
+    tr->vertex_normals = has_vertex_normals(scene);
     return st;
 }
 
@@ -577,8 +590,8 @@ glint_vec3 glint_tracer_local_shading(const struct glint_tracer *tr, struct glin
                                       const struct hit_frame *f, glint_vec3 d,
                                       const struct glint_medium_stack *media)
 {
-    return local_shading(tr, ctx, m, f->p, shading_normal(tr, h, f), d, f->magnitude, media,
-                         NULL);
+    return local_shading(tr, ctx, m, f->p, tr->vertex_normals ? shading_normal(tr, h, f) : f->n,
+                         d, f->magnitude, media, NULL);
 }
 
 void glint_tracer_refraction(const struct glint_tracer *tr, struct glint_trace_ctx *ctx,

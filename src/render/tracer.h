@@ -68,9 +68,9 @@ struct glint_raytree {
 struct glint_tracer {
     const struct glint_scene *scene;
     struct glint_render_settings settings;
-    unsigned effects;          /* effect mask: work for absent effects is skipped */
     bool do_shadows, do_reflection, do_refraction, do_fresnel, do_absorption, do_texture;
     bool stokes;               /* render.polarization: stokes (tracer_stokes.c) */
+    bool vertex_normals;       /* some triangle interpolates vertex normals (NFF pp) */
     struct glint_spectral *spectral; /* the wavelength samples of a spectral render
                                   (tracer_spectral.c), NULL for RGB; owned */
     bool other_path;           /* stokes or spectral: render.c's one per-pixel test
