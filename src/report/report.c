@@ -25,6 +25,7 @@
 #include "render/render.h"
 #include "render/raytree.h"
 #include "report/report_internal.h"
+#include "report/spd.h"
 #include "scene/effects.h"
 #include "scene/scene.h"
 #include "study/cost.h"
@@ -446,6 +447,8 @@ static glint_status load_scene(struct glint_report *r, struct glint_report_scene
     if (r->opt->width > 0 && r->opt->height > 0) {
         w->ro.settings.width = r->opt->width;
         w->ro.settings.height = r->opt->height;
+    } else if (s->spd) {
+        w->ro.settings.width = w->ro.settings.height = GLINT_REPORT_SPD_SIZE;
     }
     w->ro.threads = r->opt->threads;
     w->ro.progress = 0;
@@ -456,7 +459,7 @@ static glint_status load_scene(struct glint_report *r, struct glint_report_scene
     s->effects = glint_effects_analyze(w->scene, &w->ro.settings);
     snprintf(w->dir, sizeof w->dir, "%s/scenes/%s", out_dir, s->name);
     if ((st = glint_fileio_mkdirs(w->dir, err)) != GLINT_OK) return st;
-    return copy_file(s->path, work_path(w, "scene.yaml"), err);
+    return copy_file(s->path, work_path(w, s->copy), err);
 }
 
 /* glint: EXR (linear), PNG (display) and the linear 16-bit PNG. */
@@ -533,6 +536,8 @@ static glint_status compare_scene(struct glint_report *r, struct glint_report_sc
     clamp01(&w->clamped);
     if ((st = glint_report_thresholds_load(r->thresholds, s->name, &s->thr, NULL, err)) != GLINT_OK)
         return st;
+    if (s->spd) glint_report_spd_judge(s, w->img.width == GLINT_REPORT_SPD_SIZE &&
+                                              w->img.height == GLINT_REPORT_SPD_SIZE);
     ct.warnthresh = ct.failthresh = s->thr.within_error;
     ct.failpercent = 100.0 - s->thr.min_within;
     ct.hardfail = INFINITY;
@@ -621,38 +626,72 @@ static void resolve_dirs(struct glint_report *r, const struct glint_report_optio
         snprintf(r->thresholds, sizeof r->thresholds, "%s/thresholds.txt", r->refs_dir);
 }
 
-static glint_status list_scenes(struct glint_report *r, struct glint_error *err)
+/* The scene files matching pattern, sorted (an empty list when none match), into
+ * *g; 0 or a glob error. */
+static int glob_scenes(const char *dir, const char *pattern, glob_t *g)
 {
-    char pattern[GLINT_REPORT_PATH_MAX + 16];
-    glob_t g;
-    size_t i;
+    char full[GLINT_REPORT_PATH_MAX + 32];
     int rc;
-    snprintf(pattern, sizeof pattern, "%s/*.yaml", r->scenes_dir);
-    rc = glob(pattern, 0, NULL, &g);
-    if (rc == GLOB_NOMATCH || (rc == 0 && g.gl_pathc == 0)) {
-        if (rc == 0) globfree(&g);
-        return glint_error_set(err, is_dir(r->scenes_dir) ? GLINT_EINVALID : GLINT_EIO,
-                               "%s: no scene files (*.yaml) found%s.", r->scenes_dir,
-                               is_dir(r->scenes_dir) ? "" : " (not a directory)");
-    }
-    if (rc != 0) return glint_error_set(err, GLINT_EIO, "%s: cannot list the scenes.", r->scenes_dir);
-    r->scenes = calloc(g.gl_pathc, sizeof *r->scenes);
-    if (r->scenes == NULL) {
-        globfree(&g);
-        return glint_error_set(err, GLINT_EIO, "Out of memory for %zu scenes.", g.gl_pathc);
-    }
-    for (i = 0; i < g.gl_pathc; i++) {
+    snprintf(full, sizeof full, "%s/%s", dir, pattern);
+    memset(g, 0, sizeof *g);
+    rc = glob(full, 0, NULL, g);
+    return rc == GLOB_NOMATCH ? 0 : rc;
+}
+
+static int have_scene(const struct glint_report *r, const char *name)
+{
+    int i;
+    for (i = 0; i < r->nscenes; i++)
+        if (strcmp(r->scenes[i].name, name) == 0) return 1;
+    return 0;
+}
+
+/* Appends the files of g (named after their base name less ext) to r->scenes; an
+ * SPD scene whose name a YAML scene has is called spd-NAME. */
+static void add_scenes(struct glint_report *r, const glob_t *g, const char *ext, int spd)
+{
+    size_t i;
+    for (i = 0; i < g->gl_pathc; i++) {
         struct glint_report_scene *s = &r->scenes[r->nscenes];
-        const char *base = strrchr(g.gl_pathv[i], '/');
+        const char *base = strrchr(g->gl_pathv[i], '/');
         size_t n;
-        base = base ? base + 1 : g.gl_pathv[i];
-        n = strlen(base) - strlen(".yaml");
-        if (n == 0 || n >= sizeof s->name) continue;
+        base = base ? base + 1 : g->gl_pathv[i];
+        n = strlen(base) - strlen(ext);
+        if (n == 0 || n + 4 >= sizeof s->name) continue;
         snprintf(s->name, sizeof s->name, "%.*s", (int)n, base);
-        snprintf(s->path, sizeof s->path, "%s", g.gl_pathv[i]);
+        if (spd && have_scene(r, s->name))
+            snprintf(s->name, sizeof s->name, "spd-%.*s", (int)n, base);
+        snprintf(s->path, sizeof s->path, "%s", g->gl_pathv[i]);
+        snprintf(s->copy, sizeof s->copy, "scene%s", ext);
+        s->spd = spd;
         r->nscenes++;
     }
-    globfree(&g);
+}
+
+/* SCENES/NAME.yaml, then the SPD scenes SCENES/spd/NAME.nff (spd.h), each set sorted. */
+static glint_status list_scenes(struct glint_report *r, struct glint_error *err)
+{
+    glob_t yaml, nff;
+    int rc = glob_scenes(r->scenes_dir, "*.yaml", &yaml);
+    if (rc == 0) rc = glob_scenes(r->scenes_dir, GLINT_REPORT_SPD_DIR "/*.nff", &nff);
+    else memset(&nff, 0, sizeof nff);
+    if (rc == 0 && yaml.gl_pathc + nff.gl_pathc == 0) {
+        globfree(&yaml);
+        globfree(&nff);
+        return glint_error_set(err, is_dir(r->scenes_dir) ? GLINT_EINVALID : GLINT_EIO,
+                               "%s: no scene files (*.yaml, or " GLINT_REPORT_SPD_DIR
+                               "/*.nff) found%s.",
+                               r->scenes_dir, is_dir(r->scenes_dir) ? "" : " (not a directory)");
+    }
+    if (rc == 0) r->scenes = calloc(yaml.gl_pathc + nff.gl_pathc, sizeof *r->scenes);
+    if (rc == 0 && r->scenes != NULL) {
+        add_scenes(r, &yaml, ".yaml", 0);
+        add_scenes(r, &nff, ".nff", 1);
+    }
+    globfree(&yaml);
+    globfree(&nff);
+    if (rc != 0) return glint_error_set(err, GLINT_EIO, "%s: cannot list the scenes.", r->scenes_dir);
+    if (r->scenes == NULL) return glint_error_set(err, GLINT_EIO, "Out of memory for the scenes.");
     return GLINT_OK;
 }
 

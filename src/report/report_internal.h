@@ -31,8 +31,10 @@ struct glint_report_deviation {
 };
 
 struct glint_report_scene {
-    char name[GLINT_REPORT_NAME_MAX];       /* file name without .yaml */
+    char name[GLINT_REPORT_NAME_MAX];       /* file name without .yaml or .nff */
     char path[GLINT_REPORT_PATH_MAX];       /* the scene file */
+    int spd;                                /* 1: an SPD scene (SCENES/spd/NAME.nff, spd.h) */
+    char copy[16];                          /* its copy in OUT/scenes/NAME: scene.yaml, scene.nff */
     int done;                               /* rendered, compared, images written */
     glint_status status;                    /* GLINT_OK or why not done */
     char error[GLINT_ERROR_MESSAGE_MAX];

@@ -8,6 +8,7 @@
 #include <string.h>
 
 #include "report/report_internal.h"
+#include "report/spd.h"
 #include "scene/effects.h"
 #include "util/json.h"
 
@@ -130,10 +131,19 @@ static int scene_renders(json_t *o, const struct glint_report_scene *s)
     return bad;
 }
 
+/* An SPD scene's deviation judged by its own limits (spd.h), or null. */
+static json_t *spd_deviation(const struct glint_report_scene *s)
+{
+    const struct glint_report_spd_limits *lim;
+    const struct glint_report_spd_deviation *d;
+    if (!s->spd || (d = glint_report_spd_deviation(s->name, &lim)) == NULL) return json_null();
+    return json_string(d->id);
+}
+
 static json_t *scene_json(const struct glint_report_scene *s)
 {
-    json_t *o = json_pack("{s:s, s:s, s:s}", "scene", s->name, "file", s->path, "status",
-                          s->done ? "ok" : "error");
+    json_t *o = json_pack("{s:s, s:s, s:s, s:s}", "scene", s->name, "file", s->path, "set",
+                          s->spd ? "spd" : "yaml", "status", s->done ? "ok" : "error");
     int bad = o == NULL;
     if (!bad && !s->done) bad |= json_object_set_new(o, "error", json_string(s->error));
     bad = bad || json_object_update_new(o, json_pack("{s:b, s:i, s:i, s:i, s:o}", "pass", s->done && s->pass,
@@ -142,6 +152,7 @@ static json_t *scene_json(const struct glint_report_scene *s)
     bad = bad || scene_errors(o, s) || scene_renders(o, s);
     bad = bad || json_object_update_new(o, json_pack("{s:o, s:i}", "deviations", deviations_array(s),
                                     "deviations_dropped", s->dev_dropped));
+    bad = bad || json_object_set_new(o, "named_deviation", spd_deviation(s));
     bad = bad || json_object_set_new(
                      o, "images",
                      json_pack("{s:o, s:o, s:o, s:o, s:o}", "glint_png",

@@ -10,6 +10,7 @@
 #include <string.h>
 
 #include "report/report_internal.h"
+#include "report/spd.h"
 #include "scene/effects.h"
 #include "util/fileio.h"
 
@@ -291,6 +292,15 @@ static void seconds_cell(struct glint_textbuf *b, double s)
         glint_textbuf_puts(b, "<td class=\"num\">unknown</td>");
 }
 
+/* An SPD scene judged against its own limits: the deviation's name (spd.h). */
+static void spd_deviation_name(struct glint_textbuf *b, const struct glint_report_scene *s)
+{
+    const struct glint_report_spd_limits *lim;
+    const struct glint_report_spd_deviation *d;
+    if (!s->spd || (d = glint_report_spd_deviation(s->name, &lim)) == NULL) return;
+    escaped(b, "<br>named: <code>", d->id, "</code>");
+}
+
 static void html_overview(struct glint_textbuf *b, const struct glint_report *r)
 {
     static const char *const columns[] = {
@@ -303,6 +313,7 @@ static void html_overview(struct glint_textbuf *b, const struct glint_report *r)
         const struct glint_report_scene *s = &r->scenes[i];
         glint_textbuf_puts(b, "<tr><td>");
         segment_link(b, "#scene-", s->name, "", s->name);
+        if (s->spd) glint_textbuf_puts(b, " <span class=\"chip\">SPD</span>");
         glint_textbuf_puts(b, "</td><td>");
         badge(b, s->done, s->pass);
         glint_textbuf_puts(b, "</td>");
@@ -315,8 +326,10 @@ static void html_overview(struct glint_textbuf *b, const struct glint_report *r)
             td_num(b, "%.1f dB", s->within.psnr_db);
             seconds_cell(b, s->glint.seconds);
             seconds_cell(b, s->pov.trace_seconds);
-            glint_textbuf_printf(b, "<td class=\"num\">%d (%d approx)</td>", s->dev_count,
+            glint_textbuf_printf(b, "<td class=\"num\">%d (%d approx)", s->dev_count,
                                  s->dev_approx);
+            spd_deviation_name(b, s);
+            glint_textbuf_puts(b, "</td>");
         } else {
             glint_textbuf_puts(b, "<td colspan=\"7\">");
             glint_textbuf_html(b, s->error);
@@ -501,7 +514,7 @@ static void scene_files(struct glint_textbuf *b, const struct glint_report_scene
     glint_textbuf_puts(b, " (both 16-bit linear) &middot; ");
     link(b, s, "scene.pov", "scene.pov");
     glint_textbuf_puts(b, " &middot; ");
-    link(b, s, "scene.yaml", "scene.yaml");
+    link(b, s, s->copy, s->copy);
     glint_textbuf_puts(b, "</p>\n");
 }
 

@@ -19,6 +19,7 @@
 #include "util/plot.h"
 #include "report/report.h"
 #include "report/report_internal.h"
+#include "report/spd.h"
 #include "util/textbuf.h"
 #include "util/fileio.h"
 
@@ -143,6 +144,63 @@ static void test_escaping(void **state)
     glint_textbuf_csv_field(&b, "a,\"b\"");
     assert_string_equal(b.data, "plain|\"a,\"\"b\"\"\"");
     glint_textbuf_free(&b);
+}
+
+/* The SPD deviations: a scene of the table gets its deviation and limits (and its
+ * judgement replaces the default bar only at the SPD size); a name outside it,
+ * another family's or a look-alike, gets none. */
+static void test_spd_deviations(void **state)
+{
+    const struct glint_report_spd_limits *lim;
+    const struct glint_report_spd_deviation *d;
+    struct glint_report_scene s;
+    static const char *const none[] = {"balls-1", "gears-10", "gears-", "gearsx-1", "teapot",
+                                       "rings-2", "tetra-3", ""};
+    size_t k;
+    (void)state;
+    d = glint_report_spd_deviation("gears-2", &lim);
+    assert_non_null(d);
+    assert_string_equal(d->id, "transparent_polygons");
+    assert_non_null(lim);
+    assert_string_equal(lim->scene, "gears-2");
+    assert_true(lim->min_within > 0.0 && lim->min_within < 99.9);
+    d = glint_report_spd_deviation("teapot-3", &lim);
+    assert_non_null(d);
+    assert_string_equal(d->id, "interpolated_normals");
+    assert_non_null(glint_report_spd_deviation("rings-1", &lim));
+    for (k = 0; k < sizeof none / sizeof none[0]; k++) {
+        assert_null(glint_report_spd_deviation(none[k], &lim));
+        assert_null(lim);
+    }
+    /* judged: the deviation first, the own limits at the SPD size only */
+    memset(&s, 0, sizeof s);
+    snprintf(s.name, sizeof s.name, "gears-1");
+    s.spd = 1;
+    s.dev_count = 1;
+    snprintf(s.devs[0].dev.id, sizeof s.devs[0].dev.id, "ior_matched");
+    glint_report_thresholds_default(&s.thr);
+    glint_report_spd_judge(&s, 0);
+    assert_int_equal(s.dev_count, 2);
+    assert_string_equal(s.devs[0].dev.id, "transparent_polygons");
+    assert_string_equal(s.devs[1].dev.id, "ior_matched");
+    assert_true(s.thr.min_within == 99.9);
+    s.dev_count = 0;
+    glint_report_spd_judge(&s, 1);
+    assert_true(s.thr.min_within < 99.9);
+    assert_non_null(strstr(s.thr.source, "spd.c"));
+    /* a full list keeps its length and counts the one that dropped out */
+    s.dev_count = GLINT_POVRAY_DEVIATION_MAX;
+    s.dev_dropped = 0;
+    glint_report_spd_judge(&s, 1);
+    assert_int_equal(s.dev_count, GLINT_POVRAY_DEVIATION_MAX);
+    assert_int_equal(s.dev_dropped, 1);
+    /* a YAML scene of that name is not judged as an SPD scene */
+    memset(&s, 0, sizeof s);
+    snprintf(s.name, sizeof s.name, "gears-1");
+    glint_report_thresholds_default(&s.thr);
+    glint_report_spd_judge(&s, 1);
+    assert_int_equal(s.dev_count, 0);
+    assert_true(s.thr.min_within == 99.9);
 }
 
 static void test_plot_arguments(void **state)
@@ -284,6 +342,7 @@ int main(void)
         cmocka_unit_test(test_thresholds),
         cmocka_unit_test(test_suite_table),
         cmocka_unit_test(test_escaping),
+        cmocka_unit_test(test_spd_deviations),
         cmocka_unit_test(test_plot_arguments),
         cmocka_unit_test(test_plot_script),
         cmocka_unit_test(test_plot_svg),

@@ -8,3 +8,9 @@ glint_add_script_test(NAME report_browser LABELS cli reference external TIMEOUT 
 set_tests_properties(report_browser PROPERTIES SKIP_RETURN_CODE 77)
 glint_add_test(NAME report_unit LABELS unit
   SOURCES ${CMAKE_CURRENT_LIST_DIR}/test_report_unit.c)
+# The SPD scenes in the report (SCENES/spd/NAME.nff, src/report/spd.h): tetra-1
+# on the default bar, gears-1 on its named deviation's own limits, gears-1's
+# file under an unknown name failing the default bar. ~10 s; skips without POV-Ray.
+glint_add_script_test(NAME report_spd LABELS cli reference TIMEOUT 300
+  SCRIPT tests/report/test_report_spd.sh)
+set_tests_properties(report_spd PROPERTIES SKIP_RETURN_CODE 77)
