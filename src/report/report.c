@@ -25,6 +25,7 @@
 #include "render/render.h"
 #include "render/raytree.h"
 #include "report/report_internal.h"
+#include "report/polar.h"
 #include "report/spd.h"
 #include "scene/effects.h"
 #include "scene/scene.h"
@@ -562,6 +563,40 @@ static glint_status compare_scene(struct glint_report *r, struct glint_report_sc
     return st;
 }
 
+/* The largest DoLP of p and its pixel (the first one, in reading order). */
+static void dolp_max(struct glint_report_scene *s, const struct glint_report_polar *p)
+{
+    size_t n = (size_t)p->width * (size_t)p->height, i, at = 0;
+    for (i = 1; i < n; i++)
+        if (p->dolp[i] > p->dolp[at]) at = i;
+    s->dolp_max = n > 0 ? p->dolp[at] : 0.0;
+    s->dolp_max_x = (int)(at % (size_t)p->width);
+    s->dolp_max_y = (int)(at / (size_t)p->width);
+}
+
+/* A Stokes scene: the Stokes render (the comparison with POV-Ray used the
+ * averaged one) and its DoLP and AoLP images (polar.h). */
+static glint_status polar_images(struct glint_report_scene *s, struct scene_work *w,
+                                 struct glint_error *err)
+{
+    struct glint_image img = {0};
+    struct glint_stats stats;
+    struct glint_report_polar p;
+    glint_status st;
+    if (w->ro.settings.polarization != GLINT_POLARIZATION_STOKES) return GLINT_OK;
+    memset(&p, 0, sizeof p);
+    st = glint_render(w->scene, &w->ro, &img, &stats, err);
+    if (st == GLINT_OK) st = glint_report_polar_compute(&img, &p, err);
+    if (st == GLINT_OK) st = glint_report_polar_write(&p, w->dir, err);
+    if (st == GLINT_OK) {
+        s->stokes = 1;
+        dolp_max(s, &p);
+    }
+    glint_report_polar_destroy(&p);
+    glint_image_destroy(&img);
+    return st;
+}
+
 static glint_status process_scene(struct glint_report *r, struct glint_report_scene *s,
                                   const char *out_dir, struct glint_error *err)
 {
@@ -572,7 +607,8 @@ static glint_status process_scene(struct glint_report *r, struct glint_report_sc
     if ((st = load_scene(r, s, out_dir, &w, err)) == GLINT_OK &&
         (st = glint_images(s, &w, err)) == GLINT_OK &&
         (st = povray_images(r, s, &w, err)) == GLINT_OK &&
-        (st = compare_scene(r, s, &w, err)) == GLINT_OK) {
+        (st = compare_scene(r, s, &w, err)) == GLINT_OK &&
+        (st = polar_images(s, &w, err)) == GLINT_OK) {
         /* the size of each named deviation, on the pixels it can affect */
         e = pixel_errors(&w.clamped, &w.pov);
         if (e != NULL) measure_deviations(s, w.scene, &w.ro.settings, e, r->opt->threads);

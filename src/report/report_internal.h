@@ -53,6 +53,11 @@ struct glint_report_scene {
     int pass;
     int dev_count, dev_dropped, dev_approx;
     struct glint_report_deviation devs[GLINT_POVRAY_DEVIATION_MAX];
+    /* a Stokes scene (render.polarization: stokes): its DoLP and AoLP images
+       (polar.h) from a second, Stokes render; the largest DoLP and where */
+    int stokes;
+    double dolp_max;
+    int dolp_max_x, dolp_max_y;
     double seconds;                         /* wall time of this scene's whole work */
     char cost_note[GLINT_ERROR_MESSAGE_MAX]; /* the cost study: run now, found, or why not */
     int cost_files;                          /* 1: OUT/scenes/NAME/cost holds a study */

@@ -7,6 +7,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "report/polar.h"
 #include "report/report_internal.h"
 #include "report/spd.h"
 #include "scene/effects.h"
@@ -131,6 +132,19 @@ static int scene_renders(json_t *o, const struct glint_report_scene *s)
     return bad;
 }
 
+/* A Stokes scene's DoLP and AoLP images and its largest DoLP. */
+static json_t *polar_json(const struct glint_report_scene *s)
+{
+    return json_pack("{s:o, s:o, s:o, s:o, s:o, s:o, s:{s:i, s:i}, s:s, s:o}", "dolp_png",
+                     scene_url(s->name, "dolp.png"), "aolp_png", scene_url(s->name, "aolp.png"),
+                     "dolp_bar_png", scene_url(s->name, "dolp-bar.png"), "aolp_bar_png",
+                     scene_url(s->name, "aolp-bar.png"), "polar_exr",
+                     scene_url(s->name, "polar.exr"), "dolp_max", glint_json_number(s->dolp_max),
+                     "dolp_max_at", "x", s->dolp_max_x, "y", s->dolp_max_y, "channel",
+                     "luminance 0.2126 R + 0.7152 G + 0.0722 B", "aolp_min_dolp",
+                     glint_json_number(GLINT_REPORT_AOLP_MIN_DOLP));
+}
+
 /* An SPD scene's deviation judged by its own limits (spd.h), or null. */
 static json_t *spd_deviation(const struct glint_report_scene *s)
 {
@@ -153,6 +167,7 @@ static json_t *scene_json(const struct glint_report_scene *s)
     bad = bad || json_object_update_new(o, json_pack("{s:o, s:i}", "deviations", deviations_array(s),
                                     "deviations_dropped", s->dev_dropped));
     bad = bad || json_object_set_new(o, "named_deviation", spd_deviation(s));
+    if (!bad && s->stokes) bad = json_object_set_new(o, "polarization", polar_json(s));
     bad = bad || json_object_set_new(
                      o, "images",
                      json_pack("{s:o, s:o, s:o, s:o, s:o}", "glint_png",

@@ -9,6 +9,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "report/polar.h"
 #include "report/report_internal.h"
 #include "report/spd.h"
 #include "scene/effects.h"
@@ -381,6 +382,35 @@ static void scene_images(struct glint_textbuf *b, const struct glint_report_scen
     glint_textbuf_puts(b, "</div>\n");
 }
 
+/* A Stokes scene's DoLP and AoLP images (polar.h), each over its colour bar. */
+static void scene_polar(struct glint_textbuf *b, const struct glint_report_scene *s)
+{
+    char cap[768];
+    if (!s->stokes) return;
+    glint_textbuf_puts(b, "<h3>Linear polarization (the Stokes render)</h3>\n<p class=\"note\">"
+                          "From the Stokes render's channels stokes.S0..S3 as luminance "
+                          "(0.2126 R + 0.7152 G + 0.0722 B), before the camera's analyzer; "
+                          "the comparison with POV-Ray above used the averaged render.</p>\n"
+                          "<div class=\"row\">\n");
+    snprintf(cap, sizeof cap,
+             "degree of linear polarization &radic;(S1&sup2; + S2&sup2;) / S0, viridis "
+             "0 (left) &ndash; 1 (right) on the bar; largest %.9f at pixel %d, %d",
+             s->dolp_max, s->dolp_max_x, s->dolp_max_y);
+    figure(b, s, "dolp.png", "degree of linear polarization", cap);
+    figure(b, s, "dolp-bar.png", "colour bar of the DoLP image, 0 to 1", "DoLP colour bar: 0 &ndash; 0.5 &ndash; 1");
+    snprintf(cap, sizeof cap,
+             "angle of linear polarization atan2(S2, S1) / 2 from the image's right towards its "
+             "bottom, hue wheel &minus;90&deg; (left) &ndash; 90&deg; (right) on the bar, "
+             "grey where DoLP &lt; %g (no meaningful angle)",
+             GLINT_REPORT_AOLP_MIN_DOLP);
+    figure(b, s, "aolp.png", "angle of linear polarization", cap);
+    figure(b, s, "aolp-bar.png", "colour bar of the AoLP image, -90 to 90 degrees",
+           "AoLP colour bar: &minus;90&deg; &ndash; 0&deg; &ndash; 90&deg; (cyclic: both ends red)");
+    glint_textbuf_puts(b, "</div>\n<p class=\"note\">Values: ");
+    link(b, s, "polar.exr", "polar.exr");
+    glint_textbuf_puts(b, " (DoLP as grey, AoLP in degrees as channel polar.aolp_deg).</p>\n");
+}
+
 /* One scene's section: the comparison against the thresholds. */
 static void scene_metrics(struct glint_textbuf *b, const struct glint_report_scene *s, int index)
 {
@@ -534,6 +564,7 @@ static void html_scene(struct glint_textbuf *b, const struct glint_report_scene 
         return;
     }
     scene_images(b, s);
+    scene_polar(b, s);
     scene_metrics(b, s, index);
     scene_renders(b, s, index);
     scene_effects(b, s);

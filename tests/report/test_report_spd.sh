@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # glint report takes the SPD scenes (SCENES/spd/NAME.nff, src/report/spd.h):
-# three of them beside one YAML scene, each compared with POV-Ray at the SPD
+# three of them beside one YAML scene (brewster, whose DoLP and AoLP images
+# are checked to be there), each compared with POV-Ray at the SPD
 # size (128 x 128), and each verdict checked against the limits it must be
 # judged by:
 #   tetra-1  no deviation: the default bar (99.9 % within 1/255), and it passes;
@@ -22,17 +23,9 @@ fail=0
 mkdir -p "$T/scenes/spd"
 cp "$ROOT/scenes/spd/tetra-1.nff" "$ROOT/scenes/spd/gears-1.nff" "$T/scenes/spd/"
 cp "$ROOT/scenes/spd/gears-1.nff" "$T/scenes/spd/gears-9.nff"
-cat >"$T/scenes/a-ball.yaml" <<'YAML'
-image: {width: 32, height: 24}
-render: {max_depth: 2, threshold: 0}
-camera: {position: [0, 1, -5], look_at: [0, 1, 0], up: [0, 1, 0], fov_deg: 50}
-background: [0.2, 0.3, 0.5]
-lights: [{position: [-5, 10, -10], color: [1, 1, 1]}]
-materials:
-  red: {kd: [0.8, 0.1, 0.1]}
-objects:
-  - {sphere: {center: [0, 1, 0], radius: 1}, material: red}
-YAML
+# a YAML scene beside them: brewster (a Stokes scene) at 41 x 31, which also
+# gets its DoLP and AoLP images (src/report/polar.h)
+sed 's/^image: .*/image:  {width: 41, height: 31}/' "$ROOT/scenes/brewster.yaml" >"$T/scenes/brewster.yaml"
 # exit 1: gears-9 fails the default bar, as it must
 "$G" report --scenes "$T/scenes" --out "$T/rep" --no-validation --threads 2 >"$T/out" 2>"$T/err"
 rc=$?
@@ -49,9 +42,14 @@ bad = []
 def need(cond, what):
     if not cond: bad.append(what)
 by = {x["scene"]: x for x in s["scenes"]}
-need([x["scene"] for x in s["scenes"]] == ["a-ball", "gears-1", "gears-9", "tetra-1"],
+need([x["scene"] for x in s["scenes"]] == ["brewster", "gears-1", "gears-9", "tetra-1"],
      "the YAML scene, then the SPD scenes sorted: %r" % list(by))
-need(by.get("a-ball", {}).get("set") == "yaml", "a-ball is a YAML scene")
+b = by.get("brewster", {})
+need(b.get("set") == "yaml" and b.get("pass") is True, "brewster: a YAML scene, passing")
+pol = b.get("polarization") or {}
+need(pol.get("dolp_png") == "scenes/brewster/dolp.png", "brewster: its DoLP image listed")
+need(abs(pol.get("dolp_max", 0) - 1) < 1e-6, "brewster: fully polarized somewhere (%r)" % pol.get("dolp_max"))
+need(all("polarization" not in by[n] for n in ("gears-1", "tetra-1")), "no DoLP image without Stokes")
 for n in ("gears-1", "gears-9", "tetra-1"):
     x = by.get(n)
     if x is None:
@@ -87,5 +85,9 @@ H="$T/rep/index.html"
 grep -q 'id="scene-gears-1"' "$H" || { echo "FAIL: index.html has no gears-1 section"; fail=1; }
 grep -q 'named: <code>transparent_polygons</code>' "$H" || { echo "FAIL: the overview does not name gears-1's deviation"; fail=1; }
 grep -q 'src/report/spd.c: transparent_polygons (gears-1)' "$H" || { echo "FAIL: gears-1's limits are not shown with their source"; fail=1; }
+for f in dolp.png aolp.png dolp-bar.png aolp-bar.png polar.exr; do
+  [[ -s "$T/rep/scenes/brewster/$f" ]] || { echo "FAIL: scenes/brewster/$f missing"; fail=1; }
+  grep -q "src=\"scenes/brewster/$f\"" "$H" || [[ $f == polar.exr ]] || { echo "FAIL: index.html does not show $f"; fail=1; }
+done
 [[ $fail -eq 0 ]] && echo "report_spd: ok"
 exit $fail

@@ -14,3 +14,7 @@ glint_add_test(NAME report_unit LABELS unit
 glint_add_script_test(NAME report_spd LABELS cli reference TIMEOUT 300
   SCRIPT tests/report/test_report_spd.sh)
 set_tests_properties(report_spd PROPERTIES SKIP_RETURN_CODE 77)
+# The DoLP and AoLP images of a Stokes scene (src/report/polar.h): known Stokes
+# pixels, and scenes/brewster.yaml at 41 x 31 against the closed form per pixel.
+glint_add_test(NAME report_polar LABELS unit polarization
+  SOURCES ${CMAKE_CURRENT_LIST_DIR}/test_report_polar.c)
