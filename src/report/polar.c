@@ -80,14 +80,12 @@ static double luma(float *const ch[3], size_t i)
            GLINT_REPORT_LUMA_B * finite_or_zero(ch[2][i]);
 }
 
-glint_status glint_report_polar_compute(const struct glint_image *img,
-                                        struct glint_report_polar *p, struct glint_error *err)
+/* The 12 Stokes planes of img, ch[k][c]; GLINT_EINVALID naming a missing one. */
+static glint_status stokes_planes(const struct glint_image *img, float *ch[4][3],
+                                  struct glint_error *err)
 {
     static const char colour[3] = {'R', 'G', 'B'};
-    float *ch[4][3];
-    size_t n = (size_t)img->width * (size_t)img->height, i;
     int k, c;
-    memset(p, 0, sizeof *p);
     for (k = 0; k < 4; k++)
         for (c = 0; c < 3; c++) {
             char name[16];
@@ -97,6 +95,31 @@ glint_status glint_report_polar_compute(const struct glint_image *img,
                                        "The render has no channel %s (not a Stokes render).",
                                        name);
         }
+    return GLINT_OK;
+}
+
+int glint_report_polar_pixel(const struct glint_image *img, int x, int y, double s[4])
+{
+    float *ch[4][3];
+    struct glint_error err;
+    size_t i;
+    int k;
+    if (x < 0 || y < 0 || x >= img->width || y >= img->height ||
+        stokes_planes(img, ch, &err) != GLINT_OK)
+        return -1;
+    i = (size_t)y * (size_t)img->width + (size_t)x;
+    for (k = 0; k < 4; k++) s[k] = luma(ch[k], i);
+    return 0;
+}
+
+glint_status glint_report_polar_compute(const struct glint_image *img,
+                                        struct glint_report_polar *p, struct glint_error *err)
+{
+    float *ch[4][3];
+    size_t n = (size_t)img->width * (size_t)img->height, i;
+    glint_status st;
+    memset(p, 0, sizeof *p);
+    if ((st = stokes_planes(img, ch, err)) != GLINT_OK) return st;
     p->dolp = malloc(n * sizeof *p->dolp);
     p->aolp_deg = malloc(n * sizeof *p->aolp_deg);
     if (p->dolp == NULL || p->aolp_deg == NULL) {

@@ -50,6 +50,10 @@ glint_status glint_report_polar_compute(const struct glint_image *img,
 
 void glint_report_polar_destroy(struct glint_report_polar *p);
 
+/* The luminance Stokes vector (S0..S3) of pixel (x, y) of a Stokes render; -1
+ * when img has no Stokes channels or the pixel is outside it. */
+int glint_report_polar_pixel(const struct glint_image *img, int x, int y, double s[4]);
+
 /* The sRGB codes of the two colour maps: viridis at t in [0, 1] (clamped), and
  * the hue wheel at an angle in degrees (period 180: -90 and 90 are one colour). */
 void glint_report_polar_viridis(double t, uint8_t rgb[3]);

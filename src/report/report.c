@@ -591,6 +591,7 @@ static glint_status polar_images(struct glint_report_scene *s, struct scene_work
     if (st == GLINT_OK) {
         s->stokes = 1;
         dolp_max(s, &p);
+        s->polar_rows = glint_report_polar_table(s->name, &img, s->polar_row);
     }
     glint_report_polar_destroy(&p);
     glint_image_destroy(&img);

@@ -10,6 +10,7 @@
 #include "povray/export.h"
 #include "povray/run.h"
 #include "render/render.h"
+#include "report/polar_table.h"
 #include "report/report.h"
 #include "util/textbuf.h"
 
@@ -58,6 +59,8 @@ struct glint_report_scene {
     int stokes;
     double dolp_max;
     int dolp_max_x, dolp_max_y;
+    int polar_rows; /* its closed-form table (polar_table.h), 0 rows for most */
+    struct glint_report_polar_row polar_row[GLINT_REPORT_POLAR_ROWS_MAX];
     double seconds;                         /* wall time of this scene's whole work */
     char cost_note[GLINT_ERROR_MESSAGE_MAX]; /* the cost study: run now, found, or why not */
     int cost_files;                          /* 1: OUT/scenes/NAME/cost holds a study */

@@ -132,17 +132,40 @@ static int scene_renders(json_t *o, const struct glint_report_scene *s)
     return bad;
 }
 
-/* A Stokes scene's DoLP and AoLP images and its largest DoLP. */
+/* A Stokes scene's closed-form rows (polar_table.h). */
+static json_t *polar_rows(const struct glint_report_scene *s)
+{
+    json_t *a = json_array();
+    int k;
+    for (k = 0; k < s->polar_rows && a != NULL; k++) {
+        const struct glint_report_polar_row *row = &s->polar_row[k];
+        json_t *o = json_pack("{s:s, s:o, s:o, s:o, s:o, s:s}", "what", row->what,
+                              "closed_form", glint_json_number(row->closed_form), "measured",
+                              glint_json_number(row->measured), "tolerance",
+                              glint_json_number(row->ok < 0 ? GLINT_REPORT_NO_NUMBER
+                                                            : row->tolerance),
+                              "ok", row->ok < 0 ? json_null() : json_boolean(row->ok), "note",
+                              row->note);
+        if (json_array_append_new(a, o) != 0) {
+            json_decref(a);
+            a = NULL;
+        }
+    }
+    return a;
+}
+
+/* A Stokes scene's DoLP and AoLP images, its largest DoLP, its closed-form table. */
 static json_t *polar_json(const struct glint_report_scene *s)
 {
-    return json_pack("{s:o, s:o, s:o, s:o, s:o, s:o, s:{s:i, s:i}, s:s, s:o}", "dolp_png",
+    return json_pack("{s:o, s:o, s:o, s:o, s:o, s:o, s:{s:i, s:i}, s:s, s:o, s:o}", "dolp_png",
                      scene_url(s->name, "dolp.png"), "aolp_png", scene_url(s->name, "aolp.png"),
                      "dolp_bar_png", scene_url(s->name, "dolp-bar.png"), "aolp_bar_png",
                      scene_url(s->name, "aolp-bar.png"), "polar_exr",
                      scene_url(s->name, "polar.exr"), "dolp_max", glint_json_number(s->dolp_max),
                      "dolp_max_at", "x", s->dolp_max_x, "y", s->dolp_max_y, "channel",
                      "luminance 0.2126 R + 0.7152 G + 0.0722 B", "aolp_min_dolp",
-                     glint_json_number(GLINT_REPORT_AOLP_MIN_DOLP));
+                     glint_json_number(GLINT_REPORT_AOLP_MIN_DOLP), "closed_form",
+                     polar_rows(s));
 }
 
 /* An SPD scene's deviation judged by its own limits (spd.h), or null. */

@@ -382,8 +382,35 @@ static void scene_images(struct glint_textbuf *b, const struct glint_report_scen
     glint_textbuf_puts(b, "</div>\n");
 }
 
+/* A Stokes scene's closed-form table (polar_table.h). */
+static void polar_table(struct glint_textbuf *b, const struct glint_report_scene *s, int index)
+{
+    static const char *const columns[] = {"quantity (Stokes render, centre pixel)", "closed form",
+                                          "measured", "|difference|", "check", "why", NULL};
+    int k;
+    if (s->polar_rows == 0) return;
+    table_head(b, "polar", index, columns);
+    for (k = 0; k < s->polar_rows; k++) {
+        const struct glint_report_polar_row *row = &s->polar_row[k];
+        glint_textbuf_puts(b, "<tr>");
+        td_text(b, row->what);
+        td_num(b, "%.12g", row->closed_form);
+        td_num(b, "%.12g", row->measured);
+        td_num(b, "%.3g", fabs(row->measured - row->closed_form));
+        if (row->ok < 0)
+            glint_textbuf_puts(b, "<td>not checked</td>");
+        else
+            glint_textbuf_printf(b, "<td>&le; %g %s</td>", row->tolerance,
+                                 row->ok ? "&#10003;" : "&#10007;");
+        td_text(b, row->note);
+        glint_textbuf_puts(b, "</tr>\n");
+    }
+    glint_textbuf_puts(b, "</tbody></table>\n<p class=\"note\">Shown for the physics; the "
+                          "scene's verdict is its comparison with POV-Ray.</p>\n");
+}
+
 /* A Stokes scene's DoLP and AoLP images (polar.h), each over its colour bar. */
-static void scene_polar(struct glint_textbuf *b, const struct glint_report_scene *s)
+static void scene_polar(struct glint_textbuf *b, const struct glint_report_scene *s, int index)
 {
     char cap[768];
     if (!s->stokes) return;
@@ -409,6 +436,7 @@ static void scene_polar(struct glint_textbuf *b, const struct glint_report_scene
     glint_textbuf_puts(b, "</div>\n<p class=\"note\">Values: ");
     link(b, s, "polar.exr", "polar.exr");
     glint_textbuf_puts(b, " (DoLP as grey, AoLP in degrees as channel polar.aolp_deg).</p>\n");
+    polar_table(b, s, index);
 }
 
 /* One scene's section: the comparison against the thresholds. */
@@ -564,7 +592,7 @@ static void html_scene(struct glint_textbuf *b, const struct glint_report_scene 
         return;
     }
     scene_images(b, s);
-    scene_polar(b, s);
+    scene_polar(b, s, index);
     scene_metrics(b, s, index);
     scene_renders(b, s, index);
     scene_effects(b, s);

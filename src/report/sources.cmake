@@ -1,4 +1,5 @@
 # report.c and friends: the reference-diff report (spd.c: the SPD scenes' deviations; polar.c: DoLP/AoLP images); figures.c: the optics figures
 # shared with `glint curves --plot`.
 glint_module_sources(GLINT_REPORT_SOURCES report report.c report_write.c report_json.c
-  validation.c curves.c experiments.c figures.c spd.c polar.c)
+  validation.c curves.c experiments.c figures.c spd.c polar.c
+  polar_table.c)

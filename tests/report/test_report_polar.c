@@ -28,6 +28,7 @@
 #include "render/camera.h"
 #include "render/render.h"
 #include "report/polar.h"
+#include "report/polar_table.h"
 #include "scene/scene.h"
 
 /* The render's Stokes channels are floats: each of S0, S1, S2 carries a relative
@@ -204,12 +205,46 @@ static void test_brewster(void **state)
     glint_scene_destroy(scene);
 }
 
+/* The closed-form table reads the centre pixel: circular light passes the rhomb's
+ * rows, linear light fails them, an even size is not read, other scenes have none. */
+static void test_closed_form_table(void **state)
+{
+    static const double circular[3][4] = {{1, 0, 0, 0}, {2, 0, 0, -2}, {1, 0, 0, 0}};
+    static const double linear[3][4] = {{1, 0, 0, 0}, {2, 0, 2, 0}, {1, 0, 0, 0}};
+    struct glint_report_polar_row rows[GLINT_REPORT_POLAR_ROWS_MAX];
+    struct glint_image img;
+    (void)state;
+    stokes_image(&img, circular, 3);
+    assert_int_equal(glint_report_polar_table("fresnel-rhomb", &img, rows), 2);
+    assert_int_equal(rows[0].ok, 1);
+    glint_assert_near(rows[0].measured, 1.0, 1e-12);
+    assert_int_equal(rows[1].ok, 1);
+    glint_assert_near(rows[1].measured, 45.0, 1e-9);
+    glint_assert_near(rows[1].closed_form, 45.0, 1e-4);
+    assert_int_equal(glint_report_polar_table("course-spheres", &img, rows), 0);
+    glint_image_destroy(&img);
+    stokes_image(&img, linear, 3);
+    assert_int_equal(glint_report_polar_table("fresnel-rhomb", &img, rows), 2);
+    assert_int_equal(rows[0].ok, 0);
+    assert_int_equal(rows[1].ok, 0);
+    assert_int_equal(glint_report_polar_table("brewster", &img, rows), 1);
+    assert_int_equal(rows[0].ok, 1); /* fully polarized: Brewster's closed form is 1 */
+    glint_image_destroy(&img);
+    stokes_image(&img, linear, 2);
+    assert_int_equal(glint_report_polar_table("brewster", &img, rows), 1);
+    assert_int_equal(rows[0].ok, -1);
+    assert_true(isnan(rows[0].measured));
+    assert_non_null(strstr(rows[0].note, "odd"));
+    glint_image_destroy(&img);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_known_pixels),
         cmocka_unit_test(test_not_stokes),
         cmocka_unit_test(test_brewster),
+        cmocka_unit_test(test_closed_form_table),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }

@@ -49,6 +49,9 @@ need(b.get("set") == "yaml" and b.get("pass") is True, "brewster: a YAML scene, 
 pol = b.get("polarization") or {}
 need(pol.get("dolp_png") == "scenes/brewster/dolp.png", "brewster: its DoLP image listed")
 need(abs(pol.get("dolp_max", 0) - 1) < 1e-6, "brewster: fully polarized somewhere (%r)" % pol.get("dolp_max"))
+cf = pol.get("closed_form") or [{}]
+need(cf[0].get("ok") is True and abs(cf[0].get("measured", 0) - 1) < 1e-6,
+     "brewster: its closed-form row read from the render: %r" % cf[0])
 need(all("polarization" not in by[n] for n in ("gears-1", "tetra-1")), "no DoLP image without Stokes")
 for n in ("gears-1", "gears-9", "tetra-1"):
     x = by.get(n)
