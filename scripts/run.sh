@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # The main job: installs what glint needs, builds it, renders every course scene in
-# scenes/ with glint and with POV-Ray 3.7, compares them pixel by pixel and writes
-# the reference-diff report to out/report/index.html.
+# scenes/ and the SPD scenes in scenes/spd/ (at 128 x 128) with glint and with
+# POV-Ray 3.7, compares them pixel by pixel and writes the reference-diff report to
+# out/report/index.html.
 # Usage: scripts/run.sh [OUT_DIR]   (default out/)
 set -euo pipefail
 cd "$(dirname "$0")/.."
