@@ -10,6 +10,7 @@
 #include "povray/export.h"
 #include "povray/run.h"
 #include "render/render.h"
+#include "report/polar_table.h"
 #include "report/report.h"
 #include "util/textbuf.h"
 
@@ -31,8 +32,10 @@ struct glint_report_deviation {
 };
 
 struct glint_report_scene {
-    char name[GLINT_REPORT_NAME_MAX];       /* file name without .yaml */
+    char name[GLINT_REPORT_NAME_MAX];       /* file name without .yaml or .nff */
     char path[GLINT_REPORT_PATH_MAX];       /* the scene file */
+    int spd;                                /* 1: an SPD scene (SCENES/spd/NAME.nff, spd.h) */
+    char copy[16];                          /* its copy in OUT/scenes/NAME: scene.yaml, scene.nff */
     int done;                               /* rendered, compared, images written */
     glint_status status;                    /* GLINT_OK or why not done */
     char error[GLINT_ERROR_MESSAGE_MAX];
@@ -51,6 +54,13 @@ struct glint_report_scene {
     int pass;
     int dev_count, dev_dropped, dev_approx;
     struct glint_report_deviation devs[GLINT_POVRAY_DEVIATION_MAX];
+    /* a Stokes scene (render.polarization: stokes): its DoLP and AoLP images
+       (polar.h) from a second, Stokes render; the largest DoLP and where */
+    int stokes;
+    double dolp_max;
+    int dolp_max_x, dolp_max_y;
+    int polar_rows; /* its closed-form table (polar_table.h), 0 rows for most */
+    struct glint_report_polar_row polar_row[GLINT_REPORT_POLAR_ROWS_MAX];
     double seconds;                         /* wall time of this scene's whole work */
     char cost_note[GLINT_ERROR_MESSAGE_MAX]; /* the cost study: run now, found, or why not */
     int cost_files;                          /* 1: OUT/scenes/NAME/cost holds a study */

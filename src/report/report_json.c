@@ -7,7 +7,9 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "report/polar.h"
 #include "report/report_internal.h"
+#include "report/spd.h"
 #include "scene/effects.h"
 #include "util/json.h"
 
@@ -130,10 +132,55 @@ static int scene_renders(json_t *o, const struct glint_report_scene *s)
     return bad;
 }
 
+/* A Stokes scene's closed-form rows (polar_table.h). */
+static json_t *polar_rows(const struct glint_report_scene *s)
+{
+    json_t *a = json_array();
+    int k;
+    for (k = 0; k < s->polar_rows && a != NULL; k++) {
+        const struct glint_report_polar_row *row = &s->polar_row[k];
+        json_t *o = json_pack("{s:s, s:o, s:o, s:o, s:o, s:s}", "what", row->what,
+                              "closed_form", glint_json_number(row->closed_form), "measured",
+                              glint_json_number(row->measured), "tolerance",
+                              glint_json_number(row->ok < 0 ? GLINT_REPORT_NO_NUMBER
+                                                            : row->tolerance),
+                              "ok", row->ok < 0 ? json_null() : json_boolean(row->ok), "note",
+                              row->note);
+        if (json_array_append_new(a, o) != 0) {
+            json_decref(a);
+            a = NULL;
+        }
+    }
+    return a;
+}
+
+/* A Stokes scene's DoLP and AoLP images, its largest DoLP, its closed-form table. */
+static json_t *polar_json(const struct glint_report_scene *s)
+{
+    return json_pack("{s:o, s:o, s:o, s:o, s:o, s:o, s:{s:i, s:i}, s:s, s:o, s:o}", "dolp_png",
+                     scene_url(s->name, "dolp.png"), "aolp_png", scene_url(s->name, "aolp.png"),
+                     "dolp_bar_png", scene_url(s->name, "dolp-bar.png"), "aolp_bar_png",
+                     scene_url(s->name, "aolp-bar.png"), "polar_exr",
+                     scene_url(s->name, "polar.exr"), "dolp_max", glint_json_number(s->dolp_max),
+                     "dolp_max_at", "x", s->dolp_max_x, "y", s->dolp_max_y, "channel",
+                     "luminance 0.2126 R + 0.7152 G + 0.0722 B", "aolp_min_dolp",
+                     glint_json_number(GLINT_REPORT_AOLP_MIN_DOLP), "closed_form",
+                     polar_rows(s));
+}
+
+/* An SPD scene's deviation judged by its own limits (spd.h), or null. */
+static json_t *spd_deviation(const struct glint_report_scene *s)
+{
+    const struct glint_report_spd_limits *lim;
+    const struct glint_report_spd_deviation *d;
+    if (!s->spd || (d = glint_report_spd_deviation(s->name, &lim)) == NULL) return json_null();
+    return json_string(d->id);
+}
+
 static json_t *scene_json(const struct glint_report_scene *s)
 {
-    json_t *o = json_pack("{s:s, s:s, s:s}", "scene", s->name, "file", s->path, "status",
-                          s->done ? "ok" : "error");
+    json_t *o = json_pack("{s:s, s:s, s:s, s:s}", "scene", s->name, "file", s->path, "set",
+                          s->spd ? "spd" : "yaml", "status", s->done ? "ok" : "error");
     int bad = o == NULL;
     if (!bad && !s->done) bad |= json_object_set_new(o, "error", json_string(s->error));
     bad = bad || json_object_update_new(o, json_pack("{s:b, s:i, s:i, s:i, s:o}", "pass", s->done && s->pass,
@@ -142,6 +189,8 @@ static json_t *scene_json(const struct glint_report_scene *s)
     bad = bad || scene_errors(o, s) || scene_renders(o, s);
     bad = bad || json_object_update_new(o, json_pack("{s:o, s:i}", "deviations", deviations_array(s),
                                     "deviations_dropped", s->dev_dropped));
+    bad = bad || json_object_set_new(o, "named_deviation", spd_deviation(s));
+    if (!bad && s->stokes) bad = json_object_set_new(o, "polarization", polar_json(s));
     bad = bad || json_object_set_new(
                      o, "images",
                      json_pack("{s:o, s:o, s:o, s:o, s:o}", "glint_png",

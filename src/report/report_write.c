@@ -9,7 +9,9 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "report/polar.h"
 #include "report/report_internal.h"
+#include "report/spd.h"
 #include "scene/effects.h"
 #include "util/fileio.h"
 
@@ -291,6 +293,15 @@ static void seconds_cell(struct glint_textbuf *b, double s)
         glint_textbuf_puts(b, "<td class=\"num\">unknown</td>");
 }
 
+/* An SPD scene judged against its own limits: the deviation's name (spd.h). */
+static void spd_deviation_name(struct glint_textbuf *b, const struct glint_report_scene *s)
+{
+    const struct glint_report_spd_limits *lim;
+    const struct glint_report_spd_deviation *d;
+    if (!s->spd || (d = glint_report_spd_deviation(s->name, &lim)) == NULL) return;
+    escaped(b, "<br>named: <code>", d->id, "</code>");
+}
+
 static void html_overview(struct glint_textbuf *b, const struct glint_report *r)
 {
     static const char *const columns[] = {
@@ -303,6 +314,7 @@ static void html_overview(struct glint_textbuf *b, const struct glint_report *r)
         const struct glint_report_scene *s = &r->scenes[i];
         glint_textbuf_puts(b, "<tr><td>");
         segment_link(b, "#scene-", s->name, "", s->name);
+        if (s->spd) glint_textbuf_puts(b, " <span class=\"chip\">SPD</span>");
         glint_textbuf_puts(b, "</td><td>");
         badge(b, s->done, s->pass);
         glint_textbuf_puts(b, "</td>");
@@ -315,8 +327,10 @@ static void html_overview(struct glint_textbuf *b, const struct glint_report *r)
             td_num(b, "%.1f dB", s->within.psnr_db);
             seconds_cell(b, s->glint.seconds);
             seconds_cell(b, s->pov.trace_seconds);
-            glint_textbuf_printf(b, "<td class=\"num\">%d (%d approx)</td>", s->dev_count,
+            glint_textbuf_printf(b, "<td class=\"num\">%d (%d approx)", s->dev_count,
                                  s->dev_approx);
+            spd_deviation_name(b, s);
+            glint_textbuf_puts(b, "</td>");
         } else {
             glint_textbuf_puts(b, "<td colspan=\"7\">");
             glint_textbuf_html(b, s->error);
@@ -366,6 +380,63 @@ static void scene_images(struct glint_textbuf *b, const struct glint_report_scen
              s->within.max_error > 0 ? s->within.max_error : s->thr.within_error);
     figure(b, s, "heatmap-auto.png", "difference heat map, scaled to the max error", cap);
     glint_textbuf_puts(b, "</div>\n");
+}
+
+/* A Stokes scene's closed-form table (polar_table.h). */
+static void polar_table(struct glint_textbuf *b, const struct glint_report_scene *s, int index)
+{
+    static const char *const columns[] = {"quantity (Stokes render, centre pixel)", "closed form",
+                                          "measured", "|difference|", "check", "why", NULL};
+    int k;
+    if (s->polar_rows == 0) return;
+    table_head(b, "polar", index, columns);
+    for (k = 0; k < s->polar_rows; k++) {
+        const struct glint_report_polar_row *row = &s->polar_row[k];
+        glint_textbuf_puts(b, "<tr>");
+        td_text(b, row->what);
+        td_num(b, "%.12g", row->closed_form);
+        td_num(b, "%.12g", row->measured);
+        td_num(b, "%.3g", fabs(row->measured - row->closed_form));
+        if (row->ok < 0)
+            glint_textbuf_puts(b, "<td>not checked</td>");
+        else
+            glint_textbuf_printf(b, "<td>&le; %g %s</td>", row->tolerance,
+                                 row->ok ? "&#10003;" : "&#10007;");
+        td_text(b, row->note);
+        glint_textbuf_puts(b, "</tr>\n");
+    }
+    glint_textbuf_puts(b, "</tbody></table>\n<p class=\"note\">Shown for the physics; the "
+                          "scene's verdict is its comparison with POV-Ray.</p>\n");
+}
+
+/* A Stokes scene's DoLP and AoLP images (polar.h), each over its colour bar. */
+static void scene_polar(struct glint_textbuf *b, const struct glint_report_scene *s, int index)
+{
+    char cap[768];
+    if (!s->stokes) return;
+    glint_textbuf_puts(b, "<h3>Linear polarization (the Stokes render)</h3>\n<p class=\"note\">"
+                          "From the Stokes render's channels stokes.S0..S3 as luminance "
+                          "(0.2126 R + 0.7152 G + 0.0722 B), before the camera's analyzer; "
+                          "the comparison with POV-Ray above used the averaged render.</p>\n"
+                          "<div class=\"row\">\n");
+    snprintf(cap, sizeof cap,
+             "degree of linear polarization &radic;(S1&sup2; + S2&sup2;) / S0, viridis "
+             "0 (left) &ndash; 1 (right) on the bar; largest %.9f at pixel %d, %d",
+             s->dolp_max, s->dolp_max_x, s->dolp_max_y);
+    figure(b, s, "dolp.png", "degree of linear polarization", cap);
+    figure(b, s, "dolp-bar.png", "colour bar of the DoLP image, 0 to 1", "DoLP colour bar: 0 &ndash; 0.5 &ndash; 1");
+    snprintf(cap, sizeof cap,
+             "angle of linear polarization atan2(S2, S1) / 2 from the image's right towards its "
+             "bottom, hue wheel &minus;90&deg; (left) &ndash; 90&deg; (right) on the bar, "
+             "grey where DoLP &lt; %g (no meaningful angle)",
+             GLINT_REPORT_AOLP_MIN_DOLP);
+    figure(b, s, "aolp.png", "angle of linear polarization", cap);
+    figure(b, s, "aolp-bar.png", "colour bar of the AoLP image, -90 to 90 degrees",
+           "AoLP colour bar: &minus;90&deg; &ndash; 0&deg; &ndash; 90&deg; (cyclic: both ends red)");
+    glint_textbuf_puts(b, "</div>\n<p class=\"note\">Values: ");
+    link(b, s, "polar.exr", "polar.exr");
+    glint_textbuf_puts(b, " (DoLP as grey, AoLP in degrees as channel polar.aolp_deg).</p>\n");
+    polar_table(b, s, index);
 }
 
 /* One scene's section: the comparison against the thresholds. */
@@ -501,7 +572,7 @@ static void scene_files(struct glint_textbuf *b, const struct glint_report_scene
     glint_textbuf_puts(b, " (both 16-bit linear) &middot; ");
     link(b, s, "scene.pov", "scene.pov");
     glint_textbuf_puts(b, " &middot; ");
-    link(b, s, "scene.yaml", "scene.yaml");
+    link(b, s, s->copy, s->copy);
     glint_textbuf_puts(b, "</p>\n");
 }
 
@@ -521,6 +592,7 @@ static void html_scene(struct glint_textbuf *b, const struct glint_report_scene 
         return;
     }
     scene_images(b, s);
+    scene_polar(b, s, index);
     scene_metrics(b, s, index);
     scene_renders(b, s, index);
     scene_effects(b, s);
