@@ -27,3 +27,16 @@ void glint_scene_destroy(struct glint_scene *scene)
     free(scene->lights);
     free(scene);
 }
+
+bool glint_render_settings_equal(const struct glint_render_settings *a,
+                                 const struct glint_render_settings *b)
+{
+    /* a new field changes the size: compare it here too, then update the size */
+    _Static_assert(sizeof(struct glint_render_settings) == 64,
+                   "glint_render_settings_equal compares every field");
+    return a->width == b->width && a->height == b->height && a->max_depth == b->max_depth &&
+           a->threshold == b->threshold && a->spp == b->spp && a->shadows == b->shadows &&
+           a->offset == b->offset && a->offset_eps == b->offset_eps &&
+           a->arithmetic == b->arithmetic && a->polarization == b->polarization &&
+           a->dispersion == b->dispersion && a->wavelengths == b->wavelengths;
+}

@@ -190,6 +190,11 @@ static inline int glint_material_dispersive(const struct glint_material *m)
 /* Fills the documented defaults (used by the loader before it reads a file, and
  * by tests that build scenes in code). Does not allocate. */
 void glint_scene_defaults(struct glint_scene *scene);
+
+/* Whether two settings are equal field by field (padding bytes aside, which
+ * struct assignment need not copy, so memcmp cannot tell). */
+bool glint_render_settings_equal(const struct glint_render_settings *a,
+                                 const struct glint_render_settings *b);
 void glint_material_defaults(struct glint_material *mat);
 
 /* Loading and freeing (glint_scene_load, glint_scene_load_string,

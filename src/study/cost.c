@@ -323,21 +323,112 @@ static int knob_cases(enum glint_cost_knob knob, const struct glint_render_setti
     return n;
 }
 
+/* ---- settings rendered once ---------------------------------------------------- */
+
+/* Knobs share settings: the depth knob's reference is the threshold knob's, depth
+ * 5 at threshold 0 is spp 1 and the scaled bias, exact Fresnel is arithmetic's
+ * compensated setting. A setting the study has rendered and timed already is
+ * not rendered again: its row takes that render's times, rays and image (its
+ * error against its own knob's reference is computed as for any row). What is
+ * timed is the same render with the same settings, once instead of twice. */
+struct study {
+    const struct glint_scene *scene;
+    const struct glint_cost_plan *plan;
+    struct glint_progress *progress;
+    struct glint_cost_row *rows;
+    int same_as[GLINT_COST_ROWS_MAX]; /* an earlier-rendered job of the same render, or -1 */
+    bool kept[GLINT_COST_ROWS_MAX];   /* a later job takes this job's image */
+    struct glint_image images[GLINT_COST_ROWS_MAX]; /* the kept images */
+};
+
+/* The Fresnel override of a job as it acts: -1 when it changes no material. */
+static int acting_fresnel(const struct glint_scene *scene, int fresnel)
+{
+    int k;
+    if (fresnel < 0) return -1;
+    for (k = 0; k < scene->material_count; k++)
+        if (scene->materials[k].refract > 0.0 && (int)scene->materials[k].fresnel != fresnel)
+            return fresnel;
+    return -1;
+}
+
+/* Whether jobs a and b are one render: the C tracer, the same materials and
+ * equal settings. */
+static bool same_render(const struct glint_scene *scene, const struct glint_cost_job *a,
+                        const struct glint_cost_job *b)
+{
+    if ((a->knob == GLINT_COST_BACKEND && strcmp(a->value, "c") != 0) ||
+        (b->knob == GLINT_COST_BACKEND && strcmp(b->value, "c") != 0))
+        return false;
+    return acting_fresnel(scene, a->fresnel) == acting_fresnel(scene, b->fresnel) &&
+           glint_render_settings_equal(&a->settings, &b->settings);
+}
+
+/* The jobs in the order the study renders them (knob by knob, each knob's
+ * reference first), and for each the first one before it of the same render. */
+static void study_plan_reuse(struct study *s)
+{
+    const struct glint_cost_plan *plan = s->plan;
+    int order[GLINT_COST_ROWS_MAX], count = 0, first, n, k, a, b;
+    for (first = 0; first < plan->count; first += n) {
+        for (n = 1; first + n < plan->count && plan->jobs[first + n].knob == plan->jobs[first].knob;)
+            n++;
+        order[count++] = first + n - 1;
+        for (k = first; k < first + n - 1; k++) order[count++] = k;
+    }
+    for (a = 0; a < count; a++) {
+        s->same_as[order[a]] = -1;
+        for (b = 0; b < a && s->same_as[order[a]] < 0; b++)
+            if (s->same_as[order[b]] < 0 &&
+                same_render(s->scene, &plan->jobs[order[a]], &plan->jobs[order[b]])) {
+                s->same_as[order[a]] = order[b];
+                s->kept[order[b]] = true;
+            }
+    }
+}
+
+/* Job j's row (all but its error), and in *use the image to compare: rendered
+ * into *img (kept by s if a later job takes it), or an earlier render's. */
+static glint_status study_job(struct study *s, int j, struct glint_image *img,
+                              const struct glint_image **use, struct glint_error *err)
+{
+    const struct glint_cost_job *c = &s->plan->jobs[j];
+    struct glint_cost_row *row = &s->rows[j];
+    int i = s->same_as[j];
+    glint_status st;
+    if (i >= 0) {
+        *row = s->rows[i];
+        row->knob = c->knob;
+        snprintf(row->value, sizeof row->value, "%s", c->value);
+        row->numeric = c->numeric;
+        row->is_reference = c->is_reference;
+        glint_progress_add(s->progress, s->plan->opt.runs);
+        *use = &s->images[i];
+        return GLINT_OK;
+    }
+    st = run_timed(s->scene, s->plan, j, s->progress, img, row, err);
+    *use = img;
+    if (st == GLINT_OK && s->kept[j]) {
+        s->images[j] = *img;
+        memset(img, 0, sizeof *img);
+        *use = &s->images[j];
+    }
+    return st;
+}
+
 /* Renders the settings jobs[first .. first + n - 1] of one knob (its reference,
  * the last, first, so each is compared on the fly) into rows[first ..]. */
-static glint_status study_knob(const struct glint_scene *scene, const struct glint_cost_plan *plan,
-                               int first, int n, struct glint_progress *progress,
-                               struct glint_cost_row *rows, struct glint_error *err)
+static glint_status study_knob(struct study *s, int first, int n, struct glint_error *err)
 {
     struct glint_image ref = {0}, img = {0};
+    const struct glint_image *ref_use, *use;
     int k;
-    glint_status st = run_timed(scene, plan, first + n - 1, progress, &ref, &rows[first + n - 1],
-                                err);
+    glint_status st = study_job(s, first + n - 1, &ref, &ref_use, err);
     if (st != GLINT_OK) return st;
-    glint_cost_row_error(&ref, &ref, &rows[first + n - 1]);
+    glint_cost_row_error(ref_use, ref_use, &s->rows[first + n - 1]);
     for (k = first; k < first + n - 1 && st == GLINT_OK; k++) {
-        st = run_timed(scene, plan, k, progress, &img, &rows[k], err);
-        if (st == GLINT_OK) glint_cost_row_error(&ref, &img, &rows[k]);
+        st = study_job(s, k, &img, &use, err);
+        if (st == GLINT_OK) glint_cost_row_error(ref_use, use, &s->rows[k]);
         glint_image_destroy(&img);
     }
     glint_image_destroy(&ref);
@@ -433,31 +524,38 @@ glint_status glint_cost_study(const struct glint_scene *scene,
     struct glint_cost_plan *plan;
     struct glint_cost_row *rows;
     struct glint_progress progress;
+    struct study *s;
     glint_status st;
-    int first, n;
+    int first, n, k;
 
     memset(res, 0, sizeof *res);
     plan = malloc(sizeof *plan);
     rows = calloc(GLINT_COST_ROWS_MAX, sizeof *rows);
-    if (plan == NULL || rows == NULL) {
+    s = calloc(1, sizeof *s);
+    if (plan == NULL || rows == NULL || s == NULL) {
         free(plan);
         free(rows);
+        free(s);
         return glint_error_set(err, GLINT_ENOMEM, "Not enough memory for a cost study.");
     }
     st = glint_cost_plan_make(scene, opt, plan, err);
     if (st == GLINT_OK && out_dir) st = glint_fileio_mkdirs(out_dir, err);
     if (st == GLINT_OK) {
+        *s = (struct study){.scene = scene, .plan = plan, .progress = &progress, .rows = rows};
+        study_plan_reuse(s);
         glint_progress_init(&progress, "cost", (long long)plan->count * plan->opt.runs,
                             plan->opt.progress);
         /* knob by knob: each knob's settings follow one another in the plan */
         for (first = 0; first < plan->count && st == GLINT_OK; first += n) {
             for (n = 1; first + n < plan->count && plan->jobs[first + n].knob == plan->jobs[first].knob;)
                 n++;
-            st = study_knob(scene, plan, first, n, &progress, rows, err);
+            st = study_knob(s, first, n, err);
         }
         glint_progress_finish(&progress);
+        for (k = 0; k < plan->count; k++) glint_image_destroy(&s->images[k]);
     }
     if (st == GLINT_OK) st = glint_cost_finish(scene, plan, rows, out_dir, res, err);
+    free(s);
     free(rows);
     free(plan);
     return st;

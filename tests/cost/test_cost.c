@@ -154,10 +154,55 @@ static void test_depth_and_spp_curves(void **state)
     glint_scene_destroy(scene);
 }
 
+/* Settings shared by knobs are rendered once: the depth knob's reference is the
+ * threshold knob's, depth 5 (the scene's) is spp 1 and Fresnel "none" on this
+ * scene (whose glass has no Fresnel). A shared row carries the very times of
+ * the render it shares (three wall-clock medians never agree to the bit by
+ * chance), while its error is against its own knob's reference: the same as in
+ * a study of that knob alone, where the setting is rendered for itself. */
+static void test_shared_settings_rendered_once(void **state)
+{
+    struct glint_scene *scene = load_course_scene();
+    struct glint_cost_options opt;
+    static struct glint_cost_results all, alone;
+    struct glint_error err;
+    const struct glint_cost_row *a, *b;
+    (void)state;
+    glint_cost_options_init(&opt);
+    opt.width = 48;
+    opt.height = 36;
+    opt.runs = 3;
+    opt.threads = 2;
+    opt.knobs = (1u << GLINT_COST_DEPTH) | (1u << GLINT_COST_THRESHOLD) |
+                (1u << GLINT_COST_FRESNEL) | (1u << GLINT_COST_SPP);
+    if (glint_cost_study(scene, &opt, NULL, &all, &err) != GLINT_OK) fail_msg("%s", err.message);
+    a = row_of(&all, GLINT_COST_DEPTH, "32");
+    b = row_of(&all, GLINT_COST_THRESHOLD, "0");
+    assert_true(a->seconds_median == b->seconds_median && a->seconds_min == b->seconds_min &&
+                a->seconds_max == b->seconds_max && a->rays == b->rays);
+    assert_true(b->is_reference && b->knob == GLINT_COST_THRESHOLD);
+    a = row_of(&all, GLINT_COST_DEPTH, "5");
+    b = row_of(&all, GLINT_COST_SPP, "1");
+    assert_true(a->seconds_median == b->seconds_median && a->rays == b->rays);
+    assert_true(row_of(&all, GLINT_COST_FRESNEL, "none")->seconds_median == a->seconds_median);
+    /* a different setting is its own render */
+    assert_true(row_of(&all, GLINT_COST_DEPTH, "4")->seconds_median != a->seconds_median);
+    /* each shared row's error is against its own knob's reference */
+    assert_true(a->rms_error > 0.0 && b->rms_error > 0.0 && a->rms_error != b->rms_error);
+    opt.knobs = 1u << GLINT_COST_SPP;
+    if (glint_cost_study(scene, &opt, NULL, &alone, &err) != GLINT_OK) fail_msg("%s", err.message);
+    a = row_of(&alone, GLINT_COST_SPP, "1");
+    assert_true(a->rms_error == b->rms_error && a->max_error == b->max_error &&
+                a->pixels_over == b->pixels_over);
+    assert_true(a->seconds_median != b->seconds_median);
+    glint_scene_destroy(scene);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_depth_and_spp_curves),
+        cmocka_unit_test(test_shared_settings_rendered_once),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }
