@@ -24,13 +24,15 @@ _Static_assert(GLINT_BVH_WIDTH == GLINT_SET_LANES, "a node's boxes are tested in
  * plane), on the slower path of rays with one. */
 struct bvh_ray {
     glint_vec3 o, d;
+    struct glint_tri_ray tri; /* the ray's half of the triangle test, if any */
     glint_lanes org[3], inv[3];
     int near[3], far[3];
     bool zero[3];
     double slack_o, t_min, t_max;
 };
 
-static void ray_init(struct bvh_ray *r, glint_vec3 o, glint_vec3 d, double t_min, double t_max)
+static void ray_init(const struct glint_bvh *bvh, struct bvh_ray *r, glint_vec3 o, glint_vec3 d,
+                     double t_min, double t_max)
 {
     double org[3] = {o.x, o.y, o.z}, dir[3] = {d.x, d.y, d.z};
     int a;
@@ -45,6 +47,7 @@ static void ray_init(struct bvh_ray *r, glint_vec3 o, glint_vec3 d, double t_min
         r->far[a] = dir[a] < 0.0 ? a : 3 + a;
     }
     r->slack_o = GLINT_BVH_T_SLACK_REL * glint_vec3_max_abs(o);
+    if (bvh->tris != NULL) r->tri = glint_tri_ray_make(o, d); /* three divisions */
     r->t_min = t_min;
     r->t_max = t_max;
 }
@@ -156,6 +159,9 @@ static void leaf_nearest(const struct glint_bvh *bvh, int index, int flags,
     if (flags & GLINT_BVH_LEAF_BALLS)
         glint_shape_set_block_nearest(&bvh->set, &bvh->set.blocks[index], r->o, r->d, r->t_min,
                                       r->t_max, best);
+    if (flags & GLINT_BVH_LEAF_TRIS)
+        (void)glint_tri_block_visit(&bvh->tris[leaf->tris], &r->tri, r->t_min, r->t_max, false,
+                                    best);
     if (!(flags & GLINT_BVH_LEAF_OTHERS)) return;
     for (k = leaf->first; k < leaf->first + leaf->count; k++) {
         struct glint_hit h;
@@ -173,6 +179,11 @@ static bool leaf_occluded(const struct glint_bvh *bvh, int code, const struct bv
     if ((flags & GLINT_BVH_LEAF_BALLS) &&
         glint_shape_set_block_occluded(&bvh->set, &bvh->set.blocks[index], r->o, r->d, r->t_min,
                                        r->t_max))
+        return true;
+    glint_hit_clear(&h);
+    if ((flags & GLINT_BVH_LEAF_TRIS) &&
+        glint_tri_block_visit(&bvh->tris[bvh->leaves[index].tris], &r->tri, r->t_min, r->t_max,
+                              true, &h))
         return true;
     if (!(flags & GLINT_BVH_LEAF_OTHERS)) return false;
     glint_hit_clear(&h);
@@ -193,11 +204,19 @@ static inline void prefetch_child(const struct glint_bvh *bvh, int code)
     if (code >= 0) {
         __builtin_prefetch(&bvh->nodes[code]);
         __builtin_prefetch((const char *)&bvh->nodes[code] + 64);
-    } else if (GLINT_BVH_LEAF_FLAGS(code) & GLINT_BVH_LEAF_BALLS) {
-        const char *blk = (const char *)&bvh->set.blocks[GLINT_BVH_LEAF_INDEX(code)];
-        __builtin_prefetch(blk);
-        __builtin_prefetch(blk + 64);
-        __builtin_prefetch(blk + 128);
+    } else {
+        int flags = GLINT_BVH_LEAF_FLAGS(code), k;
+        if (flags & GLINT_BVH_LEAF_BALLS) {
+            const char *blk = (const char *)&bvh->set.blocks[GLINT_BVH_LEAF_INDEX(code)];
+            __builtin_prefetch(blk);
+            __builtin_prefetch(blk + 64);
+            __builtin_prefetch(blk + 128);
+        }
+        if (flags & GLINT_BVH_LEAF_TRIS) { /* the leaf names the block */
+            const char *blk =
+                (const char *)&bvh->tris[bvh->leaves[GLINT_BVH_LEAF_INDEX(code)].tris];
+            for (k = 0; k < (int)sizeof bvh->tris[0]; k += 64) __builtin_prefetch(blk + k);
+        }
     }
 }
 
@@ -233,7 +252,8 @@ static void every_leaf(const struct glint_bvh *bvh, const struct bvh_ray *r,
     for (k = 0; k < bvh->leaf_count; k++)
         leaf_nearest(bvh, k,
                      (bvh->leaves[k].balls > 0 ? GLINT_BVH_LEAF_BALLS : 0) |
-                         (bvh->leaves[k].count > 0 ? GLINT_BVH_LEAF_OTHERS : 0),
+                         (bvh->leaves[k].count > 0 ? GLINT_BVH_LEAF_OTHERS : 0) |
+                         (bvh->leaves[k].tris >= 0 ? GLINT_BVH_LEAF_TRIS : 0),
                      r, best);
 }
 
@@ -259,7 +279,7 @@ bool glint_bvh_nearest(const struct glint_bvh *bvh, glint_vec3 o, glint_vec3 d, 
     glint_hit_clear(best);
     glint_shape_set_planes_nearest(&bvh->set, o, d, t_min, t_max, best);
     if (bvh->leaf_count == 0) return best->object >= 0;
-    ray_init(&r, o, d, t_min, t_max);
+    ray_init(bvh, &r, o, d, t_min, t_max);
     e.code = bvh->root;
     e.t = -INFINITY;
     for (;;) { /* visit e, then descend into a child or pop the next entry */
@@ -288,7 +308,7 @@ bool glint_bvh_occluded(const struct glint_bvh *bvh, glint_vec3 o, glint_vec3 d,
     int sp = 0;
     if (glint_shape_set_planes_occluded(&bvh->set, o, d, t_min, t_max)) return true;
     if (bvh->leaf_count == 0) return false;
-    ray_init(&r, o, d, t_min, t_max);
+    ray_init(bvh, &r, o, d, t_min, t_max);
     e.code = bvh->root;
     e.t = -INFINITY;
     for (;;) {

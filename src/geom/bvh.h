@@ -9,8 +9,10 @@
  * of the binary tree until there are four: Wald et al. 2008, pbrt's and
  * Embree's wide trees), laid out in depth-first order, so one vector operation
  * per slab tests four boxes. A leaf's balls (spheres, shells) are one block of
- * the vector test of geom/shape_set.h; other bounded shapes are kept beside
- * them and tested one by one. Unbounded shapes (planes) are tested on every
+ * the vector test of geom/shape_set.h, its triangles one block of the vector
+ * test of geom/tri_block.h (the ray's half of the watertight test computed
+ * once per ray); other bounded shapes are kept beside them and tested one by
+ * one. Unbounded shapes (planes) are tested on every
  * ray, outside the tree. Node boxes are floats rounded outwards, so they still
  * hold every shape, in half the memory; the slab test converts them to double.
  *
@@ -31,6 +33,7 @@
 #include "geom/hit.h"
 #include "geom/shape.h"
 #include "geom/shape_set.h"
+#include "geom/tri_block.h"
 #include "util/error.h"
 #include "util/vec3.h"
 
@@ -65,14 +68,16 @@
 
 typedef float glint_bvh_flanes __attribute__((vector_size(GLINT_BVH_WIDTH * sizeof(float))));
 
-/* A child code names a wide node (>= 0) or a leaf: -1 - (index * 4 + flags),
+/* A child code names a wide node (>= 0) or a leaf: -1 - (index * 8 + flags),
  * where index is both the leaf's and its ball block's, and the flags say which
- * of the two it has, so a visit reads only what the leaf holds. */
+ * of balls, other shapes and triangles it has, so a visit reads only what the
+ * leaf holds. */
 #define GLINT_BVH_LEAF_BALLS 1
 #define GLINT_BVH_LEAF_OTHERS 2
-#define GLINT_BVH_LEAF_CODE(index, flags) (-1 - ((index) * 4 + (flags)))
-#define GLINT_BVH_LEAF_INDEX(code) ((-1 - (code)) >> 2)
-#define GLINT_BVH_LEAF_FLAGS(code) ((-1 - (code)) & 3)
+#define GLINT_BVH_LEAF_TRIS 4
+#define GLINT_BVH_LEAF_CODE(index, flags) (-1 - ((index) * 8 + (flags)))
+#define GLINT_BVH_LEAF_INDEX(code) ((-1 - (code)) >> 3)
+#define GLINT_BVH_LEAF_FLAGS(code) ((-1 - (code)) & 7)
 
 /* One node of the wide tree: the boxes of its children by side, box[a] the
  * lower and box[3 + a] the upper bound on axis a (lane k is child k), rounded
@@ -86,11 +91,14 @@ struct glint_bvh_node {
 };
 
 /* A leaf (glint_bvh.leaves[i] beside glint_bvh.set.blocks[i]): its other
- * shapes, and whether its block holds any ball. */
+ * shapes, how many lanes of its ball block are in use, and its triangle block
+ * (glint_bvh.tris holds blocks only for the leaves with triangles: a scene of
+ * spheres on a ground polygon pays for two, not for one per leaf). */
 struct glint_bvh_leaf {
     int first; /* first of them in glint_bvh.others */
     int count;
-    int balls; /* lanes of the block in use */
+    int balls;
+    int tris; /* index in glint_bvh.tris, -1 without triangles */
 };
 
 /* A copy of a box or cylinder shape: it aliases the record the original points
@@ -106,7 +114,9 @@ struct glint_bvh {
     int node_count, leaf_count;
     int root;                       /* child code of the root; unused when no leaves */
     struct glint_shape_set set;     /* balls in leaf blocks, and the planes */
-    struct glint_bvh_other *others; /* bounded shapes that are not balls, in leaf order */
+    struct glint_tri_block *tris;   /* the leaves' triangles; NULL when the scene has none */
+    int tri_block_count;
+    struct glint_bvh_other *others; /* bounded shapes neither balls nor triangles, in leaf order */
     int other_count;
     int plane_count;                /* unbounded shapes, tested on every ray */
     int object_count;               /* number of shapes when built */

@@ -23,14 +23,15 @@ struct build_item {
 /* A node of the binary tree the build makes before it is collapsed: inner
  * nodes have their left child next and the right one at `child`; leaves keep
  * their item range in first/count, then (place_leaves) their block and leaf
- * index in `child`, the lanes of the block in use in `balls` and their other
- * shapes in first/count. */
+ * index in `child`, the lanes of their ball block in use in `balls`, their
+ * triangle block (-1 for none) in `triangles` and their other shapes in
+ * first/count. */
 struct bin_node {
     float lo[3], hi[3]; /* rounded outwards */
     int child;
     int count; /* inner: -1 */
     int first;
-    int balls;
+    int balls, triangles;
 };
 
 struct build_ctx {
@@ -225,7 +226,28 @@ static int build_node(struct build_ctx *bc, int begin, int end, int depth)
     return index;
 }
 
-/* Gives each leaf its block of balls and its other shapes. */
+/* Room for one triangle block per leaf with triangles (aligned to cache
+ * lines, every lane unused), or none when the scene has no triangle. */
+static glint_status reserve_tris(struct build_ctx *bc, const struct glint_shape *shapes,
+                                 size_t stride)
+{
+    int k, i, blocks = 0;
+    for (k = 0; k < bc->bin_count; k++) {
+        const struct bin_node *node = &bc->bins[k];
+        bool any = false;
+        for (i = node->first; node->count >= 0 && i < node->first + node->count; i++)
+            any |= shape_at(shapes, stride, bc->items[i].object)->kind == GLINT_SHAPE_TRIANGLE;
+        blocks += any;
+    }
+    if (blocks == 0) return GLINT_OK;
+    bc->bvh->tris = aligned_alloc(64, (size_t)blocks * sizeof *bc->bvh->tris);
+    if (!bc->bvh->tris) return GLINT_ENOMEM;
+    for (k = 0; k < blocks; k++) glint_tri_block_clear(&bc->bvh->tris[k]);
+    return GLINT_OK;
+}
+
+/* Gives each leaf its block of balls, its block of triangles and its other
+ * shapes. */
 static glint_status place_leaves(struct build_ctx *bc, const struct glint_shape *shapes,
                                  size_t stride, int count, struct glint_error *err)
 {
@@ -237,12 +259,17 @@ static glint_status place_leaves(struct build_ctx *bc, const struct glint_shape 
         if ((int)kind >= 0 && (int)kind < GLINT_SHAPE_KIND_COUNT) n[kind]++;
     }
     for (k = 0; k < bc->bin_count; k++) blocks += bc->bins[k].count >= 0;
-    if ((st = glint_shape_set_reserve(&bvh->set, n, blocks, err)) != GLINT_OK) return st;
+    /* ball blocks only when there are balls (a mesh needs none) */
+    st = glint_shape_set_reserve(
+        &bvh->set, n, n[GLINT_SHAPE_SPHERE] + n[GLINT_SHAPE_HOLLOW_SPHERE] > 0 ? blocks : 0, err);
+    if (st != GLINT_OK) return st;
+    if (reserve_tris(bc, shapes, stride) != GLINT_OK) return GLINT_ENOMEM;
     blocks = 0;
     for (k = 0; k < bc->bin_count; k++) {
         struct bin_node *node = &bc->bins[k];
-        int begin = node->first, end = node->first + node->count, lane = 0;
+        int begin = node->first, end = node->first + node->count, lane = 0, tri = 0;
         if (node->count < 0) continue;
+        node->triangles = -1;
         node->child = blocks;
         node->first = bvh->other_count;
         node->count = 0;
@@ -252,6 +279,9 @@ static glint_status place_leaves(struct build_ctx *bc, const struct glint_shape 
             if (glint_shape_is_ball(s)) {
                 int slot = glint_shape_set_add(&bvh->set, s, object);
                 glint_ball_block_put(&bvh->set.blocks[blocks], lane++, s, slot);
+            } else if (s->kind == GLINT_SHAPE_TRIANGLE) {
+                if (tri == 0) node->triangles = bvh->tri_block_count++;
+                glint_tri_block_put(&bvh->tris[node->triangles], tri++, &s->triangle, object);
             } else {
                 bvh->others[bvh->other_count].shape = *s;
                 bvh->others[bvh->other_count++].object = object;
@@ -322,8 +352,10 @@ static int leaf_code(struct build_ctx *bc, int bin)
     leaf->first = b->first;
     leaf->count = b->count;
     leaf->balls = b->balls;
+    leaf->tris = b->triangles;
     return GLINT_BVH_LEAF_CODE(b->child, (b->balls > 0 ? GLINT_BVH_LEAF_BALLS : 0) |
-                                             (b->count > 0 ? GLINT_BVH_LEAF_OTHERS : 0));
+                                             (b->count > 0 ? GLINT_BVH_LEAF_OTHERS : 0) |
+                                             (b->triangles >= 0 ? GLINT_BVH_LEAF_TRIS : 0));
 }
 
 /* The wide subtree of binary node `bin`, returned as a child code; wide nodes
@@ -414,6 +446,7 @@ void glint_bvh_destroy(struct glint_bvh *bvh)
     if (bvh == NULL) return;
     free(bvh->nodes);
     free(bvh->leaves);
+    free(bvh->tris);
     free(bvh->others);
     glint_shape_set_destroy(&bvh->set);
     memset(bvh, 0, sizeof *bvh);
@@ -426,6 +459,7 @@ size_t glint_bvh_bytes(const struct glint_bvh *bvh)
            (size_t)bvh->leaf_count * sizeof *bvh->leaves +
            (size_t)bvh->other_count * sizeof *bvh->others +
            (size_t)s->block_count * sizeof *s->blocks +
+           (size_t)bvh->tri_block_count * sizeof *bvh->tris +
            (size_t)s->sphere_count * sizeof *s->spheres +
            (size_t)s->shell_count * sizeof *s->shells + (size_t)s->plane_count * sizeof *s->planes;
 }

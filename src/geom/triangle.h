@@ -64,41 +64,70 @@ static inline double glint_triangle_dop(double a, double b, double c, double d)
     return dop + err;
 }
 
+/* The larger of two magnitudes that are not NaN: fmax's value there (for
+ * equal inputs either is the same number, fabs leaves no -0), without the call
+ * to libm that fmax costs when NaN must be handled (without -ffinite-math-only
+ * GCC does not inline it). glint_triangle_finish only reaches its bounds when
+ * no frame value is NaN: a NaN x, y or e makes an edge function or det NaN and
+ * a NaN z makes t_scaled NaN, each rejected before. */
+static inline double glint_triangle_max(double a, double b)
+{
+    return a > b ? a : b;
+}
+
 static inline double glint_triangle_axis(glint_vec3 v, int a)
 {
     return a == 0 ? v.x : a == 1 ? v.y : v.z;
 }
 
-/* The watertight test of the ray o + t d against p0 p1 p2. Returns true with
- * *t (> 0 by more than its own rounding error bound) and the barycentric b of
- * the hit (b[0] p0 + b[1] p1 + b[2] p2), false on a miss, a ray in the
- * triangle's plane or a degenerate triangle. */
-static inline bool glint_triangle_intersect(glint_vec3 p0, glint_vec3 p1, glint_vec3 p2,
-                                            glint_vec3 o, glint_vec3 d, double *t, double b[3])
-{
-    double ax = fabs(d.x), ay = fabs(d.y), az = fabs(d.z);
-    int kz = ax > ay ? (ax > az ? 0 : 2) : (ay > az ? 1 : 2), kx = (kz + 1) % 3,
-        ky = (kx + 1) % 3;
-    double dz = glint_triangle_axis(d, kz), sx, sy, sz;
-    double x0, y0, z0, x1, y1, z1, x2, y2, z2, e0, e1, e2, det, t_scaled, inv_det;
-    double max_x, max_y, max_z, max_e, delta_x, delta_y, delta_z, delta_e, delta_t;
-    glint_vec3 q0 = glint_vec3_sub(p0, o), q1 = glint_vec3_sub(p1, o), q2 = glint_vec3_sub(p2, o);
-    if (!(dz != 0.0)) return false; /* a zero or NaN direction */
+/* The ray's half of the watertight test, the same for every triangle: the
+ * axis kz of the largest |d| component (kx, ky the next two in cyclic order),
+ * the shear (sx, sy) = (-d_kx / d_kz, -d_ky / d_kz) and sz = 1 / d_kz, and
+ * the origin. `ok` is false for a zero or NaN direction, which hits nothing.
+ * Computed once per ray (geom/tri_block.h) or once per test, the same bits. */
+struct glint_tri_ray {
+    double o[3];
+    double sx, sy, sz;
+    int kx, ky, kz;
+    bool ok;
+};
 
-    /* translate, permute (z along the largest |d|), shear so d is +z */
-    sx = -glint_triangle_axis(d, kx) / dz;
-    sy = -glint_triangle_axis(d, ky) / dz;
-    sz = 1.0 / dz;
-    z0 = glint_triangle_axis(q0, kz), z1 = glint_triangle_axis(q1, kz),
-    z2 = glint_triangle_axis(q2, kz);
-    x0 = glint_triangle_axis(q0, kx) + sx * z0, y0 = glint_triangle_axis(q0, ky) + sy * z0;
-    x1 = glint_triangle_axis(q1, kx) + sx * z1, y1 = glint_triangle_axis(q1, ky) + sy * z1;
-    x2 = glint_triangle_axis(q2, kx) + sx * z2, y2 = glint_triangle_axis(q2, ky) + sy * z2;
+static inline struct glint_tri_ray glint_tri_ray_make(glint_vec3 o, glint_vec3 d)
+{
+    struct glint_tri_ray r;
+    double ax = fabs(d.x), ay = fabs(d.y), az = fabs(d.z), dz;
+    r.kz = ax > ay ? (ax > az ? 0 : 2) : (ay > az ? 1 : 2);
+    r.kx = (r.kz + 1) % 3;
+    r.ky = (r.kx + 1) % 3;
+    r.o[0] = o.x, r.o[1] = o.y, r.o[2] = o.z;
+    dz = glint_triangle_axis(d, r.kz);
+    r.ok = dz != 0.0; /* false for a zero or NaN direction */
+    r.sx = -glint_triangle_axis(d, r.kx) / dz;
+    r.sy = -glint_triangle_axis(d, r.ky) / dz;
+    r.sz = 1.0 / dz;
+    return r;
+}
+
+/* A triangle in the ray's frame: the translated, permuted, sheared vertices
+ * (z not yet scaled by sz) and the three edge functions. */
+struct glint_tri_frame {
+    double x[3], y[3], z[3], e[3];
+};
+
+/* The second half of the test, from the frame on: the signs of the edge
+ * functions, the determinant, the scaled distance and its error bound. The
+ * block test of geom/tri_block.h computes the frame in vector lanes and
+ * finishes the lanes that pass its sign tests here, so both paths run these
+ * very operations. Returns true with *t and the barycentrics b. */
+static inline bool glint_triangle_finish(const struct glint_tri_frame *f, double sz, double *t,
+                                         double b[3])
+{
+    double x0 = f->x[0], x1 = f->x[1], x2 = f->x[2], y0 = f->y[0], y1 = f->y[1], y2 = f->y[2];
+    double z0 = f->z[0], z1 = f->z[1], z2 = f->z[2], e0 = f->e[0], e1 = f->e[1], e2 = f->e[2];
+    double det, t_scaled, inv_det;
+    double max_x, max_y, max_z, max_e, delta_x, delta_y, delta_z, delta_e, delta_t;
 
     /* edge functions: all of one sign (zeros allowed) or the ray misses */
-    e0 = glint_triangle_dop(x1, y2, y1, x2);
-    e1 = glint_triangle_dop(x2, y0, y2, x0);
-    e2 = glint_triangle_dop(x0, y1, y0, x1);
     if ((e0 < 0.0 || e1 < 0.0 || e2 < 0.0) && (e0 > 0.0 || e1 > 0.0 || e2 > 0.0)) return false;
     det = e0 + e1 + e2;
     if (!(det != 0.0)) return false; /* edge-on, degenerate, or NaN */
@@ -112,14 +141,14 @@ static inline bool glint_triangle_intersect(glint_vec3 p0, glint_vec3 p1, glint_
 
     /* the conservative bound of t's rounding error (pbrt-v4, 6.5.3): a hit
      * closer than it may lie behind the origin */
-    max_z = fmax(fabs(z0), fmax(fabs(z1), fabs(z2)));
-    max_x = fmax(fabs(x0), fmax(fabs(x1), fabs(x2)));
-    max_y = fmax(fabs(y0), fmax(fabs(y1), fabs(y2)));
+    max_z = glint_triangle_max(fabs(z0), glint_triangle_max(fabs(z1), fabs(z2)));
+    max_x = glint_triangle_max(fabs(x0), glint_triangle_max(fabs(x1), fabs(x2)));
+    max_y = glint_triangle_max(fabs(y0), glint_triangle_max(fabs(y1), fabs(y2)));
     delta_z = glint_triangle_gamma(3) * max_z;
     delta_x = glint_triangle_gamma(5) * (max_x + max_z);
     delta_y = glint_triangle_gamma(5) * (max_y + max_z);
     delta_e = 2.0 * (glint_triangle_gamma(2) * max_x * max_y + delta_y * max_x + delta_x * max_y);
-    max_e = fmax(fabs(e0), fmax(fabs(e1), fabs(e2)));
+    max_e = glint_triangle_max(fabs(e0), glint_triangle_max(fabs(e1), fabs(e2)));
     delta_t = 3.0 *
               (glint_triangle_gamma(3) * max_e * max_z + delta_e * max_z + delta_z * max_e) *
               fabs(inv_det);
@@ -128,6 +157,44 @@ static inline bool glint_triangle_intersect(glint_vec3 p0, glint_vec3 p1, glint_
     b[1] = e1 * inv_det;
     b[2] = e2 * inv_det;
     return true;
+}
+
+/* The watertight test of ray r against p0 p1 p2 (the scalar path). */
+static inline bool glint_triangle_intersect_ray(glint_vec3 p0, glint_vec3 p1, glint_vec3 p2,
+                                                const struct glint_tri_ray *r, double *t,
+                                                double b[3])
+{
+    glint_vec3 o = glint_vec3_make(r->o[0], r->o[1], r->o[2]);
+    glint_vec3 q0 = glint_vec3_sub(p0, o), q1 = glint_vec3_sub(p1, o), q2 = glint_vec3_sub(p2, o);
+    struct glint_tri_frame f;
+    if (!r->ok) return false; /* a zero or NaN direction */
+
+    /* translate, permute (z along the largest |d|), shear so d is +z */
+    f.z[0] = glint_triangle_axis(q0, r->kz), f.z[1] = glint_triangle_axis(q1, r->kz),
+    f.z[2] = glint_triangle_axis(q2, r->kz);
+    f.x[0] = glint_triangle_axis(q0, r->kx) + r->sx * f.z[0];
+    f.y[0] = glint_triangle_axis(q0, r->ky) + r->sy * f.z[0];
+    f.x[1] = glint_triangle_axis(q1, r->kx) + r->sx * f.z[1];
+    f.y[1] = glint_triangle_axis(q1, r->ky) + r->sy * f.z[1];
+    f.x[2] = glint_triangle_axis(q2, r->kx) + r->sx * f.z[2];
+    f.y[2] = glint_triangle_axis(q2, r->ky) + r->sy * f.z[2];
+
+    /* the edge functions e_i = x_j y_k - y_j x_k */
+    f.e[0] = glint_triangle_dop(f.x[1], f.y[2], f.y[1], f.x[2]);
+    f.e[1] = glint_triangle_dop(f.x[2], f.y[0], f.y[2], f.x[0]);
+    f.e[2] = glint_triangle_dop(f.x[0], f.y[1], f.y[0], f.x[1]);
+    return glint_triangle_finish(&f, r->sz, t, b);
+}
+
+/* The watertight test of the ray o + t d against p0 p1 p2. Returns true with
+ * *t (> 0 by more than its own rounding error bound) and the barycentric b of
+ * the hit (b[0] p0 + b[1] p1 + b[2] p2), false on a miss, a ray in the
+ * triangle's plane or a degenerate triangle. */
+static inline bool glint_triangle_intersect(glint_vec3 p0, glint_vec3 p1, glint_vec3 p2,
+                                            glint_vec3 o, glint_vec3 d, double *t, double b[3])
+{
+    struct glint_tri_ray r = glint_tri_ray_make(o, d);
+    return glint_triangle_intersect_ray(p0, p1, p2, &r, t, b);
 }
 
 static inline bool glint_triangle_hit(const struct glint_triangle *s, glint_vec3 o, glint_vec3 d,
