@@ -204,19 +204,11 @@ static inline void prefetch_child(const struct glint_bvh *bvh, int code)
     if (code >= 0) {
         __builtin_prefetch(&bvh->nodes[code]);
         __builtin_prefetch((const char *)&bvh->nodes[code] + 64);
-    } else {
-        int flags = GLINT_BVH_LEAF_FLAGS(code), k;
-        if (flags & GLINT_BVH_LEAF_BALLS) {
-            const char *blk = (const char *)&bvh->set.blocks[GLINT_BVH_LEAF_INDEX(code)];
-            __builtin_prefetch(blk);
-            __builtin_prefetch(blk + 64);
-            __builtin_prefetch(blk + 128);
-        }
-        if (flags & GLINT_BVH_LEAF_TRIS) { /* the leaf names the block */
-            const char *blk =
-                (const char *)&bvh->tris[bvh->leaves[GLINT_BVH_LEAF_INDEX(code)].tris];
-            for (k = 0; k < (int)sizeof bvh->tris[0]; k += 64) __builtin_prefetch(blk + k);
-        }
+    } else if (GLINT_BVH_LEAF_FLAGS(code) & GLINT_BVH_LEAF_BALLS) {
+        const char *blk = (const char *)&bvh->set.blocks[GLINT_BVH_LEAF_INDEX(code)];
+        __builtin_prefetch(blk);
+        __builtin_prefetch(blk + 64);
+        __builtin_prefetch(blk + 128);
     }
 }
 
@@ -228,8 +220,11 @@ static inline bool descend(const struct glint_bvh *bvh, const struct glint_bvh_n
                            int bits, const glint_lanes *t_near, bool sorted,
                            struct bvh_entry *stack, int *sp, struct bvh_entry *next)
 {
-    struct bvh_entry e[GLINT_BVH_WIDTH];
+    /* sorted in place on top of the stack: no copy (GCC made the copy of a
+     * local array a `rep movsq`, microcoded, on every visit) */
+    struct bvh_entry *e = stack + *sp;
     int n = 0, j;
+    if (*sp + __builtin_popcount((unsigned)bits) > GLINT_BVH_STACK_MAX) return false;
     while (bits) {
         int k = __builtin_ctz((unsigned)bits);
         bits &= bits - 1;
@@ -239,8 +234,7 @@ static inline bool descend(const struct glint_bvh *bvh, const struct glint_bvh_n
         e[j].t = (*t_near)[k];
         prefetch_child(bvh, e[j].code);
     }
-    if (*sp + n > GLINT_BVH_STACK_MAX) return false;
-    for (j = 0; j < n - 1; j++) stack[(*sp)++] = e[j];
+    *sp += n - 1;
     *next = e[n - 1];
     return true;
 }

@@ -105,6 +105,15 @@ static void box_add(struct extent *e, const double lo[3], const double hi[3])
     }
 }
 
+/* The blocks of the vector tests n shapes fill (balls and triangles are
+ * tested GLINT_SET_LANES at a time, at the cost of one): the heuristic's count
+ * of a side, as Embree's builders count it, so splits that leave full blocks
+ * cost less than those that leave half-empty ones. */
+static double blocks_of(int n)
+{
+    return (double)((n + GLINT_SET_LANES - 1) / GLINT_SET_LANES);
+}
+
 /* The bin of a centre along an axis from clo, scale = GLINT_BVH_BINS / extent. */
 static int bin_of(double c, double clo, double scale)
 {
@@ -134,7 +143,7 @@ static bool best_split(const struct build_ctx *bc, int begin, int end, const str
         for (b = 0; b < GLINT_BVH_BINS - 1; b++) { /* left of plane b + 1 */
             box_add(&acc, bins[b].lo, bins[b].hi);
             left += n[b];
-            left_cost[b] = left > 0 ? (double)left * half_area(acc.lo, acc.hi) : 0.0;
+            left_cost[b] = left > 0 ? blocks_of(left) * half_area(acc.lo, acc.hi) : 0.0;
         }
         extent_clear(&acc);
         for (b = GLINT_BVH_BINS - 1; b > 0; b--) { /* right of plane b */
@@ -143,7 +152,7 @@ static bool best_split(const struct build_ctx *bc, int begin, int end, const str
             box_add(&acc, bins[b].lo, bins[b].hi);
             for (j = b; j < GLINT_BVH_BINS; j++) right += n[j];
             if (right == 0 || right == end - begin) continue;
-            cost = left_cost[b - 1] + (double)right * half_area(acc.lo, acc.hi);
+            cost = left_cost[b - 1] + blocks_of(right) * half_area(acc.lo, acc.hi);
             if (cost < best) {
                 best = cost;
                 *axis = a;
