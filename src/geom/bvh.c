@@ -150,9 +150,12 @@ static inline int node_hits(const struct glint_bvh_node *node, const struct bvh_
     return lanes_bits(hit) & ((1 << node->count) - 1);
 }
 
-/* The candidates of leaf `index` with the given flags, offered to best. */
-static void leaf_nearest(const struct glint_bvh *bvh, int index, int flags,
-                         const struct bvh_ray *r, struct glint_hit *best)
+/* The candidates of leaf `index` with the given flags, offered to best.
+ * Always inlined: as a call from the traversal loop (the vector registers
+ * cleared and reloaded around it) it cost teapot-6 2 % more instructions and
+ * balls-4 2 % (callgrind, 83.8 M and 123.5 M against 82.1 M and 121.1 M). */
+static GLINT_ALWAYS_INLINE void leaf_nearest(const struct glint_bvh *bvh, int index, int flags,
+                                             const struct bvh_ray *r, struct glint_hit *best)
 {
     const struct glint_bvh_leaf *leaf = &bvh->leaves[index];
     int k;

@@ -116,10 +116,13 @@ static inline void glint_tri_lane(const struct glint_tri_lanes *g, int lane,
 
 /* Offers the candidates of the block's triangles to best (any order: ties
  * go to the lower object index); with `any`, stops at the first one accepted
- * (an occlusion query on a cleared best). Returns whether best holds a hit. */
-static inline bool glint_tri_block_visit(const struct glint_tri_block *blk,
-                                         const struct glint_tri_ray *r, double t_min,
-                                         double t_max, bool any, struct glint_hit *best)
+ * (an occlusion query on a cleared best). Returns whether best holds a hit.
+ * Always inlined: as a call from the hierarchy's leaf visit it cost teapot-6
+ * 3 % more instructions (callgrind, 86.3 M against 83.8 M). */
+static GLINT_ALWAYS_INLINE bool glint_tri_block_visit(const struct glint_tri_block *blk,
+                                                      const struct glint_tri_ray *r,
+                                                      double t_min, double t_max, bool any,
+                                                      struct glint_hit *best)
 {
     struct glint_tri_lanes g;
     unsigned keep;
