@@ -31,13 +31,15 @@ struct bvh_ray {
     double slack_o, t_min, t_max;
 };
 
-static void ray_init(const struct glint_bvh *bvh, struct bvh_ray *r, glint_vec3 o, glint_vec3 d,
-                     double t_min, double t_max)
+/* The ray's vectors by address: passed by value (24 bytes each, in memory)
+ * the caller copied them once more on every query. */
+static void ray_init(const struct glint_bvh *bvh, struct bvh_ray *r, const glint_vec3 *o,
+                     const glint_vec3 *d, double t_min, double t_max)
 {
-    double org[3] = {o.x, o.y, o.z}, dir[3] = {d.x, d.y, d.z};
+    double org[3] = {o->x, o->y, o->z}, dir[3] = {d->x, d->y, d->z};
     int a;
-    r->o = o;
-    r->d = d;
+    r->o = *o;
+    r->d = *d;
     for (a = 0; a < 3; a++) {
         glint_lanes zero = {0.0, 0.0, 0.0, 0.0};
         r->org[a] = zero + org[a];
@@ -46,8 +48,8 @@ static void ray_init(const struct glint_bvh *bvh, struct bvh_ray *r, glint_vec3 
         r->near[a] = dir[a] < 0.0 ? 3 + a : a;
         r->far[a] = dir[a] < 0.0 ? a : 3 + a;
     }
-    r->slack_o = GLINT_BVH_T_SLACK_REL * glint_vec3_max_abs(o);
-    if (bvh->tris != NULL) r->tri = glint_tri_ray_make(o, d); /* three divisions */
+    r->slack_o = GLINT_BVH_T_SLACK_REL * glint_vec3_max_abs(*o);
+    if (bvh->tris != NULL) r->tri = glint_tri_ray_make(*o, *d); /* three divisions */
     r->t_min = t_min;
     r->t_max = t_max;
 }
@@ -276,7 +278,7 @@ bool glint_bvh_nearest(const struct glint_bvh *bvh, glint_vec3 o, glint_vec3 d, 
     glint_hit_clear(best);
     glint_shape_set_planes_nearest(&bvh->set, o, d, t_min, t_max, best);
     if (bvh->leaf_count == 0) return best->object >= 0;
-    ray_init(bvh, &r, o, d, t_min, t_max);
+    ray_init(bvh, &r, &o, &d, t_min, t_max);
     e.code = bvh->root;
     e.t = -INFINITY;
     for (;;) { /* visit e, then descend into a child or pop the next entry */
@@ -305,7 +307,7 @@ bool glint_bvh_occluded(const struct glint_bvh *bvh, glint_vec3 o, glint_vec3 d,
     int sp = 0;
     if (glint_shape_set_planes_occluded(&bvh->set, o, d, t_min, t_max)) return true;
     if (bvh->leaf_count == 0) return false;
-    ray_init(bvh, &r, o, d, t_min, t_max);
+    ray_init(bvh, &r, &o, &d, t_min, t_max);
     e.code = bvh->root;
     e.t = -INFINITY;
     for (;;) {
