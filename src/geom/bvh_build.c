@@ -18,6 +18,7 @@ struct build_item {
     double lo[3], hi[3];
     double key; /* centre on the axis of a median split, set before the sort */
     int object;
+    int lanes; /* 1 for a ball or triangle (tested four at a time), else 0 */
 };
 
 /* A node of the binary tree the build makes before it is collapsed: inner
@@ -105,13 +106,14 @@ static void box_add(struct extent *e, const double lo[3], const double hi[3])
     }
 }
 
-/* The blocks of the vector tests n shapes fill (balls and triangles are
- * tested GLINT_SET_LANES at a time, at the cost of one): the heuristic's count
- * of a side, as Embree's builders count it, so splits that leave full blocks
- * cost less than those that leave half-empty ones. */
-static double blocks_of(int n)
+/* The heuristic's cost of a side of n shapes of which `lanes` are balls or
+ * triangles: those are tested GLINT_SET_LANES at a time for the cost of one, so
+ * they count by the blocks they fill (as Embree's builders count), the others
+ * (boxes, cylinders, cones, CSG, tested one by one) one each. Counting the
+ * cylinders of rings-7 by blocks too cost it 10 % more instructions. */
+static double side_cost(int n, int lanes)
 {
-    return (double)((n + GLINT_SET_LANES - 1) / GLINT_SET_LANES);
+    return (double)((lanes + GLINT_SET_LANES - 1) / GLINT_SET_LANES + (n - lanes));
 }
 
 /* The bin of a centre along an axis from clo, scale = GLINT_BVH_BINS / extent. */
@@ -130,29 +132,31 @@ static bool best_split(const struct build_ctx *bc, int begin, int end, const str
     int a, k, b;
     for (a = 0; a < 3; a++) {
         struct extent bins[GLINT_BVH_BINS], acc;
-        int n[GLINT_BVH_BINS] = {0}, left = 0;
+        int n[GLINT_BVH_BINS] = {0}, v[GLINT_BVH_BINS] = {0}, left = 0, left_v = 0;
         double left_cost[GLINT_BVH_BINS], ext = e->chi[a] - e->clo[a];
         if (!(ext > 0.0) || !isfinite(ext)) continue;
         for (b = 0; b < GLINT_BVH_BINS; b++) extent_clear(&bins[b]);
         for (k = begin; k < end; k++) {
             b = bin_of(bc->items[k].centre[a], e->clo[a], (double)GLINT_BVH_BINS / ext);
             n[b]++;
+            v[b] += bc->items[k].lanes;
             box_add(&bins[b], bc->items[k].lo, bc->items[k].hi);
         }
         extent_clear(&acc);
         for (b = 0; b < GLINT_BVH_BINS - 1; b++) { /* left of plane b + 1 */
             box_add(&acc, bins[b].lo, bins[b].hi);
             left += n[b];
-            left_cost[b] = left > 0 ? blocks_of(left) * half_area(acc.lo, acc.hi) : 0.0;
+            left_v += v[b];
+            left_cost[b] = left > 0 ? side_cost(left, left_v) * half_area(acc.lo, acc.hi) : 0.0;
         }
         extent_clear(&acc);
         for (b = GLINT_BVH_BINS - 1; b > 0; b--) { /* right of plane b */
-            int j, right = 0;
+            int j, right = 0, right_v = 0;
             double cost;
             box_add(&acc, bins[b].lo, bins[b].hi);
-            for (j = b; j < GLINT_BVH_BINS; j++) right += n[j];
+            for (j = b; j < GLINT_BVH_BINS; j++) right += n[j], right_v += v[j];
             if (right == 0 || right == end - begin) continue;
-            cost = left_cost[b - 1] + blocks_of(right) * half_area(acc.lo, acc.hi);
+            cost = left_cost[b - 1] + side_cost(right, right_v) * half_area(acc.lo, acc.hi);
             if (cost < best) {
                 best = cost;
                 *axis = a;
@@ -304,11 +308,13 @@ static glint_status place_leaves(struct build_ctx *bc, const struct glint_shape 
 }
 
 /* The item of one bounded shape: its box grown by the padding (see above). */
-static void make_item(struct build_item *it, const struct glint_bounds *b, int object)
+static void make_item(struct build_item *it, const struct glint_shape *s,
+                      const struct glint_bounds *b, int object)
 {
     double pad = GLINT_BVH_PAD_REL * b->magnitude;
     int a;
     it->object = object;
+    it->lanes = glint_shape_is_ball(s) || s->kind == GLINT_SHAPE_TRIANGLE;
     it->key = 0.0;
     for (a = 0; a < 3; a++) {
         it->centre[a] = axis_of(b->centroid, a);
@@ -434,7 +440,7 @@ glint_status glint_bvh_build(struct glint_bvh *bvh, const struct glint_shape *sh
     if (!bc.bins || !bvh->others || !bc.items) return out_of_memory(bvh, &bc, count, err);
     for (k = 0; k < count; k++) {
         if (glint_shape_bounds(shape_at(shapes, stride, k), &b))
-            make_item(&bc.items[f++], &b, k);
+            make_item(&bc.items[f++], shape_at(shapes, stride, k), &b, k);
         else
             bvh->plane_count++;
     }
