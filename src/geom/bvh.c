@@ -24,18 +24,22 @@ _Static_assert(GLINT_BVH_WIDTH == GLINT_SET_LANES, "a node's boxes are tested in
  * plane), on the slower path of rays with one. */
 struct bvh_ray {
     glint_vec3 o, d;
+    struct glint_tri_ray tri; /* the ray's half of the triangle test, if any */
     glint_lanes org[3], inv[3];
     int near[3], far[3];
     bool zero[3];
     double slack_o, t_min, t_max;
 };
 
-static void ray_init(struct bvh_ray *r, glint_vec3 o, glint_vec3 d, double t_min, double t_max)
+/* The ray's vectors by address: passed by value (24 bytes each, in memory)
+ * the caller copied them once more on every query. */
+static void ray_init(const struct glint_bvh *bvh, struct bvh_ray *r, const glint_vec3 *o,
+                     const glint_vec3 *d, double t_min, double t_max)
 {
-    double org[3] = {o.x, o.y, o.z}, dir[3] = {d.x, d.y, d.z};
+    double org[3] = {o->x, o->y, o->z}, dir[3] = {d->x, d->y, d->z};
     int a;
-    r->o = o;
-    r->d = d;
+    r->o = *o;
+    r->d = *d;
     for (a = 0; a < 3; a++) {
         glint_lanes zero = {0.0, 0.0, 0.0, 0.0};
         r->org[a] = zero + org[a];
@@ -44,7 +48,8 @@ static void ray_init(struct bvh_ray *r, glint_vec3 o, glint_vec3 d, double t_min
         r->near[a] = dir[a] < 0.0 ? 3 + a : a;
         r->far[a] = dir[a] < 0.0 ? a : 3 + a;
     }
-    r->slack_o = GLINT_BVH_T_SLACK_REL * glint_vec3_max_abs(o);
+    r->slack_o = GLINT_BVH_T_SLACK_REL * glint_vec3_max_abs(*o);
+    if (bvh->tris != NULL) r->tri = glint_tri_ray_make(*o, *d); /* three divisions */
     r->t_min = t_min;
     r->t_max = t_max;
 }
@@ -147,15 +152,21 @@ static inline int node_hits(const struct glint_bvh_node *node, const struct bvh_
     return lanes_bits(hit) & ((1 << node->count) - 1);
 }
 
-/* The candidates of leaf `index` with the given flags, offered to best. */
-static void leaf_nearest(const struct glint_bvh *bvh, int index, int flags,
-                         const struct bvh_ray *r, struct glint_hit *best)
+/* The candidates of leaf `index` with the given flags, offered to best.
+ * Always inlined: as a call from the traversal loop (the vector registers
+ * cleared and reloaded around it) it cost teapot-6 2 % more instructions and
+ * balls-4 2 % (callgrind, 83.8 M and 123.5 M against 82.1 M and 121.1 M). */
+static GLINT_ALWAYS_INLINE void leaf_nearest(const struct glint_bvh *bvh, int index, int flags,
+                                             const struct bvh_ray *r, struct glint_hit *best)
 {
     const struct glint_bvh_leaf *leaf = &bvh->leaves[index];
     int k;
     if (flags & GLINT_BVH_LEAF_BALLS)
         glint_shape_set_block_nearest(&bvh->set, &bvh->set.blocks[index], r->o, r->d, r->t_min,
                                       r->t_max, best);
+    if (flags & GLINT_BVH_LEAF_TRIS)
+        (void)glint_tri_block_visit(&bvh->tris[leaf->tris], &r->tri, r->t_min, r->t_max, false,
+                                    best);
     if (!(flags & GLINT_BVH_LEAF_OTHERS)) return;
     for (k = leaf->first; k < leaf->first + leaf->count; k++) {
         struct glint_hit h;
@@ -173,6 +184,11 @@ static bool leaf_occluded(const struct glint_bvh *bvh, int code, const struct bv
     if ((flags & GLINT_BVH_LEAF_BALLS) &&
         glint_shape_set_block_occluded(&bvh->set, &bvh->set.blocks[index], r->o, r->d, r->t_min,
                                        r->t_max))
+        return true;
+    glint_hit_clear(&h);
+    if ((flags & GLINT_BVH_LEAF_TRIS) &&
+        glint_tri_block_visit(&bvh->tris[bvh->leaves[index].tris], &r->tri, r->t_min, r->t_max,
+                              true, &h))
         return true;
     if (!(flags & GLINT_BVH_LEAF_OTHERS)) return false;
     glint_hit_clear(&h);
@@ -209,8 +225,11 @@ static inline bool descend(const struct glint_bvh *bvh, const struct glint_bvh_n
                            int bits, const glint_lanes *t_near, bool sorted,
                            struct bvh_entry *stack, int *sp, struct bvh_entry *next)
 {
-    struct bvh_entry e[GLINT_BVH_WIDTH];
+    /* sorted in place on top of the stack: no copy (GCC made the copy of a
+     * local array a `rep movsq`, microcoded, on every visit) */
+    struct bvh_entry *e = stack + *sp;
     int n = 0, j;
+    if (*sp + __builtin_popcount((unsigned)bits) > GLINT_BVH_STACK_MAX) return false;
     while (bits) {
         int k = __builtin_ctz((unsigned)bits);
         bits &= bits - 1;
@@ -220,8 +239,7 @@ static inline bool descend(const struct glint_bvh *bvh, const struct glint_bvh_n
         e[j].t = (*t_near)[k];
         prefetch_child(bvh, e[j].code);
     }
-    if (*sp + n > GLINT_BVH_STACK_MAX) return false;
-    for (j = 0; j < n - 1; j++) stack[(*sp)++] = e[j];
+    *sp += n - 1;
     *next = e[n - 1];
     return true;
 }
@@ -233,7 +251,8 @@ static void every_leaf(const struct glint_bvh *bvh, const struct bvh_ray *r,
     for (k = 0; k < bvh->leaf_count; k++)
         leaf_nearest(bvh, k,
                      (bvh->leaves[k].balls > 0 ? GLINT_BVH_LEAF_BALLS : 0) |
-                         (bvh->leaves[k].count > 0 ? GLINT_BVH_LEAF_OTHERS : 0),
+                         (bvh->leaves[k].count > 0 ? GLINT_BVH_LEAF_OTHERS : 0) |
+                         (bvh->leaves[k].tris >= 0 ? GLINT_BVH_LEAF_TRIS : 0),
                      r, best);
 }
 
@@ -259,7 +278,7 @@ bool glint_bvh_nearest(const struct glint_bvh *bvh, glint_vec3 o, glint_vec3 d, 
     glint_hit_clear(best);
     glint_shape_set_planes_nearest(&bvh->set, o, d, t_min, t_max, best);
     if (bvh->leaf_count == 0) return best->object >= 0;
-    ray_init(&r, o, d, t_min, t_max);
+    ray_init(bvh, &r, &o, &d, t_min, t_max);
     e.code = bvh->root;
     e.t = -INFINITY;
     for (;;) { /* visit e, then descend into a child or pop the next entry */
@@ -288,7 +307,7 @@ bool glint_bvh_occluded(const struct glint_bvh *bvh, glint_vec3 o, glint_vec3 d,
     int sp = 0;
     if (glint_shape_set_planes_occluded(&bvh->set, o, d, t_min, t_max)) return true;
     if (bvh->leaf_count == 0) return false;
-    ray_init(&r, o, d, t_min, t_max);
+    ray_init(bvh, &r, &o, &d, t_min, t_max);
     e.code = bvh->root;
     e.t = -INFINITY;
     for (;;) {

@@ -18,19 +18,21 @@ struct build_item {
     double lo[3], hi[3];
     double key; /* centre on the axis of a median split, set before the sort */
     int object;
+    int lanes; /* 1 for a ball or triangle (tested four at a time), else 0 */
 };
 
 /* A node of the binary tree the build makes before it is collapsed: inner
  * nodes have their left child next and the right one at `child`; leaves keep
  * their item range in first/count, then (place_leaves) their block and leaf
- * index in `child`, the lanes of the block in use in `balls` and their other
- * shapes in first/count. */
+ * index in `child`, the lanes of their ball block in use in `balls`, their
+ * triangle block (-1 for none) in `triangles` and their other shapes in
+ * first/count. */
 struct bin_node {
     float lo[3], hi[3]; /* rounded outwards */
     int child;
     int count; /* inner: -1 */
     int first;
-    int balls;
+    int balls, triangles;
 };
 
 struct build_ctx {
@@ -104,6 +106,16 @@ static void box_add(struct extent *e, const double lo[3], const double hi[3])
     }
 }
 
+/* The heuristic's cost of a side of n shapes of which `lanes` are balls or
+ * triangles: those are tested GLINT_SET_LANES at a time for the cost of one, so
+ * they count by the blocks they fill (as Embree's builders count), the others
+ * (boxes, cylinders, cones, CSG, tested one by one) one each. Counting the
+ * cylinders of rings-7 by blocks too cost it 10 % more instructions. */
+static double side_cost(int n, int lanes)
+{
+    return (double)((lanes + GLINT_SET_LANES - 1) / GLINT_SET_LANES + (n - lanes));
+}
+
 /* The bin of a centre along an axis from clo, scale = GLINT_BVH_BINS / extent. */
 static int bin_of(double c, double clo, double scale)
 {
@@ -120,29 +132,31 @@ static bool best_split(const struct build_ctx *bc, int begin, int end, const str
     int a, k, b;
     for (a = 0; a < 3; a++) {
         struct extent bins[GLINT_BVH_BINS], acc;
-        int n[GLINT_BVH_BINS] = {0}, left = 0;
+        int n[GLINT_BVH_BINS] = {0}, v[GLINT_BVH_BINS] = {0}, left = 0, left_v = 0;
         double left_cost[GLINT_BVH_BINS], ext = e->chi[a] - e->clo[a];
         if (!(ext > 0.0) || !isfinite(ext)) continue;
         for (b = 0; b < GLINT_BVH_BINS; b++) extent_clear(&bins[b]);
         for (k = begin; k < end; k++) {
             b = bin_of(bc->items[k].centre[a], e->clo[a], (double)GLINT_BVH_BINS / ext);
             n[b]++;
+            v[b] += bc->items[k].lanes;
             box_add(&bins[b], bc->items[k].lo, bc->items[k].hi);
         }
         extent_clear(&acc);
         for (b = 0; b < GLINT_BVH_BINS - 1; b++) { /* left of plane b + 1 */
             box_add(&acc, bins[b].lo, bins[b].hi);
             left += n[b];
-            left_cost[b] = left > 0 ? (double)left * half_area(acc.lo, acc.hi) : 0.0;
+            left_v += v[b];
+            left_cost[b] = left > 0 ? side_cost(left, left_v) * half_area(acc.lo, acc.hi) : 0.0;
         }
         extent_clear(&acc);
         for (b = GLINT_BVH_BINS - 1; b > 0; b--) { /* right of plane b */
-            int j, right = 0;
+            int j, right = 0, right_v = 0;
             double cost;
             box_add(&acc, bins[b].lo, bins[b].hi);
-            for (j = b; j < GLINT_BVH_BINS; j++) right += n[j];
+            for (j = b; j < GLINT_BVH_BINS; j++) right += n[j], right_v += v[j];
             if (right == 0 || right == end - begin) continue;
-            cost = left_cost[b - 1] + (double)right * half_area(acc.lo, acc.hi);
+            cost = left_cost[b - 1] + side_cost(right, right_v) * half_area(acc.lo, acc.hi);
             if (cost < best) {
                 best = cost;
                 *axis = a;
@@ -225,7 +239,28 @@ static int build_node(struct build_ctx *bc, int begin, int end, int depth)
     return index;
 }
 
-/* Gives each leaf its block of balls and its other shapes. */
+/* Room for one triangle block per leaf with triangles (aligned to cache
+ * lines, every lane unused), or none when the scene has no triangle. */
+static glint_status reserve_tris(struct build_ctx *bc, const struct glint_shape *shapes,
+                                 size_t stride)
+{
+    int k, i, blocks = 0;
+    for (k = 0; k < bc->bin_count; k++) {
+        const struct bin_node *node = &bc->bins[k];
+        bool any = false;
+        for (i = node->first; node->count >= 0 && i < node->first + node->count; i++)
+            any |= shape_at(shapes, stride, bc->items[i].object)->kind == GLINT_SHAPE_TRIANGLE;
+        blocks += any;
+    }
+    if (blocks == 0) return GLINT_OK;
+    bc->bvh->tris = aligned_alloc(64, (size_t)blocks * sizeof *bc->bvh->tris);
+    if (!bc->bvh->tris) return GLINT_ENOMEM;
+    for (k = 0; k < blocks; k++) glint_tri_block_clear(&bc->bvh->tris[k]);
+    return GLINT_OK;
+}
+
+/* Gives each leaf its block of balls, its block of triangles and its other
+ * shapes. */
 static glint_status place_leaves(struct build_ctx *bc, const struct glint_shape *shapes,
                                  size_t stride, int count, struct glint_error *err)
 {
@@ -237,12 +272,17 @@ static glint_status place_leaves(struct build_ctx *bc, const struct glint_shape 
         if ((int)kind >= 0 && (int)kind < GLINT_SHAPE_KIND_COUNT) n[kind]++;
     }
     for (k = 0; k < bc->bin_count; k++) blocks += bc->bins[k].count >= 0;
-    if ((st = glint_shape_set_reserve(&bvh->set, n, blocks, err)) != GLINT_OK) return st;
+    /* ball blocks only when there are balls (a mesh needs none) */
+    st = glint_shape_set_reserve(
+        &bvh->set, n, n[GLINT_SHAPE_SPHERE] + n[GLINT_SHAPE_HOLLOW_SPHERE] > 0 ? blocks : 0, err);
+    if (st != GLINT_OK) return st;
+    if (reserve_tris(bc, shapes, stride) != GLINT_OK) return GLINT_ENOMEM;
     blocks = 0;
     for (k = 0; k < bc->bin_count; k++) {
         struct bin_node *node = &bc->bins[k];
-        int begin = node->first, end = node->first + node->count, lane = 0;
+        int begin = node->first, end = node->first + node->count, lane = 0, tri = 0;
         if (node->count < 0) continue;
+        node->triangles = -1;
         node->child = blocks;
         node->first = bvh->other_count;
         node->count = 0;
@@ -252,6 +292,9 @@ static glint_status place_leaves(struct build_ctx *bc, const struct glint_shape 
             if (glint_shape_is_ball(s)) {
                 int slot = glint_shape_set_add(&bvh->set, s, object);
                 glint_ball_block_put(&bvh->set.blocks[blocks], lane++, s, slot);
+            } else if (s->kind == GLINT_SHAPE_TRIANGLE) {
+                if (tri == 0) node->triangles = bvh->tri_block_count++;
+                glint_tri_block_put(&bvh->tris[node->triangles], tri++, &s->triangle, object);
             } else {
                 bvh->others[bvh->other_count].shape = *s;
                 bvh->others[bvh->other_count++].object = object;
@@ -265,11 +308,13 @@ static glint_status place_leaves(struct build_ctx *bc, const struct glint_shape 
 }
 
 /* The item of one bounded shape: its box grown by the padding (see above). */
-static void make_item(struct build_item *it, const struct glint_bounds *b, int object)
+static void make_item(struct build_item *it, const struct glint_shape *s,
+                      const struct glint_bounds *b, int object)
 {
     double pad = GLINT_BVH_PAD_REL * b->magnitude;
     int a;
     it->object = object;
+    it->lanes = glint_shape_is_ball(s) || s->kind == GLINT_SHAPE_TRIANGLE;
     it->key = 0.0;
     for (a = 0; a < 3; a++) {
         it->centre[a] = axis_of(b->centroid, a);
@@ -322,8 +367,10 @@ static int leaf_code(struct build_ctx *bc, int bin)
     leaf->first = b->first;
     leaf->count = b->count;
     leaf->balls = b->balls;
+    leaf->tris = b->triangles;
     return GLINT_BVH_LEAF_CODE(b->child, (b->balls > 0 ? GLINT_BVH_LEAF_BALLS : 0) |
-                                             (b->count > 0 ? GLINT_BVH_LEAF_OTHERS : 0));
+                                             (b->count > 0 ? GLINT_BVH_LEAF_OTHERS : 0) |
+                                             (b->triangles >= 0 ? GLINT_BVH_LEAF_TRIS : 0));
 }
 
 /* The wide subtree of binary node `bin`, returned as a child code; wide nodes
@@ -393,7 +440,7 @@ glint_status glint_bvh_build(struct glint_bvh *bvh, const struct glint_shape *sh
     if (!bc.bins || !bvh->others || !bc.items) return out_of_memory(bvh, &bc, count, err);
     for (k = 0; k < count; k++) {
         if (glint_shape_bounds(shape_at(shapes, stride, k), &b))
-            make_item(&bc.items[f++], &b, k);
+            make_item(&bc.items[f++], shape_at(shapes, stride, k), &b, k);
         else
             bvh->plane_count++;
     }
@@ -414,6 +461,7 @@ void glint_bvh_destroy(struct glint_bvh *bvh)
     if (bvh == NULL) return;
     free(bvh->nodes);
     free(bvh->leaves);
+    free(bvh->tris);
     free(bvh->others);
     glint_shape_set_destroy(&bvh->set);
     memset(bvh, 0, sizeof *bvh);
@@ -426,6 +474,7 @@ size_t glint_bvh_bytes(const struct glint_bvh *bvh)
            (size_t)bvh->leaf_count * sizeof *bvh->leaves +
            (size_t)bvh->other_count * sizeof *bvh->others +
            (size_t)s->block_count * sizeof *s->blocks +
+           (size_t)bvh->tri_block_count * sizeof *bvh->tris +
            (size_t)s->sphere_count * sizeof *s->spheres +
            (size_t)s->shell_count * sizeof *s->shells + (size_t)s->plane_count * sizeof *s->planes;
 }
