@@ -204,7 +204,7 @@ struct bvh_entry {
 
 /* Asks for the memory of a child while its siblings are visited: at 10^6
  * objects the tree is ~100 MB and most visits would wait on a cache miss. */
-static inline void prefetch_child(const struct glint_bvh *bvh, int code)
+static GLINT_ALWAYS_INLINE void prefetch_child(const struct glint_bvh *bvh, int code)
 {
     if (code >= 0) {
         __builtin_prefetch(&bvh->nodes[code]);
