@@ -70,7 +70,8 @@ static int sample_grid(int spp)
 
 /* Where sample k of pixel (i, j) falls in the pixel: stratified jitter in cell k
  * of the n x n grid, or plain jitter when n = 0; a fixed seed per pixel and sample. */
-static void sample_position(int i, int j, int k, int n, double *sx, double *sy)
+static GLINT_ALWAYS_INLINE void sample_position(int i, int j, int k, int n, double *sx,
+                                                double *sy)
 {
     uint64_t seed = splitmix64(((uint64_t)(unsigned)j << 40) ^ ((uint64_t)(unsigned)i << 16) ^
                                (uint64_t)(unsigned)k);
@@ -81,8 +82,8 @@ static void sample_position(int i, int j, int k, int n, double *sx, double *sy)
 
 /* Colour of pixel (i, j): the centre for spp = 1, else the samples of
  * sample_position averaged. */
-static glint_vec3 render_pixel(const struct glint_tracer *tr, struct glint_trace_ctx *ctx,
-                               int i, int j)
+static GLINT_ALWAYS_INLINE glint_vec3 render_pixel(const struct glint_tracer *tr,
+                                                   struct glint_trace_ctx *ctx, int i, int j)
 {
     int spp = tr->settings.spp;
     int k, n;
