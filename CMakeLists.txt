@@ -16,14 +16,14 @@ if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
 endif()
 
 option(GLINT_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
-# Under the sanitizers the bridges are linked at start-up (ON), not dlopen'ed on first
-# use as in Release: gcc 12's LeakSanitizer crashes now and then scanning the dynamic
-# TLS of dlopen'ed libraries (OpenImageIO's tree has such TLS): "Tracer caught signal
-# 11 ... LeakSanitizer has encountered a fatal error" in faults_concurrent's reports,
-# in one of three full ASan runs on 15 December (13 December: report_cli). OFF, a
-# refused command costs 0.11 s of CPU under ASan against 1.17 s (the ASan ctest phase
-# 163 s against ~390 s), at that risk.
-option(GLINT_SANITIZE_LINK_BRIDGES "Under the sanitizers, link the image bridges at start-up" ON)
+# Under the sanitizers the bridges are dlopen'ed on first use, as in Release (OFF), or
+# linked at start-up (ON). Linked, every sanitized glint process pays ~1.17 s of CPU
+# to load OpenImageIO's tree (a refused command 0.11 s dlopen'ed; the ASan ctest phase
+# ~390 s against ~163 s). ON was the default while gcc 12's LeakSanitizer crashed now
+# and then on the dynamic TLS of dlopen'ed libraries ("Tracer caught signal 11", one
+# full ASan run in three); src/util/sanitizer_options.c turns off the interceptor whose
+# heuristic caused it.
+option(GLINT_SANITIZE_LINK_BRIDGES "Under the sanitizers, link the image bridges at start-up" OFF)
 option(GLINT_BUILD_TESTS "Build the test and validation suites" ON)
 option(GLINT_FUZZ "Build the libFuzzer harnesses (needs clang)" OFF)
 option(GLINT_COVERAGE "Build with gcc --coverage for scripts/coverage.sh (use with Debug)" OFF)
@@ -100,6 +100,11 @@ function(glint_target_flags target)
   if(GLINT_SANITIZE)
     target_compile_options(${target} PRIVATE -fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
     target_link_options(${target} PRIVATE -fsanitize=address,undefined)
+    get_target_property(kind ${target} TYPE)
+    if(kind STREQUAL "EXECUTABLE")
+      # the runtime's defaults for this build (the file says which and why)
+      target_sources(${target} PRIVATE ${PROJECT_SOURCE_DIR}/src/util/sanitizer_options.c)
+    endif()
   endif()
   if(GLINT_COVERAGE)
     # -O0: every line keeps its own code, so a count means that line ran. The
@@ -300,9 +305,9 @@ function(glint_add_test)
     ENVIRONMENT "GLINT_SOURCE_ROOT=${CMAKE_CURRENT_SOURCE_DIR};GLINT_EXE=$<TARGET_FILE:glint>")
   if(T_TIMEOUT)
     # A script's TIMEOUT guards against a hang; its checks of speed are its own
-    # (badinput's QUICK_SECONDS per command). Under the sanitizers every glint process
-    # links OpenImageIO's tree at start-up (GLINT_SANITIZE_LINK_BRIDGES above; ~1 s of
-    # CPU each), and every run is slower: the guard grows by GLINT_SANITIZE_TIMEOUT_FACTOR.
+    # (badinput's QUICK_SECONDS per command). Under the sanitizers every run is slower
+    # (and with GLINT_SANITIZE_LINK_BRIDGES each glint process links OpenImageIO's tree
+    # at start-up, ~1 s of CPU): the guard grows by GLINT_SANITIZE_TIMEOUT_FACTOR.
     if(GLINT_SANITIZE)
       math(EXPR T_TIMEOUT "${T_TIMEOUT} * ${GLINT_SANITIZE_TIMEOUT_FACTOR}")
     elseif(GLINT_COVERAGE)
@@ -325,9 +330,9 @@ function(glint_add_script_test)
     ENVIRONMENT "GLINT_SOURCE_ROOT=${CMAKE_CURRENT_SOURCE_DIR};GLINT_EXE=$<TARGET_FILE:glint>;GLINT_BUILD_DIR=${CMAKE_BINARY_DIR}")
   if(T_TIMEOUT)
     # A script's TIMEOUT guards against a hang; its checks of speed are its own
-    # (badinput's QUICK_SECONDS per command). Under the sanitizers every glint process
-    # links OpenImageIO's tree at start-up (GLINT_SANITIZE_LINK_BRIDGES above; ~1 s of
-    # CPU each), and every run is slower: the guard grows by GLINT_SANITIZE_TIMEOUT_FACTOR.
+    # (badinput's QUICK_SECONDS per command). Under the sanitizers every run is slower
+    # (and with GLINT_SANITIZE_LINK_BRIDGES each glint process links OpenImageIO's tree
+    # at start-up, ~1 s of CPU): the guard grows by GLINT_SANITIZE_TIMEOUT_FACTOR.
     if(GLINT_SANITIZE)
       math(EXPR T_TIMEOUT "${T_TIMEOUT} * ${GLINT_SANITIZE_TIMEOUT_FACTOR}")
     elseif(GLINT_COVERAGE)

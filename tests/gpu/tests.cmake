@@ -2,14 +2,13 @@
 glint_add_script_test(NAME glsl_validate LABELS glsl SCRIPT tests/gpu/test_glsl_validate.sh
   TIMEOUT 120)
 set_tests_properties(glsl_validate PROPERTIES SKIP_RETURN_CODE 77)
-# The GL-running tests skip (77) under the sanitizers by default: with Mesa's and the
-# image bridges' libraries dlopen'ed, ASan+UBSan with LeakSanitizer passed
-# glsl_render, glsl_numerics, check_shader and cost_backend with no suppression
-# (15 December, Mesa 22.3.6, gcc 12, about 60 s with a warm shader cache), but gcc
-# 12's LeakSanitizer crashes now and then scanning the TLS of dlopen'ed libraries
-# (CMakeLists.txt, GLINT_SANITIZE_LINK_BRIDGES), and Mesa is always dlopen'ed.
-# -DGLINT_GPU_SKIP_SANITIZED=OFF runs them there.
-option(GLINT_GPU_SKIP_SANITIZED "Skip the GL-running tests in sanitizer builds" ON)
+# The GL-running tests run under ASan+UBSan with LeakSanitizer too, with Mesa and the
+# image bridges dlopen'ed and no suppression. They were skipped there while gcc 12's
+# LeakSanitizer crashed now and then on the dynamic TLS of dlopen'ed libraries; the
+# cause, a heuristic of the runtime's __tls_get_addr interceptor, is off in every
+# sanitized executable (src/util/sanitizer_options.c). -DGLINT_GPU_SKIP_SANITIZED=ON
+# skips them there (77, "sanitized build").
+option(GLINT_GPU_SKIP_SANITIZED "Skip the GL-running tests in sanitizer builds" OFF)
 if(GLINT_SANITIZE AND GLINT_GPU_SKIP_SANITIZED)
   set(GLINT_GPU_SANITIZE ON)
 else()
