@@ -11,14 +11,14 @@ static const char *outcome_name(enum glint_check_outcome o)
 }
 
 /* The attribution, most telling category first. */
-static json_t *attribution_json(const struct glint_check_attribution *a)
+static json_t *attribution_json(const struct glint_attribution *a)
 {
     json_t *list = json_array();
     int i;
-    for (i = 0; i < GLINT_CHECK_CATEGORIES; i++) {
+    for (i = 0; i < GLINT_ATTRIBUTION_CATEGORIES; i++) {
         int k = a->order[i];
         json_t *e = json_object();
-        json_object_set_new(e, "effect", json_string(glint_check_category_name(k)));
+        json_object_set_new(e, "effect", json_string(glint_attribution_category_name(k)));
         json_object_set_new(e, "share_of_differing", glint_json_number(a->share_diff[k]));
         json_object_set_new(e, "share_of_others", glint_json_number(a->share_same[k]));
         json_array_append_new(list, e);
@@ -63,7 +63,7 @@ static glint_status write_json(const struct glint_check_run *run, struct glint_e
     json_object_set_new(root, "width", json_integer(run->width));
     json_object_set_new(root, "height", json_integer(run->height));
     json_object_set_new(root, "depth", json_integer(run->depth));
-    json_object_set_new(root, "pixel_difference", glint_json_number(GLINT_CHECK_DIFF));
+    json_object_set_new(root, "pixel_difference", glint_json_number(GLINT_ATTRIBUTION_DIFF));
     json_object_set_new(root, "pass", json_boolean(pass));
     json_object_set_new(root, "scenes", list);
     snprintf(path, sizeof path, "%s/summary.json", run->out_dir);
@@ -74,7 +74,7 @@ static glint_status write_json(const struct glint_check_run *run, struct glint_e
 
 /* "62 % of the differing pixels involve tir (0 % of the others)", for each category
  * either set holds. */
-static void attribution_html(struct glint_textbuf *b, const struct glint_check_attribution *a)
+static void attribution_html(struct glint_textbuf *b, const struct glint_attribution *a)
 {
     int i;
     if (a->differing == 0) {
@@ -83,16 +83,16 @@ static void attribution_html(struct glint_textbuf *b, const struct glint_check_a
     }
     glint_textbuf_puts(b, "<table><tr><th>effect in the C ray tree</th><th>of the differing "
                           "pixels</th><th>of the others</th></tr>\n");
-    for (i = 0; i < GLINT_CHECK_CATEGORIES; i++) {
+    for (i = 0; i < GLINT_ATTRIBUTION_CATEGORIES; i++) {
         int k = a->order[i];
         if (a->share_diff[k] == 0.0 && a->share_same[k] == 0.0) continue;
         glint_textbuf_printf(b, "<tr><td>%s</td><td>%.1f %%</td><td>%.1f %%</td></tr>\n",
-                             glint_check_category_name(k), 100.0 * a->share_diff[k],
+                             glint_attribution_category_name(k), 100.0 * a->share_diff[k],
                              100.0 * a->share_same[k]);
     }
     glint_textbuf_printf(b, "</table>\n<p>%.0f %% of the differing pixels involve %s.</p>\n",
                          100.0 * a->share_diff[a->order[0]],
-                         glint_check_category_name(a->order[0]));
+                         glint_attribution_category_name(a->order[0]));
 }
 
 static void scene_html(struct glint_textbuf *b, const struct glint_check_scene *s)

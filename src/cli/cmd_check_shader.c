@@ -283,12 +283,12 @@ static glint_status compare_scene(const struct glint_image *c, const struct glin
     const float *mask = glint_image_find_channel(c, "effects.mask");
     glint_status st;
     glint_compare_thresholds_default(&t);
-    t.warnthresh = t.failthresh = GLINT_CHECK_DIFF;
+    t.warnthresh = t.failthresh = GLINT_ATTRIBUTION_DIFF;
     t.failpercent = s->threshold_percent;
     if ((st = glint_compare_images(c, g, &t, &s->cmp, err)) != GLINT_OK) return st;
     s->outcome = s->cmp.pass ? GLINT_CHECK_PASS : GLINT_CHECK_FAIL;
     if (mask == NULL) return glint_error_set(err, GLINT_EINVALID, "The C render has no effects mask.");
-    glint_check_attribute(c, g, mask, c1->rgb ? c1 : NULL, &s->attr);
+    glint_attribution_compute(c, g, mask, c1->rgb ? c1 : NULL, &s->attr);
     snprintf(path, sizeof path, "%s/c.png", dir);
     if ((st = glint_image_write(path, c, NULL, 0, err)) != GLINT_OK) return st;
     snprintf(path, sizeof path, "%s/glsl.png", dir);
@@ -329,7 +329,7 @@ static glint_status check_one(const char *exe, const char *shader, const char *u
 
 static void print_scene(const struct glint_check_scene *s)
 {
-    const struct glint_check_attribution *a = &s->attr;
+    const struct glint_attribution *a = &s->attr;
     int top = a->order[0];
     if (s->outcome == GLINT_CHECK_TIMEOUT) {
         printf("%-18s TIMEOUT\n", s->name);
@@ -340,7 +340,7 @@ static void print_scene(const struct glint_check_scene *s)
            s->threshold_percent, s->cmp.max_error);
     if (a->differing > 0)
         printf("; %.0f %% of the differing pixels involve %s (%.0f %% of the others)",
-               100.0 * a->share_diff[top], glint_check_category_name(top),
+               100.0 * a->share_diff[top], glint_attribution_category_name(top),
                100.0 * a->share_same[top]);
     printf("\n");
 }

@@ -43,13 +43,16 @@ static const struct glint_opt report_opts[] = {
      .help = "do not run the validation suites"},
     {.name = "cost", .kind = GLINT_OPT_FLAG, .offset = offsetof(struct report_opts, run.cost),
      .help = "also run `glint cost` on every scene"},
+    {.name = "glsl", .kind = GLINT_OPT_FLAG, .offset = offsetof(struct report_opts, run.glsl),
+     .help = "also render every scene the GLSL back end supports in fp32 and fp64 and "
+             "compare each with the C tracer (needs OpenGL 4.5; docs/glsl.md)"},
 };
 
 static const struct glint_cmd_spec report_spec = {
     .name = "report",
     .synopsis = "usage: glint report [--scenes DIR] --out DIR [--use-refs] [--width W --height H]\n"
                 "                    [--threads N] [--validation-dir DIR | --no-validation]\n"
-                "                    [--refs DIR] [--thresholds FILE] [--cost]\n",
+                "                    [--refs DIR] [--thresholds FILE] [--cost] [--glsl]\n",
     .about = "For every scene DIR/*.yaml (sorted; default scenes/): renders it with glint,\n"
              "renders the exported .pov with POV-Ray 3.7, compares the two on linear values\n"
              "against the scene's thresholds and draws a heat map of the differences; then\n"

@@ -3,7 +3,8 @@
  * a precision and a form (the recursion unrolled one function per level, or the
  * iterative walk with an explicit stack); the scene itself is data
  * (glint_gpu_glsl_pack), so one shader serves every scene of that depth.
- * Supported: spheres, planes and hollow spheres, every material, Fresnel mode,
+ * Supported: spheres, planes and hollow spheres, every material of the course's
+ * combination (not NFF's additive one), unpolarized light in RGB, every Fresnel mode,
  * Beer, nested media, checker texture, filtered and opaque shadows, both offset
  * modes, the adaptive threshold; one sample per pixel. Everything else is refused
  * by glint_gpu_glsl_check with GLINT_EINVALID (exit 3) naming it. */

@@ -9,6 +9,35 @@
 #include "render/media.h"
 #include "scene/effects.h"
 
+/* What the shader does not model beyond the shapes: the light's polarization, the
+ * spectrum, and the additive combination of NFF's materials. Each would otherwise
+ * render as the averaged, RGB, course-combined image without a word. */
+static glint_status check_model(const struct glint_scene *scene,
+                                const struct glint_render_settings *settings,
+                                struct glint_error *err)
+{
+    int k;
+    if (settings->polarization == GLINT_POLARIZATION_STOKES || scene->polarizer.present)
+        return glint_error_set(err, GLINT_EINVALID,
+                               "%s: the GLSL back end traces unpolarized light only "
+                               "(render.polarization: stokes and camera.polarizer are not "
+                               "supported); use --backend c.",
+                               scene->path);
+    if (settings->dispersion == GLINT_DISPERSION_SPECTRAL && glint_effects_dispersive(scene))
+        return glint_error_set(err, GLINT_EINVALID,
+                               "%s: the GLSL back end renders in RGB only (a dispersive ior "
+                               "needs the spectral render; render.dispersion: rgb takes every "
+                               "index at the d line); use --backend c.",
+                               scene->path);
+    for (k = 0; k < scene->material_count; k++)
+        if (scene->materials[k].combine != GLINT_COMBINE_COURSE)
+            return glint_error_set(err, GLINT_EINVALID,
+                                   "%s: the GLSL back end combines the terms as the course "
+                                   "does; material '%s' has combine: additive; use --backend c.",
+                                   scene->path, scene->materials[k].name);
+    return GLINT_OK;
+}
+
 glint_status glint_gpu_glsl_check(const struct glint_scene *scene,
                                   const struct glint_render_settings *settings,
                                   struct glint_error *err)
@@ -35,7 +64,7 @@ glint_status glint_gpu_glsl_check(const struct glint_scene *scene,
                                "%s: the GLSL back end mirrors the compensated optics only "
                                "(render.arithmetic: plain is not supported); use --backend c.",
                                scene->path);
-    return GLINT_OK;
+    return check_model(scene, settings, err);
 }
 
 static void put3(double *b, int at, glint_vec3 v)

@@ -28,6 +28,33 @@ enum glint_mask_effect {
 };
 #define GLINT_MASK_EFFECT_COUNT 13
 
+/* Where the tree went, in bits above the effects' (the attribution keeps them apart:
+ * they are not effects but the places where a port in lower precision loses it). */
+enum glint_mask_locus {
+    GLINT_MASK_GRAZING = 1u << 16,       /* a hit at grazing incidence */
+    GLINT_MASK_NEAR_CRITICAL = 1u << 17, /* a hit leaving a denser medium near the
+                                            critical angle, on either side of it */
+    GLINT_MASK_FAR = 1u << 18            /* a hit far along the path from the camera */
+};
+#define GLINT_MASK_LOCUS_FIRST 16
+#define GLINT_MASK_LOCUS_COUNT 3
+
+/* Grazing: cos(theta_i) below 0.1, incidence beyond 84.26 deg, where Fresnel's factor
+ * rises steeply and the hit point moves by 10 times the ray's own error along the
+ * surface. */
+#define GLINT_MASK_GRAZING_COS 0.1
+
+/* Near critical: n_i sin(theta_i) / n_t within 1 % of 1, about half a degree either
+ * side of the critical angle for glass, where cos(theta_t) = sqrt(1 - that^2) changes
+ * fastest (0.14 at 1 % below) and a rounding decides between refraction and TIR. */
+#define GLINT_MASK_NEAR_CRITICAL_REL 0.01
+
+/* Far: a hit whose path from the camera is longer than three times the camera's
+ * distance to look_at, the part of the view beyond the framed subject (the far floor
+ * and what a mirror shows of it), where a pixel covers a patch three times as wide
+ * and a hit point's float error grows with its distance. */
+#define GLINT_MASK_FAR_FACTOR 3.0
+
 /* Nodes recorded per pixel: a depth-10 tree of the course scene has ~200. */
 #define GLINT_MASK_TREE_NODES 4096
 
@@ -35,6 +62,7 @@ enum glint_mask_effect {
  * glint_effects_mask_destroy frees it. */
 struct glint_effects_mask {
     struct glint_raytree tree;
+    double *path; /* per node, the length of its path from the camera to its hit */
     uint64_t beer_evals, depth_limited; /* the thread's counts when the pixel began */
 };
 
@@ -47,7 +75,9 @@ void glint_effects_mask_start(struct glint_effects_mask *m, struct glint_trace_c
 unsigned glint_effects_mask_finish(struct glint_effects_mask *m, const struct glint_scene *scene,
                                    struct glint_trace_ctx *ctx);
 
-/* The name of one bit ("reflection", "refraction_entering", ...), NULL for others. */
+/* The name of one bit ("reflection", "refraction_entering", ...), NULL for others;
+ * of one locus bit ("grazing", "near_critical", "far"), NULL for others. */
 const char *glint_mask_effect_name(unsigned bit);
+const char *glint_mask_locus_name(unsigned bit);
 
 #endif

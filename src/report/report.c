@@ -416,6 +416,7 @@ struct scene_work {
     struct glint_scene *scene;
     struct glint_render_options ro;
     struct glint_image img, clamped, pov; /* glint, glint clamped to [0, 1], POV-Ray */
+    struct glint_image masked;            /* glint with its effects mask, when needed */
     char dir[GLINT_REPORT_PATH_MAX + 200]; /* OUT/scenes/NAME */
     char path[GLINT_REPORT_PATH_MAX + 300];
 };
@@ -425,6 +426,7 @@ static void scene_work_free(struct scene_work *w)
     glint_image_destroy(&w->img);
     glint_image_destroy(&w->clamped);
     glint_image_destroy(&w->pov);
+    glint_image_destroy(&w->masked);
     glint_scene_destroy(w->scene);
 }
 
@@ -598,6 +600,49 @@ static glint_status polar_images(struct glint_report_scene *s, struct scene_work
     return st;
 }
 
+/* The glint render once more with its effects mask (render/effects_mask.h: the mask
+ * changes no pixel, but recording the ray trees costs time, so the report's own
+ * render, whose time is shown, goes without), made once for what needs it. */
+static glint_status effects_mask(struct scene_work *w, const float **mask,
+                                 struct glint_error *err)
+{
+    struct glint_render_options ro = w->ro;
+    glint_status st;
+    if (w->masked.rgb == NULL) {
+        ro.effects_channel = 1;
+        if ((st = glint_render(w->scene, &ro, &w->masked, NULL, err)) != GLINT_OK) return st;
+    }
+    *mask = glint_image_find_channel(&w->masked, "effects.mask");
+    if (*mask == NULL) return glint_error_set(err, GLINT_EINVALID, "The render has no effects mask.");
+    return GLINT_OK;
+}
+
+/* The effects the pixels that differ from POV-Ray involve (study/attribution.h), on
+ * the clamped values the comparison used; only where some pixel differs. */
+static glint_status attribute_pov(struct glint_report_scene *s, struct scene_work *w,
+                                  struct glint_error *err)
+{
+    const float *mask = NULL;
+    glint_status st;
+    if (s->within.nfail == 0) return GLINT_OK;
+    if ((st = effects_mask(w, &mask, err)) != GLINT_OK) return st;
+    glint_attribution_compute(&w->clamped, &w->pov, mask, NULL, &s->pov_attr);
+    s->pov_attributed = 1;
+    return GLINT_OK;
+}
+
+/* --glsl: the GLSL back end against the C tracer (glsl.h). */
+static glint_status glsl_rows(struct glint_report *r, struct glint_report_scene *s,
+                              struct scene_work *w, struct glint_error *err)
+{
+    const float *mask = NULL;
+    glint_status st;
+    if (!r->opt->glsl || !glint_report_glsl_supported(w->scene, &w->ro, &s->glsl)) return GLINT_OK;
+    if ((st = effects_mask(w, &mask, err)) != GLINT_OK) return st;
+    return glint_report_glsl_scene(w->scene, &w->ro, &w->masked, mask, s->glint.seconds, w->dir,
+                                   &s->glsl, err);
+}
+
 static glint_status process_scene(struct glint_report *r, struct glint_report_scene *s,
                                   const char *out_dir, struct glint_error *err)
 {
@@ -609,7 +654,8 @@ static glint_status process_scene(struct glint_report *r, struct glint_report_sc
         (st = glint_images(s, &w, err)) == GLINT_OK &&
         (st = povray_images(r, s, &w, err)) == GLINT_OK &&
         (st = compare_scene(r, s, &w, err)) == GLINT_OK &&
-        (st = polar_images(s, &w, err)) == GLINT_OK) {
+        (st = polar_images(s, &w, err)) == GLINT_OK &&
+        (st = attribute_pov(s, &w, err)) == GLINT_OK && (st = glsl_rows(r, s, &w, err)) == GLINT_OK) {
         /* the size of each named deviation, on the pixels it can affect */
         e = pixel_errors(&w.clamped, &w.pov);
         if (e != NULL) measure_deviations(s, w.scene, &w.ro.settings, e, r->opt->threads);

@@ -53,6 +53,8 @@ struct glint_report_options {
     int threads;                /* glint and POV-Ray worker threads; 0 = all CPUs */
     const char *validation_dir; /* where the validation_* executables are; NULL: skip */
     int cost;                   /* also run the cost study (study/cost.h) on every scene */
+    int glsl;                   /* also render every scene the GLSL path supports in fp32
+                                   and fp64 and compare with the C tracer (glsl.h) */
     int progress;               /* a progress line on stderr (only on a terminal) */
 };
 

@@ -4,12 +4,14 @@
 #ifndef GLINT_REPORT_INTERNAL_H
 #define GLINT_REPORT_INTERNAL_H
 
+#include <jansson.h>
 #include <math.h>
 
 #include "image/compare.h"
 #include "povray/export.h"
 #include "povray/run.h"
 #include "render/render.h"
+#include "report/glsl.h"
 #include "report/polar_table.h"
 #include "report/report.h"
 #include "util/textbuf.h"
@@ -61,6 +63,9 @@ struct glint_report_scene {
     int dolp_max_x, dolp_max_y;
     int polar_rows; /* its closed-form table (polar_table.h), 0 rows for most */
     struct glint_report_polar_row polar_row[GLINT_REPORT_POLAR_ROWS_MAX];
+    int pov_attributed;                     /* 1: some pixel differs from POV-Ray and */
+    struct glint_attribution pov_attr;      /* these are the effects they involve */
+    struct glint_report_glsl glsl;          /* --glsl: the GLSL back end against the C tracer */
     double seconds;                         /* wall time of this scene's whole work */
     char cost_note[GLINT_ERROR_MESSAGE_MAX]; /* the cost study: run now, found, or why not */
     int cost_files;                          /* 1: OUT/scenes/NAME/cost holds a study */
@@ -143,6 +148,14 @@ const char *glint_report_severity_name(enum glint_povray_severity s);
 unsigned long long glint_report_glint_rays(const struct glint_stats *st);
 int glint_report_suite_passed(const struct glint_report_suite *s);
 int glint_report_all_passed(const struct glint_report *r);
+
+/* report_attr.c: where the pixels that differ from POV-Ray are (a note; nothing, JSON
+ * null, when none differs), and the scene's GLSL rows (glsl.h) as an HTML section
+ * (nothing when the report ran without --glsl) and as JSON (null then). */
+void glint_report_pov_where_html(struct glint_textbuf *b, const struct glint_report_scene *s);
+json_t *glint_report_pov_where_json(const struct glint_report_scene *s);
+void glint_report_glsl_html(struct glint_textbuf *b, const struct glint_report_scene *s, int index);
+json_t *glint_report_glsl_json(const struct glint_report_scene *s);
 
 /* validation.c: runs every validation_* executable of dir with its output in
  * out_dir/validation; fills r->suites. Never fails the report: a suite that

@@ -191,6 +191,8 @@ static json_t *scene_json(const struct glint_report_scene *s)
                                     "deviations_dropped", s->dev_dropped));
     bad = bad || json_object_set_new(o, "named_deviation", spd_deviation(s));
     if (!bad && s->stokes) bad = json_object_set_new(o, "polarization", polar_json(s));
+    bad = bad || json_object_set_new(o, "povray_where", glint_report_pov_where_json(s));
+    bad = bad || json_object_set_new(o, "glsl", glint_report_glsl_json(s));
     bad = bad || json_object_set_new(
                      o, "images",
                      json_pack("{s:o, s:o, s:o, s:o, s:o}", "glint_png",

@@ -597,6 +597,8 @@ static void html_scene(struct glint_textbuf *b, const struct glint_report_scene 
     scene_renders(b, s, index);
     scene_effects(b, s);
     scene_deviations(b, s, index);
+    glint_report_pov_where_html(b, s);
+    glint_report_glsl_html(b, s, index);
     scene_files(b, s);
 }
 

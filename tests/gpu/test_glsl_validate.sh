@@ -44,6 +44,22 @@ if [ $rc -ne 3 ] || ! grep -q "glass-cube.yaml:[0-9]*:[0-9]*: .*'box'" "$tmp/err
   echo "FAIL: glass-cube.yaml gave exit $rc and: $(cat "$tmp/err")"; fail=1
 fi
 [ -e "$tmp/cube.comp" ] && { echo "FAIL: a refused scene left a shader"; fail=1; }
+# what the shader does not model is refused too, never rendered as something else:
+# a Stokes render (with its analyzer), a spectral one, NFF's additive combination
+refused() { # scene, the words the message must hold
+  "$glint" glsl "$1" -o "$tmp/refused.comp" 2>"$tmp/err"
+  rc=$?
+  if [ $rc -ne 3 ] || ! grep -q "$2" "$tmp/err" || [ -e "$tmp/refused.comp" ]; then
+    echo "FAIL: $(basename "$1") gave exit $rc and: $(cat "$tmp/err")"; fail=1
+  fi
+}
+refused "$root/scenes/brewster.yaml" "unpolarized light only"
+refused "$root/scenes/rainbow.yaml" "RGB only"
+sed "s/^  glass:  {refract: 1,/  glass:  {combine: additive, refract: 1,/" \
+  "$root/scenes/course-spheres.yaml" > "$tmp/additive.yaml"
+grep -q "combine: additive" "$tmp/additive.yaml" ||
+  { echo "FAIL: the additive scene was not made"; fail=1; }
+refused "$tmp/additive.yaml" "combine: additive"
 "$glint" glsl "$root/scenes/course-spheres.yaml" --depth 11 -o "$tmp/deep.comp" 2>"$tmp/err"
 rc=$?
 [ $rc -eq 3 ] || { echo "FAIL: unrolled depth 11 gave exit $rc"; fail=1; }

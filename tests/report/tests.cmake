@@ -18,3 +18,10 @@ set_tests_properties(report_spd PROPERTIES SKIP_RETURN_CODE 77)
 # pixels, and scenes/brewster.yaml at 41 x 31 against the closed form per pixel.
 glint_add_test(NAME report_polar LABELS unit polarization
   SOURCES ${CMAKE_CURRENT_LIST_DIR}/test_report_polar.c)
+# glint report --glsl (src/report/glsl.h): fp32 and fp64 against the C tracer per
+# scene with the effects the differing pixels involve, refused scenes with their
+# reason; and the attribution of the pixels that differ from POV-Ray. ~15 s; skips
+# without POV-Ray or OpenGL 4.5.
+glint_add_script_test(NAME report_glsl LABELS glsl reference TIMEOUT 300
+  SCRIPT tests/report/test_report_glsl.sh)
+set_tests_properties(report_glsl PROPERTIES SKIP_RETURN_CODE 77)
