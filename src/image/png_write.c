@@ -18,8 +18,13 @@
 #include <png.h>
 #include <zlib.h>
 
-/* OpenImageIO's default PNG compression level ("png:compressionLevel"). */
-#define PNG_ZLIB_LEVEL 6
+/* zlib's level for the PNG's deflate: 3, the last of deflate's fast levels, as for the
+ * EXR's zip chunks (exr_write.c). The course render at 1920 x 1440, its rows as libpng
+ * gives them to zlib (8.3 MB, unfiltered): level 6, OpenImageIO's default, deflates
+ * them in 684 M instructions (callgrind) to 248 KB; level 3 in 224 M to 299 KB (+20 %);
+ * level 1 is faster by another third of that and 35 % larger than 6. The PNG is written
+ * beside the EXR after the trace, a serial part of every render (bench/README.md). */
+#define PNG_ZLIB_LEVEL 3
 /* The row filters of 8-bit display PNGs: none. Measured on six scenes' renders
  * (1280 x 960 and 1920 x 1440, level 6): libpng's adaptive choice among all five
  * filters took 1.5 to 2.2 times as long to deflate as no filter, for files from
