@@ -57,19 +57,23 @@
  * The Stokes path adds l.s0 a + l.s1 b with l.s1 = 0, the averaged path l a:
  * equal bit for bit by construction; the issue asks for 1 ulp. */
 #define POL_SINGLE_ULPS 1.0
-/* Pile of plates with internal reflections: the tree of m plates has
- * ~(m (2m - 1))^j paths of 2j reflections, each of weight ~R^(2j), so the traced
- * sum converges only as fast as (m (2m - 1) R^2)^j while its cost grows as fast:
- * it is checked for m <= PILE_FULL_MAX. The adaptive threshold ends the series;
- * measured at m = 2, Brewster's angle, the error of S1/S0 is 2.4e-7 at a
- * threshold of 1e-12, 1.0e-7 at 1e-14, 2.0e-8 at 1e-16: 1e-16 and a tolerance of
- * 1e-7 (5x the error, 5x below what 1e-14 leaves). */
-#define POL_PILE_THRESHOLD 1e-16
-#define POL_PILE_TOL 1e-7
-#define PILE_FULL_MAX 2
-/* Deep enough that the threshold, not the depth, ends every branch: a branch of
- * 2j reflections has weight below 0.15^j, under the threshold for j >= 13. */
-#define POL_PILE_DEPTH 40
+/* Pile of plates with every internal reflection (check_pile_sum below): per
+ * polarization the traced sum is a subset of the closed form's series, so it
+ * errs low by the weight the threshold cuts, bounded by pile_tail(); the
+ * thresholds and the named tolerances that bound is derived into are in
+ * pile_plan[]. */
+/* The rounding of one traced sum, absolute (values ~1): a node adds two children
+ * in double along at most GLINT_DEPTH_MAX = 64 levels (64 x 2^-53 = 7e-15
+ * relative), and the directions' rounding (~1e-16 rad) moves R by ~1e-15
+ * relative; 1e-12 is the margin over both. */
+#define POL_PILE_ROUNDING 1e-12
+/* The cut's own rounding: a branch weight within this relative distance of the
+ * threshold could fall on either side of it, so the bound's kept paths must
+ * clear the threshold by this factor. */
+#define POL_PILE_CUT_MARGIN 1e-9
+/* Deep enough that the threshold, not the depth, ends every branch (the check
+ * counts the depth-limited rays, which must be 0): the limit of the format. */
+#define POL_PILE_DEPTH 64
 /* The straight path through the plates (max_depth 2m): 2m interfaces of
  * rounding each, the closed form in long double. */
 #define POL_PILE_DIRECT_TOL 1e-12
@@ -439,57 +443,225 @@ static struct glint_scene *pile_scene(int m, int depth, double threshold)
     return glint_val_scene(text, "pile-of-plates");
 }
 
-static void check_pile(struct glint_val_table *t, FILE *csv)
+/* The thresholds of the summed piles and the tolerances the cut's bound gives
+ * there. The tree of m plates holds ~(m (2m - 1))^j paths of 2j reflections
+ * whose weight ~R^(2j) must clear the threshold, so the cost grows with the
+ * precision as fast as the series converges; each threshold is the lowest that
+ * keeps a pile's rays under ~2e6 (m = 4 at Brewster's angle: 2.0e6 rays). Each
+ * tolerance bounds |traced - closed form| of T_s, T_p and the DoLP at 40 deg and
+ * at Brewster's angle: the largest of pile_tail()'s bounds over those six
+ * (m = 1: 8.2e-11, 2: 3.5e-6, 3: 8.9e-5, 4: 2.43e-3, all at Brewster's angle,
+ * where T_s's series converges slowest and the averaged weight the threshold
+ * sees is half the s weight per reflection) plus POL_PILE_ROUNDING, rounded up.
+ * check_pile_sum recomputes the bound and fails if it outgrows a tolerance. */
+static const struct pile_plan {
+    double threshold;
+    double tol;
+} pile_plan[] = {
+    {1e-12, 1e-10}, /* m = 1 */
+    {1e-12, 4e-6},  /* m = 2 */
+    {1e-11, 1e-4},  /* m = 3 */
+    {1e-10, 2.5e-3} /* m = 4 */
+};
+#define PILE_SUM_MAX ((int)(sizeof pile_plan / sizeof pile_plan[0]))
+/* Terms of the series in y (one power per reflection) kept: 2j <= 2 * 20. */
+#define PILE_SERIES_TERMS 41
+
+/* c = a b, power series in y truncated to PILE_SERIES_TERMS terms. */
+static void series_mul(const long double *a, const long double *b, long double *c)
 {
-    int direct = glint_val_row_add(t, "2 pile, no internal reflections: S1/S0 vs closed form",
-                                   "abs", GLINT_VAL_AT_MOST, POL_PILE_DIRECT_TOL, 0);
-    int full = glint_val_row_add(t, "2 pile, all reflections: S1/S0 vs Stokes' sum", "abs",
-                                 GLINT_VAL_AT_MOST, POL_PILE_TOL, 0);
-    static const double angles[] = {40, 56.309932474020215};
+    int i, k;
+    for (i = 0; i < PILE_SERIES_TERMS; i++) {
+        c[i] = 0.0L;
+        for (k = 0; k <= i; k++) c[i] += a[k] * b[i - k];
+    }
+}
+
+/* Stokes' sum expanded by the number of reflections: the transmittance of n
+ * interfaces of reflectance r (either side, transmittance 1 - r), each
+ * reflection weighted y, as a power series in y. Adding an interface to a
+ * stack (T_k, R_k) gives T_k+1 = T_k (1 - r) G and R_k+1 = R_k + T_k^2 r y G,
+ * G = 1 / (1 - R_k r y) = sum (R_k r y)^i: the geometric series in r^2 of the
+ * light going back and forth between the stack and the new interface. At y = 1
+ * it is (1 - r) / (1 + (n - 1) r). tn gets the coefficients. */
+static void pile_series(long double r, int n, long double *tn)
+{
+    long double rk[PILE_SERIES_TERMS] = {0}, g[PILE_SERIES_TERMS], q[PILE_SERIES_TERMS];
+    long double pw[PILE_SERIES_TERMS], tmp[PILE_SERIES_TERMS];
+    int k, i, e;
+    memset(tn, 0, PILE_SERIES_TERMS * sizeof *tn);
+    tn[0] = 1.0L - r;
+    rk[1] = r;
+    for (k = 1; k < n; k++) {
+        /* q = R_k r y; g = sum of its powers (q has no constant term) */
+        q[0] = 0.0L;
+        for (i = 1; i < PILE_SERIES_TERMS; i++) q[i] = rk[i - 1] * r;
+        memset(g, 0, sizeof g);
+        memset(pw, 0, sizeof pw);
+        g[0] = pw[0] = 1.0L;
+        for (e = 1; e < PILE_SERIES_TERMS; e++) {
+            series_mul(pw, q, tmp);
+            memcpy(pw, tmp, sizeof pw);
+            for (i = 0; i < PILE_SERIES_TERMS; i++) g[i] += pw[i];
+        }
+        /* R_k+1 = R_k + T_k^2 r y G */
+        series_mul(tn, tn, tmp);
+        series_mul(tmp, g, pw);
+        for (i = PILE_SERIES_TERMS - 1; i >= 1; i--) rk[i] += pw[i - 1] * r;
+        /* T_k+1 = T_k (1 - r) G */
+        series_mul(tn, g, tmp);
+        for (i = 0; i < PILE_SERIES_TERMS; i++) tn[i] = tmp[i] * (1.0L - r);
+    }
+}
+
+/* How many reflection pairs every kept path may have: a path through m plates
+ * (2m interfaces) with j pairs crosses interfaces at most 2m + 4j(m - 1) times
+ * (each pair's down and up run crosses at most the 2m - 2 interfaces between
+ * the outer two), so its averaged weight, the product the tracer compares with
+ * the threshold, is at least ra^(2j) (1 - ra)^(2m + 4j(m - 1)). Returns the
+ * smallest j for which that bound falls under the threshold: every path with
+ * fewer pairs is traced. */
+static int pile_pairs_kept(long double ra, int m, double threshold)
+{
+    int j = 0;
+    while (j < PILE_SERIES_TERMS / 2 &&
+           powl(ra, 2 * j) * powl(1.0L - ra, 2 * m + 4 * j * (m - 1)) >=
+               (long double)threshold * (1.0L + POL_PILE_CUT_MARGIN))
+        j++;
+    return j;
+}
+
+/* The bound of what the cut drops from one polarization's transmittance: the
+ * series' terms of J or more reflection pairs, J = pile_pairs_kept (the traced
+ * sum holds every term below J and a part of the others, all positive). */
+static long double pile_tail(long double r, int m, int pairs)
+{
+    long double tn[PILE_SERIES_TERMS], kept = 0.0L;
+    int i;
+    pile_series(r, 2 * m, tn);
+    for (i = 0; i < 2 * pairs && i < PILE_SERIES_TERMS; i++) kept += tn[i];
+    return (1.0L - r) / (1.0L + (2 * m - 1) * r) - kept;
+}
+
+/* The DoLP's bound from the intensities': (T_s - T_p) / (T_s + T_p) moves by
+ * 2 (T_s d_p - T_p d_s) / ((T_s + T_p)(T_s + T_p - d_s - d_p)) when the traced
+ * sums are low by d_s, d_p in [0, b_s], [0, b_p]. */
+static long double dolp_bound(long double ts, long double tp, long double bs, long double bp)
+{
+    return 2.0L * fmaxl(tp * bs, ts * bp) / ((ts + tp) * (ts + tp - bs - bp));
+}
+
+/* Transmitted light of the camera ray d through the pile: T_s = S0 + S1 and
+ * T_p = S0 - S1 (a unit unpolarized sky brings 1/2 in each; s = x = z). */
+struct pile_traced {
+    double ts, tp, dolp;
+    struct glint_stats stats;
+};
+
+static bool trace_pile(int m, int depth, double threshold, glint_vec3 d, struct pile_traced *out)
+{
+    glint_vec3 o = glint_vec3_make(0, -1, 0), x = glint_vec3_make(0, 0, 1);
+    struct probe p;
+    glint_stokes v;
+    if (!probe_open(&p, pile_scene(m, depth, threshold))) return false;
+    v = stokes_of(&p, o, d, x);
+    out->stats = p.ctx.stats;
+    probe_close(&p);
+    out->ts = v.s0 + v.s1;
+    out->tp = v.s0 - v.s1;
+    out->dolp = v.s1 / v.s0;
+    return true;
+}
+
+static const double pile_angles[] = {40, 56.309932474020215};
+
+/* 2. without internal reflections: max_depth 2m cuts every reflected path */
+static void check_pile_direct(struct glint_val_table *t, FILE *csv)
+{
+    int row = glint_val_row_add(t, "2 pile, no internal reflections: T_s, T_p, S1/S0 vs (1-R)^2m",
+                                "abs", GLINT_VAL_AT_MOST, POL_PILE_DIRECT_TOL, 0);
     size_t a;
     int m;
-    for (a = 0; a < sizeof angles / sizeof angles[0]; a++) {
-        double theta = angles[a] * GLINT_PI / 180.0;
+    for (a = 0; a < sizeof pile_angles / sizeof pile_angles[0]; a++) {
+        double theta = pile_angles[a] * GLINT_PI / 180.0;
         struct fresnel_ld f = fresnel_ld(1.0L, PILE_N, theta);
         glint_vec3 d = glint_vec3_make(sin(theta), cos(theta), 0.0);
-        glint_vec3 o = glint_vec3_make(0, -1, 0), x = glint_vec3_make(0, 0, 1);
         for (m = 1; m <= PILE_MAX; m++) {
-            long double ts_d = powl(1.0L - f.rs, 2 * m), tp_d = powl(1.0L - f.rp, 2 * m);
+            long double ts = powl(1.0L - f.rs, 2 * m), tp = powl(1.0L - f.rp, 2 * m);
+            long double want = (ts - tp) / (ts + tp);
+            struct pile_traced g;
+            if (!trace_pile(m, 2 * m, 0.0, d, &g)) {
+                glint_val_row_note(t, row, 1, "the scene did not load");
+                return;
+            }
+            glint_val_row_note(t, row,
+                               (double)fmaxl(fmaxl(fabsl(g.ts - ts), fabsl(g.tp - tp)),
+                                             fabsl(g.dolp - want)),
+                               "theta %g deg, m %d: S1/S0 %.17g vs %.17Lg", pile_angles[a], m,
+                               g.dolp, want);
+            if (csv)
+                fprintf(csv, "pile_direct,%g,%d,%.17g,%.17g,%.17g,%.17Lg\n", pile_angles[a], m,
+                        g.ts, g.tp, g.dolp, want);
+        }
+    }
+}
+
+/* 2. every internal reflection: the pile traced with pile_plan's threshold
+ * against Stokes' sum per polarization, T = (1 - R) / (1 + (2m - 1) R). */
+static void check_pile_sum(struct glint_val_table *t, FILE *csv)
+{
+    int rows[PILE_SUM_MAX], bound, depth, control;
+    size_t a;
+    int m;
+    for (m = 1; m <= PILE_SUM_MAX; m++) {
+        char what[96];
+        snprintf(what, sizeof what, "2 pile m=%d, all reflections: T_s, T_p, S1/S0 vs Stokes", m);
+        rows[m - 1] = glint_val_row_add(t, what, "abs", GLINT_VAL_AT_MOST, pile_plan[m - 1].tol, 0);
+    }
+    bound = glint_val_row_add(t, "2 pile: cut's bound + rounding / tolerance", "1",
+                              GLINT_VAL_AT_MOST, 1.0, 0);
+    depth = glint_val_row_add(t, "2 pile: rays cut by the depth limit", "count",
+                              GLINT_VAL_AT_MOST, 0.0, 0);
+    control = glint_val_row_add(t, "2 pile: tolerance / (Stokes - no internal), T_s and DoLP", "1",
+                                GLINT_VAL_AT_MOST, 0.5, 0);
+    for (a = 0; a < sizeof pile_angles / sizeof pile_angles[0]; a++) {
+        double theta = pile_angles[a] * GLINT_PI / 180.0;
+        struct fresnel_ld f = fresnel_ld(1.0L, PILE_N, theta);
+        glint_vec3 d = glint_vec3_make(sin(theta), cos(theta), 0.0);
+        for (m = 1; m <= PILE_SUM_MAX; m++) {
+            const struct pile_plan *pl = &pile_plan[m - 1];
             long double ts = (1.0L - f.rs) / (1.0L + (2 * m - 1) * f.rs);
             long double tp = (1.0L - f.rp) / (1.0L + (2 * m - 1) * f.rp);
-            long double want_d = (ts_d - tp_d) / (ts_d + tp_d), want = (ts - tp) / (ts + tp);
-            struct probe p;
-            glint_stokes v;
-            double got_d, got;
-            if (!probe_open(&p, pile_scene(m, 2 * m, 0.0))) {
-                glint_val_row_note(t, direct, 1, "the scene did not load");
+            long double want = (ts - tp) / (ts + tp);
+            long double ts_n = powl(1.0L - f.rs, 2 * m), tp_n = powl(1.0L - f.rp, 2 * m);
+            long double want_n = (ts_n - tp_n) / (ts_n + tp_n);
+            int pairs = pile_pairs_kept(0.5L * (f.rs + f.rp), m, pl->threshold);
+            long double bs = pile_tail(f.rs, m, pairs), bp = pile_tail(f.rp, m, pairs);
+            long double bd = dolp_bound(ts, tp, bs, bp);
+            struct pile_traced g;
+            if (!trace_pile(m, POL_PILE_DEPTH, pl->threshold, d, &g)) {
+                glint_val_row_note(t, rows[m - 1], 1, "the scene did not load");
                 return;
             }
-            v = stokes_of(&p, o, d, x);
-            got_d = v.s1 / v.s0;
-            probe_close(&p);
-            if (m > PILE_FULL_MAX) {
-                if (csv)
-                    fprintf(csv, "pile,%g,%d,%.17g,%.17Lg,,\n", angles[a], m, got_d, want_d);
-                glint_val_row_note(t, direct, (double)fabsl((long double)got_d - want_d),
-                                   "theta %g deg, m %d: %.17g vs %.17Lg", angles[a], m, got_d,
-                                   want_d);
-                continue;
-            }
-            if (!probe_open(&p, pile_scene(m, POL_PILE_DEPTH, POL_PILE_THRESHOLD))) {
-                glint_val_row_note(t, full, 1, "the scene did not load");
-                return;
-            }
-            v = stokes_of(&p, o, d, x);
-            got = v.s1 / v.s0;
-            probe_close(&p);
-            glint_val_row_note(t, direct, (double)fabsl((long double)got_d - want_d),
-                               "theta %g deg, m %d: %.17g vs %.17Lg", angles[a], m, got_d, want_d);
-            glint_val_row_note(t, full, (double)fabsl((long double)got - want),
-                               "theta %g deg, m %d: %.17g vs %.17Lg", angles[a], m, got, want);
+            glint_val_row_note(t, rows[m - 1],
+                               (double)fmaxl(fmaxl(fabsl(g.ts - ts), fabsl(g.tp - tp)),
+                                             fabsl(g.dolp - want)),
+                               "theta %g deg: T_s %.12g vs %.12Lg, S1/S0 %.12g vs %.12Lg, "
+                               "%llu rays", pile_angles[a], g.ts, ts, g.dolp, want,
+                               (unsigned long long)(g.stats.reflected + g.stats.refracted));
+            glint_val_row_note(t, bound,
+                               (double)((fmaxl(fmaxl(bs, bp), bd) + POL_PILE_ROUNDING) / pl->tol),
+                               "theta %g deg, m %d: %d pairs kept, bounds T_s %.3Lg, T_p %.3Lg, "
+                               "DoLP %.3Lg", pile_angles[a], m, pairs, bs, bp, bd);
+            glint_val_row_note(t, depth, (double)g.stats.depth_limited, "theta %g deg, m %d",
+                               pile_angles[a], m);
+            glint_val_row_note(t, control,
+                               pl->tol / (double)fminl(ts - ts_n, fabsl(want - want_n)),
+                               "theta %g deg, m %d: T_s gains %.3Lg, DoLP %.3Lg", pile_angles[a],
+                               m, ts - ts_n, want - want_n);
             if (csv)
-                fprintf(csv, "pile,%g,%d,%.17g,%.17Lg,%.17g,%.17Lg\n", angles[a], m, got_d, want_d,
-                        got, want);
+                fprintf(csv, "pile_sum,%g,%d,%.17g,%.17g,%.17g,%.17Lg,%.17Lg,%.17Lg\n",
+                        pile_angles[a], m, g.ts, g.tp, g.dolp, ts, tp, want);
         }
     }
 }
@@ -660,7 +832,8 @@ int glint_val_check_polarization(const struct glint_optics_impl *impl, struct gl
     check_brewster_image(t);
     check_single(t, o->csv);
     check_two_reflections(t, o->csv);
-    check_pile(t, o->csv);
+    check_pile_direct(t, o->csv);
+    check_pile_sum(t, o->csv);
     check_rhomb(t, o->csv);
     return glint_val_table_failures(t);
 }
