@@ -10,9 +10,11 @@
  *   1. Brewster: reflection at arctan(n2/n1) is fully s-polarized, DoLP = 1, and
  *      the crossed analyzer passes nothing (also in scenes/brewster.yaml's image);
  *      S0 = B cos^2(2 theta_B) / 2.
- *   2. Pile of plates: S1/S0 of light through m plates, against
- *      (T_s - T_p) / (T_s + T_p) with T = (1 - R)^(2m) (no internal reflections:
- *      max_depth 2m) and T = (1 - R) / (1 + (2m - 1) R) (Stokes' sum).
+ *   2. Pile of plates under a uniform sky: T_s, T_p and S1/S0 =
+ *      (T_s - T_p) / (T_s + T_p) of light through m plates, against
+ *      T = (1 - R)^(2m) (no internal reflections: max_depth 2m, m = 1..5) and
+ *      T = (1 - R) / (1 + (2m - 1) R) (Stokes' sum, m = 1..4, every internal
+ *      reflection down to a threshold whose cut is bounded: pile_plan).
  *   4. One interface, stokes against averaged: S0 within 1 ulp of the averaged
  *      colour (reflection and transmission, all angles); two reflections in one
  *      plane give B (Rs1 Rs2 + Rp1 Rp2) / 2 where averaging says
@@ -30,6 +32,7 @@
 #include "probe.h"
 #include "render/render.h"
 #include "render/tracer.h"
+#include "report/polar_pile.h"
 #include "scene/effects.h"
 #include "scene/scene.h"
 
@@ -421,25 +424,12 @@ static void check_two_reflections(struct glint_val_table *t, FILE *csv)
 #define PILE_N 1.5
 #define PILE_MAX 5
 
-/* m plates (boxes 1 thick, 1 apart) under a unit sky box, a camera below. */
+/* m plates (boxes 1 thick, 1 apart) under a unit sky box, a camera below: the
+ * report's text of the pile (report/polar_pile.h). */
 static struct glint_scene *pile_scene(int m, int depth, double threshold)
 {
     char text[4096];
-    int len, k;
-    len = snprintf(text, sizeof text,
-                   "render: {max_depth: %d, threshold: %.17g, polarization: stokes}\n"
-                   "camera: {position: [0, -1, 0], look_at: [0, 0, 1]}\n"
-                   "background: [0, 0, 0]\n"
-                   "materials:\n"
-                   "  glass: {refract: 1, ior: %.17g, fresnel: exact}\n"
-                   "  sky: {ka: [1, 1, 1], kd: [0, 0, 0]}\n"
-                   "objects:\n"
-                   "  - {box: {min: [-1e4, %d, -1e4], max: [1e4, %d, 1e4]}, material: sky}\n",
-                   depth, threshold, PILE_N, 2 * m, 2 * m + 1);
-    for (k = 0; k < m; k++)
-        len += snprintf(text + len, sizeof text - (size_t)len,
-                        "  - {box: {min: [-1e4, %d, -1e4], max: [1e4, %d, 1e4]}, material: glass}\n",
-                        2 * k, 2 * k + 1);
+    if (glint_report_pile_text(text, sizeof text, PILE_N, m, depth, threshold) != 0) return NULL;
     return glint_val_scene(text, "pile-of-plates");
 }
 
@@ -461,7 +451,9 @@ static const struct pile_plan {
     {1e-12, 1e-10}, /* m = 1 */
     {1e-12, 4e-6},  /* m = 2 */
     {1e-11, 1e-4},  /* m = 3 */
-    {1e-10, 2.5e-3} /* m = 4 */
+    /* m = 4: the report's twin of scenes/pile-of-plates.yaml, whose tolerance
+     * this check thereby re-derives */
+    {GLINT_REPORT_PILE_THRESHOLD, GLINT_REPORT_PILE_TOL}
 };
 #define PILE_SUM_MAX ((int)(sizeof pile_plan / sizeof pile_plan[0]))
 /* Terms of the series in y (one power per reflection) kept: 2j <= 2 * 20. */

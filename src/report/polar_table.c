@@ -12,6 +12,7 @@
 
 #include "glint/optics.h"
 #include "report/polar.h"
+#include "report/polar_pile.h"
 #include "util/vec3.h"
 
 /* The Stokes channels are floats: each component is rounded by 2^-24 (6e-8)
@@ -99,13 +100,16 @@ static int brewster_rows(const struct glint_image *img, struct glint_report_pola
  * with none, Ts = (1 - Rs)^(2m). The render's adaptive threshold 0.01 weighs a
  * branch by the averaged reflectance, and a path back up through the pile takes
  * two reflections, weight ((Rs + Rp) / 2)^2 = 0.0055 at 56.31 deg: every such
- * path is cut, so the render is the plates without internal reflections. */
+ * path is cut, so the render's centre pixel is checked against the plates
+ * without internal reflections, and Stokes' sum against the design ray traced
+ * under a uniform sky at a threshold that sums them (polar_pile.h). */
 static int plates_rows(const struct glint_image *img, struct glint_report_polar_row *rows)
 {
     struct glint_fresnel_sp f;
-    double s[4], ts_all, ts_none;
+    struct glint_error err;
+    double s[4], ts_all, ts_none, t_s, t_p, theta = atan(PLATES_N);
     char why[256];
-    glint_fresnel_sp(1.0, PLATES_N, cos(atan(PLATES_N)), &f);
+    glint_fresnel_sp(1.0, PLATES_N, cos(theta), &f);
     ts_all = (1.0 - f.rs) / (1.0 + (2.0 * PLATES_M - 1.0) * f.rs);
     ts_none = pow(1.0 - f.rs, 2.0 * PLATES_M);
     row_init(&rows[0], "transmitted DoLP, 4 plates at 56.31 deg, no internal reflection "
@@ -114,20 +118,28 @@ static int plates_rows(const struct glint_image *img, struct glint_report_polar_
     row_init(&rows[1], "transmitted DoLP, 4 plates at 56.31 deg, every internal reflection "
                        "(Stokes: T = (1 - R) / (1 + 7 R))",
              (1.0 - ts_all) / (1.0 + ts_all));
-    if (centre(img, s, &rows[0]) != 0) {
-        memcpy(rows[1].note, rows[0].note, sizeof rows[1].note);
-        return 2;
+    row_init(&rows[2], "transmitted s intensity T_s, the same (Stokes' sum per polarization)",
+             ts_all);
+    if (centre(img, s, &rows[0]) == 0) {
+        snprintf(why, sizeof why,
+                 "the float channels' rounding; the render's threshold 0.01 cuts every path "
+                 "reflected twice (weight ((Rs + Rp) / 2)^2 = %.4f)",
+                 0.25 * (f.rs + f.rp) * (f.rs + f.rp));
+        judge(&rows[0], dolp_of(s), RATIO_TOL, why);
+    }
+    if (glint_report_pile_sum(PLATES_N, PLATES_M, theta, &t_s, &t_p, &err) != GLINT_OK) {
+        snprintf(rows[1].note, sizeof rows[1].note, "not read: %.200s", err.message);
+        memcpy(rows[2].note, rows[1].note, sizeof rows[2].note);
+        return 3;
     }
     snprintf(why, sizeof why,
-             "the float channels' rounding; the render's threshold 0.01 cuts every path "
-             "reflected twice (weight ((Rs + Rp) / 2)^2 = %.4f)",
-             0.25 * (f.rs + f.rp) * (f.rs + f.rp));
-    judge(&rows[0], dolp_of(s), RATIO_TOL, why);
-    rows[1].measured = rows[0].measured;
-    snprintf(rows[1].note, sizeof rows[1].note,
-             "not checked: the render cuts the internal reflections (the row above); shown "
-             "for what they would add");
-    return 2;
+             "the centre ray under a uniform sky at threshold %g (the picture's checker "
+             "would give displaced paths other radiances); the cut drops at most the "
+             "series' terms of 4+ pairs of reflections",
+             GLINT_REPORT_PILE_THRESHOLD);
+    judge(&rows[1], fabs(t_s - t_p) / (t_s + t_p), GLINT_REPORT_PILE_TOL, why);
+    judge(&rows[2], t_s, GLINT_REPORT_PILE_TOL, why);
+    return 3;
 }
 
 /* Two TIRs of retardance d each: +45 deg linear light leaves with S3 = -sin(2d) S0

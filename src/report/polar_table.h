@@ -2,7 +2,9 @@
  * around one ray (brewster, pile-of-plates, fresnel-rhomb: the designed ray is
  * the view direction, the image centre), the values the Stokes render gives at
  * the centre pixel against the closed forms of src/optics/ at the scene's
- * design parameters (its index and angle, named in polar_table.c). The rows are
+ * design parameters (its index and angle, named in polar_table.c); the pile's
+ * Stokes' sum rows from its design ray traced under a uniform sky at a threshold
+ * that sums the internal reflections (polar_pile.h). The rows are
  * shown, not counted in the scene's verdict (that is the comparison with
  * POV-Ray). Internal to src/report. */
 #ifndef GLINT_REPORT_POLAR_TABLE_H

@@ -2,4 +2,4 @@
 # shared with `glint curves --plot`.
 glint_module_sources(GLINT_REPORT_SOURCES report report.c report_write.c report_json.c
   validation.c curves.c experiments.c figures.c spd.c polar.c
-  polar_table.c)
+  polar_table.c polar_pile.c)

@@ -229,6 +229,15 @@ static void test_closed_form_table(void **state)
     assert_int_equal(rows[1].ok, 0);
     assert_int_equal(glint_report_polar_table("brewster", &img, rows), 1);
     assert_int_equal(rows[0].ok, 1); /* fully polarized: Brewster's closed form is 1 */
+    /* the pile: the render's row reads the image (fully polarized: not the pile's
+     * 0.565), the Stokes' sum rows trace the uniform-sky twin and pass */
+    assert_int_equal(glint_report_polar_table("pile-of-plates", &img, rows), 3);
+    assert_int_equal(rows[0].ok, 0);
+    assert_int_equal(rows[1].ok, 1);
+    assert_int_equal(rows[2].ok, 1);
+    glint_assert_near(rows[1].closed_form, 0.40983606557377, 1e-12);
+    assert_true(fabs(rows[1].measured - rows[1].closed_form) <= rows[1].tolerance);
+    assert_true(fabs(rows[1].measured - rows[0].closed_form) > 0.1); /* not the 0.565 without */
     glint_image_destroy(&img);
     stokes_image(&img, linear, 2);
     assert_int_equal(glint_report_polar_table("brewster", &img, rows), 1);
