@@ -9,6 +9,8 @@
 #include <stddef.h>
 #include <string.h>
 
+#include "scene/effects.h"
+
 #define COUNT(a) (sizeof(a) / sizeof((a)[0]))
 
 /* ---- ranges ----------------------------------------------------------------------- */
@@ -167,7 +169,9 @@ static const struct glint_field render_fields[] = {
          "what a scene with a dispersive `ior` renders: `spectral`, each ray split into "
          "`wavelengths` samples at its first dispersive interface, their colour from the CIE "
          "1931 observer (docs/dispersion.md); `rgb`, every index at the d line. Scenes "
-         "without a dispersive medium render RGB either way (and a Stokes render always does)"),
+         "without a dispersive medium render RGB either way. The Stokes path has no wavelength "
+         "samples: `polarization: stokes` with a dispersive `ior` needs `rgb` (refused "
+         "with `spectral`)"),
     INT("wavelengths", struct glint_scene, settings.wavelengths, 16, 1, GLINT_WAVELENGTHS_MAX,
         "wavelength samples of a spectral render, stratified over 380-780 nm (the centre of "
         "each of that many equal bands)"),
@@ -632,12 +636,34 @@ static const struct glint_field top_fields[] = {
     CUSTOM("materials", 0, glint_load_materials, &glint_load_material, "named materials"),
     CUSTOM("objects", 1, glint_load_objects, &glint_load_object, "the objects, at least one"),
 };
+/* The Stokes path carries one index per medium (render/tracer_stokes.c): a
+ * spectral render of a dispersive medium with it would drop the spectrum without
+ * a word, so the pair is refused at `render.polarization`, and the scene says
+ * `render.dispersion: rgb` to take every index at the d line on purpose. */
+static glint_status check_stokes_spectral(struct glint_load *ld, uint32_t node,
+                                          const struct glint_scene *scene)
+{
+    uint32_t render, key = 0;
+    if (scene->settings.polarization != GLINT_POLARIZATION_STOKES ||
+        scene->settings.dispersion != GLINT_DISPERSION_SPECTRAL || !glint_effects_dispersive(scene))
+        return GLINT_OK;
+    render = glint_load_map_get(ld, node, "render", NULL);
+    if (render) glint_load_map_get(ld, render, "polarization", &key);
+    return glint_load_fail(ld, key ? key : node,
+                           "render.polarization: stokes cannot render a dispersive ior "
+                           "spectrally (the Stokes path has no wavelength samples); add "
+                           "`dispersion: rgb` under `render` to take every index at the d line, "
+                           "or drop `polarization: stokes` to render the spectrum.");
+}
+
 /* An analyzer acts on polarized light: with averaged light there is no Stokes
  * vector for it to act on, so the pair is refused rather than guessed at. */
 static glint_status check_top(struct glint_load *ld, uint32_t node, void *base)
 {
     const struct glint_scene *scene = base;
     uint32_t camera, key = 0;
+    glint_status st = check_stokes_spectral(ld, node, scene);
+    if (st != GLINT_OK) return st;
     if (!scene->polarizer.present || scene->settings.polarization == GLINT_POLARIZATION_STOKES)
         return GLINT_OK;
     camera = glint_load_map_get(ld, node, "camera", NULL);

@@ -103,6 +103,7 @@ static const struct bad_case cases[] = {
     {"wavelengths_zero.yaml", GLINT_EINVALID, 1, 23, "wavelengths must be between 1 and 256, got 0."},
     {"wavelengths_huge.yaml", GLINT_EINVALID, 1, 23, "wavelengths must be between 1 and 256, got 257."},
     {"dispersion_mode.yaml", GLINT_EINVALID, 1, 22, "dispersion must be one of spectral, rgb, got 'yes'."},
+    {"stokes_dispersive.yaml", GLINT_EINVALID, 1, 24, "render.polarization: stokes cannot render a dispersive ior spectrally"},
     {"ambient_ior_huge.yaml", GLINT_EINVALID, 2, 14, "ambient_ior must be between 1e-6 and 1e6, got 1.1e6."},
     {"light_colour_huge.yaml", GLINT_EINVALID, 2, 41, "color[0] must be at most 1e30 (glint's colour limit), got 1e300."},
     {"background_huge.yaml", GLINT_EINVALID, 2, 20, "background[2] must be at most 1e30 (glint's colour limit), got 2e30."},

@@ -498,6 +498,37 @@ static double doc_draw(double lo, double hi, uint64_t *state)
     return v > hi ? hi : v;
 }
 
+/* Stokes and a dispersive ior: refused with the default spectral dispersion (the
+ * Stokes path would drop the spectrum), loaded with `dispersion: rgb` (every
+ * index at the d line, asked for), and a constant index never refused. */
+static void test_stokes_dispersive(void **state)
+{
+    static const char *const cases[][2] = {
+        {"polarization: stokes", "BK7"},
+        {"polarization: stokes, dispersion: rgb", "BK7"},
+        {"polarization: stokes", "1.5"},
+        {"dispersion: spectral", "BK7"},
+    };
+    static const glint_status want[] = {GLINT_EINVALID, GLINT_OK, GLINT_OK, GLINT_OK};
+    size_t i;
+    (void)state;
+    for (i = 0; i < sizeof want / sizeof want[0]; i++) {
+        struct glint_scene *s = NULL;
+        struct glint_error err;
+        char t[512];
+        snprintf(t, sizeof t,
+                 "render: {%s}\ncamera: {}\nmaterials: {g: {refract: 1, ior: %s}}\n"
+                 "objects: [{sphere: {center: [0, 0, 3], radius: 1}, material: g}]\n",
+                 cases[i][0], cases[i][1]);
+        assert_int_equal(load_text(t, &s, &err), want[i]);
+        if (want[i] != GLINT_OK) {
+            assert_non_null(strstr(err.message, "mem.yaml:1:10: render.polarization: stokes"));
+            assert_non_null(strstr(err.message, "dispersion: rgb"));
+        }
+        glint_scene_destroy(s);
+    }
+}
+
 static void test_sphere_field(void **state)
 {
     static const char text[] =
@@ -559,6 +590,7 @@ int main(void)
         cmocka_unit_test(test_length_bounds_the_text),
         cmocka_unit_test(test_prefixes_and_mutations),
         cmocka_unit_test(test_sphere_field),
+        cmocka_unit_test(test_stokes_dispersive),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }
