@@ -54,13 +54,6 @@ static void ray_init(const struct glint_bvh *bvh, struct bvh_ray *r, const glint
     r->t_max = t_max;
 }
 
-/* Lane-wise |x|. */
-static inline glint_lanes lanes_abs(glint_lanes x)
-{
-    const glint_lane_mask sign = {INT64_MIN, INT64_MIN, INT64_MIN, INT64_MIN};
-    return (glint_lanes)((glint_lane_mask)x & ~sign);
-}
-
 /* Lane-wise (x > acc ? x : acc) and (x < acc ? x : acc): a NaN x keeps acc.
  * These are exactly AVX's max and min (which return the second operand when
  * either is NaN), and the float-to-double widening of a node's box one
@@ -145,8 +138,8 @@ static inline int node_hits(const struct glint_bvh_node *node, const struct bvh_
     slab(node, r, 0, &near, &far, &out);
     slab(node, r, 1, &near, &far, &out);
     slab(node, r, 2, &near, &far, &out);
-    near -= GLINT_BVH_T_SLACK_REL * lanes_abs(near) + r->slack_o;
-    far += GLINT_BVH_T_SLACK_REL * lanes_abs(far) + r->slack_o;
+    near -= GLINT_BVH_T_SLACK_REL * glint_lanes_abs(near) + r->slack_o;
+    far += GLINT_BVH_T_SLACK_REL * glint_lanes_abs(far) + r->slack_o;
     hit = ~out & (near <= far) & (near <= limit) & (far >= r->t_min);
     *t_near = near;
     return lanes_bits(hit) & ((1 << node->count) - 1);
@@ -167,6 +160,11 @@ static GLINT_ALWAYS_INLINE void leaf_nearest(const struct glint_bvh *bvh, int in
     if (flags & GLINT_BVH_LEAF_TRIS)
         (void)glint_tri_block_visit(&bvh->tris[leaf->tris], &r->tri, r->t_min, r->t_max, false,
                                     best);
+    /* one test for both kinds a mesh or ball leaf lacks */
+    if (!(flags & (GLINT_BVH_LEAF_CONES | GLINT_BVH_LEAF_OTHERS))) return;
+    if (flags & GLINT_BVH_LEAF_CONES)
+        (void)glint_cone_block_visit(&bvh->cones[leaf->cones], r->o, r->d, r->t_min, r->t_max,
+                                     false, best);
     if (!(flags & GLINT_BVH_LEAF_OTHERS)) return;
     for (k = leaf->first; k < leaf->first + leaf->count; k++) {
         struct glint_hit h;
@@ -177,23 +175,28 @@ static GLINT_ALWAYS_INLINE void leaf_nearest(const struct glint_bvh *bvh, int in
     }
 }
 
-static bool leaf_occluded(const struct glint_bvh *bvh, int code, const struct bvh_ray *r)
+/* The object of a candidate of leaf `code` in the ray's interval (the first
+ * one found), -1 if none. */
+static int leaf_occluder(const struct glint_bvh *bvh, int code, const struct bvh_ray *r)
 {
     int index = GLINT_BVH_LEAF_INDEX(code), flags = GLINT_BVH_LEAF_FLAGS(code);
     struct glint_hit h;
-    if ((flags & GLINT_BVH_LEAF_BALLS) &&
-        glint_shape_set_block_occluded(&bvh->set, &bvh->set.blocks[index], r->o, r->d, r->t_min,
-                                       r->t_max))
-        return true;
     glint_hit_clear(&h);
+    if ((flags & GLINT_BVH_LEAF_BALLS) &&
+        glint_shape_set_block_visit(&bvh->set, &bvh->set.blocks[index], r->o, r->d, r->t_min,
+                                    r->t_max, true, &h))
+        return h.object;
     if ((flags & GLINT_BVH_LEAF_TRIS) &&
         glint_tri_block_visit(&bvh->tris[bvh->leaves[index].tris], &r->tri, r->t_min, r->t_max,
                               true, &h))
-        return true;
-    if (!(flags & GLINT_BVH_LEAF_OTHERS)) return false;
-    glint_hit_clear(&h);
+        return h.object;
+    if ((flags & GLINT_BVH_LEAF_CONES) &&
+        glint_cone_block_visit(&bvh->cones[bvh->leaves[index].cones], r->o, r->d, r->t_min,
+                               r->t_max, true, &h))
+        return h.object;
+    if (!(flags & GLINT_BVH_LEAF_OTHERS)) return -1;
     leaf_nearest(bvh, index, GLINT_BVH_LEAF_OTHERS, r, &h);
-    return h.object >= 0;
+    return h.object;
 }
 
 /* A child waiting on the traversal stack, with the entry t of its box. */
@@ -252,7 +255,8 @@ static void every_leaf(const struct glint_bvh *bvh, const struct bvh_ray *r,
         leaf_nearest(bvh, k,
                      (bvh->leaves[k].balls > 0 ? GLINT_BVH_LEAF_BALLS : 0) |
                          (bvh->leaves[k].count > 0 ? GLINT_BVH_LEAF_OTHERS : 0) |
-                         (bvh->leaves[k].tris >= 0 ? GLINT_BVH_LEAF_TRIS : 0),
+                         (bvh->leaves[k].tris >= 0 ? GLINT_BVH_LEAF_TRIS : 0) |
+                         (bvh->leaves[k].cones >= 0 ? GLINT_BVH_LEAF_CONES : 0),
                      r, best);
 }
 
@@ -298,15 +302,28 @@ bool glint_bvh_nearest(const struct glint_bvh *bvh, glint_vec3 o, glint_vec3 d, 
     return best->object >= 0;
 }
 
-bool glint_bvh_occluded(const struct glint_bvh *bvh, glint_vec3 o, glint_vec3 d, double t_min,
-                        double t_max)
+/* The object of a plane with a candidate in (t_min, t_max), -1 if none. */
+static int plane_occluder(const struct glint_shape_set *set, glint_vec3 o, glint_vec3 d,
+                          double t_min, double t_max)
+{
+    int k;
+    for (k = 0; k < set->plane_count; k++) {
+        const struct glint_set_plane *e = &set->planes[k];
+        double t;
+        if (glint_plane_intersect(e->s.normal, e->s.offset, o, d, &t) && t > t_min && t < t_max)
+            return e->object;
+    }
+    return -1;
+}
+
+int glint_bvh_occluder(const struct glint_bvh *bvh, glint_vec3 o, glint_vec3 d, double t_min,
+                       double t_max)
 {
     struct bvh_entry stack[GLINT_BVH_STACK_MAX], e;
     struct bvh_ray r;
     struct glint_hit h;
-    int sp = 0;
-    if (glint_shape_set_planes_occluded(&bvh->set, o, d, t_min, t_max)) return true;
-    if (bvh->leaf_count == 0) return false;
+    int sp = 0, object = plane_occluder(&bvh->set, o, d, t_min, t_max);
+    if (object >= 0 || bvh->leaf_count == 0) return object;
     ray_init(bvh, &r, &o, &d, t_min, t_max);
     e.code = bvh->root;
     e.t = -INFINITY;
@@ -314,13 +331,19 @@ bool glint_bvh_occluded(const struct glint_bvh *bvh, glint_vec3 o, glint_vec3 d,
         glint_lanes t_near;
         int bits;
         if (e.code < 0) {
-            if (leaf_occluded(bvh, e.code, &r)) return true;
+            if ((object = leaf_occluder(bvh, e.code, &r)) >= 0) return object;
         } else if ((bits = node_hits(&bvh->nodes[e.code], &r, t_max, &t_near)) != 0) {
             if (descend(bvh, &bvh->nodes[e.code], bits, &t_near, false, stack, &sp, &e)) continue;
             glint_hit_clear(&h);
             every_leaf(bvh, &r, &h);
-            return h.object >= 0;
+            return h.object;
         }
-        if (!pop_within(stack, &sp, t_max, &e)) return false;
+        if (!pop_within(stack, &sp, t_max, &e)) return -1;
     }
+}
+
+bool glint_bvh_occluded(const struct glint_bvh *bvh, glint_vec3 o, glint_vec3 d, double t_min,
+                        double t_max)
+{
+    return glint_bvh_occluder(bvh, o, d, t_min, t_max) >= 0;
 }

@@ -11,8 +11,8 @@
  * per slab tests four boxes. A leaf's balls (spheres, shells) are one block of
  * the vector test of geom/shape_set.h, its triangles one block of the vector
  * test of geom/tri_block.h (the ray's half of the watertight test computed
- * once per ray); other bounded shapes are kept beside them and tested one by
- * one. Unbounded shapes (planes) are tested on every
+ * once per ray), its cones one block of geom/cone_block.h; other bounded
+ * shapes are kept beside them and tested one by one. Unbounded shapes (planes) are tested on every
  * ray, outside the tree. Node boxes are floats rounded outwards, so they still
  * hold every shape, in half the memory; the slab test converts them to double.
  *
@@ -30,6 +30,7 @@
 #include <stdbool.h>
 #include <stddef.h>
 
+#include "geom/cone_block.h"
 #include "geom/hit.h"
 #include "geom/shape.h"
 #include "geom/shape_set.h"
@@ -68,16 +69,17 @@
 
 typedef float glint_bvh_flanes __attribute__((vector_size(GLINT_BVH_WIDTH * sizeof(float))));
 
-/* A child code names a wide node (>= 0) or a leaf: -1 - (index * 8 + flags),
+/* A child code names a wide node (>= 0) or a leaf: -1 - (index * 16 + flags),
  * where index is both the leaf's and its ball block's, and the flags say which
- * of balls, other shapes and triangles it has, so a visit reads only what the
- * leaf holds. */
+ * of balls, other shapes, triangles and cones it has, so a visit reads only
+ * what the leaf holds. */
 #define GLINT_BVH_LEAF_BALLS 1
 #define GLINT_BVH_LEAF_OTHERS 2
 #define GLINT_BVH_LEAF_TRIS 4
-#define GLINT_BVH_LEAF_CODE(index, flags) (-1 - ((index) * 8 + (flags)))
-#define GLINT_BVH_LEAF_INDEX(code) ((-1 - (code)) >> 3)
-#define GLINT_BVH_LEAF_FLAGS(code) ((-1 - (code)) & 7)
+#define GLINT_BVH_LEAF_CONES 8
+#define GLINT_BVH_LEAF_CODE(index, flags) (-1 - ((index) * 16 + (flags)))
+#define GLINT_BVH_LEAF_INDEX(code) ((-1 - (code)) >> 4)
+#define GLINT_BVH_LEAF_FLAGS(code) ((-1 - (code)) & 15)
 
 /* One node of the wide tree: the boxes of its children by side, box[a] the
  * lower and box[3 + a] the upper bound on axis a (lane k is child k), rounded
@@ -92,16 +94,18 @@ struct glint_bvh_node {
 
 /* A leaf (glint_bvh.leaves[i] beside glint_bvh.set.blocks[i]): its other
  * shapes, how many lanes of its ball block are in use, and its triangle block
- * (glint_bvh.tris holds blocks only for the leaves with triangles: a scene of
- * spheres on a ground polygon pays for two, not for one per leaf). */
+ * and cone block (glint_bvh.tris and .cones hold blocks only for the leaves
+ * with triangles, with cones: a scene of spheres on a ground polygon pays for
+ * two, not for one per leaf). */
 struct glint_bvh_leaf {
     int first; /* first of them in glint_bvh.others */
     int count;
     int balls;
-    int tris; /* index in glint_bvh.tris, -1 without triangles */
+    int tris;  /* index in glint_bvh.tris, -1 without triangles */
+    int cones; /* index in glint_bvh.cones, -1 without cones */
 };
 
-/* A copy of a box or cylinder shape: it aliases the record the original points
+/* A copy of a box, cylinder or CSG shape: it aliases the record the original points
  * at (geom/shape.h), so the hierarchy must not outlive what holds the records. */
 struct glint_bvh_other {
     struct glint_shape shape;
@@ -116,7 +120,9 @@ struct glint_bvh {
     struct glint_shape_set set;     /* balls in leaf blocks, and the planes */
     struct glint_tri_block *tris;   /* the leaves' triangles; NULL when the scene has none */
     int tri_block_count;
-    struct glint_bvh_other *others; /* bounded shapes neither balls nor triangles, in leaf order */
+    struct glint_cone_block *cones; /* the leaves' cones; NULL when the scene has none */
+    int cone_block_count;
+    struct glint_bvh_other *others; /* bounded shapes not balls, triangles or cones */
     int other_count;
     int plane_count;                /* unbounded shapes, tested on every ray */
     int object_count;               /* number of shapes when built */
@@ -137,6 +143,12 @@ size_t glint_bvh_bytes(const struct glint_bvh *bvh);
  * loop over all shapes with the same ray and interval. */
 bool glint_bvh_nearest(const struct glint_bvh *bvh, glint_vec3 o, glint_vec3 d, double t_min,
                        double t_max, struct glint_hit *best);
+
+/* The object of a shape with a candidate in t_min < t < t_max, the first one
+ * the traversal meets (which one depends on the tree; whether there is one
+ * does not), or -1 when there is none. */
+int glint_bvh_occluder(const struct glint_bvh *bvh, glint_vec3 o, glint_vec3 d, double t_min,
+                       double t_max);
 
 /* Whether any shape has a candidate in t_min < t < t_max. */
 bool glint_bvh_occluded(const struct glint_bvh *bvh, glint_vec3 o, glint_vec3 d, double t_min,

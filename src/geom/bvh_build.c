@@ -25,14 +25,14 @@ struct build_item {
  * nodes have their left child next and the right one at `child`; leaves keep
  * their item range in first/count, then (place_leaves) their block and leaf
  * index in `child`, the lanes of their ball block in use in `balls`, their
- * triangle block (-1 for none) in `triangles` and their other shapes in
- * first/count. */
+ * triangle block and cone block (-1 for none) in `triangles` and `cones` and
+ * their other shapes in first/count. */
 struct bin_node {
     float lo[3], hi[3]; /* rounded outwards */
     int child;
     int count; /* inner: -1 */
     int first;
-    int balls, triangles;
+    int balls, triangles, cones;
 };
 
 struct build_ctx {
@@ -239,28 +239,44 @@ static int build_node(struct build_ctx *bc, int begin, int end, int depth)
     return index;
 }
 
-/* Room for one triangle block per leaf with triangles (aligned to cache
- * lines, every lane unused), or none when the scene has no triangle. */
-static glint_status reserve_tris(struct build_ctx *bc, const struct glint_shape *shapes,
-                                 size_t stride)
+/* The number of leaves holding a shape of the given kind. */
+static int leaves_with(const struct build_ctx *bc, const struct glint_shape *shapes,
+                       size_t stride, enum glint_shape_kind kind)
 {
-    int k, i, blocks = 0;
+    int k, i, leaves = 0;
     for (k = 0; k < bc->bin_count; k++) {
         const struct bin_node *node = &bc->bins[k];
         bool any = false;
         for (i = node->first; node->count >= 0 && i < node->first + node->count; i++)
-            any |= shape_at(shapes, stride, bc->items[i].object)->kind == GLINT_SHAPE_TRIANGLE;
-        blocks += any;
+            any |= shape_at(shapes, stride, bc->items[i].object)->kind == kind;
+        leaves += any;
     }
-    if (blocks == 0) return GLINT_OK;
-    bc->bvh->tris = aligned_alloc(64, (size_t)blocks * sizeof *bc->bvh->tris);
-    if (!bc->bvh->tris) return GLINT_ENOMEM;
-    for (k = 0; k < blocks; k++) glint_tri_block_clear(&bc->bvh->tris[k]);
+    return leaves;
+}
+
+/* Room for one triangle block per leaf with triangles and one cone block per
+ * leaf with cones (aligned to cache lines, every lane unused), or none of a
+ * kind the scene does not have. */
+static glint_status reserve_blocks(struct build_ctx *bc, const struct glint_shape *shapes,
+                                   size_t stride)
+{
+    int k, tris = leaves_with(bc, shapes, stride, GLINT_SHAPE_TRIANGLE);
+    int cones = leaves_with(bc, shapes, stride, GLINT_SHAPE_CONE);
+    if (tris > 0) {
+        bc->bvh->tris = aligned_alloc(64, (size_t)tris * sizeof *bc->bvh->tris);
+        if (!bc->bvh->tris) return GLINT_ENOMEM;
+        for (k = 0; k < tris; k++) glint_tri_block_clear(&bc->bvh->tris[k]);
+    }
+    if (cones > 0) {
+        bc->bvh->cones = aligned_alloc(64, (size_t)cones * sizeof *bc->bvh->cones);
+        if (!bc->bvh->cones) return GLINT_ENOMEM;
+        for (k = 0; k < cones; k++) glint_cone_block_clear(&bc->bvh->cones[k]);
+    }
     return GLINT_OK;
 }
 
-/* Gives each leaf its block of balls, its block of triangles and its other
- * shapes. */
+/* Gives each leaf its block of balls, its blocks of triangles and of cones,
+ * and its other shapes. */
 static glint_status place_leaves(struct build_ctx *bc, const struct glint_shape *shapes,
                                  size_t stride, int count, struct glint_error *err)
 {
@@ -276,13 +292,13 @@ static glint_status place_leaves(struct build_ctx *bc, const struct glint_shape 
     st = glint_shape_set_reserve(
         &bvh->set, n, n[GLINT_SHAPE_SPHERE] + n[GLINT_SHAPE_HOLLOW_SPHERE] > 0 ? blocks : 0, err);
     if (st != GLINT_OK) return st;
-    if (reserve_tris(bc, shapes, stride) != GLINT_OK) return GLINT_ENOMEM;
+    if (reserve_blocks(bc, shapes, stride) != GLINT_OK) return GLINT_ENOMEM;
     blocks = 0;
     for (k = 0; k < bc->bin_count; k++) {
         struct bin_node *node = &bc->bins[k];
-        int begin = node->first, end = node->first + node->count, lane = 0, tri = 0;
+        int begin = node->first, end = node->first + node->count, lane = 0, tri = 0, cone = 0;
         if (node->count < 0) continue;
-        node->triangles = -1;
+        node->triangles = node->cones = -1;
         node->child = blocks;
         node->first = bvh->other_count;
         node->count = 0;
@@ -295,6 +311,9 @@ static glint_status place_leaves(struct build_ctx *bc, const struct glint_shape 
             } else if (s->kind == GLINT_SHAPE_TRIANGLE) {
                 if (tri == 0) node->triangles = bvh->tri_block_count++;
                 glint_tri_block_put(&bvh->tris[node->triangles], tri++, &s->triangle, object);
+            } else if (s->kind == GLINT_SHAPE_CONE) {
+                if (cone == 0) node->cones = bvh->cone_block_count++;
+                glint_cone_block_put(&bvh->cones[node->cones], cone++, s->cone, object);
             } else {
                 bvh->others[bvh->other_count].shape = *s;
                 bvh->others[bvh->other_count++].object = object;
@@ -368,9 +387,11 @@ static int leaf_code(struct build_ctx *bc, int bin)
     leaf->count = b->count;
     leaf->balls = b->balls;
     leaf->tris = b->triangles;
+    leaf->cones = b->cones;
     return GLINT_BVH_LEAF_CODE(b->child, (b->balls > 0 ? GLINT_BVH_LEAF_BALLS : 0) |
                                              (b->count > 0 ? GLINT_BVH_LEAF_OTHERS : 0) |
-                                             (b->triangles >= 0 ? GLINT_BVH_LEAF_TRIS : 0));
+                                             (b->triangles >= 0 ? GLINT_BVH_LEAF_TRIS : 0) |
+                                             (b->cones >= 0 ? GLINT_BVH_LEAF_CONES : 0));
 }
 
 /* The wide subtree of binary node `bin`, returned as a child code; wide nodes
@@ -462,6 +483,7 @@ void glint_bvh_destroy(struct glint_bvh *bvh)
     free(bvh->nodes);
     free(bvh->leaves);
     free(bvh->tris);
+    free(bvh->cones);
     free(bvh->others);
     glint_shape_set_destroy(&bvh->set);
     memset(bvh, 0, sizeof *bvh);
@@ -475,6 +497,7 @@ size_t glint_bvh_bytes(const struct glint_bvh *bvh)
            (size_t)bvh->other_count * sizeof *bvh->others +
            (size_t)s->block_count * sizeof *s->blocks +
            (size_t)bvh->tri_block_count * sizeof *bvh->tris +
+           (size_t)bvh->cone_block_count * sizeof *bvh->cones +
            (size_t)s->sphere_count * sizeof *s->spheres +
            (size_t)s->shell_count * sizeof *s->shells + (size_t)s->plane_count * sizeof *s->planes;
 }

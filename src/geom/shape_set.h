@@ -27,6 +27,7 @@
 
 #include <stdbool.h>
 #include <stddef.h>
+#include <stdint.h>
 #if defined(__AVX__)
 #include <immintrin.h>
 #endif
@@ -162,6 +163,13 @@ static inline unsigned glint_lane_bits(glint_lane_mask m)
     for (lane = 0; lane < GLINT_SET_LANES; lane++) bits |= (m[lane] != 0 ? 1u : 0u) << lane;
     return bits;
 #endif
+}
+
+/* Lane-wise |x| (the sign bits cleared). */
+static inline glint_lanes glint_lanes_abs(glint_lanes x)
+{
+    const glint_lane_mask sign = {INT64_MIN, INT64_MIN, INT64_MIN, INT64_MIN};
+    return (glint_lanes)((glint_lane_mask)x & ~sign);
 }
 
 static inline struct glint_sphere_ray glint_ball_lane(const struct glint_ball_lanes *g, int lane)

@@ -38,12 +38,33 @@ static bool find_hit(const struct glint_tracer *tr, glint_vec3 o, glint_vec3 d, 
     return glint_bvh_nearest(&tr->bvh, o, d, t_min, t_max, best);
 }
 
-/* Whether any surface lies in t_min < t < t_max. */
-static bool occluded(const struct glint_tracer *tr, glint_vec3 o, glint_vec3 d, double t_min,
-                     double t_max)
+/* Whether any surface lies in 0 < t < dist along the shadow ray (o, l) toward
+ * light `light`. Neighbouring hits mostly see a light blocked by the same
+ * object, so the object that blocked this thread's last shadow ray toward
+ * the light is tried alone first, and the hierarchy only when it does not
+ * block (the shadow cache of Haines and Greenberg 1986; Rayshade keeps one
+ * per light). Whether the segment is blocked does not depend on which
+ * object blocks it, and a shape's own test finds the candidates the
+ * hierarchy's blocks find for it (geom/bvh.h), so the answer, and the image,
+ * is the same bit for bit; only the work changes. */
+static bool occluded(const struct glint_tracer *tr, struct glint_trace_ctx *ctx, int light,
+                     glint_vec3 o, glint_vec3 l, double dist)
 {
-    if (!tr->use_bvh) return glint_shape_set_occluded(&tr->shapes, o, d, t_min, t_max);
-    return glint_bvh_occluded(&tr->bvh, o, d, t_min, t_max);
+    const struct glint_scene *scene = tr->scene;
+    int *cached = light < GLINT_SHADOW_CACHE_LIGHTS ? &ctx->shadow_blocker[light] : NULL;
+    int object;
+    if (!tr->use_bvh) return glint_shape_set_occluded(&tr->shapes, o, l, 0.0, dist);
+    if (cached != NULL && *cached > 0 && *cached <= scene->object_count) {
+        struct glint_hit h;
+        glint_hit_clear(&h);
+        glint_shape_nearest(&scene->objects[*cached - 1].shape, *cached - 1, o, l, 0.0, dist, &h);
+        if (h.object >= 0) return true;
+    }
+    /* remember this ray's blocker, or forget the light's: a lit neighbour
+     * is likely lit too, and an empty entry costs it no test */
+    object = glint_bvh_occluder(&tr->bvh, o, l, 0.0, dist);
+    if (cached != NULL) *cached = object + 1;
+    return object >= 0;
 }
 
 /* The media on the far side of the crossing of hit h. */
@@ -119,7 +140,7 @@ static int shadow_crossings(const struct glint_tracer *tr, struct glint_trace_ct
  * line: inlined, its medium stacks grow the frame of every level of the
  * recursion (callgrind, course scene: 1.1 % more instructions inlined). */
 static GLINT_OUT_OF_LINE glint_vec3 shadow_transmission(const struct glint_tracer *tr,
-                                                        struct glint_trace_ctx *ctx,
+                                                        struct glint_trace_ctx *ctx, int light,
                                                         glint_vec3 o, glint_vec3 l, double dist,
                                                         const struct glint_medium_stack *media)
 {
@@ -132,7 +153,7 @@ static GLINT_OUT_OF_LINE glint_vec3 shadow_transmission(const struct glint_trace
     /* every crossing blocks (opaque shadows, or no refraction): whether the
      * segment is blocked is the whole question, not which surface blocks it */
     if (tr->settings.shadows == GLINT_SHADOW_OPAQUE || !tr->do_refraction) {
-        if (occluded(tr, o, l, 0.0, dist)) return glint_vec3_make(0.0, 0.0, 0.0);
+        if (occluded(tr, ctx, light, o, l, dist)) return glint_vec3_make(0.0, 0.0, 0.0);
     } else {
         int crossings = shadow_crossings(tr, ctx, o, l, dist, track, &st, &trans, &t_prev);
         if (crossings < 0 || crossings == GLINT_SHADOW_MAX_CROSSINGS)
@@ -177,7 +198,7 @@ static GLINT_ALWAYS_INLINE glint_vec3 local_shading(const struct glint_tracer *t
         if (tr->do_shadows) {
             glint_vec3 to_light_o = glint_vec3_sub(light->position, origin);
             double dist_o = glint_vec3_length(to_light_o);
-            s = shadow_transmission(tr, ctx, origin, glint_vec3_scale(to_light_o, 1.0 / dist_o),
+            s = shadow_transmission(tr, ctx, k, origin, glint_vec3_scale(to_light_o, 1.0 / dist_o),
                                     dist_o, media);
             if (node) {
                 if (k < 8) node->light_transmission[k] = s;

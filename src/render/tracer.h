@@ -90,10 +90,18 @@ enum glint_tracer_accel {
     GLINT_TRACER_ACCEL_NONE      /* always the loop: the equivalence test, the benchmark */
 };
 
+/* Lights for which a thread remembers the object that blocked the last
+ * opaque shadow ray (render/tracer.c): a scene's first 8; the rest go
+ * straight to the hierarchy. */
+#define GLINT_SHADOW_CACHE_LIGHTS 8
+
 /* Per-thread mutable state: statistics (and the ray tree when recording). */
 struct glint_trace_ctx {
     struct glint_stats stats;
     struct glint_raytree *tree; /* NULL when not recording */
+    /* per light, 1 + the object that blocked its last opaque shadow ray, 0
+     * when that ray was not blocked: a zeroed context starts empty */
+    int shadow_blocker[GLINT_SHADOW_CACHE_LIGHTS];
 };
 
 /* Configures tr for one render. It owns a copy of the scene's shapes laid out
