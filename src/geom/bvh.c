@@ -24,7 +24,8 @@ _Static_assert(GLINT_BVH_WIDTH == GLINT_SET_LANES, "a node's boxes are tested in
  * plane), on the slower path of rays with one. */
 struct bvh_ray {
     glint_vec3 o, d;
-    struct glint_tri_ray tri; /* the ray's half of the triangle test, if any */
+    struct glint_tri_ray tri; /* the ray's half of the triangle test, once tri_ready */
+    bool tri_ready;
     glint_lanes org[3], inv[3];
     int near[3], far[3];
     bool zero[3];
@@ -33,8 +34,8 @@ struct bvh_ray {
 
 /* The ray's vectors by address: passed by value (24 bytes each, in memory)
  * the caller copied them once more on every query. */
-static void ray_init(const struct glint_bvh *bvh, struct bvh_ray *r, const glint_vec3 *o,
-                     const glint_vec3 *d, double t_min, double t_max)
+static void ray_init(struct bvh_ray *r, const glint_vec3 *o, const glint_vec3 *d, double t_min,
+                     double t_max)
 {
     double org[3] = {o->x, o->y, o->z}, dir[3] = {d->x, d->y, d->z};
     int a;
@@ -49,9 +50,20 @@ static void ray_init(const struct glint_bvh *bvh, struct bvh_ray *r, const glint
         r->far[a] = dir[a] < 0.0 ? a : 3 + a;
     }
     r->slack_o = GLINT_BVH_T_SLACK_REL * glint_vec3_max_abs(*o);
-    if (bvh->tris != NULL) r->tri = glint_tri_ray_make(*o, *d); /* three divisions */
+    r->tri_ready = false; /* made at the first triangle leaf (tri_ray) */
     r->t_min = t_min;
     r->t_max = t_max;
+}
+
+/* The ray's half of the triangle test (three divisions), made once, at the
+ * first triangle leaf the ray visits. */
+static GLINT_ALWAYS_INLINE const struct glint_tri_ray *tri_ray(struct bvh_ray *r)
+{
+    if (!r->tri_ready) {
+        r->tri = glint_tri_ray_make(r->o, r->d);
+        r->tri_ready = true;
+    }
+    return &r->tri;
 }
 
 /* Lane-wise (x > acc ? x : acc) and (x < acc ? x : acc): a NaN x keeps acc.
@@ -150,7 +162,7 @@ static inline int node_hits(const struct glint_bvh_node *node, const struct bvh_
  * cleared and reloaded around it) it cost teapot-6 2 % more instructions and
  * balls-4 2 % (callgrind, 83.8 M and 123.5 M against 82.1 M and 121.1 M). */
 static GLINT_ALWAYS_INLINE void leaf_nearest(const struct glint_bvh *bvh, int index, int flags,
-                                             const struct bvh_ray *r, struct glint_hit *best)
+                                             struct bvh_ray *r, struct glint_hit *best)
 {
     const struct glint_bvh_leaf *leaf = &bvh->leaves[index];
     int k;
@@ -158,7 +170,7 @@ static GLINT_ALWAYS_INLINE void leaf_nearest(const struct glint_bvh *bvh, int in
         glint_shape_set_block_nearest(&bvh->set, &bvh->set.blocks[index], r->o, r->d, r->t_min,
                                       r->t_max, best);
     if (flags & GLINT_BVH_LEAF_TRIS)
-        (void)glint_tri_block_visit(&bvh->tris[leaf->tris], &r->tri, r->t_min, r->t_max, false,
+        (void)glint_tri_block_visit(&bvh->tris[leaf->tris], tri_ray(r), r->t_min, r->t_max, false,
                                     best);
     /* one test for both kinds a mesh or ball leaf lacks */
     if (!(flags & (GLINT_BVH_LEAF_CONES | GLINT_BVH_LEAF_OTHERS))) return;
@@ -177,7 +189,7 @@ static GLINT_ALWAYS_INLINE void leaf_nearest(const struct glint_bvh *bvh, int in
 
 /* The object of a candidate of leaf `code` in the ray's interval (the first
  * one found), -1 if none. */
-static int leaf_occluder(const struct glint_bvh *bvh, int code, const struct bvh_ray *r)
+static int leaf_occluder(const struct glint_bvh *bvh, int code, struct bvh_ray *r)
 {
     int index = GLINT_BVH_LEAF_INDEX(code), flags = GLINT_BVH_LEAF_FLAGS(code);
     struct glint_hit h;
@@ -187,7 +199,7 @@ static int leaf_occluder(const struct glint_bvh *bvh, int code, const struct bvh
                                     r->t_max, true, &h))
         return h.object;
     if ((flags & GLINT_BVH_LEAF_TRIS) &&
-        glint_tri_block_visit(&bvh->tris[bvh->leaves[index].tris], &r->tri, r->t_min, r->t_max,
+        glint_tri_block_visit(&bvh->tris[bvh->leaves[index].tris], tri_ray(r), r->t_min, r->t_max,
                               true, &h))
         return h.object;
     if ((flags & GLINT_BVH_LEAF_CONES) &&
@@ -247,7 +259,7 @@ static inline bool descend(const struct glint_bvh *bvh, const struct glint_bvh_n
     return true;
 }
 
-static void every_leaf(const struct glint_bvh *bvh, const struct bvh_ray *r,
+static void every_leaf(const struct glint_bvh *bvh, struct bvh_ray *r,
                        struct glint_hit *best)
 {
     int k;
@@ -282,7 +294,7 @@ bool glint_bvh_nearest(const struct glint_bvh *bvh, glint_vec3 o, glint_vec3 d, 
     glint_hit_clear(best);
     glint_shape_set_planes_nearest(&bvh->set, o, d, t_min, t_max, best);
     if (bvh->leaf_count == 0) return best->object >= 0;
-    ray_init(bvh, &r, &o, &d, t_min, t_max);
+    ray_init(&r, &o, &d, t_min, t_max);
     e.code = bvh->root;
     e.t = -INFINITY;
     for (;;) { /* visit e, then descend into a child or pop the next entry */
@@ -324,7 +336,7 @@ int glint_bvh_occluder(const struct glint_bvh *bvh, glint_vec3 o, glint_vec3 d, 
     struct glint_hit h;
     int sp = 0, object = plane_occluder(&bvh->set, o, d, t_min, t_max);
     if (object >= 0 || bvh->leaf_count == 0) return object;
-    ray_init(bvh, &r, &o, &d, t_min, t_max);
+    ray_init(&r, &o, &d, t_min, t_max);
     e.code = bvh->root;
     e.t = -INFINITY;
     for (;;) {

@@ -39,19 +39,20 @@ static bool find_hit(const struct glint_tracer *tr, glint_vec3 o, glint_vec3 d, 
 }
 
 /* Whether any surface lies in 0 < t < dist along the shadow ray (o, l) toward
- * light `light`. Neighbouring hits mostly see a light blocked by the same
- * object, so the object that blocked this thread's last shadow ray toward
- * the light is tried alone first, and the hierarchy only when it does not
+ * a light, through its shadow cache entry `slot` (-1 for none: render/tracer.h,
+ * one per light and depth). Neighbouring hits mostly see a light blocked by
+ * the same object, so the object that blocked this thread's last shadow ray
+ * of the slot is tried alone first, and the hierarchy only when it does not
  * block (the shadow cache of Haines and Greenberg 1986; Rayshade keeps one
- * per light). Whether the segment is blocked does not depend on which
+ * per light and depth). Whether the segment is blocked does not depend on which
  * object blocks it, and a shape's own test finds the candidates the
  * hierarchy's blocks find for it (geom/bvh.h), so the answer, and the image,
  * is the same bit for bit; only the work changes. */
-static bool occluded(const struct glint_tracer *tr, struct glint_trace_ctx *ctx, int light,
+static bool occluded(const struct glint_tracer *tr, struct glint_trace_ctx *ctx, int slot,
                      glint_vec3 o, glint_vec3 l, double dist)
 {
     const struct glint_scene *scene = tr->scene;
-    int *cached = light < GLINT_SHADOW_CACHE_LIGHTS ? &ctx->shadow_blocker[light] : NULL;
+    int *cached = slot >= 0 ? &ctx->shadow_blocker[slot] : NULL;
     int object;
     if (!tr->use_bvh) return glint_shape_set_occluded(&tr->shapes, o, l, 0.0, dist);
     if (cached != NULL && *cached > 0 && *cached <= scene->object_count) {
@@ -140,7 +141,7 @@ static int shadow_crossings(const struct glint_tracer *tr, struct glint_trace_ct
  * line: inlined, its medium stacks grow the frame of every level of the
  * recursion (callgrind, course scene: 1.1 % more instructions inlined). */
 static GLINT_OUT_OF_LINE glint_vec3 shadow_transmission(const struct glint_tracer *tr,
-                                                        struct glint_trace_ctx *ctx, int light,
+                                                        struct glint_trace_ctx *ctx, int slot,
                                                         glint_vec3 o, glint_vec3 l, double dist,
                                                         const struct glint_medium_stack *media)
 {
@@ -153,7 +154,7 @@ static GLINT_OUT_OF_LINE glint_vec3 shadow_transmission(const struct glint_trace
     /* every crossing blocks (opaque shadows, or no refraction): whether the
      * segment is blocked is the whole question, not which surface blocks it */
     if (tr->settings.shadows == GLINT_SHADOW_OPAQUE || !tr->do_refraction) {
-        if (occluded(tr, ctx, light, o, l, dist)) return glint_vec3_make(0.0, 0.0, 0.0);
+        if (occluded(tr, ctx, slot, o, l, dist)) return glint_vec3_make(0.0, 0.0, 0.0);
     } else {
         int crossings = shadow_crossings(tr, ctx, o, l, dist, track, &st, &trans, &t_prev);
         if (crossings < 0 || crossings == GLINT_SHADOW_MAX_CROSSINGS)
@@ -175,9 +176,10 @@ static GLINT_ALWAYS_INLINE glint_vec3 local_shading(const struct glint_tracer *t
                                                     const struct glint_material *m, glint_vec3 p,
                                                     glint_vec3 n, glint_vec3 d, double magnitude,
                                                     const struct glint_medium_stack *media,
-                                                    struct glint_raytree_node *node)
+                                                    int depth, struct glint_raytree_node *node)
 {
     const struct glint_scene *scene = tr->scene;
+    int level = depth < GLINT_SHADOW_CACHE_DEPTHS ? depth : GLINT_SHADOW_CACHE_DEPTHS - 1;
     glint_vec3 c = surface_color(tr, m, p);
     glint_vec3 kd_c = glint_vec3_mul(m->kd, c);
     glint_vec3 color = glint_vec3_mul(m->ka, c);
@@ -198,8 +200,9 @@ static GLINT_ALWAYS_INLINE glint_vec3 local_shading(const struct glint_tracer *t
         if (tr->do_shadows) {
             glint_vec3 to_light_o = glint_vec3_sub(light->position, origin);
             double dist_o = glint_vec3_length(to_light_o);
-            s = shadow_transmission(tr, ctx, k, origin, glint_vec3_scale(to_light_o, 1.0 / dist_o),
-                                    dist_o, media);
+            int slot = k < GLINT_SHADOW_CACHE_LIGHTS ? k * GLINT_SHADOW_CACHE_DEPTHS + level : -1;
+            s = shadow_transmission(tr, ctx, slot, origin,
+                                    glint_vec3_scale(to_light_o, 1.0 / dist_o), dist_o, media);
             if (node) {
                 if (k < 8) node->light_transmission[k] = s;
                 node->shadow_rays++;
@@ -466,7 +469,7 @@ static glint_vec3 trace(const struct glint_tracer *tr, struct glint_trace_ctx *c
     c_local = m->combine == GLINT_COMBINE_ADDITIVE ? 1.0 : 1.0 - m->reflect - m->refract;
     local = c_local > 0.0 ? local_shading(tr, ctx, m, f.p,
                                           tr->vertex_normals ? shading_normal(tr, &h, &f) : f.n,
-                                          d, f.magnitude, media, node)
+                                          d, f.magnitude, media, depth, node)
                           : glint_vec3_make(0.0, 0.0, 0.0);
     color = glint_vec3_scale(local, c_local > 0.0 ? c_local : 0.0);
     if (c_r > 0.0 || c_t > 0.0) {
@@ -612,7 +615,7 @@ glint_vec3 glint_tracer_local_shading(const struct glint_tracer *tr, struct glin
                                       const struct glint_medium_stack *media)
 {
     return local_shading(tr, ctx, m, f->p, tr->vertex_normals ? shading_normal(tr, h, f) : f->n,
-                         d, f->magnitude, media, NULL);
+                         d, f->magnitude, media, 0, NULL);
 }
 
 void glint_tracer_refraction(const struct glint_tracer *tr, struct glint_trace_ctx *ctx,

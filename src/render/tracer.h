@@ -92,16 +92,21 @@ enum glint_tracer_accel {
 
 /* Lights for which a thread remembers the object that blocked the last
  * opaque shadow ray (render/tracer.c): a scene's first 8; the rest go
- * straight to the hierarchy. */
+ * straight to the hierarchy. Each light has one entry per recursion depth
+ * below GLINT_SHADOW_CACHE_DEPTHS (deeper hits share the last): the hits of
+ * reflected rays lie elsewhere than their neighbours' primary hits. */
 #define GLINT_SHADOW_CACHE_LIGHTS 8
+#define GLINT_SHADOW_CACHE_DEPTHS 4
+#define GLINT_SHADOW_CACHE_SLOTS (GLINT_SHADOW_CACHE_LIGHTS * GLINT_SHADOW_CACHE_DEPTHS)
 
 /* Per-thread mutable state: statistics (and the ray tree when recording). */
 struct glint_trace_ctx {
     struct glint_stats stats;
     struct glint_raytree *tree; /* NULL when not recording */
-    /* per light, 1 + the object that blocked its last opaque shadow ray, 0
-     * when that ray was not blocked: a zeroed context starts empty */
-    int shadow_blocker[GLINT_SHADOW_CACHE_LIGHTS];
+    /* per light and depth, 1 + the object that blocked its last opaque
+     * shadow ray, 0 when that ray was not blocked: a zeroed context starts
+     * empty */
+    int shadow_blocker[GLINT_SHADOW_CACHE_SLOTS];
 };
 
 /* Configures tr for one render. It owns a copy of the scene's shapes laid out

@@ -1,7 +1,7 @@
 /* glint: the shadow cache (render/tracer.c, occluded) changes no pixel.
  *
- * Each thread remembers, per light, the object that blocked its last opaque
- * shadow ray and tries it first. Over the SPD scenes of scenes/spd (rings,
+ * Each thread remembers, per light and recursion depth, the object that
+ * blocked its last opaque shadow ray and tries it first. Over the SPD scenes of scenes/spd (rings,
  * tetra, balls: the hierarchy, opaque shadows, several lights), every pixel
  * is traced three ways and must agree bit for bit:
  *   - with a context zeroed before each pixel (the cache as good as empty);
@@ -67,7 +67,7 @@ static void check_scene(const char *name)
             glint_vec3 a, b, c;
             memset(&fresh, 0, sizeof fresh);
             memset(&seeded, 0, sizeof seeded);
-            for (k = 0; k < GLINT_SHADOW_CACHE_LIGHTS; k++)
+            for (k = 0; k < GLINT_SHADOW_CACHE_SLOTS; k++)
                 seeded.shadow_blocker[k] = rnd_int(scene->object_count + 10) - 4;
             a = glint_tracer_pixel_sample(&tr, &fresh, i, j, 0.5, 0.5);
             b = glint_tracer_pixel_sample(&tr, &kept, i, j, 0.5, 0.5);
@@ -77,7 +77,7 @@ static void check_scene(const char *name)
                          "%.17g %.17g %.17g seeded",
                          name, i, j, a.x, a.y, a.z, b.x, b.y, b.z, c.x, c.y, c.z);
             assert_int_equal(fresh.stats.shadow, seeded.stats.shadow);
-            for (k = 0; k < GLINT_SHADOW_CACHE_LIGHTS; k++)
+            for (k = 0; k < GLINT_SHADOW_CACHE_SLOTS; k++)
                 remembered += kept.shadow_blocker[k] > 0;
         }
     }

@@ -2,7 +2,7 @@
 # scalar cone test, the hierarchy's cone leaves against the loop over shapes
 # and glint_bvh_occluder's object (bit for bit, random and adversarial rays).
 # Twice: with the build's AVX and FMA, and with neither (the generic vector
-# path). And the per-light shadow cache of the tracer changes no pixel.
+# path). And the tracer's shadow cache (per light and depth) changes no pixel.
 set(GLINT_SPD_TEST_DIR ${CMAKE_CURRENT_LIST_DIR})
 glint_add_test(NAME spd_cone_block LABELS unit hardcases TIMEOUT 60
   SOURCES ${GLINT_SPD_TEST_DIR}/test_cone_block.c)
