@@ -32,10 +32,12 @@ struct glint_cone_block {
     glint_lanes k, k2, r0;        /* the slope k, k * k, the base radius */
     const struct glint_cone *cone[GLINT_SET_LANES]; /* the record of each lane */
     int object[GLINT_SET_LANES];                    /* -1 in an unused lane */
-    int pad_[4];
+    int pad_[12];
 };
 
-_Static_assert(sizeof(struct glint_cone_block) == 352, "a cone block is 11 half cache lines");
+/* Six cache lines: the hierarchy's aligned_alloc(64, n * size) needs a size
+ * that is a multiple of 64 (C11), and no block straddles a line more. */
+_Static_assert(sizeof(struct glint_cone_block) == 384, "a cone block fills six cache lines");
 
 /* An empty block: every lane unused. */
 void glint_cone_block_clear(struct glint_cone_block *blk);
