@@ -24,7 +24,8 @@ _Static_assert(GLINT_BVH_WIDTH == GLINT_SET_LANES, "a node's boxes are tested in
  * plane), on the slower path of rays with one. */
 struct bvh_ray {
     glint_vec3 o, d;
-    struct glint_tri_ray tri; /* the ray's half of the triangle test, if any */
+    struct glint_tri_ray tri; /* the ray's half of the triangle test, once tri_ready */
+    bool tri_ready;
     glint_lanes org[3], inv[3];
     int near[3], far[3];
     bool zero[3];
@@ -33,8 +34,8 @@ struct bvh_ray {
 
 /* The ray's vectors by address: passed by value (24 bytes each, in memory)
  * the caller copied them once more on every query. */
-static void ray_init(const struct glint_bvh *bvh, struct bvh_ray *r, const glint_vec3 *o,
-                     const glint_vec3 *d, double t_min, double t_max)
+static void ray_init(struct bvh_ray *r, const glint_vec3 *o, const glint_vec3 *d, double t_min,
+                     double t_max)
 {
     double org[3] = {o->x, o->y, o->z}, dir[3] = {d->x, d->y, d->z};
     int a;
@@ -49,16 +50,20 @@ static void ray_init(const struct glint_bvh *bvh, struct bvh_ray *r, const glint
         r->far[a] = dir[a] < 0.0 ? a : 3 + a;
     }
     r->slack_o = GLINT_BVH_T_SLACK_REL * glint_vec3_max_abs(*o);
-    if (bvh->tris != NULL) r->tri = glint_tri_ray_make(*o, *d); /* three divisions */
+    r->tri_ready = false; /* made at the first triangle leaf (tri_ray) */
     r->t_min = t_min;
     r->t_max = t_max;
 }
 
-/* Lane-wise |x|. */
-static inline glint_lanes lanes_abs(glint_lanes x)
+/* The ray's half of the triangle test (three divisions), made once, at the
+ * first triangle leaf the ray visits. */
+static GLINT_ALWAYS_INLINE const struct glint_tri_ray *tri_ray(struct bvh_ray *r)
 {
-    const glint_lane_mask sign = {INT64_MIN, INT64_MIN, INT64_MIN, INT64_MIN};
-    return (glint_lanes)((glint_lane_mask)x & ~sign);
+    if (!r->tri_ready) {
+        r->tri = glint_tri_ray_make(r->o, r->d);
+        r->tri_ready = true;
+    }
+    return &r->tri;
 }
 
 /* Lane-wise (x > acc ? x : acc) and (x < acc ? x : acc): a NaN x keeps acc.
@@ -145,8 +150,8 @@ static inline int node_hits(const struct glint_bvh_node *node, const struct bvh_
     slab(node, r, 0, &near, &far, &out);
     slab(node, r, 1, &near, &far, &out);
     slab(node, r, 2, &near, &far, &out);
-    near -= GLINT_BVH_T_SLACK_REL * lanes_abs(near) + r->slack_o;
-    far += GLINT_BVH_T_SLACK_REL * lanes_abs(far) + r->slack_o;
+    near -= GLINT_BVH_T_SLACK_REL * glint_lanes_abs(near) + r->slack_o;
+    far += GLINT_BVH_T_SLACK_REL * glint_lanes_abs(far) + r->slack_o;
     hit = ~out & (near <= far) & (near <= limit) & (far >= r->t_min);
     *t_near = near;
     return lanes_bits(hit) & ((1 << node->count) - 1);
@@ -157,7 +162,7 @@ static inline int node_hits(const struct glint_bvh_node *node, const struct bvh_
  * cleared and reloaded around it) it cost teapot-6 2 % more instructions and
  * balls-4 2 % (callgrind, 83.8 M and 123.5 M against 82.1 M and 121.1 M). */
 static GLINT_ALWAYS_INLINE void leaf_nearest(const struct glint_bvh *bvh, int index, int flags,
-                                             const struct bvh_ray *r, struct glint_hit *best)
+                                             struct bvh_ray *r, struct glint_hit *best)
 {
     const struct glint_bvh_leaf *leaf = &bvh->leaves[index];
     int k;
@@ -165,8 +170,13 @@ static GLINT_ALWAYS_INLINE void leaf_nearest(const struct glint_bvh *bvh, int in
         glint_shape_set_block_nearest(&bvh->set, &bvh->set.blocks[index], r->o, r->d, r->t_min,
                                       r->t_max, best);
     if (flags & GLINT_BVH_LEAF_TRIS)
-        (void)glint_tri_block_visit(&bvh->tris[leaf->tris], &r->tri, r->t_min, r->t_max, false,
+        (void)glint_tri_block_visit(&bvh->tris[leaf->tris], tri_ray(r), r->t_min, r->t_max, false,
                                     best);
+    /* one test for both kinds a mesh or ball leaf lacks */
+    if (!(flags & (GLINT_BVH_LEAF_CONES | GLINT_BVH_LEAF_OTHERS))) return;
+    if (flags & GLINT_BVH_LEAF_CONES)
+        (void)glint_cone_block_visit(&bvh->cones[leaf->cones], r->o, r->d, r->t_min, r->t_max,
+                                     false, best);
     if (!(flags & GLINT_BVH_LEAF_OTHERS)) return;
     for (k = leaf->first; k < leaf->first + leaf->count; k++) {
         struct glint_hit h;
@@ -177,23 +187,28 @@ static GLINT_ALWAYS_INLINE void leaf_nearest(const struct glint_bvh *bvh, int in
     }
 }
 
-static bool leaf_occluded(const struct glint_bvh *bvh, int code, const struct bvh_ray *r)
+/* The object of a candidate of leaf `code` in the ray's interval (the first
+ * one found), -1 if none. */
+static int leaf_occluder(const struct glint_bvh *bvh, int code, struct bvh_ray *r)
 {
     int index = GLINT_BVH_LEAF_INDEX(code), flags = GLINT_BVH_LEAF_FLAGS(code);
     struct glint_hit h;
+    glint_hit_clear(&h);
     if ((flags & GLINT_BVH_LEAF_BALLS) &&
-        glint_shape_set_block_occluded(&bvh->set, &bvh->set.blocks[index], r->o, r->d, r->t_min,
-                                       r->t_max))
-        return true;
-    glint_hit_clear(&h);
+        glint_shape_set_block_visit(&bvh->set, &bvh->set.blocks[index], r->o, r->d, r->t_min,
+                                    r->t_max, true, &h))
+        return h.object;
     if ((flags & GLINT_BVH_LEAF_TRIS) &&
-        glint_tri_block_visit(&bvh->tris[bvh->leaves[index].tris], &r->tri, r->t_min, r->t_max,
+        glint_tri_block_visit(&bvh->tris[bvh->leaves[index].tris], tri_ray(r), r->t_min, r->t_max,
                               true, &h))
-        return true;
-    if (!(flags & GLINT_BVH_LEAF_OTHERS)) return false;
-    glint_hit_clear(&h);
+        return h.object;
+    if ((flags & GLINT_BVH_LEAF_CONES) &&
+        glint_cone_block_visit(&bvh->cones[bvh->leaves[index].cones], r->o, r->d, r->t_min,
+                               r->t_max, true, &h))
+        return h.object;
+    if (!(flags & GLINT_BVH_LEAF_OTHERS)) return -1;
     leaf_nearest(bvh, index, GLINT_BVH_LEAF_OTHERS, r, &h);
-    return h.object >= 0;
+    return h.object;
 }
 
 /* A child waiting on the traversal stack, with the entry t of its box. */
@@ -244,7 +259,7 @@ static inline bool descend(const struct glint_bvh *bvh, const struct glint_bvh_n
     return true;
 }
 
-static void every_leaf(const struct glint_bvh *bvh, const struct bvh_ray *r,
+static void every_leaf(const struct glint_bvh *bvh, struct bvh_ray *r,
                        struct glint_hit *best)
 {
     int k;
@@ -252,7 +267,8 @@ static void every_leaf(const struct glint_bvh *bvh, const struct bvh_ray *r,
         leaf_nearest(bvh, k,
                      (bvh->leaves[k].balls > 0 ? GLINT_BVH_LEAF_BALLS : 0) |
                          (bvh->leaves[k].count > 0 ? GLINT_BVH_LEAF_OTHERS : 0) |
-                         (bvh->leaves[k].tris >= 0 ? GLINT_BVH_LEAF_TRIS : 0),
+                         (bvh->leaves[k].tris >= 0 ? GLINT_BVH_LEAF_TRIS : 0) |
+                         (bvh->leaves[k].cones >= 0 ? GLINT_BVH_LEAF_CONES : 0),
                      r, best);
 }
 
@@ -278,7 +294,7 @@ bool glint_bvh_nearest(const struct glint_bvh *bvh, glint_vec3 o, glint_vec3 d, 
     glint_hit_clear(best);
     glint_shape_set_planes_nearest(&bvh->set, o, d, t_min, t_max, best);
     if (bvh->leaf_count == 0) return best->object >= 0;
-    ray_init(bvh, &r, &o, &d, t_min, t_max);
+    ray_init(&r, &o, &d, t_min, t_max);
     e.code = bvh->root;
     e.t = -INFINITY;
     for (;;) { /* visit e, then descend into a child or pop the next entry */
@@ -298,29 +314,48 @@ bool glint_bvh_nearest(const struct glint_bvh *bvh, glint_vec3 o, glint_vec3 d, 
     return best->object >= 0;
 }
 
-bool glint_bvh_occluded(const struct glint_bvh *bvh, glint_vec3 o, glint_vec3 d, double t_min,
-                        double t_max)
+/* The object of a plane with a candidate in (t_min, t_max), -1 if none. */
+static int plane_occluder(const struct glint_shape_set *set, glint_vec3 o, glint_vec3 d,
+                          double t_min, double t_max)
+{
+    int k;
+    for (k = 0; k < set->plane_count; k++) {
+        const struct glint_set_plane *e = &set->planes[k];
+        double t;
+        if (glint_plane_intersect(e->s.normal, e->s.offset, o, d, &t) && t > t_min && t < t_max)
+            return e->object;
+    }
+    return -1;
+}
+
+int glint_bvh_occluder(const struct glint_bvh *bvh, glint_vec3 o, glint_vec3 d, double t_min,
+                       double t_max)
 {
     struct bvh_entry stack[GLINT_BVH_STACK_MAX], e;
     struct bvh_ray r;
     struct glint_hit h;
-    int sp = 0;
-    if (glint_shape_set_planes_occluded(&bvh->set, o, d, t_min, t_max)) return true;
-    if (bvh->leaf_count == 0) return false;
-    ray_init(bvh, &r, &o, &d, t_min, t_max);
+    int sp = 0, object = plane_occluder(&bvh->set, o, d, t_min, t_max);
+    if (object >= 0 || bvh->leaf_count == 0) return object;
+    ray_init(&r, &o, &d, t_min, t_max);
     e.code = bvh->root;
     e.t = -INFINITY;
     for (;;) {
         glint_lanes t_near;
         int bits;
         if (e.code < 0) {
-            if (leaf_occluded(bvh, e.code, &r)) return true;
+            if ((object = leaf_occluder(bvh, e.code, &r)) >= 0) return object;
         } else if ((bits = node_hits(&bvh->nodes[e.code], &r, t_max, &t_near)) != 0) {
             if (descend(bvh, &bvh->nodes[e.code], bits, &t_near, false, stack, &sp, &e)) continue;
             glint_hit_clear(&h);
             every_leaf(bvh, &r, &h);
-            return h.object >= 0;
+            return h.object;
         }
-        if (!pop_within(stack, &sp, t_max, &e)) return false;
+        if (!pop_within(stack, &sp, t_max, &e)) return -1;
     }
+}
+
+bool glint_bvh_occluded(const struct glint_bvh *bvh, glint_vec3 o, glint_vec3 d, double t_min,
+                        double t_max)
+{
+    return glint_bvh_occluder(bvh, o, d, t_min, t_max) >= 0;
 }
