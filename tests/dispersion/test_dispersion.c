@@ -189,6 +189,44 @@ static double max_diff(const struct glint_image *a, const struct glint_image *b)
     return worst;
 }
 
+/* Smits' uplift in each of its six orders of the components: the smallest
+ * component times white, plus the two differences times the secondary and the
+ * primary it names, each basis spectrum read back as the uplift of a pure colour
+ * (cyan (0, 1, 1) is his cyan alone, and so on). */
+static double smits_parts(glint_vec3 c, double lambda)
+{
+    double w = glint_smits_uplift(glint_vec3_make(1, 1, 1), lambda);
+    double cy = glint_smits_uplift(glint_vec3_make(0, 1, 1), lambda);
+    double mg = glint_smits_uplift(glint_vec3_make(1, 0, 1), lambda);
+    double ye = glint_smits_uplift(glint_vec3_make(1, 1, 0), lambda);
+    double re = glint_smits_uplift(glint_vec3_make(1, 0, 0), lambda);
+    double gr = glint_smits_uplift(glint_vec3_make(0, 1, 0), lambda);
+    double bl = glint_smits_uplift(glint_vec3_make(0, 0, 1), lambda);
+    if (c.x <= c.y && c.x <= c.z)
+        return c.y <= c.z ? c.x * w + (c.y - c.x) * cy + (c.z - c.y) * bl
+                          : c.x * w + (c.z - c.x) * cy + (c.y - c.z) * gr;
+    if (c.y <= c.x && c.y <= c.z)
+        return c.x <= c.z ? c.y * w + (c.x - c.y) * mg + (c.z - c.x) * bl
+                          : c.y * w + (c.z - c.y) * mg + (c.x - c.z) * re;
+    return c.x <= c.y ? c.z * w + (c.x - c.z) * ye + (c.y - c.x) * gr
+                      : c.z * w + (c.y - c.z) * ye + (c.x - c.y) * re;
+}
+
+static void test_uplift_orders(void **state)
+{
+    static const double rgb[6][3] = {{0.2, 0.5, 0.7}, {0.2, 0.7, 0.5}, {0.5, 0.2, 0.7},
+                                     {0.7, 0.2, 0.5}, {0.5, 0.7, 0.2}, {0.7, 0.5, 0.2}};
+    int k, j;
+    (void)state;
+    for (k = 0; k < 6; k++)
+        for (j = 0; j <= 40; j++) {
+            double lambda = 380.0 + 10.0 * j;
+            glint_vec3 c = glint_vec3_make(rgb[k][0], rgb[k][1], rgb[k][2]);
+            /* the same operations in the same order: equal to the last bit */
+            assert_true(glint_smits_uplift(c, lambda) == smits_parts(c, lambda));
+        }
+}
+
 static void test_cauchy_flat_is_constant(void **state)
 {
     struct glint_error err;
@@ -287,6 +325,7 @@ int main(void)
         cmocka_unit_test(test_loader_forms),
         cmocka_unit_test(test_effect),
         cmocka_unit_test(test_colour),
+        cmocka_unit_test(test_uplift_orders),
         cmocka_unit_test(test_cauchy_flat_is_constant),
         cmocka_unit_test(test_rgb_mode_is_n_d),
         cmocka_unit_test(test_cost_knob),

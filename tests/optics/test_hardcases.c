@@ -216,6 +216,15 @@ static void h11b_beer_huge_depth(void **state)
     expect_exact("H11b infinite depth", glint_beer_transmittance(1.0, INFINITY), 0.0);
     expect_exact("H11b no absorption, infinite depth",
                  glint_beer_transmittance(0.0, INFINITY), 1.0);
+    /* the shortest positive path (or the weakest positive absorption) still
+     * attenuates when the other factor is huge: sigma d = 4.9e-16 is above half an
+     * ulp of 1, so exp(-sigma d) rounds below 1; only an exact 0 is the shortcut */
+    expect_exact("H11b denormal depth", glint_beer_transmittance(1e308, 4.9406564584124654e-324),
+                 exp(-1e308 * 4.9406564584124654e-324));
+    expect_exact("H11b denormal absorption",
+                 glint_beer_transmittance(4.9406564584124654e-324, 1e308),
+                 exp(-1e308 * 4.9406564584124654e-324));
+    assert_true(glint_beer_transmittance(1e308, 4.9406564584124654e-324) < 1.0);
 }
 
 int main(void)
